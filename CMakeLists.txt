@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(graspkit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GRASPKIT_TESTS "Build the test suites" ON)
+option(GRASPKIT_BENCH "Build the benchmarks" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+include(cmake/GraspkitHelpers.cmake)
+include(cmake/GraspkitDependencies.cmake)
+
+# One library per folder, listed in dependency order (DESIGN.md: core -> formats -> the
+# four application libraries -> cli). A folder joins the build once it has a CMakeLists.
+foreach(folder core formats annotate augment calib infer cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
+
+if(GRASPKIT_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRASPKIT_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+// Each library's commands live in cli/<library>_commands.cc and register themselves here.
+// A command parses flags into the library's options, calls one library function, prints.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace graspkit::cli {
+
+void RegisterFormatsCommands(CLI::App& app);   // convert, info
+void RegisterAnnotateCommands(CLI::App& app);  // lint, split, draw, grasps
+void RegisterAugmentCommands(CLI::App& app);   // augment, composite, sequences
+void RegisterCalibCommands(CLI::App& app);     // calib ...
+void RegisterInferCommands(CLI::App& app);     // eval, ...
+
+}  // namespace graspkit::cli

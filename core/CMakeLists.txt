@@ -1,0 +1,16 @@
+graspkit_add_library(core
+  SRCS
+    dataset.cc
+    error.cc
+    files.cc
+    geometry.cc
+    random.cc
+    report.cc
+  PUBLIC_LINK_LIBS
+    tl::expected
+    nlohmann_json::nlohmann_json
+    opencv_core
+    opencv_imgproc
+  PRIVATE_LINK_LIBS
+    fmt::fmt
+)

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: MIT
+#include "core/files.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace graspkit {
+
+Result<std::string> ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return Fail("file not found", path);
+    return Fail(std::string("cannot open file: ") + std::strerror(errno), path);
+  }
+  std::string bytes;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) return Fail("cannot read file", path);
+  bytes.resize(static_cast<size_t>(size));
+  in.seekg(0, std::ios::beg);
+  in.read(bytes.data(), size);
+  if (!in) return Fail("cannot read file", path);
+  return bytes;
+}
+
+Status WriteFile(const fs::path& path, const std::string& bytes) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) return Fail(std::string("cannot create file: ") + std::strerror(errno), path);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) return Fail("cannot write file", path);
+  return {};
+}
+
+std::string LowerExtension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
+                                        Recurse recurse) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
+  std::vector<fs::path> files;
+  auto consider = [&](const fs::directory_entry& entry) {
+    if (!entry.is_regular_file(ec)) return;
+    if (!extensions.empty() &&
+        std::find(extensions.begin(), extensions.end(), LowerExtension(entry.path())) == extensions.end())
+      return;
+    files.push_back(entry.path());
+  };
+  if (recurse == Recurse::kYes) {
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
+  } else {
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
+  }
+  if (ec) return Fail("cannot list folder: " + ec.message(), dir);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+AtomicOutput::AtomicOutput(fs::path target, fs::path staging, Overwrite overwrite)
+    : target_(std::move(target)), staging_(std::move(staging)), overwrite_(overwrite) {}
+
+AtomicOutput::AtomicOutput(AtomicOutput&& other) noexcept
+    : target_(std::move(other.target_)),
+      staging_(std::move(other.staging_)),
+      overwrite_(other.overwrite_),
+      committed_(other.committed_) {
+  other.committed_ = true;  // the moved-from object owns nothing
+}
+
+AtomicOutput& AtomicOutput::operator=(AtomicOutput&& other) noexcept {
+  if (this != &other) {
+    std::error_code ec;
+    if (!committed_) fs::remove_all(staging_, ec);
+    target_ = std::move(other.target_);
+    staging_ = std::move(other.staging_);
+    overwrite_ = other.overwrite_;
+    committed_ = other.committed_;
+    other.committed_ = true;
+  }
+  return *this;
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+Result<AtomicOutput> AtomicOutput::Create(const fs::path& target, Overwrite overwrite) {
+  std::error_code ec;
+  if (target.empty()) return Fail("empty output path");
+  if (fs::exists(target, ec) && overwrite == Overwrite::kNo)
+    return Fail("output exists (use --overwrite to replace it)", target);
+  fs::path parent = target.parent_path();
+  if (parent.empty()) parent = ".";
+  fs::create_directories(parent, ec);
+  if (ec) return Fail("cannot create folder: " + ec.message(), parent);
+  static std::atomic<int> counter{0};
+  fs::path name = target.filename();
+  if (name.empty() || name == "." || name == "..") name = "output";
+  const fs::path staging = parent / ("." + name.string() + ".partial-" + std::to_string(::getpid()) + "-" +
+                                     std::to_string(counter++));
+  fs::remove_all(staging, ec);
+  return AtomicOutput(target, staging, overwrite);
+}
+
+Status AtomicOutput::MakeDirectory() const {
+  std::error_code ec;
+  fs::create_directories(staging_, ec);
+  if (ec) return Fail("cannot create folder: " + ec.message(), staging_);
+  return {};
+}
+
+Status AtomicOutput::Commit() {
+  std::error_code ec;
+  if (!fs::exists(staging_, ec)) return Fail("nothing was written", target_);
+  if (fs::exists(target_, ec)) {
+    if (overwrite_ == Overwrite::kNo) return Fail("output appeared while writing", target_);
+    // Move the old target aside first so a failure in between never loses both.
+    const fs::path old = staging_.string() + ".old";
+    fs::rename(target_, old, ec);
+    if (ec) return Fail("cannot replace output: " + ec.message(), target_);
+    fs::rename(staging_, target_, ec);
+    if (ec) {
+      std::error_code ignored;
+      fs::rename(old, target_, ignored);
+      return Fail("cannot move output into place: " + ec.message(), target_);
+    }
+    fs::remove_all(old, ec);
+  } else {
+    fs::rename(staging_, target_, ec);
+    if (ec) return Fail("cannot move output into place: " + ec.message(), target_);
+  }
+  committed_ = true;
+  return {};
+}
+
+}  // namespace graspkit

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// File helpers: whole-file reads with clear errors, and atomic outputs.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace graspkit {
+
+namespace fs = std::filesystem;
+
+// Reads a whole file into memory (binary). Error names the path.
+Result<std::string> ReadFile(const fs::path& path);
+// Writes `bytes` to `path` (binary), creating parent folders.
+Status WriteFile(const fs::path& path, const std::string& bytes);
+
+// Regular files directly in `dir` (or below it when `recursive`) whose extension, lower
+// case and with the dot, is one of `extensions` (all files when empty); sorted by path.
+enum class Recurse { kNo, kYes };
+Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
+                                        Recurse recurse = Recurse::kNo);
+
+// Lower-case extension with the dot (".jpg"), "" when none.
+std::string LowerExtension(const fs::path& path);
+
+enum class Overwrite { kNo, kYes };
+
+// An output (a file or a whole folder) built beside its target and renamed into place by
+// Commit(). Until then the target is untouched; destroying an uncommitted output removes
+// what was written. An existing target is refused unless Overwrite::kYes.
+class AtomicOutput {
+ public:
+  // Fails when `target` exists and overwrite is kNo, or the staging path cannot be made.
+  static Result<AtomicOutput> Create(const fs::path& target, Overwrite overwrite);
+  AtomicOutput(AtomicOutput&&) noexcept;
+  AtomicOutput& operator=(AtomicOutput&&) noexcept;
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  ~AtomicOutput();
+
+  // Where to write: a not-yet-existing path in the target's folder. For a folder output,
+  // create it (or call MakeDirectory()) and write below it.
+  const fs::path& staging() const { return staging_; }
+  const fs::path& target() const { return target_; }
+  Status MakeDirectory() const;
+  // Replaces the target with the staging path.
+  Status Commit();
+
+ private:
+  AtomicOutput(fs::path target, fs::path staging, Overwrite overwrite);
+  fs::path target_;
+  fs::path staging_;
+  Overwrite overwrite_ = Overwrite::kNo;
+  bool committed_ = false;
+};
+
+}  // namespace graspkit

@@ -1,0 +1,5 @@
+graspkit_add_test(cli
+  SRCS
+    basics_test.cc
+  LABELS cli
+)
