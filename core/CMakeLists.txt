@@ -1,11 +1,14 @@
 graspkit_add_library(core
   SRCS
+    angle_conventions.cc
     dataset.cc
     error.cc
     files.cc
     geometry.cc
+    geometry_ops.cc
     random.cc
     report.cc
+    rle.cc
   PUBLIC_LINK_LIBS
     tl::expected
     nlohmann_json::nlohmann_json

@@ -39,6 +39,7 @@ RotatedBox FromMmrotate(const RotatedBox& box, MmrotateVersion version);
 // Ultralytics xywhr (current releases): radians, clockwise, angle in [0, pi/2), w and h
 // swapped when needed (not long-edge).
 RotatedBox ToUltralytics(const RotatedBox& box);
+RotatedBox FromUltralytics(const RotatedBox& xywhr);  // any range: canonicalises
 
 // detectron2 RotatedBoxes: degrees, counter-clockwise on screen, [-180, 180).
 RotatedBox ToDetectron2(const RotatedBox& box);   // angle field in degrees, CCW
@@ -46,6 +47,7 @@ RotatedBox FromDetectron2(double cx, double cy, double w, double h, double angle
 
 // Datumaro RotatedBbox: degrees, clockwise, (-180, 180], w = |p0 p1|, no normalisation.
 RotatedBox FromDatumaro(double cx, double cy, double w, double h, double angle_deg);
+RotatedBox ToDatumaro(const RotatedBox& box);  // angle field in degrees, CW, [-90, 90)
 
 // A rectangle from four corners in order, keeping the start vertex: w = |p0 p1|,
 // h = |p1 p2|, angle = direction of p0 -> p1, centre = mean of the corners. Not
@@ -62,6 +64,7 @@ std::array<Point, 4> CornellCorners(const Grasp& grasp);
 Grasp GraspFromJacquard(double x, double y, double theta_deg, double opening, double jaw);
 std::array<double, 5> ToJacquard(const Grasp& grasp);  // x, y, theta_deg, opening, jaw
 double ToGgcnnAngle(const Grasp& grasp);              // radians, CCW on screen
+double FromGgcnnAngle(double angle_rad_ccw);          // back to graspkit's CW [-pi/2, pi/2)
 // (sin 2 theta, cos 2 theta): the 180-degree-symmetric encoding grasp networks regress.
 std::array<double, 2> EncodeGraspAngle(double angle_rad);
 double DecodeGraspAngle(double sin2, double cos2);  // back to [-pi/2, pi/2)
