@@ -5,5 +5,6 @@ graspkit_add_test(core
     geometry_ops_test.cc
     random_test.cc
     report_test.cc
+    rle_test.cc
   LINK_LIBS graspkit_core
 )
