@@ -8,3 +8,10 @@ graspkit_add_test(core
     rle_test.cc
   LINK_LIBS graspkit_core
 )
+
+graspkit_add_test(core_interop
+  SRCS
+    coco_rle_interop_test.cc
+  LINK_LIBS graspkit_core
+  LABELS interop
+)
