@@ -69,32 +69,31 @@ void MergeTwo(const Mask& a, const Mask& b, MergeOp op, std::vector<uint32_t>& o
   writer.Finish();
 }
 
-// pycocotools' frPoly, step by step (maskApi.c): the ring is scaled by 5 and rounded,
-// each edge is walked one upsampled pixel at a time along its major axis, and every step
-// across the upsampled column 5 * i + 2 | 5 * i + 3 (the centre line of pixel column i)
-// leaves a boundary point at the row ceil((v + .5) / 5 - .5). Sorting the points in
-// column-major order and differencing gives the counts. Instead of storing every
-// upsampled point, the walk keeps only the previous one, and flat edges skip the steps
-// outside the image columns (no such step can leave a point).
+// pycocotools' frPoly (maskApi.c rleFrPoly), reproduced exactly: the ring is scaled by 5
+// and rounded, each edge is walked one upsampled pixel at a time along its major axis,
+// and every step between upsampled columns 5i+2 and 5i+3 (the centre line of pixel column
+// i) leaves a boundary point at row ceil((min v + .5) / 5 - .5), clamped to [0, h].
+// Sorting the points column-major and differencing gives the counts.
+//
+// Two facts let this skip most of the walk without changing the result: a step's point
+// depends only on the two upsampled points it joins (not on the walking direction, since
+// both directions compute from the same end), and the step between two edges joins a
+// vertex to itself (its u is equal; pycocotools' rounding can differ only at negative u,
+// where no column lies). So each edge is handled on its own, and a flat edge visits only
+// its steps at u = 5i+2, i within the image.
 class PolygonRasteriser {
  public:
   Mask Rasterise(const std::vector<Point>& ring, int height, int width) {
     h_ = height;
     w_ = width;
     boundary_.clear();
+    columns_.clear();
     const size_t k = ring.size();
-    xs_.resize(k + 1);
-    ys_.resize(k + 1);
     for (size_t j = 0; j < k; ++j) {
-      xs_[j] = Scale(ring[j].x);
-      ys_[j] = Scale(ring[j].y);
+      const Point& a = ring[j];
+      const Point& b = ring[j + 1 == k ? 0 : j + 1];
+      WalkEdge(Scale(a.x), Scale(a.y), Scale(b.x), Scale(b.y));
     }
-    if (k > 0) {
-      xs_[k] = xs_[0];
-      ys_[k] = ys_[0];
-    }
-    have_previous_ = false;
-    for (size_t j = 0; j < k; ++j) WalkEdge(xs_[j], ys_[j], xs_[j + 1], ys_[j + 1]);
     return Encode();
   }
 
@@ -110,73 +109,86 @@ class PolygonRasteriser {
 
   void WalkEdge(int xs, int ys, int xe, int ye) {
     const int dx = std::abs(xe - xs), dy = std::abs(ys - ye);
-    const bool flip = (dx >= dy && xs > xe) || (dx < dy && ys > ye);
-    if (flip) {
+    // pycocotools computes from the left end (flat edges) or the top end (steep ones).
+    if ((dx >= dy && xs > xe) || (dx < dy && ys > ye)) {
       std::swap(xs, xe);
       std::swap(ys, ye);
     }
     if (dx >= dy) {
-      if (dx == 0) {
-        // pycocotools computes this point's v as 0/0; its u equals its neighbours', so
-        // no step reads it.
-        Visit(xs, ys);
-        return;
-      }
+      if (dx == 0) return;  // one point, no step
       const double s = static_cast<double>(ye - ys) / dx;
-      auto point = [&](int t) { Visit(t + xs, static_cast<int>(ys + s * t + .5)); };
-      // Only u = xs + t in [2, 5w - 2] can take part in a step that leaves a point.
-      const int t_lo = std::max(0, 2 - xs), t_hi = std::min(dx, 5 * w_ - 2 - xs);
-      if (!flip) {
-        point(0);
-        for (int t = t_lo; t <= t_hi; ++t) point(t);
-        point(dx);
-      } else {
-        point(dx);
-        for (int t = t_hi; t >= t_lo; --t) point(t);
-        point(0);
+      auto v_at = [&](int t) { return static_cast<int>(ys + s * t + .5); };
+      // Steps from u = xs + t to xs + t + 1 with u = 5i + 2 and 0 <= i <= w - 1.
+      const int u_lo = std::max(xs, 2), u_hi = std::min(xs + dx - 1, 5 * w_ - 3);
+      int u = u_lo + Mod5(2 - u_lo);
+      for (; u <= u_hi; u += 5) {
+        const int t = u - xs;
+        AddPoint((u - 2) / 5, std::min(v_at(t), v_at(t + 1)));
       }
     } else {
       const double s = static_cast<double>(xe - xs) / dy;
       auto u_at = [&](int t) { return static_cast<int>(xs + s * t + .5); };
-      const int first = flip ? dy : 0, last = flip ? 0 : dy;
-      const int u_first = u_at(first), u_last = u_at(last);
-      if (std::max(u_first, u_last) < 2 || std::min(u_first, u_last) > 5 * w_ - 2) {
-        Visit(u_first, first + ys);
-        Visit(u_last, last + ys);
-        return;
-      }
-      for (int d = 0; d <= dy; ++d) {
-        const int t = flip ? dy - d : d;
-        Visit(u_at(t), t + ys);
+      const int u_first = u_at(0), u_last = u_at(dy);
+      // A step needs both its ends' u in [2, 5w - 2]; u is monotone along the edge.
+      if (std::max(u_first, u_last) < 2 || std::min(u_first, u_last) > 5 * w_ - 2) return;
+      int u_prev = u_first;
+      for (int t = 1; t <= dy; ++t) {
+        const int u = u_at(t);
+        if (u != u_prev) {
+          // Steep steps change u by one: the step is at the smaller u, v = the earlier t.
+          const int x = std::min(u, u_prev);
+          if (x >= 2 && x <= 5 * w_ - 3 && Mod5(x - 2) == 0) AddPoint((x - 2) / 5, ys + t - 1);
+          u_prev = u;
+        }
       }
     }
   }
 
-  void Visit(int u, int v) {
-    if (have_previous_ && u != previous_u_) {
-      const double x = static_cast<double>(u < previous_u_ ? u : u - 1);
-      const double xd = (x + .5) / 5 - .5;
-      if (std::floor(xd) == xd && xd >= 0 && xd <= w_ - 1) {
-        double yd = static_cast<double>(v < previous_v_ ? v : previous_v_);
-        yd = (yd + .5) / 5 - .5;
-        if (yd < 0) {
-          yd = 0;
-        } else if (yd > h_) {
-          yd = h_;
-        }
-        yd = std::ceil(yd);
-        boundary_.push_back(static_cast<uint32_t>(static_cast<int>(xd) * h_ +
-                                                  static_cast<int>(yd)));
-      }
+  static int Mod5(int a) {
+    const int m = a % 5;
+    return m < 0 ? m + 5 : m;
+  }
+
+  // Boundary point of column i at the upsampled row v (the smaller v of its step).
+  void AddPoint(int column, int v) {
+    double yd = (static_cast<double>(v) + .5) / 5 - .5;
+    if (yd < 0) {
+      yd = 0;
+    } else if (yd > h_) {
+      yd = h_;
     }
-    previous_u_ = u;
-    previous_v_ = v;
-    have_previous_ = true;
+    boundary_.push_back(static_cast<uint32_t>(column * h_ + static_cast<int>(std::ceil(yd))));
+    columns_.push_back(column);
+  }
+
+  // Column-major order: bucketed by column (O(points + columns)), then an insertion sort
+  // fixes the few points that share a column. Faster than std::sort on COCO-sized rings.
+  void SortBoundary() {
+    const size_t n = boundary_.size();
+    if (n < 64) {
+      std::sort(boundary_.begin(), boundary_.end());
+      return;
+    }
+    const auto [lo, hi] = std::minmax_element(columns_.begin(), columns_.end());
+    const int first = *lo, span = *hi - *lo + 1;
+    starts_.assign(span + 1, 0);
+    for (int c : columns_) ++starts_[c - first + 1];
+    for (int c = 0; c < span; ++c) starts_[c + 1] += starts_[c];
+    sorted_.resize(n);
+    for (size_t i = 0; i < n; ++i) sorted_[starts_[columns_[i] - first]++] = boundary_[i];
+    for (size_t i = 1; i < n; ++i) {
+      const uint32_t value = sorted_[i];
+      size_t j = i;
+      for (; j > 0 && sorted_[j - 1] > value; --j) sorted_[j] = sorted_[j - 1];
+      sorted_[j] = value;
+    }
+    boundary_.swap(sorted_);
   }
 
   Mask Encode() {
+    SortBoundary();
+    // The image end closes the last run (no point lies beyond it).
     boundary_.push_back(static_cast<uint32_t>(static_cast<uint64_t>(h_) * w_));
-    std::sort(boundary_.begin(), boundary_.end());
     Mask mask{h_, w_, {}};
     mask.counts.reserve(boundary_.size());
     uint32_t previous = 0;
@@ -199,10 +211,8 @@ class PolygonRasteriser {
   }
 
   int h_ = 0, w_ = 0;
-  std::vector<int> xs_, ys_;
-  std::vector<uint32_t> boundary_;
-  bool have_previous_ = false;
-  int previous_u_ = 0, previous_v_ = 0;
+  std::vector<uint32_t> boundary_, sorted_;  // points as column * h + row
+  std::vector<int> columns_, starts_;
 };
 
 // Scratch buffers reused across calls on a thread: frPoly runs millions of times in an

@@ -159,6 +159,10 @@ TEST(RleFromRing, IntegerBoxCoversExactlyItsPixels) {
   EXPECT_EQ(rle::Area(rle::FromBox(Box{0, 0, 10, 10}, 20, 20)), 100);
   // The whole image.
   EXPECT_EQ(rle::FromBox(Box{0, 0, 7, 6}, 6, 7).counts, (std::vector<uint32_t>{0, 42}));
+  // Wide enough for the bucketed sort of boundary points.
+  cv::Mat wide = cv::Mat::zeros(120, 300, CV_8U);
+  wide(cv::Rect(10, 20, 250, 70)).setTo(1);
+  EXPECT_EQ(rle::FromBox(Box{10, 20, 260, 90}, 120, 300), rle::Encode(wide));
 }
 
 TEST(RleFromRing, FractionalEdgesFollowThe5xGrid) {
@@ -282,14 +286,17 @@ TEST(RleToPolygon, PixelCornerRingsRasteriseBackToTheMask) {
 TEST(RleToPolygon, RandomHoleFreeMasksComeBackExactly) {
   RandomStream random(10, "rle_to_polygon");
   for (int trial = 0; trial < 100; ++trial) {
-    // Convex shapes rasterised by frPoly: no holes.
-    RotatedBox box{random.Uniform(5, 35), random.Uniform(5, 25), random.Uniform(1, 30),
-                   random.Uniform(1, 20), random.Uniform(-3, 3)};
+    // Convex shapes rasterised by frPoly: no holes. Every fourth one is large.
+    const double scale = trial % 4 == 0 ? 6 : 1;
+    RotatedBox box{scale * random.Uniform(5, 35), scale * random.Uniform(5, 25),
+                   scale * random.Uniform(1, 30), scale * random.Uniform(1, 20),
+                   random.Uniform(-3, 3)};
+    const int h = static_cast<int>(30 * scale), w = static_cast<int>(40 * scale);
     const auto c = Corners(box);
-    const Mask mask = rle::FromRing({c.begin(), c.end()}, 30, 40);
+    const Mask mask = rle::FromRing({c.begin(), c.end()}, h, w);
     const Polygon p = rle::ToPolygon(mask);
     ASSERT_DOUBLE_EQ(Area(Geometry(p)), rle::Area(mask));
-    ASSERT_EQ(rle::FromPolygon(p, 30, 40), mask);
+    ASSERT_EQ(rle::FromPolygon(p, h, w), mask);
   }
 }
 
