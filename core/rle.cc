@@ -10,7 +10,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry_ops.h"
-#include "core/rle_spans.h"
 
 namespace graspkit::rle {
 namespace {
