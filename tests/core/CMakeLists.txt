@@ -5,5 +5,13 @@ graspkit_add_test(core
     geometry_ops_test.cc
     random_test.cc
     report_test.cc
+    rle_test.cc
   LINK_LIBS graspkit_core
+)
+
+graspkit_add_test(core_interop
+  SRCS
+    coco_rle_interop_test.cc
+  LINK_LIBS graspkit_core
+  LABELS interop
 )
