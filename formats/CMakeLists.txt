@@ -1,0 +1,29 @@
+graspkit_add_library(formats
+  SRCS
+    base64.cc
+    convert.cc
+    derive.cc
+    format.cc
+    image_size.cc
+    info.cc
+    io.cc
+    json_support.cc
+    labelme.cc
+    labelme_format.cc
+    labelme_parse.cc
+    read_support.cc
+    registry.cc
+    rolabelimg.cc
+    text_numbers.cc
+    voc.cc
+    voc_layout.cc
+    write_support.cc
+    xml_tree.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+  PRIVATE_LINK_LIBS
+    PkgConfig::TINYXML2
+    TBB::tbb
+    fmt::fmt
+    opencv_imgcodecs
+)

@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: MIT
+#include "formats/derive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "core/angle_conventions.h"
+#include "core/geometry_ops.h"
+#include "core/rle.h"
+
+namespace graspkit::formats {
+namespace {
+
+const char* Plural(GeometryKind kind) {
+  switch (kind) {
+    case GeometryKind::kBox: return "boxes";
+    case GeometryKind::kRotatedBox: return "rotated boxes";
+    case GeometryKind::kPolygon: return "polygons";
+    case GeometryKind::kMask: return "masks";
+    case GeometryKind::kPolyline: return "polylines";
+    case GeometryKind::kPointSet: return "point sets";
+    case GeometryKind::kCircle: return "circles";
+    case GeometryKind::kGrasp: return "grasps";
+  }
+  return "objects";
+}
+
+// One way to represent an object in another kind, tried in order of precision. `make`
+// returns nullopt when it does not apply (no image size to rasterise into).
+struct Candidate {
+  std::function<std::optional<Geometry>()> make;
+  std::string how;  // follows "<n> <source kind plural>": "written as boxes (enclosing)"
+};
+
+bool SizeKnown(const Sample& sample) { return sample.width > 0 && sample.height > 0; }
+
+std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample) {
+  const Geometry& g = object.geometry;
+  const bool sized = SizeKnown(sample);
+  const int h = sample.height, w = sample.width;
+  auto enclosing_box = [&object, &g]() -> std::optional<Geometry> {
+    return object.bbox ? *object.bbox : BoundingBox(g);
+  };
+  const std::string box_how = object.bbox ? "written as boxes (their stored bbox)" : "written as boxes (enclosing)";
+  auto box_polygon = [enclosing_box]() -> std::optional<Geometry> {
+    return PolygonOf(std::get<Box>(*enclosing_box()));
+  };
+  std::vector<Candidate> out;
+  switch (KindOf(g)) {
+    case GeometryKind::kBox: {
+      const Box& b = std::get<Box>(g);
+      out.push_back({[b] { return Geometry(Canonical(RotatedBox{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2,
+                                                                 b.Width(), b.Height(), 0})); },
+                     "written as rotated boxes (exact)"});
+      out.push_back({[b] { return Geometry(PolygonOf(b)); }, "written as polygons (exact)"});
+      out.push_back({[b, sized, h, w]() -> std::optional<Geometry> {
+                       if (!sized) return std::nullopt;
+                       return rle::FromBox(b, h, w);
+                     },
+                     "rasterised to masks"});
+      break;
+    }
+    case GeometryKind::kRotatedBox: {
+      const RotatedBox& r = std::get<RotatedBox>(g);
+      out.push_back({[r] { return Geometry(PolygonOf(r)); }, "written as polygons (exact)"});
+      out.push_back({[r, sized, h, w]() -> std::optional<Geometry> {
+                       if (!sized) return std::nullopt;
+                       return rle::FromPolygon(PolygonOf(r), h, w);
+                     },
+                     "rasterised to masks"});
+      out.push_back({enclosing_box, box_how});
+      out.push_back({box_polygon, "written as quadrilaterals (enclosing box)"});
+      break;
+    }
+    case GeometryKind::kPolygon: {
+      const Polygon& p = std::get<Polygon>(g);
+      out.push_back({[p] { return Geometry(Polygon{{BridgeRings(p)}}); },
+                     "joined into one ring (zero-width bridges)"});
+      out.push_back({[p, sized, h, w]() -> std::optional<Geometry> {
+                       if (!sized) return std::nullopt;
+                       return rle::FromPolygon(p, h, w);
+                     },
+                     "rasterised to masks"});
+      out.push_back({[p] { return Geometry(MinAreaRect(p)); }, "written as rotated boxes (minimum-area)"});
+      out.push_back({[p] { return Geometry(PolygonOf(MinAreaRect(p))); },
+                     "written as quadrilaterals (minimum-area rectangle)"});
+      out.push_back({enclosing_box, box_how});
+      out.push_back({box_polygon, "written as quadrilaterals (enclosing box)"});
+      break;
+    }
+    case GeometryKind::kMask: {
+      const Mask& m = std::get<Mask>(g);
+      out.push_back({[m] { return Geometry(rle::ToPolygon(m)); }, "traced to polygons"});
+      out.push_back({[m] { return Geometry(Polygon{{BridgeRings(rle::ToPolygon(m))}}); },
+                     "traced to one-ring polygons (zero-width bridges)"});
+      out.push_back({[m] { return Geometry(MinAreaRect(m)); }, "written as rotated boxes (minimum-area)"});
+      out.push_back({[m] { return Geometry(PolygonOf(MinAreaRect(m))); },
+                     "written as quadrilaterals (minimum-area rectangle)"});
+      out.push_back({enclosing_box, box_how});
+      out.push_back({box_polygon, "written as quadrilaterals (enclosing box)"});
+      break;
+    }
+    case GeometryKind::kCircle: {
+      const Circle& c = std::get<Circle>(g);
+      const std::string gon = std::to_string(kCirclePolygonVertices) + "-gon";
+      out.push_back({[c] { return Geometry(PolygonOf(c, kCirclePolygonVertices)); },
+                     "approximated by " + gon + " polygons"});
+      out.push_back({[c, sized, h, w]() -> std::optional<Geometry> {
+                       if (!sized) return std::nullopt;
+                       return rle::FromPolygon(PolygonOf(c, kCirclePolygonVertices), h, w);
+                     },
+                     "rasterised to masks (as " + gon + "s)"});
+      const RotatedBox square{c.centre.x, c.centre.y, 2 * c.radius, 2 * c.radius, 0};
+      out.push_back({[square] { return Geometry(square); }, "written as rotated boxes (enclosing square)"});
+      out.push_back({enclosing_box, box_how});
+      out.push_back({box_polygon, "written as quadrilaterals (enclosing square)"});
+      break;
+    }
+    case GeometryKind::kGrasp: {
+      const Grasp& gr = std::get<Grasp>(g);
+      out.push_back({[gr] { return Geometry(Canonical(RotatedBox{gr.cx, gr.cy, gr.opening, gr.jaw, gr.angle_rad})); },
+                     "written as rotated boxes (their rectangle)"});
+      out.push_back({[gr] {
+                       const auto c = Corners(gr);
+                       return Geometry(Polygon{{std::vector<Point>(c.begin(), c.end())}});
+                     },
+                     "written as polygons (their rectangle)"});
+      out.push_back({enclosing_box, box_how});
+      break;
+    }
+    case GeometryKind::kPolyline:
+    case GeometryKind::kPointSet:
+      break;  // a line or a point set has no faithful area form: dropped when not held
+  }
+  return out;
+}
+
+// Squared distance between two points.
+double Distance2(const Point& a, const Point& b) {
+  const double dx = a.x - b.x, dy = a.y - b.y;
+  return dx * dx + dy * dy;
+}
+
+}  // namespace
+
+bool IsPrivateHintKey(const std::string& key) {
+  const size_t colon = key.find(':');
+  return colon != std::string::npos && colon > 0;
+}
+
+bool Capabilities::Holds(GeometryKind kind) const {
+  return std::find(geometry.begin(), geometry.end(), kind) != geometry.end();
+}
+
+bool Capabilities::Holds(const Geometry& g) const {
+  if (!Holds(KindOf(g))) return false;
+  if (const Polygon* p = std::get_if<Polygon>(&g)) {
+    if (p->rings.empty()) return false;
+    if (polygon_max_rings > 0 && static_cast<int>(p->rings.size()) > polygon_max_rings) return false;
+    if (polygon_vertices > 0)
+      for (const auto& ring : p->rings)
+        if (static_cast<int>(ring.size()) != polygon_vertices) return false;
+  }
+  return true;
+}
+
+std::vector<Point> BridgeRings(const Polygon& polygon) {
+  std::vector<Point> merged;
+  for (const auto& ring : polygon.rings) {
+    if (ring.empty()) continue;
+    if (merged.empty()) {
+      merged = ring;
+      continue;
+    }
+    // Closest pair (i in merged, j in ring): walk to ring[j], around the ring, and back.
+    size_t best_i = 0, best_j = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < merged.size(); ++i)
+      for (size_t j = 0; j < ring.size(); ++j)
+        if (const double d = Distance2(merged[i], ring[j]); d < best) best = d, best_i = i, best_j = j;
+    std::vector<Point> next(merged.begin(), merged.begin() + static_cast<std::ptrdiff_t>(best_i) + 1);
+    for (size_t k = 0; k <= ring.size(); ++k) next.push_back(ring[(best_j + k) % ring.size()]);
+    next.insert(next.end(), merged.begin() + static_cast<std::ptrdiff_t>(best_i), merged.end());
+    merged = std::move(next);
+  }
+  return merged;
+}
+
+std::optional<Geometry> DeriveGeometry(const Object& object, const Sample& sample, const Capabilities& caps,
+                                       const std::string& format, Report& report) {
+  if (caps.Holds(object.geometry)) return object.geometry;
+  const GeometryKind kind = KindOf(object.geometry);
+  for (const Candidate& candidate : CandidatesFor(object, sample)) {
+    std::optional<Geometry> g = candidate.make();
+    if (!g || !caps.Holds(*g)) continue;
+    report.Count(std::string(Plural(kind)) + " " + candidate.how);
+    return g;
+  }
+  report.Count(std::string(Plural(kind)) + " not representable in " + format + ": dropped");
+  return std::nullopt;
+}
+
+namespace {
+
+void DropFlag(bool held, bool& flag, const std::string& what, const std::string& format, Report& report) {
+  if (held || !flag) return;
+  flag = false;
+  report.Count(what + " dropped (not representable in " + format + ")");
+}
+
+// Removes other formats' hints; returns true when real (non-hint) attributes remain.
+bool StripForeignHints(Attributes& attributes, const std::string& own_prefix) {
+  bool real = false;
+  for (auto it = attributes.begin(); it != attributes.end();) {
+    if (IsPrivateHintKey(it->first)) {
+      if (it->first.rfind(own_prefix, 0) != 0) {
+        it = attributes.erase(it);
+        continue;
+      }
+    } else {
+      real = true;
+    }
+    ++it;
+  }
+  return real;
+}
+
+void DropAttributes(bool held, Attributes& attributes, const std::string& own_prefix, const std::string& what,
+                    const std::string& format, Report& report) {
+  const bool real = StripForeignHints(attributes, own_prefix);
+  if (held || !real) return;
+  for (auto it = attributes.begin(); it != attributes.end();)
+    it = IsPrivateHintKey(it->first) ? std::next(it) : attributes.erase(it);
+  report.Count(what + " dropped (not representable in " + format + ")");
+}
+
+}  // namespace
+
+Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format target, Report& report) {
+  const std::string format = DisplayName(target);
+  const std::string own_prefix = std::string(FormatName(target)) + ":";
+  Dataset out;
+  out.root = dataset.root;
+  out.attributes = dataset.attributes;
+  out.categories = dataset.categories;
+  {
+    const bool real = StripForeignHints(out.attributes, own_prefix);
+    if (!caps.dataset_attributes && real) {
+      report.Count("dataset attributes dropped (not representable in " + format + ")",
+                   static_cast<int64_t>(out.attributes.size()));
+      out.attributes.clear();
+    }
+  }
+  for (Category& c : out.categories) {
+    if (caps.category_attributes) continue;
+    if (!c.supercategory.empty() || !c.attributes.empty()) {
+      c.supercategory.clear();
+      c.attributes.clear();
+      report.Count("categories' supercategory and attributes dropped (not representable in " + format + ")");
+    }
+  }
+  out.samples.reserve(dataset.samples.size());
+  for (const Sample& in : dataset.samples) {
+    Sample s;
+    s.image_path = in.image_path;
+    s.width = in.width;
+    s.height = in.height;
+    s.channels = in.channels;
+    s.split = in.split;
+    s.source_id = in.source_id;
+    s.embedded_image = in.embedded_image;
+    s.attributes = in.attributes;
+    if (!caps.splits && !s.split.empty()) {
+      s.split.clear();
+      report.Count("sample splits dropped (not representable in " + format + ")");
+    }
+    DropAttributes(caps.sample_attributes, s.attributes, own_prefix, "samples' attributes", format, report);
+    s.objects.reserve(in.objects.size());
+    for (const Object& object : in.objects) {
+      std::optional<Geometry> g = DeriveGeometry(object, in, caps, format, report);
+      if (!g) continue;
+      Object o = object;
+      o.geometry = std::move(*g);
+      DropFlag(caps.difficult, o.difficult, "difficult flags", format, report);
+      DropFlag(caps.truncated, o.truncated, "truncated flags", format, report);
+      DropFlag(caps.occluded, o.occluded, "occluded flags", format, report);
+      DropFlag(caps.iscrowd, o.iscrowd, "crowd flags", format, report);
+      if (!caps.group_id && o.group_id) {
+        o.group_id.reset();
+        report.Count("group ids dropped (not representable in " + format + ")");
+      }
+      if (!caps.track_id && o.track_id) {
+        o.track_id.reset();
+        report.Count("track ids dropped (not representable in " + format + ")");
+      }
+      if (!caps.score && o.score) {
+        o.score.reset();
+        report.Count("scores dropped (not representable in " + format + ")");
+      }
+      if (!caps.keypoints && o.keypoints) {
+        o.keypoints.reset();
+        report.Count("keypoint sets dropped (not representable in " + format + ")");
+      }
+      if (!caps.grasps && !o.grasps.empty()) {
+        report.Count("grasps on objects dropped (not representable in " + format + ")",
+                     static_cast<int64_t>(o.grasps.size()));
+        o.grasps.clear();
+      }
+      DropAttributes(caps.object_attributes, o.attributes, own_prefix, "objects' attributes", format, report);
+      s.objects.push_back(std::move(o));
+    }
+    out.samples.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace graspkit::formats

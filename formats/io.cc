@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: MIT
+// Detect, Read and Write (formats/format.h): dispatch through the registry, staging of
+// outputs, image placement and the effective-configuration file.
+#include "formats/io.h"
+
+#include <algorithm>
+
+#include <tbb/parallel_for.h>
+
+#include "formats/registry.h"
+
+namespace graspkit::formats {
+namespace {
+
+Result<const FormatEntry*> EntryFor(Format format, const char* action) {
+  if (const FormatEntry* entry = FindFormat(format)) return entry;
+  return Fail(std::string("this build cannot ") + action + " format '" + FormatName(format) + "'");
+}
+
+// The image of `sample` on disk, or empty when it has none.
+fs::path ImageSource(const Dataset& dataset, const Sample& sample) {
+  if (sample.image_path.empty()) return {};
+  return dataset.root / sample.image_path;
+}
+
+// Fails on the first sample whose image is needed but is neither on disk nor embedded.
+Status CheckImagesExist(const Dataset& dataset) {
+  for (const Sample& sample : dataset.samples) {
+    if (!sample.embedded_image.empty() || sample.image_path.empty()) continue;
+    std::error_code ec;
+    const fs::path source = ImageSource(dataset, sample);
+    if (!fs::is_regular_file(source, ec))
+      return Fail("image not found (use --images none to convert the labels only)", source);
+  }
+  return {};
+}
+
+Status PlaceImage(const Dataset& dataset, const Sample& sample, const fs::path& dest, ImageMode mode) {
+  std::error_code ec;
+  fs::create_directories(dest.parent_path(), ec);
+  const fs::path source = ImageSource(dataset, sample);
+  const bool on_disk = !source.empty() && fs::is_regular_file(source, ec);
+  if (!on_disk) return WriteFile(dest, sample.embedded_image);
+  if (mode == ImageMode::kLink) {
+    fs::create_symlink(fs::absolute(source).lexically_normal(), dest, ec);
+    if (ec) return Fail("cannot link image: " + ec.message(), dest);
+    return {};
+  }
+  fs::copy_file(source, dest, fs::copy_options::overwrite_existing, ec);
+  if (ec) return Fail("cannot copy image: " + ec.message(), source);
+  return {};
+}
+
+Status PlaceImages(const Dataset& dataset, const std::vector<ImagePlacement>& placements,
+                   const fs::path& staging, ImageMode mode, Report& report) {
+  if (mode == ImageMode::kNone) return {};
+  std::vector<Status> results(placements.size());
+  tbb::parallel_for(size_t{0}, placements.size(), [&](size_t i) {
+    const Sample& sample = dataset.samples[placements[i].sample];
+    results[i] = PlaceImage(dataset, sample, staging / placements[i].dest, mode);
+  });
+  for (const Status& status : results)
+    if (!status) return status;
+  int64_t embedded = 0, absent = 0;
+  for (const ImagePlacement& p : placements) {
+    const Sample& sample = dataset.samples[p.sample];
+    std::error_code ec;
+    const fs::path source = ImageSource(dataset, sample);
+    if (source.empty() || !fs::is_regular_file(source, ec)) ++embedded;
+    if (sample.image_path.empty() && sample.embedded_image.empty()) ++absent;
+  }
+  report.Count("images written from the data embedded in their labels", embedded - absent);
+  report.Count(mode == ImageMode::kLink ? "images linked" : "images copied",
+               static_cast<int64_t>(placements.size()) - embedded);
+  return {};
+}
+
+}  // namespace
+
+const char* ImageModeName(ImageMode mode) {
+  switch (mode) {
+    case ImageMode::kCopy: return "copy";
+    case ImageMode::kLink: return "link";
+    case ImageMode::kNone: return "none";
+  }
+  return "unknown";
+}
+
+Result<ImageMode> ParseImageMode(const std::string& name) {
+  for (ImageMode mode : {ImageMode::kCopy, ImageMode::kLink, ImageMode::kNone})
+    if (name == ImageModeName(mode)) return mode;
+  return Fail("unknown image mode '" + name + "' (expected copy, link or none)");
+}
+
+const char* VocOffsetName(VocOffset offset) { return offset == VocOffset::kOneBased ? "one" : "zero"; }
+
+Result<VocOffset> ParseVocOffset(const std::string& name) {
+  if (name == "one") return VocOffset::kOneBased;
+  if (name == "zero") return VocOffset::kZeroBased;
+  return Fail("unknown VOC offset '" + name + "' (expected one or zero)");
+}
+
+nlohmann::ordered_json ToJson(const ReadOptions& options) {
+  nlohmann::ordered_json j;
+  j["format"] = options.format ? nlohmann::ordered_json(FormatName(*options.format)) : nlohmann::ordered_json("detect");
+  j["class_names"] = options.class_names;
+  j["voc_offset"] = VocOffsetName(options.voc_offset);
+  j["lenient"] = options.lenient;
+  return j;
+}
+
+nlohmann::ordered_json ToJson(const WriteOptions& options) {
+  nlohmann::ordered_json j;
+  j["format"] = FormatName(options.format);
+  j["images"] = ImageModeName(options.images);
+  j["overwrite"] = options.overwrite == Overwrite::kYes;
+  j["voc_offset"] = VocOffsetName(options.voc_offset);
+  j["embed_image_data"] = options.embed_image_data;
+  j["six_digit_names"] = options.six_digit_names;
+  return j;
+}
+
+fs::path ConfigPathFor(const fs::path& out) {
+  fs::path name = out.filename();
+  if (name.empty()) name = out.parent_path().filename();
+  return out.parent_path() / (name.string() + ".graspkit.json");
+}
+
+Result<Format> Detect(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Fail("no such file or folder", path);
+  int best = 0;
+  std::vector<Format> winners;
+  for (const FormatEntry& entry : RegisteredFormats()) {
+    const int score = entry.detect(path);
+    if (score <= 0 || score < best) continue;
+    if (score > best) winners.clear();
+    best = score;
+    winners.push_back(entry.format);
+  }
+  if (winners.size() == 1) return winners.front();
+  if (winners.empty())
+    return Fail("cannot tell the format: no known label layout here (name it with --from FORMAT)", path);
+  std::string names;
+  for (Format f : winners) names += std::string(names.empty() ? "" : " or ") + FormatName(f);
+  return Fail("cannot tell the format: it could be " + names + " (name it with --from FORMAT)", path);
+}
+
+Result<Dataset> Read(const fs::path& path, const ReadOptions& options, Report& report) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Fail("no such file or folder", path);
+  Format format;
+  if (options.format) {
+    format = *options.format;
+  } else {
+    GRASPKIT_TRY(format, Detect(path));
+  }
+  GRASPKIT_TRY(const FormatEntry* entry, EntryFor(format, "read"));
+  return entry->read(path, options, report);
+}
+
+Status Write(const Dataset& dataset, const fs::path& out, const WriteOptions& options, Report& report) {
+  return WriteWithConfig(dataset, out, options, ToJson(options), report);
+}
+
+Status WriteWithConfig(const Dataset& dataset, const fs::path& out, const WriteOptions& options,
+                       const nlohmann::ordered_json& config, Report& report) {
+  GRASPKIT_TRY(const FormatEntry* entry, EntryFor(options.format, "write"));
+  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, options.overwrite));
+  // The configuration belongs to the output: replaced with it.
+  GRASPKIT_TRY(AtomicOutput config_output, AtomicOutput::Create(ConfigPathFor(out), Overwrite::kYes));
+  if (options.images != ImageMode::kNone) GRASPKIT_RETURN_IF_ERROR(CheckImagesExist(dataset));
+
+  Report local;
+  const Dataset prepared = PrepareForWrite(dataset, entry->capabilities(), options.format, local);
+  GRASPKIT_TRY(const std::vector<ImagePlacement> placements,
+               entry->write(prepared, WriteTarget{output.staging(), out}, options, local));
+  GRASPKIT_RETURN_IF_ERROR(PlaceImages(prepared, placements, output.staging(), options.images, local));
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(config_output.staging(), config.dump(2) + "\n"));
+  GRASPKIT_RETURN_IF_ERROR(output.Commit());
+  GRASPKIT_RETURN_IF_ERROR(config_output.Commit());
+
+  report.figures()["output"] = out.string();
+  report.figures()["to"] = FormatName(options.format);
+  report.figures()["samples_written"] = prepared.samples.size();
+  report.figures()["objects_written"] = prepared.ObjectCount();
+  report.Merge(local);
+  return {};
+}
+
+}  // namespace graspkit::formats

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// The parts of the formats entry point (formats/format.h) that other libraries and the
+// CLI need beyond Detect/Read/Write: option names and the effective-configuration file.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "formats/format.h"
+
+namespace graspkit::formats {
+
+// "copy", "link", "none".
+const char* ImageModeName(ImageMode mode);
+Result<ImageMode> ParseImageMode(const std::string& name);
+// "one" (VOC devkit, 1-based inclusive) and "zero" (integers as continuous coordinates).
+const char* VocOffsetName(VocOffset offset);
+Result<VocOffset> ParseVocOffset(const std::string& name);
+
+nlohmann::ordered_json ToJson(const ReadOptions& options);
+nlohmann::ordered_json ToJson(const WriteOptions& options);
+
+// The effective-configuration file written beside every output: "<out>.graspkit.json".
+std::filesystem::path ConfigPathFor(const std::filesystem::path& out);
+
+// Write() with the configuration to record beside the output (a command's full
+// options, seed included); Write() records ToJson(options).
+Status WriteWithConfig(const Dataset& dataset, const std::filesystem::path& out, const WriteOptions& options,
+                       const nlohmann::ordered_json& config, Report& report);
+
+}  // namespace graspkit::formats

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+#include "formats/json_support.h"
+
+#include <cctype>
+#include <cmath>
+
+#include "formats/text_numbers.h"
+
+namespace graspkit::formats {
+namespace {
+
+using nlohmann::json;
+
+const char* TypeWithArticle(json::value_t type) {
+  switch (type) {
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    case json::value_t::null: return "null";
+    default: return "a value";
+  }
+}
+
+bool SameType(json::value_t a, json::value_t b) {
+  auto is_number = [](json::value_t t) {
+    return t == json::value_t::number_integer || t == json::value_t::number_unsigned ||
+           t == json::value_t::number_float;
+  };
+  return a == b || (is_number(a) && is_number(b));
+}
+
+}  // namespace
+
+Result<json> ParseJson(const std::string& bytes, const std::string& path) {
+  try {
+    return json::parse(bytes);
+  } catch (const json::parse_error& e) {
+    // Line and column of the byte where parsing stopped.
+    const size_t end = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, bytes.size());
+    size_t line = 1, column = 1;
+    for (size_t i = 0; i < end; ++i) {
+      if (bytes[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    const std::string what = e.what();
+    std::string reason = what;
+    if (size_t at = what.find("column "); at != std::string::npos)
+      if (size_t colon = what.find(": ", at); colon != std::string::npos) reason = what.substr(colon + 2);
+    const size_t last_read = what.find("last read: '");
+    if (last_read != std::string::npos) {
+      const std::string token = what.substr(last_read + 12);
+      for (const char* word : {"NaN", "Infinity", "-Infinity", "nan", "inf"})
+        if (token.find(word) != std::string::npos)
+          return Fail("not a finite number: NaN and Infinity are not JSON", path,
+                      "line " + std::to_string(line) + ", column " + std::to_string(column));
+    }
+    return Fail("malformed JSON: " + reason, path,
+                "line " + std::to_string(line) + ", column " + std::to_string(column));
+  }
+}
+
+std::string JsonKey(const std::string& where, const std::string& key) {
+  bool identifier = !key.empty() && !std::isdigit(static_cast<unsigned char>(key[0]));
+  for (char c : key) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  return identifier ? where + "." + key : where + "[" + json(key).dump() + "]";
+}
+
+std::string Describe(const json& value) {
+  switch (value.type()) {
+    case json::value_t::string: {
+      std::string text = value.dump();
+      if (text.size() > 40) text = text.substr(0, 37) + "...\"";
+      return "the string " + text;
+    }
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float:
+    case json::value_t::boolean: return std::string(TypeWithArticle(value.type())) + " (" + value.dump() + ")";
+    default: return TypeWithArticle(value.type());
+  }
+}
+
+Status ExpectType(const json& value, json::value_t type, const std::string& path, const std::string& where) {
+  if (SameType(value.type(), type)) return {};
+  return Fail(std::string("expected ") + TypeWithArticle(type) + ", got " + Describe(value), path, where);
+}
+
+Result<int64_t> ExpectInteger(const json& value, const std::string& path, const std::string& where) {
+  if (value.is_number_integer()) return value.get<int64_t>();
+  if (value.is_number_unsigned() && value.get<uint64_t>() <= static_cast<uint64_t>(INT64_MAX))
+    return static_cast<int64_t>(value.get<uint64_t>());
+  if (value.is_number_float()) {
+    const double d = value.get<double>();
+    if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 9e15) return static_cast<int64_t>(d);
+  }
+  return Fail("expected an integer, got " + Describe(value), path, where);
+}
+
+Result<double> ExpectFinite(const json& value, const std::string& path, const std::string& where) {
+  if (!value.is_number()) return Fail("expected a number, got " + Describe(value), path, where);
+  const double d = value.get<double>();
+  if (!std::isfinite(d)) return Fail("not a finite number: " + value.dump(), path, where);
+  return d;
+}
+
+}  // namespace graspkit::formats

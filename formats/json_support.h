@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// nlohmann-json helpers for the JSON readers: parsing with line and column in the error,
+// and typed access whose errors name the JSON path ("$.shapes[2].points[1][0]").
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace graspkit::formats {
+
+// Parses `bytes`; a syntax error names "line L, column C" and what was wrong; NaN and
+// Infinity (which Python writes) get their own message.
+Result<nlohmann::json> ParseJson(const std::string& bytes, const std::string& path);
+
+// "$.shapes" + "points" -> "$.shapes.points"; keys that are not identifiers are quoted:
+// "$.flags[\"is hard\"]".
+std::string JsonKey(const std::string& where, const std::string& key);
+
+// "a string", "the number 3", "an array", ... for messages.
+std::string Describe(const nlohmann::json& value);
+
+// Fails with "expected <type>, got <Describe(value)>" at `where`.
+Status ExpectType(const nlohmann::json& value, nlohmann::json::value_t type, const std::string& path,
+                  const std::string& where);
+// An integer (3 or 3.0), else "expected an integer, got ...".
+Result<int64_t> ExpectInteger(const nlohmann::json& value, const std::string& path, const std::string& where);
+// A finite number, else "expected a number, got ..." / "not a finite number".
+Result<double> ExpectFinite(const nlohmann::json& value, const std::string& path, const std::string& where);
+
+}  // namespace graspkit::formats

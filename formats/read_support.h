@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// What every reader shares: turning class names into category ids (with or without a
+// user's class list), and --lenient bookkeeping.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/dataset.h"
+#include "core/error.h"
+#include "core/report.h"
+
+namespace graspkit::formats {
+
+// Reads a class list: one name per line, blank lines and surrounding spaces ignored.
+// Fails on a duplicate name (naming its line) or an unreadable file.
+Result<std::vector<std::string>> ReadClassNames(const std::filesystem::path& path);
+
+// The label that, when listed in a class list, marks objects to leave out (labelme's
+// labels.txt convention); it never becomes a category.
+inline constexpr const char* kIgnoreLabel = "__ignore__";
+
+// Maps class names to category ids of `dataset`. Without a class list, a new name
+// becomes a category with the next id (1, 2, ... in first-seen order). With a list, the
+// categories are the list's names with ids 1..N in list order (kIgnoreLabel excepted),
+// and a name not in the list is an error.
+class ClassResolver {
+ public:
+  ClassResolver(const std::vector<std::string>& class_names, Dataset& dataset);
+  // The category id; nullopt for an object labelled kIgnoreLabel when the list names it.
+  Result<std::optional<int>> Resolve(const std::string& name, const std::string& path, const std::string& where);
+
+ private:
+  Dataset& dataset_;
+  bool fixed_ = false;
+  bool ignore_listed_ = false;
+};
+
+// --lenient: a bad record is skipped; the report counts it and keeps the first reasons.
+void NoteSkipped(const Error& error, Report& report);
+
+}  // namespace graspkit::formats

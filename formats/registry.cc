@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#include "formats/registry.h"
+
+#include "formats/labelme.h"
+#include "formats/rolabelimg.h"
+#include "formats/voc.h"
+
+namespace graspkit::formats {
+
+const std::vector<FormatEntry>& RegisteredFormats() {
+  static const std::vector<FormatEntry> kFormats = {
+      {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities},
+      {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities},
+      {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
+  };
+  return kFormats;
+}
+
+const FormatEntry* FindFormat(Format format) {
+  for (const FormatEntry& entry : RegisteredFormats())
+    if (entry.format == format) return &entry;
+  return nullptr;
+}
+
+}  // namespace graspkit::formats

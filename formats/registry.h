@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// The table formats::Detect/Read/Write dispatch through: one row per format, naming its
+// detector, reader, writer and what it can hold. Adding a format = its own file pair
+// plus one row in registry.cc.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "core/dataset.h"
+#include "core/error.h"
+#include "core/report.h"
+#include "formats/derive.h"
+#include "formats/format.h"
+
+namespace graspkit::formats {
+
+// Where a writer writes: `staging` is a not-yet-existing path that becomes `target` when
+// the whole output is complete. A folder format creates `staging` as a folder; a
+// single-file format writes the file `staging`. `target` is only for computing
+// relative paths that must be valid after the move; never write there.
+struct WriteTarget {
+  std::filesystem::path staging;
+  std::filesystem::path target;
+};
+
+// One image the writer wants placed in its output: sample `sample` of the dataset goes to
+// `dest` (relative to the staging folder). io.cc copies, links or writes the embedded
+// bytes according to WriteOptions::images, after the writer returns.
+struct ImagePlacement {
+  size_t sample = 0;
+  std::filesystem::path dest;
+};
+
+// How sure a detector is that a path holds its format: 0 = not this format; formats
+// that share a container (roLabelImg and VOC XML) score the more specific one higher.
+using DetectFn = int (*)(const std::filesystem::path& path);
+using ReadFn = Result<Dataset> (*)(const std::filesystem::path& path, const ReadOptions& options, Report& report);
+// Receives a dataset already reduced by PrepareForWrite to what `capabilities` holds.
+using WriteFn = Result<std::vector<ImagePlacement>> (*)(const Dataset& dataset, const WriteTarget& target,
+                                                         const WriteOptions& options, Report& report);
+
+struct FormatEntry {
+  Format format;
+  DetectFn detect;
+  ReadFn read;
+  WriteFn write;
+  Capabilities (*capabilities)();
+};
+
+// The entry of `format`, or nullptr when this build has no reader/writer for it.
+const FormatEntry* FindFormat(Format format);
+const std::vector<FormatEntry>& RegisteredFormats();
+
+}  // namespace graspkit::formats

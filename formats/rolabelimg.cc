@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#include "formats/rolabelimg.h"
+
+#include <fmt/format.h>
+
+#include "core/angle_conventions.h"
+#include "formats/text_numbers.h"
+#include "formats/voc.h"
+#include "formats/voc_layout.h"
+#include "formats/xml_tree.h"
+
+namespace graspkit::formats {
+namespace {
+
+using tinyxml2::XMLElement;
+
+Result<double> Field(const XMLElement* parent, const char* name, const std::string& path,
+                     const std::string& element_path) {
+  const XMLElement* child = parent->FirstChildElement(name);
+  if (!child) return Fail(std::string("missing <") + name + ">", path, Place(element_path, parent));
+  return ParseFinite(TextOf(child), path, Place(element_path + "/" + name, child));
+}
+
+}  // namespace
+
+Result<RotatedBox> ParseRoBndBox(const XMLElement* e, const std::string& path, const std::string& element_path) {
+  GRASPKIT_TRY(const double cx, Field(e, "cx", path, element_path));
+  GRASPKIT_TRY(const double cy, Field(e, "cy", path, element_path));
+  GRASPKIT_TRY(const double w, Field(e, "w", path, element_path));
+  GRASPKIT_TRY(const double h, Field(e, "h", path, element_path));
+  GRASPKIT_TRY(const double angle, Field(e, "angle", path, element_path));
+  if (!(w > 0) || !(h > 0))
+    return Fail(fmt::format("rotated box has no area (w {}, h {})", FormatNumber(w), FormatNumber(h)), path,
+                Place(element_path, e));
+  return FromRoLabelImg(cx, cy, w, h, angle);
+}
+
+XMLElement* AppendRoBndBox(XMLElement* object, const RotatedBox& box) {
+  const RotatedBox r = ToRoLabelImg(box);
+  XMLElement* e = object->InsertNewChildElement("robndbox");
+  AppendText(e, "cx", FormatNumber(r.cx));
+  AppendText(e, "cy", FormatNumber(r.cy));
+  AppendText(e, "w", FormatNumber(r.w));
+  AppendText(e, "h", FormatNumber(r.h));
+  AppendText(e, "angle", FormatNumber(r.angle_rad));
+  return e;
+}
+
+int DetectRoLabelImg(const fs::path& path) { return DetectXmlDataset(path, XmlDialect::kRoLabelImg); }
+
+Result<Dataset> ReadRoLabelImg(const fs::path& path, const ReadOptions& options, Report& report) {
+  return ReadXmlDataset(path, options, report);
+}
+
+Result<std::vector<ImagePlacement>> WriteRoLabelImg(const Dataset& dataset, const WriteTarget& target,
+                                                    const WriteOptions& options, Report& report) {
+  return WriteXmlDataset(dataset, target, options, XmlDialect::kRoLabelImg, report);
+}
+
+Capabilities RoLabelImgCapabilities() {
+  Capabilities caps = VocCapabilities();
+  caps.geometry = {GeometryKind::kBox, GeometryKind::kRotatedBox};
+  return caps;
+}
+
+}  // namespace graspkit::formats

@@ -1,0 +1,344 @@
+// SPDX-License-Identifier: MIT
+#include "formats/voc_layout.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include "core/files.h"
+#include "formats/image_size.h"
+#include "formats/read_support.h"
+#include "formats/text_numbers.h"
+#include "formats/write_support.h"
+
+namespace graspkit::formats {
+namespace {
+
+struct XmlLayout {
+  fs::path root;        // Dataset::root
+  fs::path images_dir;  // where <filename> is looked up
+  std::vector<fs::path> files;
+  bool voc_tree = false;  // Annotations/ + JPEGImages/ + ImageSets/
+};
+
+bool IsDir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+Result<XmlLayout> FindLayout(const fs::path& path) {
+  XmlLayout layout;
+  if (!IsDir(path)) {
+    layout.root = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    layout.images_dir = layout.root;
+    layout.files = {path};
+    return layout;
+  }
+  layout.root = path;
+  fs::path annotations = path;
+  if (IsDir(path / "Annotations")) {
+    layout.voc_tree = true;
+    annotations = path / "Annotations";
+    layout.images_dir = path / "JPEGImages";
+  } else {
+    layout.images_dir = path;
+  }
+  GRASPKIT_TRY(layout.files, ListFiles(annotations, {".xml"}));
+  if (layout.files.empty()) return Fail("no .xml annotation files", annotations);
+  return layout;
+}
+
+// The image files of one folder, listed once, looked up by name or stem.
+class ImageFolder {
+ public:
+  explicit ImageFolder(const fs::path& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (!IsImageExtension(LowerExtension(it->path()))) continue;
+      const std::string name = it->path().filename().string();
+      names_.insert(name);
+      by_stem_[it->path().stem().string()].insert(name);
+    }
+  }
+
+  // The image a file names in <filename> (maybe without extension, as roLabelImg
+  // writes it), else the one named like the annotation file; as named when absent.
+  std::string Resolve(const std::string& filename, const std::string& annotation_stem) const {
+    const std::string name = fs::path(filename).filename().string();
+    if (!name.empty() && names_.count(name)) return name;
+    for (const std::string& stem : {fs::path(name).stem().string(), annotation_stem}) {
+      auto it = by_stem_.find(stem);
+      if (!stem.empty() && it != by_stem_.end()) return *it->second.begin();
+    }
+    return name.empty() ? annotation_stem : name;
+  }
+
+ private:
+  std::set<std::string> names_;
+  std::unordered_map<std::string, std::set<std::string>> by_stem_;
+};
+
+bool Sniff(const fs::path& file, bool& typed) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.find("<annotation") == std::string::npos) return false;
+  typed = typed || head.find("<robndbox>") != std::string::npos || head.find("<type>") != std::string::npos;
+  return true;
+}
+
+// ---- splits -------------------------------------------------------------------------
+
+const std::vector<std::string> kMainSplits = {"train", "val", "test"};
+
+int SplitPriority(const std::string& split) {
+  auto it = std::find(kMainSplits.begin(), kMainSplits.end(), split);
+  if (it != kMainSplits.end()) return static_cast<int>(it - kMainSplits.begin());
+  return split == "trainval" ? 4 : 3;
+}
+
+struct ClassFlagFile {
+  std::string class_name;
+  fs::path path;
+};
+
+Status ReadSplits(const fs::path& root, const std::vector<std::string>& ids, Dataset& dataset, Report& report) {
+  const fs::path dir = root / "ImageSets" / "Main";
+  if (!IsDir(dir)) return {};
+  GRASPKIT_TRY(const std::vector<fs::path> files, ListFiles(dir, {".txt"}));
+  std::unordered_map<std::string, size_t> index;
+  for (size_t i = 0; i < ids.size(); ++i) index.emplace(ids[i], i);
+
+  std::vector<std::pair<std::string, fs::path>> lists;
+  std::vector<ClassFlagFile> flag_files;
+  for (const fs::path& file : files) {
+    const std::string stem = file.stem().string();
+    const size_t underscore = stem.rfind('_');
+    if (underscore != std::string::npos && dataset.FindCategory(stem.substr(0, underscore)))
+      flag_files.push_back({stem.substr(0, underscore), file});
+    else
+      lists.emplace_back(stem, file);
+  }
+  std::stable_sort(lists.begin(), lists.end(),
+                   [](const auto& a, const auto& b) { return SplitPriority(a.first) < SplitPriority(b.first); });
+  std::vector<int> priority(ids.size(), -1);
+  int64_t unknown = 0, twice = 0;
+  for (const auto& [split, file] : lists) {
+    GRASPKIT_TRY(const std::string text, ReadFile(file));
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+      std::istringstream tokens(line);
+      std::string id;
+      if (!(tokens >> id)) continue;
+      auto it = index.find(id);
+      if (it == index.end()) {
+        ++unknown;
+        continue;
+      }
+      Sample& sample = dataset.samples[it->second];
+      const int p = SplitPriority(split);
+      if (sample.split.empty()) {
+        sample.split = split;
+        priority[it->second] = p;
+      } else if (p < 4 && priority[it->second] < 4 && sample.split != split) {
+        ++twice;
+      }
+    }
+  }
+  report.Count("split list entries without an annotation file (ImageSets/Main)", unknown);
+  report.Count("samples listed in more than one split (the first of train, val, test kept)", twice);
+
+  // Per-class flags are derived from the annotations; say when a file disagrees.
+  int64_t disagree = 0;
+  for (const ClassFlagFile& flags : flag_files) {
+    const int category = dataset.FindCategory(flags.class_name)->id;
+    GRASPKIT_TRY(const std::string text, ReadFile(flags.path));
+    std::istringstream lines(text);
+    std::string line;
+    for (int number = 1; std::getline(lines, line); ++number) {
+      std::istringstream tokens(line);
+      std::string id, flag_text;
+      if (!(tokens >> id)) continue;
+      tokens >> flag_text;
+      const std::optional<int64_t> flag = ParseInt(flag_text);
+      if (!flag || *flag < -1 || *flag > 1)
+        return Fail("expected the flag 1, -1 or 0 after the image id, got '" + flag_text + "'", flags.path,
+                    "line " + std::to_string(number));
+      auto it = index.find(id);
+      if (it == index.end()) continue;
+      int expected = -1;
+      for (const Object& o : dataset.samples[it->second].objects)
+        if (o.category_id == category) expected = std::max(expected, o.difficult ? 0 : 1);
+      disagree += expected != *flag ? 1 : 0;
+    }
+  }
+  report.Count("per-class split flags that disagree with the annotations (ImageSets/Main)", disagree);
+  return {};
+}
+
+bool UsableAsFileName(const std::string& name) {
+  return !name.empty() && name.find('/') == std::string::npos && name.find('\\') == std::string::npos &&
+         name != "." && name != "..";
+}
+
+Status WriteSplits(const fs::path& staging, const Dataset& dataset, const std::vector<std::string>& names,
+                   Report& report) {
+  std::map<std::string, std::vector<size_t>> members;
+  for (size_t i = 0; i < dataset.samples.size(); ++i)
+    if (!dataset.samples[i].split.empty()) members[dataset.samples[i].split].push_back(i);
+  if (members.empty()) return {};
+  if (!members.count("trainval") && (members.count("train") || members.count("val"))) {
+    std::vector<size_t>& both = members["trainval"];
+    for (size_t i = 0; i < dataset.samples.size(); ++i)
+      if (dataset.samples[i].split == "train" || dataset.samples[i].split == "val") both.push_back(i);
+  }
+  const fs::path dir = staging / "ImageSets" / "Main";
+  int64_t unusable = 0;
+  for (const auto& [split, samples] : members) {
+    if (!UsableAsFileName(split)) {
+      ++unusable;
+      continue;
+    }
+    std::string list;
+    for (size_t i : samples) list += names[i] + "\n";
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (split + ".txt"), list));
+    for (const Category& category : dataset.categories) {
+      if (!UsableAsFileName(category.name)) {
+        ++unusable;
+        continue;
+      }
+      std::string flags;
+      for (size_t i : samples) {
+        int flag = -1;
+        for (const Object& o : dataset.samples[i].objects)
+          if (o.category_id == category.id) flag = std::max(flag, o.difficult ? 0 : 1);
+        flags += fmt::format("{} {:2d}\n", names[i], flag);
+      }
+      GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (category.name + "_" + split + ".txt"), flags));
+    }
+  }
+  report.Count("ImageSets/Main files not written (the class or split name is not a file name)", unusable);
+  return {};
+}
+
+}  // namespace
+
+int DetectXmlDataset(const fs::path& path, XmlDialect dialect) {
+  std::vector<fs::path> candidates;
+  int base = 0;
+  if (!IsDir(path)) {
+    if (LowerExtension(path) != ".xml") return 0;
+    candidates = {path};
+    base = 50;
+  } else {
+    const bool tree = IsDir(path / "Annotations");
+    auto files = ListFiles(tree ? path / "Annotations" : path, {".xml"});
+    if (!files || files->empty()) return 0;
+    candidates.assign(files->begin(), files->begin() + std::min<size_t>(files->size(), 5));
+    base = tree ? 90 : 60;
+  }
+  bool typed = false, any = false;
+  for (const fs::path& file : candidates) any = Sniff(file, typed) || any;
+  if (!any) return 0;
+  if (dialect == XmlDialect::kRoLabelImg) return typed ? base + 5 : 0;
+  return base;
+}
+
+Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options, Report& report) {
+  GRASPKIT_TRY(const XmlLayout layout, FindLayout(path));
+  std::vector<Result<ParsedXml>> parsed(layout.files.size(), Fail("not read"));
+  tbb::parallel_for(size_t{0}, layout.files.size(), [&](size_t i) {
+    const std::string file = layout.files[i].string();
+    Result<std::string> bytes = ReadFile(layout.files[i]);
+    parsed[i] = bytes ? ParseVocXml(*bytes, file, options.voc_offset, options.lenient)
+                      : Result<ParsedXml>(tl::unexpected(bytes.error()));
+  });
+
+  Dataset dataset;
+  dataset.root = layout.root;
+  ClassResolver classes(options.class_names, dataset);
+  const ImageFolder images(layout.images_dir);
+  const fs::path image_prefix = layout.images_dir.lexically_relative(layout.root);
+  std::vector<std::string> ids;
+  int64_t ignored = 0;
+  for (size_t i = 0; i < parsed.size(); ++i) {
+    if (!parsed[i]) {
+      if (!options.lenient) return tl::unexpected(parsed[i].error());
+      NoteSkipped(parsed[i].error(), report);
+      continue;
+    }
+    ParsedXml& file = *parsed[i];
+    for (const Error& e : file.skipped) NoteSkipped(e, report);
+    Sample sample = std::move(file.sample);
+    const std::string stem = layout.files[i].stem().string();
+    const std::string image = images.Resolve(file.filename, stem);
+    sample.image_path = (image_prefix.empty() || image_prefix == ".") ? image : (image_prefix / image).generic_string();
+    for (ParsedXmlObject& o : file.objects) {
+      Result<std::optional<int>> id = classes.Resolve(o.class_name, layout.files[i].string(), o.where);
+      if (!id) {
+        if (!options.lenient) return tl::unexpected(id.error());
+        NoteSkipped(id.error(), report);
+        continue;
+      }
+      if (!*id) {
+        ++ignored;
+        continue;
+      }
+      o.object.category_id = **id;
+      sample.objects.push_back(std::move(o.object));
+    }
+    ids.push_back(stem);
+    dataset.samples.push_back(std::move(sample));
+  }
+  report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);
+  if (layout.voc_tree) GRASPKIT_RETURN_IF_ERROR(ReadSplits(layout.root, ids, dataset, report));
+  return dataset;
+}
+
+Result<std::vector<ImagePlacement>> WriteXmlDataset(const Dataset& dataset, const WriteTarget& target,
+                                                    const WriteOptions& options, XmlDialect dialect,
+                                                    Report& report) {
+  const size_t n = dataset.samples.size();
+  Result<std::vector<std::string>> named = OutputNames(dataset, options.six_digit_names, target);
+  if (!named) {
+    Error error = named.error();
+    error.message += " (use --six-digit-names)";
+    return Fail(error);
+  }
+  const std::vector<std::string>& names = *named;
+  const fs::path annotations = target.staging / "Annotations";
+  std::error_code ec;
+  fs::create_directories(annotations, ec);
+  if (ec) return Fail("cannot create folder: " + ec.message(), annotations);
+
+  std::vector<Report> reports(n);
+  std::vector<Status> written(n);
+  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+    const Sample& s = dataset.samples[i];
+    const std::string xml = FormatVocXml(s, dataset, names[i] + ImageExtension(s), dialect, options.voc_offset,
+                                         reports[i]);
+    written[i] = WriteFile(annotations / (names[i] + ".xml"), xml);
+  });
+  std::vector<ImagePlacement> placements;
+  for (size_t i = 0; i < n; ++i) {
+    if (!written[i]) return tl::unexpected(written[i].error());
+    report.Merge(reports[i]);
+    const Sample& s = dataset.samples[i];
+    if (HasImage(s))
+      placements.push_back({i, fs::path("JPEGImages") / (names[i] + ImageExtension(s))});
+  }
+  if (options.six_digit_names) report.Count("images renamed to six-digit names", static_cast<int64_t>(n));
+  GRASPKIT_RETURN_IF_ERROR(WriteSplits(target.staging, dataset, names, report));
+  return placements;
+}
+
+}  // namespace graspkit::formats

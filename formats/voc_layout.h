@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: MIT
+// The folder layouts VOC and roLabelImg share (see formats/voc.h): finding annotation
+// files and their images, ImageSets/Main split lists and per-class flag files, and
+// writing the VOC layout with optional six-digit renaming.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "formats/registry.h"
+#include "formats/voc.h"
+
+namespace graspkit::formats {
+
+// Detector score for the VOC-style layouts: files whose objects carry <type> or
+// <robndbox> are roLabelImg; others plain VOC.
+int DetectXmlDataset(const std::filesystem::path& path, XmlDialect dialect);
+
+// Reads <root>/Annotations/*.xml (+ JPEGImages, ImageSets/Main), a flat folder of XML
+// files, or one XML file. Annotation files are parsed in parallel; categories get ids in
+// the order of the sorted file list.
+Result<Dataset> ReadXmlDataset(const std::filesystem::path& path, const ReadOptions& options, Report& report);
+
+// Writes Annotations/<name>.xml, JPEGImages/<name><ext> (placements), and
+// ImageSets/Main lists when samples have splits. <name> is the image stem, or 000001...
+// with WriteOptions::six_digit_names; two samples with one name are an error.
+Result<std::vector<ImagePlacement>> WriteXmlDataset(const Dataset& dataset, const WriteTarget& target,
+                                                    const WriteOptions& options, XmlDialect dialect,
+                                                    Report& report);
+
+}  // namespace graspkit::formats
