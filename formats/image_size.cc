@@ -111,14 +111,19 @@ Result<ImageSize> ImageSizeOf(const std::string& bytes, const std::string& what)
 }
 
 Result<ImageSize> ReadImageSize(const fs::path& path) {
-  // Headers sit in the first bytes, after at most a 64 KiB EXIF block in a JPEG.
-  constexpr size_t kPrefix = 128 * 1024;
+  // Headers sit in the first bytes, after at most a 64 KiB EXIF block in a JPEG: read a
+  // little, then more, before decoding the whole file.
   std::ifstream in(path, std::ios::binary);
   if (!in) return Fail("image not found", path);
-  std::string prefix(kPrefix, '\0');
-  in.read(prefix.data(), static_cast<std::streamsize>(kPrefix));
-  prefix.resize(static_cast<size_t>(in.gcount()));
-  if (auto size = HeaderSize(prefix)) return *size;
+  std::string prefix;
+  for (size_t want : {size_t{4096}, size_t{160 * 1024}}) {
+    const size_t had = prefix.size();
+    prefix.resize(want);
+    in.read(prefix.data() + had, static_cast<std::streamsize>(want - had));
+    prefix.resize(had + static_cast<size_t>(in.gcount()));
+    if (auto size = HeaderSize(prefix)) return *size;
+    if (!in) break;
+  }
   GRASPKIT_TRY(const std::string bytes, ReadFile(path));
   return Decoded(bytes, path.string());
 }

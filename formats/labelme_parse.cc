@@ -129,7 +129,8 @@ class FileParser {
     }
     if (!actual) return {};
     sample.channels = actual->channels;
-    const char* source = sample.embedded_image.empty() ? "the image file" : "imageData";
+    const std::string source =
+        sample.embedded_image.empty() ? "the image file " + file.filename().string() : "imageData";
     for (auto [key, field, real] : {std::tuple{"imageHeight", &Sample::height, actual->height},
                                     std::tuple{"imageWidth", &Sample::width, actual->width}}) {
       if (sample.*field == real) continue;
@@ -137,7 +138,10 @@ class FileParser {
         return Fail(fmt::format("{} {} does not match {} ({}x{} pixels)", key, sample.*field, source,
                                 actual->width, actual->height),
                     path_, std::string("$.") + key);
-      if (sample.*field != 0) report.Count("LabelMe image sizes that disagree with the image (the image's used)");
+      if (sample.*field != 0) {
+        report.Count("LabelMe image sizes that disagree with the image (the label's kept)");
+        continue;
+      }
       sample.*field = real;
     }
     return {};

@@ -188,6 +188,7 @@ Result<ParsedXml> ParseVocXml(const std::string& bytes, const std::string& path,
     if (tag == "filename") {
       parsed.filename = std::string(TextOf(child));
     } else if (tag == "size") {
+      parsed.size_where = Place("annotation/size", child);
       GRASPKIT_TRY(sample.width, SizeField(child, "width", path));
       GRASPKIT_TRY(sample.height, SizeField(child, "height", path));
       GRASPKIT_TRY(sample.channels, SizeField(child, "depth", path));

@@ -40,6 +40,7 @@ struct ParsedXmlObject {
 struct ParsedXml {
   Sample sample;  // size, channels, attributes; image_path not yet set
   std::string filename;  // text of <filename>
+  std::string size_where;  // place of <size>, for size errors
   std::vector<ParsedXmlObject> objects;
   std::vector<Error> skipped;  // lenient: bad objects left out
 };

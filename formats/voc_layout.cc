@@ -230,6 +230,29 @@ Status WriteSplits(const fs::path& staging, const Dataset& dataset, const std::v
   return {};
 }
 
+// The image's own size against <size>: fills an absent size, fails on a mismatch (with
+// lenient: keeps the label's size and counts it).
+Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& path, bool lenient, Report& report) {
+  std::error_code ec;
+  if (!fs::is_regular_file(image, ec)) return {};
+  GRASPKIT_TRY(const ImageSize actual, ReadImageSize(image));
+  Sample& sample = parsed.sample;
+  if (sample.width == 0 && sample.height == 0) {
+    sample.width = actual.width;
+    sample.height = actual.height;
+    if (sample.channels == 0) sample.channels = actual.channels;
+    report.Count("image sizes read from the image files (no <size> in the annotation)");
+    return {};
+  }
+  if (sample.width == actual.width && sample.height == actual.height) return {};
+  if (!lenient)
+    return Fail(fmt::format("<size> {}x{} does not match the image file {} ({}x{} pixels)", sample.width,
+                            sample.height, image.filename().string(), actual.width, actual.height),
+                path, parsed.size_where);
+  report.Count("annotation sizes that disagree with their image files (the annotation's kept)");
+  return {};
+}
+
 }  // namespace
 
 int DetectXmlDataset(const fs::path& path, XmlDialect dialect) {
@@ -255,19 +278,29 @@ int DetectXmlDataset(const fs::path& path, XmlDialect dialect) {
 
 Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options, Report& report) {
   GRASPKIT_TRY(const XmlLayout layout, FindLayout(path));
+  const ImageFolder images(layout.images_dir);
+  const fs::path image_prefix = layout.images_dir.lexically_relative(layout.root);
   std::vector<Result<ParsedXml>> parsed(layout.files.size(), Fail("not read"));
+  std::vector<Report> reports(layout.files.size());
   tbb::parallel_for(size_t{0}, layout.files.size(), [&](size_t i) {
     const std::string file = layout.files[i].string();
     Result<std::string> bytes = ReadFile(layout.files[i]);
-    parsed[i] = bytes ? ParseVocXml(*bytes, file, options.voc_offset, options.lenient)
-                      : Result<ParsedXml>(tl::unexpected(bytes.error()));
+    if (!bytes) {
+      parsed[i] = tl::unexpected(bytes.error());
+      return;
+    }
+    parsed[i] = ParseVocXml(*bytes, file, options.voc_offset, options.lenient);
+    if (!parsed[i]) return;
+    Sample& sample = parsed[i]->sample;
+    const std::string image = images.Resolve(parsed[i]->filename, layout.files[i].stem().string());
+    sample.image_path = (image_prefix.empty() || image_prefix == ".") ? image : (image_prefix / image).generic_string();
+    Status size = CheckSize(*parsed[i], layout.root / sample.image_path, file, options.lenient, reports[i]);
+    if (!size) parsed[i] = tl::unexpected(size.error());
   });
 
   Dataset dataset;
   dataset.root = layout.root;
   ClassResolver classes(options.class_names, dataset);
-  const ImageFolder images(layout.images_dir);
-  const fs::path image_prefix = layout.images_dir.lexically_relative(layout.root);
   std::vector<std::string> ids;
   int64_t ignored = 0;
   for (size_t i = 0; i < parsed.size(); ++i) {
@@ -276,12 +309,11 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
       NoteSkipped(parsed[i].error(), report);
       continue;
     }
+    report.Merge(reports[i]);
     ParsedXml& file = *parsed[i];
     for (const Error& e : file.skipped) NoteSkipped(e, report);
     Sample sample = std::move(file.sample);
     const std::string stem = layout.files[i].stem().string();
-    const std::string image = images.Resolve(file.filename, stem);
-    sample.image_path = (image_prefix.empty() || image_prefix == ".") ? image : (image_prefix / image).generic_string();
     for (ParsedXmlObject& o : file.objects) {
       Result<std::optional<int>> id = classes.Resolve(o.class_name, layout.files[i].string(), o.where);
       if (!id) {
