@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <set>
 
 #include "core/angle_conventions.h"
 #include "core/geometry_ops.h"
@@ -312,6 +313,15 @@ Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format
       s.objects.push_back(std::move(o));
     }
     out.samples.push_back(std::move(s));
+  }
+  if (!caps.unused_categories) {
+    std::set<int> used;
+    for (const Sample& s : out.samples)
+      for (const Object& o : s.objects) used.insert(o.category_id);
+    const size_t before = out.categories.size();
+    std::erase_if(out.categories, [&](const Category& c) { return !used.count(c.id); });
+    report.Count("categories without objects dropped (not representable in " + format + ")",
+                 static_cast<int64_t>(before - out.categories.size()));
   }
   return out;
 }

@@ -40,6 +40,7 @@ struct Capabilities {
   bool sample_attributes = false;  // Sample::attributes
   bool dataset_attributes = false;
   bool category_attributes = false;  // Category::supercategory and attributes
+  bool unused_categories = false;    // categories no object uses (COCO lists them)
   bool splits = false;               // Sample::split
   bool image_data = false;           // Sample::embedded_image can be written inside labels
 

@@ -1,0 +1,9 @@
+graspkit_add_test(formats
+  SRCS
+    fixtures.cc
+    labelme_test.cc
+    rolabelimg_test.cc
+    roundtrip_test.cc
+    voc_test.cc
+  LINK_LIBS graspkit_formats opencv_imgcodecs
+)
