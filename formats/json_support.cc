@@ -33,37 +33,46 @@ bool SameType(json::value_t a, json::value_t b) {
   return a == b || (is_number(a) && is_number(b));
 }
 
+// "line L, column C" of byte offset `end` in `bytes`.
+std::string LineAndColumn(const std::string& bytes, size_t end) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < end && i < bytes.size(); ++i) {
+    if (bytes[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 }  // namespace
 
 Result<json> ParseJson(const std::string& bytes, const std::string& path) {
   try {
     return json::parse(bytes);
   } catch (const json::parse_error& e) {
-    // Line and column of the byte where parsing stopped.
     const size_t end = std::min<size_t>(e.byte == 0 ? 0 : e.byte - 1, bytes.size());
-    size_t line = 1, column = 1;
-    for (size_t i = 0; i < end; ++i) {
-      if (bytes[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
+    const std::string where = LineAndColumn(bytes, end);
+    // Python's json writes NaN and Infinity, which JSON does not have.
+    const size_t from = end > 12 ? end - 12 : 0;
+    const std::string around = bytes.substr(from, 24);
+    if (around.find("NaN") != std::string::npos || around.find("Infinity") != std::string::npos)
+      return Fail("not a finite number: NaN and Infinity are not JSON", path, where);
     const std::string what = e.what();
     std::string reason = what;
     if (size_t at = what.find("column "); at != std::string::npos)
       if (size_t colon = what.find(": ", at); colon != std::string::npos) reason = what.substr(colon + 2);
-    const size_t last_read = what.find("last read: '");
-    if (last_read != std::string::npos) {
-      const std::string token = what.substr(last_read + 12);
-      for (const char* word : {"NaN", "Infinity", "-Infinity", "nan", "inf"})
-        if (token.find(word) != std::string::npos)
-          return Fail("not a finite number: NaN and Infinity are not JSON", path,
-                      "line " + std::to_string(line) + ", column " + std::to_string(column));
-    }
-    return Fail("malformed JSON: " + reason, path,
-                "line " + std::to_string(line) + ", column " + std::to_string(column));
+    return Fail("malformed JSON: " + reason, path, where);
+  } catch (const json::out_of_range& e) {
+    // "number overflow parsing '1e999'": find the number to name its place.
+    const std::string what = e.what();
+    const size_t open = what.find('\'');
+    const std::string number = open == std::string::npos ? "" : what.substr(open + 1, what.rfind('\'') - open - 1);
+    const size_t at = number.empty() ? std::string::npos : bytes.find(number);
+    return Fail("not a finite number: " + number + " is out of range", path,
+                at == std::string::npos ? "" : LineAndColumn(bytes, at));
   }
 }
 

@@ -47,6 +47,15 @@ Status ParseXml(tinyxml2::XMLDocument& doc, const std::string& bytes, const std:
   if (error == tinyxml2::XML_SUCCESS) return {};
   std::string where;
   if (doc.ErrorLineNum() > 0) where = "line " + std::to_string(doc.ErrorLineNum());
+  // A file cut short (a killed writer) is the common case: say so.
+  const size_t open = bytes.find('<', bytes.find("?>") == std::string::npos ? 0 : bytes.find("?>") + 2);
+  if (error != tinyxml2::XML_ERROR_EMPTY_DOCUMENT && open != std::string::npos) {
+    size_t name_end = open + 1;
+    while (name_end < bytes.size() && IsNameChar(bytes[name_end])) ++name_end;
+    const std::string root = bytes.substr(open + 1, name_end - open - 1);
+    if (!root.empty() && bytes.find("</" + root, name_end) == std::string::npos)
+      return Fail("malformed XML: the file ends before </" + root + "> (truncated?)", path, where);
+  }
   return Fail(std::string("malformed XML: ") + Describe(error), path, where);
 }
 
