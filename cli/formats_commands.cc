@@ -14,6 +14,12 @@ namespace {
 constexpr const char* kFormatList =
     "voc, rolabelimg, labelme, dota, coco, yolo, yolo-seg, yolo-obb, cornell, jacquard, boxlist";
 
+std::vector<std::string> FormatNames() {
+  std::vector<std::string> names;
+  for (formats::Format f : formats::AllFormats()) names.push_back(formats::FormatName(f));
+  return names;
+}
+
 constexpr const char* kConventions =
     "Conventions: coordinates are pixels in the continuous frame (origin at the top-left\n"
     "corner of the top-left pixel, x right, y down). VOC <bndbox> integers are 1-based\n"
@@ -32,7 +38,8 @@ struct ReadFlags {
 };
 
 void AddReadFlags(CLI::App& command, ReadFlags& flags) {
-  command.add_option("--from", flags.from, std::string("Input format (detected when omitted): ") + kFormatList);
+  command.add_option("--from", flags.from, std::string("Input format (detected when omitted): ") + kFormatList)
+      ->check(CLI::IsMember(FormatNames()));
   command.add_option("--classes", flags.classes,
                      "Class list file, one name per line: fixes category ids (1..N in list order) and makes "
                      "other class names an error; a line __ignore__ leaves objects so labelled out");
@@ -69,7 +76,9 @@ void RegisterConvert(CLI::App& app) {
                   kConventions);
   convert->add_option("SRC", flags->source, "Input dataset: a folder or a label file")->required();
   convert->add_option("DST", flags->destination, "Output dataset (a folder for voc, rolabelimg, labelme)")->required();
-  convert->add_option("--to", flags->to, std::string("Output format: ") + kFormatList)->required();
+  convert->add_option("--to", flags->to, std::string("Output format: ") + kFormatList)
+      ->required()
+      ->check(CLI::IsMember(FormatNames()));
   AddReadFlags(*convert, flags->read);
   convert->add_option("--images", flags->images, "Images: copy (default), link (symbolic links) or none (labels only)")
       ->check(CLI::IsMember({"copy", "link", "none"}));

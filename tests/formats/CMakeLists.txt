@@ -10,3 +10,18 @@ graspkit_add_test(formats
     voc_test.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
 )
+
+graspkit_add_test(formats_cli
+  SRCS
+    cli_test.cc
+    fixtures.cc
+  LINK_LIBS graspkit_formats opencv_imgcodecs
+  LABELS cli
+)
+
+graspkit_add_test(formats_interop
+  SRCS
+    interop_test.cc
+  LINK_LIBS graspkit_formats
+  LABELS interop
+)

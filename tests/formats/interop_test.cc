@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: MIT
+// Real files from other tools (../shared/data): graspkit must agree with what those tools
+// wrote, apart from the documented convention differences stated in each test.
+#include <array>
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/geometry_ops.h"
+#include "core/rle.h"
+#include "formats/format.h"
+#include "formats/read_support.h"
+#include "formats/voc.h"
+#include "tests/kit/test_kit.h"
+
+namespace graspkit::formats {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadText;
+using testing::TempDir;
+
+// labelme's examples/bbox_detection: labelme2voc.py wrote data_dataset_voc from
+// data_annotated. Documented differences: labelme2voc does not shift to VOC's 1-based
+// pixels (graspkit's default adds 1 to xmin and ymin; with --voc-offset zero the numbers
+// are identical), and it writes <pose/>, <truncated/>, <difficult/> empty where graspkit
+// writes 0.
+TEST(LabelMeInterop, BoxesToVocAgreeWithLabelme2voc) {
+  GRASPKIT_REQUIRE_SHARED_DATA(data);
+  const fs::path root = data / "labelme/bbox_detection";
+  Report report;
+  const Result<Dataset> labelme = Read(root / "data_annotated", ReadOptions{}, report);
+  ASSERT_TRUE(labelme) << labelme.error().ToString();
+  for (VocOffset offset : {VocOffset::kZeroBased, VocOffset::kOneBased}) {
+    TempDir tmp;
+    WriteOptions write;
+    write.format = Format::kVoc;
+    write.images = ImageMode::kNone;
+    write.voc_offset = offset;
+    ASSERT_TRUE(Write(*labelme, tmp / "voc", write, report));
+    const double shift = offset == VocOffset::kOneBased ? 1 : 0;
+    size_t compared = 0;
+    for (const Sample& sample : labelme->samples) {
+      const fs::path theirs_path = root / "data_dataset_voc/Annotations" / (sample.Stem() + ".xml");
+      const fs::path ours_path = tmp / "voc/Annotations" / (sample.Stem() + ".xml");
+      // Both read as they stand, so that the numbers in the files are compared.
+      const Result<ParsedXml> theirs = ParseVocXml(ReadText(theirs_path), theirs_path, VocOffset::kZeroBased, false);
+      const Result<ParsedXml> ours = ParseVocXml(ReadText(ours_path), ours_path, VocOffset::kZeroBased, false);
+      ASSERT_TRUE(theirs && ours);
+      EXPECT_EQ(ours->filename, theirs->filename);
+      EXPECT_EQ(ours->sample.width, theirs->sample.width);
+      EXPECT_EQ(ours->sample.height, theirs->sample.height);
+      ASSERT_EQ(ours->objects.size(), theirs->objects.size()) << sample.Stem();
+      for (size_t k = 0; k < ours->objects.size(); ++k) {
+        EXPECT_EQ(ours->objects[k].class_name, theirs->objects[k].class_name);
+        const Box a = std::get<Box>(ours->objects[k].object.geometry);
+        const Box b = std::get<Box>(theirs->objects[k].object.geometry);
+        EXPECT_EQ(a.x0, b.x0 + shift);
+        EXPECT_EQ(a.y0, b.y0 + shift);
+        EXPECT_EQ(a.x1, b.x1);
+        EXPECT_EQ(a.y1, b.y1);
+        ++compared;
+      }
+    }
+    EXPECT_EQ(compared, 9u);
+  }
+}
+
+// labelme's examples/instance_segmentation: labelme2coco.py wrote annotations.json.
+// Compared object by object: class, and the segmentation polygons exactly (one ring per
+// shape of a (label, group_id) group, in file order). Documented differences: category
+// ids (labelme numbers _background_ 0, graspkit 1..N in labels.txt order without
+// __ignore__), and bbox/area, which labelme takes from a PIL rasterisation of the
+// polygons while graspkit rasterises as pycocotools' frPoly does: they agree to 1 px on
+// every bbox edge, and PIL's area is larger (it fills the outline too) by less than half
+// the polygon's perimeter.
+TEST(LabelMeInterop, InstancesAgreeWithLabelme2coco) {
+  GRASPKIT_REQUIRE_SHARED_DATA(data);
+  const fs::path root = data / "labelme/instance_segmentation";
+  ReadOptions options;
+  options.class_names = *ReadClassNames(root / "labels.txt");
+  Report report;
+  const Result<Dataset> labelme = Read(root / "data_annotated", options, report);
+  ASSERT_TRUE(labelme) << labelme.error().ToString();
+  EXPECT_EQ(report.CountOf("objects labelled __ignore__ left out"), 2);
+  const nlohmann::json coco = nlohmann::json::parse(ReadText(root / "data_dataset_coco/annotations.json"));
+  std::map<int, std::string> class_of;
+  for (const auto& c : coco["categories"]) class_of[c["id"]] = c["name"];
+  size_t compared = 0;
+  for (const auto& image : coco["images"]) {
+    const std::string stem = fs::path(image["file_name"].get<std::string>()).stem().string();
+    const Sample* sample = nullptr;
+    for (const Sample& s : labelme->samples)
+      if (s.Stem() == stem) sample = &s;
+    ASSERT_NE(sample, nullptr) << stem;
+    std::vector<nlohmann::json> annotations;
+    for (const auto& a : coco["annotations"])
+      if (a["image_id"] == image["id"]) annotations.push_back(a);
+    ASSERT_EQ(annotations.size(), sample->objects.size()) << stem;
+    for (size_t k = 0; k < annotations.size(); ++k) {
+      const nlohmann::json& a = annotations[k];
+      const Object& o = sample->objects[k];
+      SCOPED_TRACE(stem + " object " + std::to_string(k));
+      EXPECT_EQ(labelme->CategoryName(o.category_id), class_of[a["category_id"]]);
+      const Polygon& polygon = std::get<Polygon>(o.geometry);
+      ASSERT_EQ(polygon.rings.size(), a["segmentation"].size());
+      for (size_t r = 0; r < polygon.rings.size(); ++r) {
+        const auto& flat = a["segmentation"][r];
+        ASSERT_EQ(flat.size(), 2 * polygon.rings[r].size());
+        for (size_t i = 0; i < polygon.rings[r].size(); ++i) {
+          EXPECT_EQ(polygon.rings[r][i].x, flat[2 * i].get<double>());
+          EXPECT_EQ(polygon.rings[r][i].y, flat[2 * i + 1].get<double>());
+        }
+      }
+      const Mask mask = rle::FromPolygon(polygon, sample->height, sample->width);
+      const Box box = rle::BoundingBox(mask);
+      const auto& bbox = a["bbox"];
+      EXPECT_NEAR(box.x0, bbox[0].get<double>(), 1.0);
+      EXPECT_NEAR(box.y0, bbox[1].get<double>(), 1.0);
+      EXPECT_NEAR(box.x1, bbox[0].get<double>() + bbox[2].get<double>(), 1.0);
+      EXPECT_NEAR(box.y1, bbox[1].get<double>() + bbox[3].get<double>(), 1.0);
+      double perimeter = 0;
+      for (const auto& ring : polygon.rings)
+        for (size_t i = 0; i < ring.size(); ++i) perimeter += cv::norm(ring[(i + 1) % ring.size()] - ring[i]);
+      EXPECT_GE(a["area"].get<double>(), rle::Area(mask));
+      EXPECT_LT(a["area"].get<double>() - rle::Area(mask), perimeter / 2);
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 12u);
+}
+
+// cgvict/roLabelImg's demo files. Each <robndbox> (cx, cy, w, h, angle in radians,
+// clockwise) has four corners p_k = centre + R(angle) o_k, o = (-w/2,-h/2), (w/2,-h/2),
+// (w/2,h/2), (-w/2,h/2); the figures below were worked out from the files' numbers by hand
+// (one checked digit by digit: demo.xml's second box, cos 2.434159 = -0.76013,
+// sin = 0.64977). demo4.png is not the image demo4.xml was drawn on (2880x1620 against
+// <size> 1146x818): read leniently, the mismatch is counted.
+TEST(RoLabelImgInterop, RotatedBoxCornersMatchTheHandComputation) {
+  GRASPKIT_REQUIRE_SHARED_DATA(data);
+  ReadOptions options;
+  options.lenient = true;
+  Report report;
+  const Result<Dataset> d = Read(data / "rolabelimg", options, report);
+  ASSERT_TRUE(d) << d.error().ToString();
+  EXPECT_EQ(report.CountOf("annotation sizes that disagree with their image files (the annotation's kept)"), 1);
+  const std::vector<std::array<double, 8>> expected = {
+      {242.4267, 189.3721, 77.2957, 206.3348, 71.5733, 150.6279, 236.7043, 133.6652},
+      {312.0871, 148.2538, 217.0831, 229.4894, 193.0373, 201.3682, 288.0413, 120.1326},
+      {301.8367, 244.8969, 224.4595, 250.3762, 211.3663, 65.4793, 288.7435, 60.0000},
+      {351.0162, 241.8148, 305.5953, 245.8844, 294.3226, 120.0696, 339.7435, 116.0000},
+      {490.5699, 67.6137, 511.0075, 111.4403, 305.9201, 207.0781, 285.4825, 163.2515},
+      {689.2558, 276.2843, 455.0075, 286.4403, 451.5914, 207.6487, 685.8397, 197.4927},
+      {809.6019, 683.8002, 628.5053, 784.9462, 246.5895, 101.1460, 427.6861, 0.0000},
+  };
+  size_t next = 0;
+  for (const Sample& s : d->samples) {
+    for (const Object& o : s.objects) {
+      const RotatedBox* box = std::get_if<RotatedBox>(&o.geometry);
+      if (!box) continue;
+      ASSERT_LT(next, expected.size());
+      const std::array<double, 8>& hand = expected[next++];
+      // The canonical box may start its corners elsewhere: each hand corner must be one.
+      const std::array<Point, 4> corners = Corners(*box);
+      for (int k = 0; k < 4; ++k) {
+        double nearest = 1e9;
+        for (const Point& c : corners) nearest = std::min(nearest, std::hypot(c.x - hand[2 * k], c.y - hand[2 * k + 1]));
+        EXPECT_LT(nearest, 1e-4) << s.image_path << " corner " << k;
+      }
+    }
+  }
+  EXPECT_EQ(next, expected.size());
+  // The axis-aligned boxes keep their integers (1-based VOC, as labelImg writes them).
+  EXPECT_EQ(std::get<Box>(d->samples[0].objects[0].geometry), (Box{240, 51, 383, 107}));
+}
+
+}  // namespace
+}  // namespace graspkit::formats
