@@ -29,6 +29,11 @@ foreach(folder core formats annotate augment calib infer cli)
   endif()
 endforeach()
 
+# Sample generators (samples/README.md); they use the libraries like any program.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/samples/CMakeLists.txt)
+  add_subdirectory(samples)
+endif()
+
 if(GRASPKIT_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -7,6 +7,7 @@ graspkit_add_test(formats
     labelme_test.cc
     rolabelimg_test.cc
     roundtrip_test.cc
+    samples_test.cc
     voc_test.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
 )
