@@ -1,0 +1,2 @@
+# COCO reading speed: ground truth + results into Datasets vs load + parse (simdjson).
+graspkit_add_executable(coco_read_bench SRCS coco_read_bench.cc LINK_LIBS graspkit_formats simdjson::simdjson)

@@ -1,0 +1,16 @@
+graspkit_add_library(formats
+  SRCS
+    coco_json.cc
+    coco_layout.cc
+    coco_read.cc
+    coco_results.cc
+    coco_write.cc
+    detections.cc
+    json_input.cc
+    json_stream.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+  PRIVATE_LINK_LIBS
+    fmt::fmt
+    simdjson::simdjson
+)

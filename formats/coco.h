@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// COCO instances JSON (ground truth) and COCO results JSON (detections).
+//
+// Instances file: {"images", "annotations", "categories", + any other top-level keys}.
+// Read into a Dataset as follows; everything else is carried in `attributes` (top-level
+// keys such as info/licenses in Dataset::attributes, image keys such as coco_url in
+// Sample::attributes, category keys such as keypoints/skeleton in Category::attributes,
+// annotation keys such as num_keypoints in Object::attributes) and written back.
+// - images[i]: id -> Sample::source_id, file_name -> image_path (kept as written),
+//   width/height (0 when absent). Samples keep the file's image order.
+// - categories: ids kept as they are (sparse ids such as COCO's 1..90 stay sparse).
+// - annotations: appended to their image's sample in file order.
+//   * geometry: `segmentation` polygons -> Polygon (one ring per polygon, vertex order
+//     kept); RLE, compressed string or uncompressed counts -> Mask (size [h, w] checked
+//     against the image); no segmentation, or an empty list -> Box from `bbox`.
+//   * Object::bbox = the file's `bbox` ([x, y, w, h] -> [x, x+w] x [y, y+h]) when the
+//     geometry is not itself that box; Object::area = the file's `area`, carried, never
+//     recomputed. So an object's box is `bbox ? *bbox : BoundingBox(geometry)`.
+//   * iscrowd (0/1) -> Object::iscrowd; keypoints [x, y, v, ...] -> Object::keypoints;
+//     score (detections kept in instances form, as Datumaro writes them) -> Object::score.
+//   * `id` is kept in Object::attributes["id"]; the writer reuses such ids when they are
+//     unique integers and renumbers all annotations 1.. otherwise.
+//   * graspkit flags COCO has no key for travel in the annotation's `attributes` object
+//     (Datumaro/CVAT's convention): difficult, truncated, occluded, group_id, track_id.
+// Frame: COCO's pixel frame is graspkit's (core/geometry.h); nothing is shifted.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/dataset.h"
+#include "core/error.h"
+#include "core/report.h"
+#include "formats/detections.h"
+#include "formats/format.h"
+
+namespace graspkit::formats {
+
+// Reads a COCO instances JSON file. Dataset::root is the folder the images are in: for
+// .../annotations/instances_<split>.json the first that exists of ../<split>,
+// ../images/<split>, ../images; otherwise the JSON file's folder. Sample::split is <split>
+// for such file names, empty otherwise. Fails on the first malformed value with the file
+// and its JSON path unless options.lenient (then the bad annotation is skipped and
+// counted in `report`).
+Result<Dataset> ReadCoco(const std::filesystem::path& json_file, const ReadOptions& options, Report& report);
+// The same from JSON text in memory; `file` names errors, root is left empty.
+Result<Dataset> ParseCoco(std::string_view json_text, const std::string& file, const ReadOptions& options,
+                          Report& report);
+
+// How masks' run lengths are written.
+enum class CocoRle {
+  kAsCoco,         // crowd regions uncompressed (as COCO's own ground truth), others compressed
+  kCompressed,     // pycocotools' compressed string everywhere
+  kUncompressed,   // integer lists everywhere
+};
+
+struct CocoWriteOptions {
+  CocoRle rle = CocoRle::kAsCoco;
+  // Write `area` computed from the geometry instead of the carried Object::area.
+  bool recompute_area = false;
+  // Vertices of the polygon a circle is written as (COCO has no circles); >= 3.
+  int circle_vertices = 32;
+  Status Validate() const;
+};
+
+// The COCO image id of every sample, in sample order: Sample::source_id when every sample
+// has one and they are unique, 1..N otherwise. The writer and ReadCocoResults agree on it.
+std::vector<int64_t> CocoImageIds(const Dataset& dataset);
+
+// Writes `dataset` as one COCO instances JSON file at `json_file` (the caller stages it
+// atomically). Geometry COCO cannot hold is derived or dropped and counted in `report`.
+Status WriteCoco(const Dataset& dataset, const std::filesystem::path& json_file, const CocoWriteOptions& options,
+                 Report& report);
+// The same into a string.
+Result<std::string> FormatCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report);
+
+// Reads a COCO results (detections) file: a JSON list of {image_id, category_id, score,
+// bbox and/or segmentation (RLE) and/or keypoints}, matched against `truth`:
+// - image_id must be one of CocoImageIds(truth), category_id one of truth's categories;
+// - the result has truth's categories and one sample per truth sample, in the same order
+//   and with the same image_path/size/split/source_id, holding that image's detections in
+//   file order (so detections of truth.samples[i] are result.samples[i].objects);
+// - each detection: score -> Object::score; geometry = Box from bbox, or Mask from an RLE
+//   segmentation (then Object::bbox carries the bbox when given), or the keypoints as a
+//   PointSet when there is nothing else; keypoints -> Object::keypoints; extra keys such
+//   as area are carried (area in Object::area).
+// Fails with the file and JSON path of the first bad detection unless options.lenient.
+Result<Dataset> ReadCocoResults(const std::filesystem::path& json_file, const Dataset& truth,
+                                const ReadOptions& options, Report& report);
+Result<Dataset> ParseCocoResults(std::string_view json_text, const std::string& file, const Dataset& truth,
+                                 const ReadOptions& options, Report& report);
+// The same detections as a compact table (formats/detections.h), for evaluating large
+// files: the file is parsed in windows of about 64 KB (memory does not grow with it) and
+// no Object is built. ReadCocoResults is this plus DetectionTable::ToDataset. With the
+// keypoints of a detection that also has a segmentation the only thing dropped (counted).
+Result<DetectionTable> ReadCocoDetections(const std::filesystem::path& json_file, const Dataset& truth,
+                                          const ReadOptions& options, Report& report);
+Result<DetectionTable> ParseCocoDetections(std::string_view json_text, const std::string& file,
+                                           const Dataset& truth, const ReadOptions& options, Report& report);
+
+// Writes the detections of `detections` (objects with a score; its samples and categories
+// give image_id and category_id as for the instances writer) as a COCO results list: bbox
+// for every detection, plus a compressed-RLE segmentation for mask and polygon geometry and
+// keypoints when present. Objects without a score are counted and left out.
+Status WriteCocoResults(const Dataset& detections, const std::filesystem::path& json_file, Report& report);
+Result<std::string> FormatCocoResults(const Dataset& detections, Report& report);
+
+}  // namespace graspkit::formats

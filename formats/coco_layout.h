@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+// Where a COCO instances file's images are, from the file's place in its folder layout.
+// Private to formats/.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace graspkit::formats {
+
+struct CocoFileLayout {
+  std::filesystem::path image_root;  // folder file_name is relative to
+  std::string split;                 // "val2017" for instances_val2017.json, else empty
+};
+
+// For <d>/annotations/instances_<split>.json: <d>/<split> if it exists (COCO's own
+// layout), else <d>/images if it exists, else <d>. For <d>/<name>.json: <d>/images if it
+// exists, else <d>. The split is taken from an "instances_<split>" file stem wherever the
+// file is.
+CocoFileLayout CocoLayoutOf(const std::filesystem::path& json_file);
+
+}  // namespace graspkit::formats

@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: MIT
+// COCO instances JSON writer (formats/coco.h): nlohmann json per record, streamed into one
+// string, so no document-sized tree is ever built.
+#include <unordered_set>
+
+#include <fmt/format.h>
+
+#include "core/files.h"
+#include "core/geometry_ops.h"
+#include "formats/coco.h"
+#include "formats/coco_json.h"
+
+namespace graspkit::formats {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+// COCO has no polylines and no bare point sets: such objects are dropped (and counted).
+bool CocoHolds(const Object& object) {
+  const GeometryKind kind = KindOf(object.geometry);
+  return kind != GeometryKind::kPolyline && kind != GeometryKind::kPointSet;
+}
+
+// The annotation id of every object in sample order: the carried ids when all written
+// objects have unique integer ones, 1..N over the written objects otherwise.
+std::vector<int64_t> AnnotationIds(const Dataset& dataset, Report& report) {
+  std::vector<int64_t> ids;
+  ids.reserve(dataset.ObjectCount());
+  std::unordered_set<int64_t> seen;
+  bool carried = true;
+  size_t with_id = 0;
+  for (const Sample& sample : dataset.samples) {
+    for (const Object& object : sample.objects) {
+      if (!CocoHolds(object)) {
+        ids.push_back(0);
+        continue;
+      }
+      const auto it = object.attributes.find("id");
+      if (it != object.attributes.end() && it->second.is_number_integer()) {
+        const int64_t id = it->second.get<int64_t>();
+        ++with_id;
+        carried = carried && seen.insert(id).second;
+        ids.push_back(id);
+      } else {
+        carried = false;
+        ids.push_back(0);
+      }
+    }
+  }
+  if (!carried) {
+    if (with_id > 0) report.Count("COCO annotation ids renumbered (the carried ones were missing or repeated)");
+    int64_t next = 1;
+    size_t i = 0;
+    for (const Sample& sample : dataset.samples)
+      for (const Object& object : sample.objects) ids[i++] = CocoHolds(object) ? next++ : 0;
+  }
+  return ids;
+}
+
+class CocoWriter {
+ public:
+  CocoWriter(const Dataset& dataset, const CocoWriteOptions& options, Report& report)
+      : dataset_(dataset), options_(options), report_(report) {}
+
+  std::string Write() {
+    const std::vector<int64_t> image_ids = CocoImageIds(dataset_);
+    const std::vector<int64_t> annotation_ids = AnnotationIds(dataset_, report_);
+    out_ = "{";
+    bool first_key = true;
+    auto key = [&](const std::string& name) {
+      if (!first_key) out_ += ",";
+      first_key = false;
+      out_ += ojson(name).dump() + ":";
+    };
+    for (const char* name : {"info", "licenses"}) {
+      if (auto it = dataset_.attributes.find(name); it != dataset_.attributes.end()) {
+        key(name);
+        out_ += it->second.dump();
+      }
+    }
+    key("images");
+    out_ += "[";
+    for (size_t s = 0; s < dataset_.samples.size(); ++s) {
+      if (s) out_ += ",";
+      out_ += ImageJson(dataset_.samples[s], image_ids[s]).dump();
+    }
+    out_ += "]";
+    key("annotations");
+    out_ += "[";
+    size_t n = 0;
+    for (size_t s = 0; s < dataset_.samples.size(); ++s) {
+      for (const Object& object : dataset_.samples[s].objects) {
+        const int64_t id = annotation_ids[n++];
+        std::optional<ojson> annotation = AnnotationJson(object, id, image_ids[s]);
+        if (!annotation) continue;
+        if (out_.back() != '[') out_ += ",";
+        out_ += annotation->dump();
+      }
+    }
+    out_ += "]";
+    key("categories");
+    out_ += "[";
+    for (size_t c = 0; c < dataset_.categories.size(); ++c) {
+      if (c) out_ += ",";
+      out_ += CategoryJson(dataset_.categories[c]).dump();
+    }
+    out_ += "]";
+    for (const auto& [name, value] : dataset_.attributes) {
+      if (name == "info" || name == "licenses" || name == "images" || name == "annotations" || name == "categories")
+        continue;
+      key(name);
+      out_ += value.dump();
+    }
+    out_ += "}\n";
+    return std::move(out_);
+  }
+
+ private:
+  static void AddAttributes(ojson& item, const Attributes& attributes) {
+    for (const auto& [name, value] : attributes)
+      if (!item.contains(name)) item[name] = value;
+  }
+
+  ojson ImageJson(const Sample& sample, int64_t id) const {
+    ojson image;
+    image["id"] = id;
+    image["file_name"] = sample.image_path;
+    image["width"] = sample.width;
+    image["height"] = sample.height;
+    AddAttributes(image, sample.attributes);
+    return image;
+  }
+
+  ojson CategoryJson(const Category& category) const {
+    ojson item;
+    item["id"] = category.id;
+    item["name"] = category.name;
+    if (!category.supercategory.empty()) item["supercategory"] = category.supercategory;
+    AddAttributes(item, category.attributes);
+    return item;
+  }
+
+  // COCO holds boxes, polygons and masks; what else an object has is turned into a polygon
+  // (exactly, or counted as approximated) or counted as dropped. nullopt: no segmentation.
+  std::optional<ojson> Segmentation(const Object& object) const {
+    const Geometry& geometry = object.geometry;
+    if (std::holds_alternative<Box>(geometry)) return std::nullopt;
+    if (const auto* polygon = std::get_if<Polygon>(&geometry)) return coco::PolygonJson(*polygon);
+    if (const auto* mask = std::get_if<Mask>(&geometry)) {
+      const bool compressed =
+          options_.rle == CocoRle::kCompressed || (options_.rle == CocoRle::kAsCoco && !object.iscrowd);
+      return coco::RleJson(*mask, compressed);
+    }
+    if (const auto* rotated = std::get_if<RotatedBox>(&geometry)) {
+      report_.Count("rotated boxes written as 4-point COCO polygons (exact)");
+      return coco::PolygonJson(PolygonOf(*rotated));
+    }
+    if (const auto* circle = std::get_if<Circle>(&geometry)) {
+      report_.Count(fmt::format("circles approximated by {}-gon COCO polygons", options_.circle_vertices));
+      return coco::PolygonJson(PolygonOf(*circle, options_.circle_vertices));
+    }
+    if (const auto* grasp = std::get_if<Grasp>(&geometry)) {
+      report_.Count("grasps written as COCO polygons of their finger rectangles");
+      const std::array<Point, 4> corners = Corners(*grasp);
+      return coco::PolygonJson(Polygon{{std::vector<Point>(corners.begin(), corners.end())}});
+    }
+    return std::nullopt;
+  }
+
+  std::optional<ojson> AnnotationJson(const Object& object, int64_t id, int64_t image_id) {
+    if (!CocoHolds(object)) {
+      report_.Count(fmt::format("{} objects not representable in COCO: dropped", KindName(KindOf(object.geometry))));
+      return std::nullopt;
+    }
+    ojson item;
+    item["id"] = id;
+    item["image_id"] = image_id;
+    item["category_id"] = object.category_id;
+    if (std::optional<ojson> segmentation = Segmentation(object)) item["segmentation"] = std::move(*segmentation);
+    item["bbox"] = coco::BoxJson(object.bbox ? *object.bbox : BoundingBox(object.geometry));
+    if (object.area && !options_.recompute_area) {
+      item["area"] = *object.area;
+    } else {
+      if (!options_.recompute_area) report_.Count("COCO areas computed from the geometry (none carried)");
+      item["area"] = Area(object.geometry);
+    }
+    item["iscrowd"] = object.iscrowd ? 1 : 0;
+    if (object.keypoints) {
+      const PointSet& points = *object.keypoints;
+      item["keypoints"] = coco::KeypointsJson(points, nullptr);
+      if (!object.attributes.count("num_keypoints")) {
+        int labelled = 0;
+        for (size_t i = 0; i < points.points.size(); ++i)
+          labelled += i >= points.visibility.size() || points.visibility[i] > 0;
+        item["num_keypoints"] = labelled;
+      }
+    }
+    ojson flags = ojson::object();
+    if (auto it = object.attributes.find("attributes"); it != object.attributes.end() && it->second.is_object())
+      for (const auto& [name, value] : it->second.items()) flags[name] = value;
+    if (object.difficult) flags["difficult"] = true;
+    if (object.truncated) flags["truncated"] = true;
+    if (object.occluded) flags["occluded"] = true;
+    if (object.group_id) flags["group_id"] = *object.group_id;
+    if (object.track_id) flags["track_id"] = *object.track_id;
+    if (!flags.empty()) item["attributes"] = std::move(flags);
+    if (object.score) item["score"] = *object.score;
+    if (!object.grasps.empty()) report_.Count("object grasps not representable in COCO: dropped", object.grasps.size());
+    AddAttributes(item, object.attributes);
+    return item;
+  }
+
+  const Dataset& dataset_;
+  const CocoWriteOptions& options_;
+  Report& report_;
+  std::string out_;
+};
+
+}  // namespace
+
+Status CocoWriteOptions::Validate() const {
+  if (circle_vertices < 3)
+    return Fail(fmt::format("CocoWriteOptions.circle_vertices = {}: must be at least 3", circle_vertices));
+  return {};
+}
+
+std::vector<int64_t> CocoImageIds(const Dataset& dataset) {
+  std::vector<int64_t> ids;
+  ids.reserve(dataset.samples.size());
+  std::unordered_set<int64_t> seen;
+  for (const Sample& sample : dataset.samples) {
+    if (!sample.source_id || !seen.insert(*sample.source_id).second) {
+      ids.clear();
+      for (size_t i = 0; i < dataset.samples.size(); ++i) ids.push_back(static_cast<int64_t>(i) + 1);
+      return ids;
+    }
+    ids.push_back(*sample.source_id);
+  }
+  return ids;
+}
+
+Result<std::string> FormatCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  return CocoWriter(dataset, options, report).Write();
+}
+
+Status WriteCoco(const Dataset& dataset, const std::filesystem::path& json_file, const CocoWriteOptions& options,
+                 Report& report) {
+  GRASPKIT_TRY(const std::string text, FormatCoco(dataset, options, report));
+  return WriteFile(json_file, text);
+}
+
+}  // namespace graspkit::formats

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#include "formats/detections.h"
+
+namespace graspkit::formats {
+
+void DetectionTable::Reserve(size_t n) {
+  sample.reserve(n);
+  category_id.reserve(n);
+  score.reserve(n);
+  box.reserve(n);
+}
+
+void DetectionTable::Add(uint32_t sample_index, int category, double detection_score, const Box& detection_box) {
+  sample.push_back(sample_index);
+  category_id.push_back(category);
+  score.push_back(detection_score);
+  box.push_back(detection_box);
+  if (!shape.empty()) shape.emplace_back(detection_box);
+}
+
+void DetectionTable::Add(uint32_t sample_index, int category, double detection_score, const Box& detection_box,
+                         Geometry geometry) {
+  if (shape.empty()) {
+    shape.reserve(box.capacity());
+    for (const Box& b : box) shape.emplace_back(b);
+  }
+  sample.push_back(sample_index);
+  category_id.push_back(category);
+  score.push_back(detection_score);
+  box.push_back(detection_box);
+  shape.push_back(std::move(geometry));
+}
+
+Dataset DetectionTable::ToDataset(const Dataset& truth) const {
+  Dataset out;
+  out.root = truth.root;
+  out.categories = truth.categories;
+  out.samples.resize(truth.samples.size());
+  std::vector<size_t> per_sample(truth.samples.size(), 0);
+  for (uint32_t s : sample) ++per_sample[s];
+  for (size_t s = 0; s < truth.samples.size(); ++s) {
+    const Sample& from = truth.samples[s];
+    Sample& to = out.samples[s];
+    to.image_path = from.image_path;
+    to.width = from.width;
+    to.height = from.height;
+    to.channels = from.channels;
+    to.split = from.split;
+    to.source_id = from.source_id;
+    to.objects.reserve(per_sample[s]);
+  }
+  size_t next_extra = 0;
+  for (size_t i = 0; i < size(); ++i) {
+    Object object;
+    object.category_id = category_id[i];
+    object.score = score[i];
+    if (shape.empty() || std::holds_alternative<Box>(shape[i])) {
+      object.geometry = box[i];
+    } else {
+      object.geometry = shape[i];
+      object.bbox = box[i];
+      if (const auto* points = std::get_if<PointSet>(&shape[i])) object.keypoints = *points;
+    }
+    if (next_extra < extras.size() && extras[next_extra].first == i) {
+      object.attributes = extras[next_extra++].second;
+      if (auto it = object.attributes.find("area"); it != object.attributes.end() && it->second.is_number()) {
+        object.area = it->second.get<double>();
+        object.attributes.erase(it);
+      }
+    }
+    out.samples[sample[i]].objects.push_back(std::move(object));
+  }
+  return out;
+}
+
+}  // namespace graspkit::formats

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Scored detections of many images as one compact table: what the detection-file readers
+// (COCO results, DOTA Task1) give the evaluator. A Dataset holds the same detections as
+// objects, but an Object is ~300 bytes; half a million of them cost more to allocate than
+// to parse, so large result files are read into this table and turned into a Dataset only
+// when a caller needs one.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "core/dataset.h"
+#include "core/geometry.h"
+
+namespace graspkit::formats {
+
+struct DetectionTable {
+  // One entry per detection, in file order.
+  std::vector<uint32_t> sample;   // index into the ground truth's samples
+  std::vector<int> category_id;   // a ground-truth category id
+  std::vector<double> score;
+  std::vector<Box> box;           // the file's box, or the enclosing box of `shape`
+  // Empty while every detection is a plain box; otherwise one per detection: the Mask
+  // (COCO segmentation results), Polygon (DOTA quadrilaterals in their vertex order, COCO
+  // polygon results), PointSet (COCO keypoint results), or the Box itself.
+  std::vector<Geometry> shape;
+  // What few detections carry besides (COCO extra keys, "area", "keypoint_scores"):
+  // (detection index, attributes), in index order.
+  std::vector<std::pair<uint32_t, Attributes>> extras;
+
+  size_t size() const { return score.size(); }
+  void Reserve(size_t n);
+  // Appends a detection whose geometry is its box.
+  void Add(uint32_t sample_index, int category, double detection_score, const Box& detection_box);
+  // Appends a detection with a shape (filling `shape` with the boxes before it if needed).
+  void Add(uint32_t sample_index, int category, double detection_score, const Box& detection_box, Geometry geometry);
+
+  // The detections as a Dataset shaped like `truth`: its root and categories, one sample per
+  // truth sample (same image path, size, split and source id; no truth objects), holding
+  // its detections in file order. Object: score, geometry = the shape (bbox = box) or the
+  // box, keypoints = a PointSet shape, area and other extras from `extras`.
+  Dataset ToDataset(const Dataset& truth) const;
+};
+
+}  // namespace graspkit::formats

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: MIT
+#include "tests/formats/generated_datasets.h"
+
+#include <gtest/gtest.h>
+
+namespace graspkit::testing {
+
+Dataset FormatsTestDataset() {
+  Dataset dataset;
+  dataset.categories = {{3, "bottle", "container", {}}, {7, "cup", "", {}}, {12, "mug", "", {}}};
+
+  Sample a;
+  a.image_path = "a.jpg";
+  a.width = 64;
+  a.height = 48;
+  a.channels = 3;
+  a.split = "train";
+  a.source_id = 100;
+  a.attributes["license"] = 2;
+
+  Object box;
+  box.category_id = 3;
+  box.geometry = Box{10.0 / 3, 4.25, 20.125, 31.0 / 7};
+  box.difficult = true;
+  box.truncated = true;
+  a.objects.push_back(box);
+
+  Object polygon;
+  polygon.category_id = 7;
+  polygon.geometry = Polygon{{{{1.5, 2.25}, {30.0 / 7, 2.5}, {12.75, 20.0 / 3}, {2.0, 9.125}},
+                              {{40.5, 40.25}, {44.0, 41.0}, {42.0, 44.5}}}};
+  polygon.bbox = Box{1.5, 2.25, 44.0, 44.5};
+  polygon.area = 91.625;
+  polygon.occluded = true;
+  polygon.group_id = 4;
+  polygon.attributes["pose"] = "Left";
+  a.objects.push_back(polygon);
+
+  Object crowd;
+  crowd.category_id = 12;
+  crowd.geometry = Mask{48, 64, {100, 20, 30, 40, 2882}};
+  crowd.iscrowd = true;
+  crowd.area = 60;
+  a.objects.push_back(crowd);
+
+  Object mask;
+  mask.category_id = 12;
+  mask.geometry = Mask{48, 64, {0, 7, 1000, 5, 2060}};
+  mask.keypoints = PointSet{{{3.5, 4.5}, {10.25, 11.75}, {0, 0}}, {2, 1, 0}};
+  a.objects.push_back(mask);
+
+  Object rotated;
+  rotated.category_id = 3;
+  rotated.geometry = RotatedBox{30.5, 20.25, 17.0 / 3, 4.5, 0.3};
+  rotated.truncated = true;
+  a.objects.push_back(rotated);
+
+  Object circle;
+  circle.category_id = 7;
+  circle.geometry = Circle{{20.5, 30.25}, 5.0 / 3};
+  a.objects.push_back(circle);
+  dataset.samples.push_back(a);
+
+  Sample b;
+  b.image_path = "sub/b.png";
+  b.width = 32;
+  b.height = 24;
+  b.split = "val";
+  b.source_id = 101;
+
+  Object polyline;
+  polyline.category_id = 3;
+  polyline.geometry = Polyline{{{1.25, 2.5}, {10.5, 12.75}, {20.0 / 3, 3.0}}};
+  b.objects.push_back(polyline);
+
+  Object points;
+  points.category_id = 7;
+  points.geometry = PointSet{{{5.5, 6.5}, {7.25, 8.125}}, {}};
+  b.objects.push_back(points);
+
+  Object grasp;
+  grasp.category_id = 12;
+  grasp.geometry = Grasp{16.5, 12.25, 9.5, 2.75, -0.7};
+  b.objects.push_back(grasp);
+
+  Object detection;
+  detection.category_id = 7;
+  detection.geometry = Box{2.5, 3.5, 12.0 + 1.0 / 3, 20.75};
+  detection.score = 0.8125;
+  detection.track_id = 9;
+  detection.grasps = {Grasp{7.0, 12.0, 6.5, 2.0, 0.25}, Grasp{8.0, 13.0, 5.5, 2.5, -1.25}};
+  b.objects.push_back(detection);
+  dataset.samples.push_back(b);
+
+  Sample c;
+  c.image_path = "c.jpg";
+  c.width = 16;
+  c.height = 16;
+  c.source_id = 7;
+  dataset.samples.push_back(c);
+  return dataset;
+}
+
+void ExpectSameDataset(const Dataset& actual, const Dataset& expected) {
+  EXPECT_EQ(actual.root, expected.root);
+  EXPECT_EQ(actual.categories, expected.categories);
+  EXPECT_EQ(actual.attributes, expected.attributes);
+  ASSERT_EQ(actual.samples.size(), expected.samples.size());
+  for (size_t s = 0; s < actual.samples.size(); ++s) {
+    const Sample& a = actual.samples[s];
+    const Sample& e = expected.samples[s];
+    ASSERT_EQ(a.objects.size(), e.objects.size()) << "sample " << s;
+    for (size_t o = 0; o < a.objects.size(); ++o)
+      EXPECT_EQ(a.objects[o], e.objects[o]) << "sample " << s << " object " << o;
+    EXPECT_EQ(a.image_path, e.image_path) << "sample " << s;
+    EXPECT_EQ(a.width, e.width) << "sample " << s;
+    EXPECT_EQ(a.height, e.height) << "sample " << s;
+    EXPECT_EQ(a.channels, e.channels) << "sample " << s;
+    EXPECT_EQ(a.split, e.split) << "sample " << s;
+    EXPECT_EQ(a.source_id, e.source_id) << "sample " << s;
+    EXPECT_EQ(a.embedded_image, e.embedded_image) << "sample " << s;
+    EXPECT_EQ(a.attributes, e.attributes) << "sample " << s;
+  }
+}
+
+}  // namespace graspkit::testing
