@@ -35,6 +35,7 @@
 #include "core/report.h"
 #include "formats/detections.h"
 #include "formats/format.h"
+#include "formats/registry.h"
 
 namespace graspkit::formats {
 
@@ -58,11 +59,9 @@ enum class CocoRle {
 
 struct CocoWriteOptions {
   CocoRle rle = CocoRle::kAsCoco;
-  // Write `area` computed from the geometry instead of the carried Object::area.
+  // Write `area` computed from the geometry instead of the carried Object::area (an
+  // object without one always gets the computed area, counted).
   bool recompute_area = false;
-  // Vertices of the polygon a circle is written as (COCO has no circles); >= 3.
-  int circle_vertices = 32;
-  Status Validate() const;
 };
 
 // The COCO image id of every sample, in sample order: Sample::source_id when every sample
@@ -70,11 +69,16 @@ struct CocoWriteOptions {
 std::vector<int64_t> CocoImageIds(const Dataset& dataset);
 
 // Writes `dataset` as one COCO instances JSON file at `json_file` (the caller stages it
-// atomically). Geometry COCO cannot hold is derived or dropped and counted in `report`.
+// atomically). What COCO cannot hold is derived or dropped by PrepareForWrite
+// (formats/derive.h) with CocoCapabilities(), and counted in `report`: rotated boxes,
+// grasps and circles become polygons, polylines and point sets are dropped; the flags
+// difficult/truncated/occluded and group/track ids go in the annotation's "attributes".
 Status WriteCoco(const Dataset& dataset, const std::filesystem::path& json_file, const CocoWriteOptions& options,
                  Report& report);
 // The same into a string.
 Result<std::string> FormatCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report);
+// The same for a dataset PrepareForWrite already brought down to CocoCapabilities().
+std::string FormatPreparedCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report);
 
 // Reads a COCO results (detections) file: a JSON list of {image_id, category_id, score,
 // bbox and/or segmentation (RLE) and/or keypoints}, matched against `truth`:
@@ -106,5 +110,18 @@ Result<DetectionTable> ParseCocoDetections(std::string_view json_text, const std
 // keypoints when present. Objects without a score are counted and left out.
 Status WriteCocoResults(const Dataset& detections, const std::filesystem::path& json_file, Report& report);
 Result<std::string> FormatCocoResults(const Dataset& detections, Report& report);
+
+// Registry entry (formats/registry.h). Layout read and written:
+//   <root>/annotations/instances_<split>.json  one file per split ("default" when none)
+//   <root>/images/<split>/<file_name>          (Datumaro/CVAT's layout)
+// COCO's own <root>/<split>/ image folders and a single JSON file with its images beside
+// it (or in images/ beside it) are read too. Writing to a path ending in .json writes that
+// one file and places no images. A file_name that is not a plain relative path is
+// replaced by the image's file name.
+int DetectCoco(const std::filesystem::path& path);
+Result<Dataset> ReadCocoLayout(const std::filesystem::path& path, const ReadOptions& options, Report& report);
+Result<std::vector<ImagePlacement>> WriteCocoLayout(const Dataset& dataset, const WriteTarget& target,
+                                                    const WriteOptions& options, Report& report);
+Capabilities CocoCapabilities();
 
 }  // namespace graspkit::formats

@@ -8,15 +8,18 @@
 
 namespace graspkit::formats {
 
+// The split name of files without one (Datumaro's and CVAT's "default" subset).
+inline constexpr const char* kCocoDefaultSplit = "default";
+
 struct CocoFileLayout {
   std::filesystem::path image_root;  // folder file_name is relative to
-  std::string split;                 // "val2017" for instances_val2017.json, else empty
+  std::string split;                 // "val2017" for instances_val2017.json; empty for "default" or none
 };
 
-// For <d>/annotations/instances_<split>.json: <d>/<split> if it exists (COCO's own
-// layout), else <d>/images if it exists, else <d>. For <d>/<name>.json: <d>/images if it
-// exists, else <d>. The split is taken from an "instances_<split>" file stem wherever the
-// file is.
+// For <d>/annotations/instances_<split>.json: the first folder that exists of
+// <d>/images/<split> (Datumaro), <d>/<split> (COCO), <d>/images; else <d>. For
+// <d>/<name>.json: <d>/images if it exists, else <d>. The split is taken from an
+// "instances_<split>" file stem wherever the file is.
 CocoFileLayout CocoLayoutOf(const std::filesystem::path& json_file);
 
 }  // namespace graspkit::formats

@@ -10,6 +10,7 @@
 #include "formats/coco_json.h"
 #include "formats/coco_layout.h"
 #include "formats/json_input.h"
+#include "formats/read_support.h"
 
 namespace graspkit::formats {
 
@@ -21,10 +22,9 @@ using json::element;
 using json::Path;
 
 // Skips a bad record under --lenient, counting it; otherwise the error ends the read.
-Status Skip(Error error, const std::string& what, const ReadOptions& options, Report& report) {
+Status Skip(Error error, const ReadOptions& options, Report& report) {
   if (!options.lenient) return Fail(std::move(error));
-  report.Count(what + " skipped (malformed)");
-  report.Warn(error.ToString());
+  NoteSkipped(error, report);
   return {};
 }
 
@@ -38,7 +38,7 @@ class CocoReader {
     json::object top;
     if (doc_.root().get_object().get(top)) {
       if (doc_.root().is_array())
-        return doc_.Fail(root, "expected a COCO instances object, found an array (a results file is read against "
+        return doc_.Fail(root, "expected a COCO instances object, got an array (a results file is read against "
                                "its ground truth)");
       return doc_.WrongType(doc_.root(), root, "a COCO instances object");
     }
@@ -69,7 +69,7 @@ class CocoReader {
     for (element item : items) {
       const Path item_path = path.Index(i++);
       if (auto status = (this->*read)(item, item_path); !status)
-        GRASPKIT_RETURN_IF_ERROR(Skip(std::move(status).error(), what, options_, report_));
+        GRASPKIT_RETURN_IF_ERROR(Skip(std::move(status).error(), options_, report_));
     }
     return {};
   }

@@ -11,6 +11,7 @@
 #include "formats/coco.h"
 #include "formats/coco_json.h"
 #include "formats/json_input.h"
+#include "formats/read_support.h"
 
 namespace graspkit::formats {
 
@@ -43,8 +44,7 @@ class ResultsReader {
   Status Visit(const element& value, const Path& path) {
     if (auto status = ReadDetection(value, path); !status) {
       if (!options_.lenient) return status;
-      report_.Count("detections skipped (malformed)");
-      report_.Warn(status.error().ToString());
+      NoteSkipped(status.error(), report_);
     }
     return {};
   }

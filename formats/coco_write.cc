@@ -9,6 +9,7 @@
 #include "core/geometry_ops.h"
 #include "formats/coco.h"
 #include "formats/coco_json.h"
+#include "formats/derive.h"
 
 namespace graspkit::formats {
 
@@ -16,14 +17,8 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-// COCO has no polylines and no bare point sets: such objects are dropped (and counted).
-bool CocoHolds(const Object& object) {
-  const GeometryKind kind = KindOf(object.geometry);
-  return kind != GeometryKind::kPolyline && kind != GeometryKind::kPointSet;
-}
-
-// The annotation id of every object in sample order: the carried ids when all written
-// objects have unique integer ones, 1..N over the written objects otherwise.
+// The annotation id of every object in sample order: the carried ids when all are unique
+// integers, 1..N otherwise.
 std::vector<int64_t> AnnotationIds(const Dataset& dataset, Report& report) {
   std::vector<int64_t> ids;
   ids.reserve(dataset.ObjectCount());
@@ -32,10 +27,6 @@ std::vector<int64_t> AnnotationIds(const Dataset& dataset, Report& report) {
   size_t with_id = 0;
   for (const Sample& sample : dataset.samples) {
     for (const Object& object : sample.objects) {
-      if (!CocoHolds(object)) {
-        ids.push_back(0);
-        continue;
-      }
       const auto it = object.attributes.find("id");
       if (it != object.attributes.end() && it->second.is_number_integer()) {
         const int64_t id = it->second.get<int64_t>();
@@ -50,10 +41,7 @@ std::vector<int64_t> AnnotationIds(const Dataset& dataset, Report& report) {
   }
   if (!carried) {
     if (with_id > 0) report.Count("COCO annotation ids renumbered (the carried ones were missing or repeated)");
-    int64_t next = 1;
-    size_t i = 0;
-    for (const Sample& sample : dataset.samples)
-      for (const Object& object : sample.objects) ids[i++] = CocoHolds(object) ? next++ : 0;
+    for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int64_t>(i) + 1;
   }
   return ids;
 }
@@ -92,10 +80,8 @@ class CocoWriter {
     for (size_t s = 0; s < dataset_.samples.size(); ++s) {
       for (const Object& object : dataset_.samples[s].objects) {
         const int64_t id = annotation_ids[n++];
-        std::optional<ojson> annotation = AnnotationJson(object, id, image_ids[s]);
-        if (!annotation) continue;
         if (out_.back() != '[') out_ += ",";
-        out_ += annotation->dump();
+        out_ += AnnotationJson(object, id, image_ids[s]).dump();
       }
     }
     out_ += "]";
@@ -141,38 +127,20 @@ class CocoWriter {
     return item;
   }
 
-  // COCO holds boxes, polygons and masks; what else an object has is turned into a polygon
-  // (exactly, or counted as approximated) or counted as dropped. nullopt: no segmentation.
+  // A dataset brought down by PrepareForWrite holds boxes (no segmentation), polygons and
+  // masks only.
   std::optional<ojson> Segmentation(const Object& object) const {
-    const Geometry& geometry = object.geometry;
-    if (std::holds_alternative<Box>(geometry)) return std::nullopt;
-    if (const auto* polygon = std::get_if<Polygon>(&geometry)) return coco::PolygonJson(*polygon);
-    if (const auto* mask = std::get_if<Mask>(&geometry)) {
+    if (const auto* polygon = std::get_if<Polygon>(&object.geometry)) return coco::PolygonJson(*polygon);
+    if (const auto* mask = std::get_if<Mask>(&object.geometry)) {
       const bool compressed =
           options_.rle == CocoRle::kCompressed || (options_.rle == CocoRle::kAsCoco && !object.iscrowd);
       return coco::RleJson(*mask, compressed);
     }
-    if (const auto* rotated = std::get_if<RotatedBox>(&geometry)) {
-      report_.Count("rotated boxes written as 4-point COCO polygons (exact)");
-      return coco::PolygonJson(PolygonOf(*rotated));
-    }
-    if (const auto* circle = std::get_if<Circle>(&geometry)) {
-      report_.Count(fmt::format("circles approximated by {}-gon COCO polygons", options_.circle_vertices));
-      return coco::PolygonJson(PolygonOf(*circle, options_.circle_vertices));
-    }
-    if (const auto* grasp = std::get_if<Grasp>(&geometry)) {
-      report_.Count("grasps written as COCO polygons of their finger rectangles");
-      const std::array<Point, 4> corners = Corners(*grasp);
-      return coco::PolygonJson(Polygon{{std::vector<Point>(corners.begin(), corners.end())}});
-    }
+    GRASPKIT_CHECK(std::holds_alternative<Box>(object.geometry), "COCO writer given an unprepared dataset");
     return std::nullopt;
   }
 
-  std::optional<ojson> AnnotationJson(const Object& object, int64_t id, int64_t image_id) {
-    if (!CocoHolds(object)) {
-      report_.Count(fmt::format("{} objects not representable in COCO: dropped", KindName(KindOf(object.geometry))));
-      return std::nullopt;
-    }
+  ojson AnnotationJson(const Object& object, int64_t id, int64_t image_id) {
     ojson item;
     item["id"] = id;
     item["image_id"] = image_id;
@@ -206,7 +174,6 @@ class CocoWriter {
     if (object.track_id) flags["track_id"] = *object.track_id;
     if (!flags.empty()) item["attributes"] = std::move(flags);
     if (object.score) item["score"] = *object.score;
-    if (!object.grasps.empty()) report_.Count("object grasps not representable in COCO: dropped", object.grasps.size());
     AddAttributes(item, object.attributes);
     return item;
   }
@@ -218,12 +185,6 @@ class CocoWriter {
 };
 
 }  // namespace
-
-Status CocoWriteOptions::Validate() const {
-  if (circle_vertices < 3)
-    return Fail(fmt::format("CocoWriteOptions.circle_vertices = {}: must be at least 3", circle_vertices));
-  return {};
-}
 
 std::vector<int64_t> CocoImageIds(const Dataset& dataset) {
   std::vector<int64_t> ids;
@@ -240,9 +201,13 @@ std::vector<int64_t> CocoImageIds(const Dataset& dataset) {
   return ids;
 }
 
-Result<std::string> FormatCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {
-  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+std::string FormatPreparedCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {
   return CocoWriter(dataset, options, report).Write();
+}
+
+Result<std::string> FormatCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {
+  const Dataset prepared = PrepareForWrite(dataset, CocoCapabilities(), Format::kCoco, report);
+  return FormatPreparedCoco(prepared, options, report);
 }
 
 Status WriteCoco(const Dataset& dataset, const std::filesystem::path& json_file, const CocoWriteOptions& options,

@@ -105,7 +105,7 @@ tl::unexpected<Error> ValueReader::Fail(const Path& path, std::string message) c
 }
 
 tl::unexpected<Error> ValueReader::WrongType(const element& value, const Path& path, const char* expected) const {
-  return Fail(path, std::string("expected ") + expected + ", found " + TypeName(value));
+  return Fail(path, std::string("expected ") + expected + ", got " + TypeName(value));
 }
 
 Result<object> ValueReader::Object(const element& value, const Path& path) const {
@@ -129,7 +129,7 @@ Result<double> ValueReader::Number(const element& value, const Path& path) const
 Result<int64_t> ValueReader::Integer(const element& value, const Path& path) const {
   int64_t out;
   if (!value.get_int64().get(out)) return out;
-  if (value.is_number()) return Fail(path, "expected an integer, found " + simdjson::to_string(value));
+  if (value.is_number()) return Fail(path, "expected an integer, got " + simdjson::to_string(value));
   return WrongType(value, path, "an integer");
 }
 
@@ -144,7 +144,7 @@ Result<bool> ValueReader::Flag(const element& value, const Path& path) const {
   if (!value.get_bool().get(b)) return b;
   int64_t i;
   if (!value.get_int64().get(i) && (i == 0 || i == 1)) return i == 1;
-  if (value.is_number()) return Fail(path, "expected 0 or 1, found " + simdjson::to_string(value));
+  if (value.is_number()) return Fail(path, "expected 0 or 1, got " + simdjson::to_string(value));
   return WrongType(value, path, "0 or 1");
 }
 

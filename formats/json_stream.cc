@@ -43,7 +43,7 @@ Status WholeDocument(std::string_view text, const std::string& file, const char*
   const Path root = Path::Root();
   array items;
   if (doc.root().get_array().get(items))
-    return doc.Fail(root, std::string("expected ") + expected + ", found " + TypeName(doc.root()));
+    return doc.Fail(root, std::string("expected ") + expected + ", got " + TypeName(doc.root()));
   if (!visit_all) return doc.Fail(root, "internal error: the windowed parse disagrees with the whole parse");
   size_t i = 0;
   for (element item : items) GRASPKIT_RETURN_IF_ERROR(visit(item, root.Index(i++)));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "formats/registry.h"
 
+#include "formats/coco.h"
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
@@ -12,6 +13,7 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities},
       {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities},
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
+      {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
   };
   return kFormats;
 }

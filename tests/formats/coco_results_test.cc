@@ -88,7 +88,7 @@ TEST(CocoResults, WriteThenReadIsEqual) {
 
 TEST(CocoResultsErrors, NotAList) {
   EXPECT_EQ(ParseError(R"({"annotations": []})"),
-            "dt.json:$: expected a list of detections (a COCO results file is a JSON list), found an object");
+            "dt.json:$: expected a list of detections (a COCO results file is a JSON list), got an object");
 }
 
 TEST(CocoResultsErrors, UnknownIdsMissingScoreAndWrongTypes) {
@@ -100,7 +100,7 @@ TEST(CocoResultsErrors, UnknownIdsMissingScoreAndWrongTypes) {
   EXPECT_EQ(ParseError(R"([{"image_id": 7, "category_id": 1, "bbox": [0, 0, 1, 1]}])"),
             "dt.json:$[0]: missing \"score\"");
   EXPECT_EQ(ParseError(R"([{"image_id": 7, "category_id": 1, "bbox": [0, 0, 1, 1], "score": "high"}])"),
-            "dt.json:$[0].score: expected a number, found a string");
+            "dt.json:$[0].score: expected a number, got a string");
   EXPECT_EQ(ParseError(R"([{"image_id": 7, "category_id": 1, "bbox": [0, 0, -1, 1], "score": 1}])"),
             "dt.json:$[0].bbox: box has zero or negative size (width -1, height 1)");
   EXPECT_EQ(ParseError(R"([{"image_id": 7, "category_id": 1, "score": 1}])"),
@@ -116,7 +116,7 @@ TEST(CocoResults, LenientSkipsBadDetections) {
                              report, options);
   ASSERT_TRUE(dt);
   EXPECT_EQ(dt->ObjectCount(), 1u);
-  EXPECT_EQ(report.CountOf("detections skipped (malformed)"), 1);
+  EXPECT_EQ(report.CountOf("bad records skipped (--lenient)"), 1);
 }
 
 TEST(CocoResults, TruthWithoutSourceIdsIsNumberedFromOne) {

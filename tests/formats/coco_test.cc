@@ -156,7 +156,7 @@ Dataset AsCocoHoldsIt(const Dataset& dataset) {
         object.geometry = Polygon{{std::vector<Point>(corners.begin(), corners.end())}};
       }
       if (!std::holds_alternative<Box>(original) && !object.bbox) object.bbox = BoundingBox(original);
-      if (!object.area) object.area = Area(original);
+      if (!object.area) object.area = Area(object.geometry);  // of what is written
       object.grasps.clear();
       object.attributes["id"] = next_id++;
       if (object.keypoints) {
@@ -180,12 +180,12 @@ TEST(CocoWrite, RoundTripOfEveryGeometryKindAndFlag) {
   const Dataset back = MustParse(*text, read_report);
   // What COCO holds comes back exactly (shortest round-trip decimals); the rest is counted.
   testing::ExpectSameDataset(back, AsCocoHoldsIt(dataset));
-  EXPECT_EQ(report.CountOf("rotated boxes written as 4-point COCO polygons (exact)"), 1);
-  EXPECT_EQ(report.CountOf("circles approximated by 32-gon COCO polygons"), 1);
-  EXPECT_EQ(report.CountOf("grasps written as COCO polygons of their finger rectangles"), 1);
-  EXPECT_EQ(report.CountOf("polyline objects not representable in COCO: dropped"), 1);
-  EXPECT_EQ(report.CountOf("points objects not representable in COCO: dropped"), 1);
-  EXPECT_EQ(report.CountOf("object grasps not representable in COCO: dropped"), 2);
+  EXPECT_EQ(report.CountOf("rotated boxes written as polygons (exact)"), 1);
+  EXPECT_EQ(report.CountOf("circles approximated by 32-gon polygons"), 1);
+  EXPECT_EQ(report.CountOf("grasps written as polygons (their rectangle)"), 1);
+  EXPECT_EQ(report.CountOf("polylines not representable in COCO: dropped"), 1);
+  EXPECT_EQ(report.CountOf("point sets not representable in COCO: dropped"), 1);
+  EXPECT_EQ(report.CountOf("grasps on objects dropped (not representable in COCO)"), 2);
 }
 
 TEST(CocoWrite, ImageAndAnnotationIdsRenumberedWhenNotUnique) {
@@ -194,13 +194,6 @@ TEST(CocoWrite, ImageAndAnnotationIdsRenumberedWhenNotUnique) {
   EXPECT_EQ(CocoImageIds(dataset), (std::vector<int64_t>{1, 2, 3}));
   dataset.samples[1].source_id = 1000;
   EXPECT_EQ(CocoImageIds(dataset)[1], 1000);
-}
-
-TEST(CocoWrite, OptionsValidateThemselves) {
-  CocoWriteOptions options;
-  options.circle_vertices = 2;
-  ASSERT_FALSE(options.Validate());
-  EXPECT_EQ(options.Validate().error().ToString(), "CocoWriteOptions.circle_vertices = 2: must be at least 3");
 }
 
 // One test per kind of bad input, each with its exact message.
@@ -212,22 +205,22 @@ TEST(CocoReadErrors, SyntaxErrorNamesLineAndColumn) {
 
 TEST(CocoReadErrors, WrongTypesNameTheJsonPath) {
   EXPECT_EQ(ParseError(R"({"images": [{"id": "1", "file_name": "a.jpg"}], "categories": []})"),
-            "in.json:$.images[0].id: expected an integer, found a string");
+            "in.json:$.images[0].id: expected an integer, got a string");
   EXPECT_EQ(ParseError(R"({"images": [{"id": 1.5, "file_name": "a.jpg"}], "categories": []})"),
-            "in.json:$.images[0].id: expected an integer, found 1.5");
-  EXPECT_EQ(ParseError(R"({"images": {}, "categories": []})"), "in.json:$.images: expected an array, found an object");
+            "in.json:$.images[0].id: expected an integer, got 1.5");
+  EXPECT_EQ(ParseError(R"({"images": {}, "categories": []})"), "in.json:$.images: expected an array, got an object");
   EXPECT_EQ(ParseError(R"([])"),
-            "in.json:$: expected a COCO instances object, found an array (a results file is read against its "
+            "in.json:$: expected a COCO instances object, got an array (a results file is read against its "
             "ground truth)");
   EXPECT_EQ(ParseError(R"({"images": [{"id": 1, "file_name": "a.jpg"}], "categories": [{"id": 1, "name": "a"}],
       "annotations": [{"image_id": 1, "category_id": 1, "bbox": [0, 0, "2", 3]}]})"),
-            "in.json:$.annotations[0].bbox[2]: expected a number, found a string");
+            "in.json:$.annotations[0].bbox[2]: expected a number, got a string");
   EXPECT_EQ(ParseError(R"({"images": [{"id": 1, "file_name": "a.jpg"}], "categories": [{"id": 1, "name": "a"}],
       "annotations": [{"image_id": 1, "category_id": 1, "bbox": [0, 0, 2, 3], "iscrowd": 2}]})"),
-            "in.json:$.annotations[0].iscrowd: expected 0 or 1, found 2");
+            "in.json:$.annotations[0].iscrowd: expected 0 or 1, got 2");
   EXPECT_EQ(ParseError(R"({"images": [{"id": 1, "file_name": "a.jpg"}], "categories": [{"id": 1, "name": "a"}],
       "annotations": [{"image_id": 1, "category_id": 1, "segmentation": [1, 2, 3, 4, 5, 6]}]})"),
-            "in.json:$.annotations[0].segmentation[0]: expected an array, found a number");
+            "in.json:$.annotations[0].segmentation[0]: expected an array, got a number");
 }
 
 TEST(CocoReadErrors, MissingKeys) {
@@ -284,9 +277,9 @@ TEST(CocoReadErrors, LenientSkipsAndCountsBadAnnotations) {
   Report report;
   const Dataset dataset = MustParse(text, report, options);
   EXPECT_EQ(dataset.ObjectCount(), 1u);
-  EXPECT_EQ(report.CountOf("annotations skipped (malformed)"), 1);
+  EXPECT_EQ(report.CountOf("bad records skipped (--lenient)"), 1);
   ASSERT_EQ(report.warnings().size(), 1u);
-  EXPECT_EQ(report.warnings()[0], "in.json:$.annotations[0].image_id: image id 9 is not in $.images");
+  EXPECT_EQ(report.warnings()[0], "skipped: in.json:$.annotations[0].image_id: image id 9 is not in $.images");
 }
 
 TEST(CocoRead, FileNotFound) {

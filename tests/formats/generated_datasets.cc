@@ -2,6 +2,7 @@
 #include "tests/formats/generated_datasets.h"
 
 #include <gtest/gtest.h>
+#include <iomanip>
 
 namespace graspkit::testing {
 
@@ -124,3 +125,49 @@ void ExpectSameDataset(const Dataset& actual, const Dataset& expected) {
 }
 
 }  // namespace graspkit::testing
+
+namespace graspkit {
+
+namespace {
+void PrintPoints(const std::vector<Point>& points, std::ostream* os) {
+  *os << "[";
+  for (const Point& p : points) *os << "(" << p.x << "," << p.y << ")";
+  *os << "]";
+}
+}  // namespace
+
+void PrintTo(const Geometry& geometry, std::ostream* os) {
+  *os << std::setprecision(17) << KindName(KindOf(geometry)) << " ";
+  if (const auto* b = std::get_if<Box>(&geometry)) *os << b->x0 << "," << b->y0 << "," << b->x1 << "," << b->y1;
+  if (const auto* r = std::get_if<RotatedBox>(&geometry))
+    *os << r->cx << "," << r->cy << "," << r->w << "," << r->h << "," << r->angle_rad;
+  if (const auto* p = std::get_if<Polygon>(&geometry))
+    for (const auto& ring : p->rings) PrintPoints(ring, os);
+  if (const auto* m = std::get_if<Mask>(&geometry)) {
+    *os << m->height << "x" << m->width << " counts";
+    for (uint32_t c : m->counts) *os << " " << c;
+  }
+  if (const auto* l = std::get_if<Polyline>(&geometry)) PrintPoints(l->points, os);
+  if (const auto* ps = std::get_if<PointSet>(&geometry)) PrintPoints(ps->points, os);
+  if (const auto* c = std::get_if<Circle>(&geometry)) *os << c->centre.x << "," << c->centre.y << " r " << c->radius;
+  if (const auto* g = std::get_if<Grasp>(&geometry))
+    *os << g->cx << "," << g->cy << " opening " << g->opening << " jaw " << g->jaw << " angle " << g->angle_rad;
+}
+
+void PrintTo(const Object& o, std::ostream* os) {
+  *os << "{category " << o.category_id << ", ";
+  PrintTo(o.geometry, os);
+  if (o.bbox) *os << ", bbox " << o.bbox->x0 << "," << o.bbox->y0 << "," << o.bbox->x1 << "," << o.bbox->y1;
+  if (o.area) *os << ", area " << *o.area;
+  if (o.keypoints) {
+    *os << ", keypoints ";
+    PrintPoints(o.keypoints->points, os);
+  }
+  *os << ", grasps " << o.grasps.size() << ", flags " << o.difficult << o.truncated << o.occluded << o.iscrowd;
+  if (o.group_id) *os << ", group " << *o.group_id;
+  if (o.track_id) *os << ", track " << *o.track_id;
+  if (o.score) *os << ", score " << *o.score;
+  *os << ", attributes " << nlohmann::json(o.attributes).dump() << "}";
+}
+
+}  // namespace graspkit

@@ -2,6 +2,8 @@
 // Generated datasets for the formats' round-trip tests: every geometry kind and flag.
 #pragma once
 
+#include <ostream>
+
 #include "core/dataset.h"
 
 namespace graspkit::testing {
@@ -18,3 +20,9 @@ Dataset FormatsTestDataset();
 void ExpectSameDataset(const Dataset& actual, const Dataset& expected);
 
 }  // namespace graspkit::testing
+
+namespace graspkit {
+// gtest printers (found by ADL), so that a failed comparison shows the values.
+void PrintTo(const Geometry& geometry, std::ostream* os);
+void PrintTo(const Object& object, std::ostream* os);
+}  // namespace graspkit

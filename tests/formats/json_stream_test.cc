@@ -39,7 +39,7 @@ TEST(JsonArrayWindows, EmptyArraysAndErrors) {
   EXPECT_EQ(Visit("[{\"a\": 1}, {\"b\": nan}]", 1),
             "x.json:line 1, column 19: invalid JSON: syntax error while parsing value - invalid literal; last read: "
             "'\"b\": na'");
-  EXPECT_EQ(Visit("{\"a\": 1}", 1), "x.json:$: expected a list, found an object");
+  EXPECT_EQ(Visit("{\"a\": 1}", 1), "x.json:$: expected a list, got an object");
   EXPECT_EQ(Visit("", 1), "x.json:line 1, column 1: invalid JSON: syntax error while parsing value - unexpected "
                           "end of input; expected '[', '{', or a literal");
 }
