@@ -1,9 +1,13 @@
 graspkit_add_test(formats
   SRCS
-    fixtures.cc
     bad_input_test.cc
+    coco_results_test.cc
+    coco_test.cc
     derive_test.cc
+    fixtures.cc
+    generated_datasets.cc
     io_test.cc
+    json_stream_test.cc
     labelme_test.cc
     rolabelimg_test.cc
     roundtrip_test.cc
@@ -22,6 +26,8 @@ graspkit_add_test(formats_cli
 
 graspkit_add_test(formats_interop
   SRCS
+    coco_interop_test.cc
+    generated_datasets.cc
     interop_test.cc
   LINK_LIBS graspkit_formats
   LABELS interop
