@@ -173,6 +173,7 @@ Capabilities CocoCapabilities() {
   caps.difficult = caps.truncated = caps.occluded = caps.iscrowd = true;
   caps.group_id = caps.track_id = caps.score = caps.keypoints = true;
   caps.object_attributes = caps.sample_attributes = caps.dataset_attributes = caps.category_attributes = true;
+  caps.unused_categories = true;
   caps.splits = true;
   return caps;
 }
