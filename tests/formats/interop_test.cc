@@ -2,6 +2,7 @@
 // Real files from other tools (../shared/data): graspkit must agree with what those tools
 // wrote, apart from the documented convention differences stated in each test.
 #include <array>
+#include <map>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -67,15 +68,16 @@ TEST(LabelMeInterop, BoxesToVocAgreeWithLabelme2voc) {
   }
 }
 
-// labelme's examples/instance_segmentation: labelme2coco.py wrote annotations.json.
-// Compared object by object: class, and the segmentation polygons exactly (one ring per
-// shape of a (label, group_id) group, in file order). Documented differences: category
-// ids (labelme numbers _background_ 0, graspkit 1..N in labels.txt order without
-// __ignore__), and bbox/area, which labelme takes from a PIL rasterisation of the
-// polygons while graspkit rasterises as pycocotools' frPoly does: they agree to 1 px on
-// every bbox edge, and PIL's area is larger (it fills the outline too) by less than half
-// the polygon's perimeter.
-TEST(LabelMeInterop, InstancesAgreeWithLabelme2coco) {
+// labelme's examples/instance_segmentation: labelme2coco.py wrote annotations.json; graspkit
+// converts the same files to COCO (with labelme's labels.txt as --classes). Compared object
+// by object: class name and the segmentation polygons exactly (one polygon per shape of a
+// (label, group_id) group, in file order). Documented differences: category ids (labelme
+// numbers _background_ 0, graspkit 1..N in labels.txt order without __ignore__), image ids
+// and order, and bbox/area: labelme takes them from a PIL rasterisation of the polygons
+// (whole pixels, outline included), graspkit from the polygons themselves (exact extent,
+// shoelace area). So each bbox edge agrees to within 1 px and labelme's area is larger, by
+// less than the polygon's perimeter.
+TEST(LabelMeInterop, InstancesToCocoAgreeWithLabelme2coco) {
   GRASPKIT_REQUIRE_SHARED_DATA(data);
   const fs::path root = data / "labelme/instance_segmentation";
   ReadOptions options;
@@ -84,47 +86,59 @@ TEST(LabelMeInterop, InstancesAgreeWithLabelme2coco) {
   const Result<Dataset> labelme = Read(root / "data_annotated", options, report);
   ASSERT_TRUE(labelme) << labelme.error().ToString();
   EXPECT_EQ(report.CountOf("objects labelled __ignore__ left out"), 2);
-  const nlohmann::json coco = nlohmann::json::parse(ReadText(root / "data_dataset_coco/annotations.json"));
-  std::map<int, std::string> class_of;
-  for (const auto& c : coco["categories"]) class_of[c["id"]] = c["name"];
+  TempDir tmp;
+  WriteOptions write;
+  write.format = Format::kCoco;
+  write.images = ImageMode::kNone;
+  ASSERT_TRUE(Write(*labelme, tmp / "coco", write, report));
+  const nlohmann::json ours = nlohmann::json::parse(ReadText(tmp / "coco/annotations/instances_default.json"));
+  const nlohmann::json theirs = nlohmann::json::parse(ReadText(root / "data_dataset_coco/annotations.json"));
+
+  // Annotations per image stem, in file order, with class names for ids.
+  auto by_image = [](const nlohmann::json& coco) {
+    std::map<int64_t, std::string> stem, name;
+    for (const auto& i : coco["images"]) stem[i["id"]] = fs::path(i["file_name"].get<std::string>()).stem().string();
+    for (const auto& c : coco["categories"]) name[c["id"]] = c["name"];
+    std::map<std::string, std::vector<nlohmann::json>> out;
+    for (nlohmann::json a : coco["annotations"]) {
+      a["class"] = name[a["category_id"]];
+      out[stem[a["image_id"]]].push_back(a);
+    }
+    return out;
+  };
+  const auto a_images = by_image(ours), b_images = by_image(theirs);
+  ASSERT_EQ(a_images.size(), 3u);
   size_t compared = 0;
-  for (const auto& image : coco["images"]) {
-    const std::string stem = fs::path(image["file_name"].get<std::string>()).stem().string();
-    const Sample* sample = nullptr;
-    for (const Sample& s : labelme->samples)
-      if (s.Stem() == stem) sample = &s;
-    ASSERT_NE(sample, nullptr) << stem;
-    std::vector<nlohmann::json> annotations;
-    for (const auto& a : coco["annotations"])
-      if (a["image_id"] == image["id"]) annotations.push_back(a);
-    ASSERT_EQ(annotations.size(), sample->objects.size()) << stem;
-    for (size_t k = 0; k < annotations.size(); ++k) {
-      const nlohmann::json& a = annotations[k];
-      const Object& o = sample->objects[k];
-      SCOPED_TRACE(stem + " object " + std::to_string(k));
-      EXPECT_EQ(labelme->CategoryName(o.category_id), class_of[a["category_id"]]);
-      const Polygon& polygon = std::get<Polygon>(o.geometry);
-      ASSERT_EQ(polygon.rings.size(), a["segmentation"].size());
-      for (size_t r = 0; r < polygon.rings.size(); ++r) {
-        const auto& flat = a["segmentation"][r];
-        ASSERT_EQ(flat.size(), 2 * polygon.rings[r].size());
-        for (size_t i = 0; i < polygon.rings[r].size(); ++i) {
-          EXPECT_EQ(polygon.rings[r][i].x, flat[2 * i].get<double>());
-          EXPECT_EQ(polygon.rings[r][i].y, flat[2 * i + 1].get<double>());
+  for (const auto& [stem, b_list] : b_images) {
+    ASSERT_TRUE(a_images.count(stem)) << stem;
+    const auto& a_list = a_images.at(stem);
+    ASSERT_EQ(a_list.size(), b_list.size()) << stem;
+    for (size_t k = 0; k < a_list.size(); ++k) {
+      const nlohmann::json& a = a_list[k];
+      const nlohmann::json& b = b_list[k];
+      SCOPED_TRACE(stem + " annotation " + std::to_string(k));
+      EXPECT_EQ(a["class"], b["class"]);
+      EXPECT_EQ(a["iscrowd"], b["iscrowd"]);
+      ASSERT_EQ(a["segmentation"].size(), b["segmentation"].size());
+      double perimeter = 0;
+      for (size_t r = 0; r < a["segmentation"].size(); ++r) {
+        const auto& ring = a["segmentation"][r];
+        ASSERT_EQ(ring.size(), b["segmentation"][r].size());
+        for (size_t i = 0; i < ring.size(); ++i) EXPECT_EQ(ring[i].get<double>(), b["segmentation"][r][i].get<double>());
+        for (size_t i = 0; i < ring.size(); i += 2) {
+          const size_t j = (i + 2) % ring.size();
+          perimeter += std::hypot(ring[j].get<double>() - ring[i].get<double>(),
+                                  ring[j + 1].get<double>() - ring[i + 1].get<double>());
         }
       }
-      const Mask mask = rle::FromPolygon(polygon, sample->height, sample->width);
-      const Box box = rle::BoundingBox(mask);
-      const auto& bbox = a["bbox"];
-      EXPECT_NEAR(box.x0, bbox[0].get<double>(), 1.0);
-      EXPECT_NEAR(box.y0, bbox[1].get<double>(), 1.0);
-      EXPECT_NEAR(box.x1, bbox[0].get<double>() + bbox[2].get<double>(), 1.0);
-      EXPECT_NEAR(box.y1, bbox[1].get<double>() + bbox[3].get<double>(), 1.0);
-      double perimeter = 0;
-      for (const auto& ring : polygon.rings)
-        for (size_t i = 0; i < ring.size(); ++i) perimeter += cv::norm(ring[(i + 1) % ring.size()] - ring[i]);
-      EXPECT_GE(a["area"].get<double>(), rle::Area(mask));
-      EXPECT_LT(a["area"].get<double>() - rle::Area(mask), perimeter / 2);
+      for (int e = 0; e < 2; ++e) {
+        const double a0 = a["bbox"][e].get<double>(), b0 = b["bbox"][e].get<double>();
+        const double a1 = a0 + a["bbox"][e + 2].get<double>(), b1 = b0 + b["bbox"][e + 2].get<double>();
+        EXPECT_NEAR(a0, b0, 1.0);
+        EXPECT_NEAR(a1, b1, 1.0);
+      }
+      EXPECT_GT(b["area"].get<double>(), a["area"].get<double>());
+      EXPECT_LT(b["area"].get<double>() - a["area"].get<double>(), perimeter);
       ++compared;
     }
   }
