@@ -8,8 +8,12 @@ graspkit_add_library(formats
     coco_write.cc
     convert.cc
     derive.cc
+    dota.cc
+    dota_layout.cc
+    dota_task1.cc
     detections.cc
     format.cc
+    image_folder.cc
     image_size.cc
     info.cc
     io.cc
@@ -22,6 +26,7 @@ graspkit_add_library(formats
     read_support.cc
     registry.cc
     rolabelimg.cc
+    text_lines.cc
     text_numbers.cc
     voc.cc
     voc_layout.cc

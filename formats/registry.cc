@@ -2,6 +2,7 @@
 #include "formats/registry.h"
 
 #include "formats/coco.h"
+#include "formats/dota.h"
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
@@ -13,6 +14,7 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities},
       {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities},
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
+      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
   };
   return kFormats;

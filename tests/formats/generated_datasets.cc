@@ -2,7 +2,10 @@
 #include "tests/formats/generated_datasets.h"
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <iomanip>
+
+#include <opencv2/imgcodecs.hpp>
 
 namespace graspkit::testing {
 
@@ -99,6 +102,21 @@ Dataset FormatsTestDataset() {
   c.height = 16;
   c.source_id = 7;
   dataset.samples.push_back(c);
+  return dataset;
+}
+
+void WriteTestImages(Dataset& dataset, const std::filesystem::path& root) {
+  dataset.root = root;
+  for (const Sample& sample : dataset.samples) {
+    const std::filesystem::path file = root / sample.image_path;
+    std::filesystem::create_directories(file.parent_path());
+    cv::imwrite(file.string(), cv::Mat(sample.height, sample.width, CV_8UC3, cv::Scalar(0, 0, 0)));
+  }
+}
+
+Dataset SortedByImagePath(Dataset dataset) {
+  std::stable_sort(dataset.samples.begin(), dataset.samples.end(),
+                   [](const Sample& a, const Sample& b) { return a.image_path < b.image_path; });
   return dataset;
 }
 

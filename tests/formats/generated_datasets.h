@@ -2,6 +2,7 @@
 // Generated datasets for the formats' round-trip tests: every geometry kind and flag.
 #pragma once
 
+#include <filesystem>
 #include <ostream>
 
 #include "core/dataset.h"
@@ -14,6 +15,13 @@ namespace graspkit::testing {
 // and attributes set somewhere. Coordinates are not round decimals, so that a writer that
 // loses precision is caught.
 Dataset FormatsTestDataset();
+
+// Writes a black image of each sample's size (3 channels) at root/image_path, so that
+// formats that need images (sizes, copying) can be round-tripped; sets dataset.root.
+void WriteTestImages(Dataset& dataset, const std::filesystem::path& root);
+
+// The samples sorted by image path (readers of folder layouts list files in name order).
+Dataset SortedByImagePath(Dataset dataset);
 
 // Expects `actual` to equal `expected` field by field (root, categories, samples, objects,
 // attributes), naming the sample and object that differ.

@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: MIT
+// DOTA folder layouts and registry entry (formats/dota.h).
+#include <fstream>
+#include <map>
+
+#include <tbb/parallel_for.h>
+
+#include "core/files.h"
+#include "formats/dota.h"
+#include "formats/image_folder.h"
+#include "formats/read_support.h"
+#include "formats/text_lines.h"
+#include "formats/text_numbers.h"
+#include "formats/write_support.h"
+
+namespace graspkit::formats {
+
+namespace {
+
+bool IsDir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+// One folder of label files and the folder of their images.
+struct DotaPart {
+  fs::path labels;
+  fs::path images;
+  std::string split;
+  std::vector<fs::path> files;
+};
+
+// Whether the first lines of a text file read as DOTA (headers or 9-10 field lines whose
+// first 8 fields are numbers and 9th is not); an empty file is kEmpty.
+enum class Sniffed { kDota, kOther, kEmpty };
+Sniffed SniffDota(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(4096, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (const size_t last = head.rfind('\n'); last != std::string::npos && in.gcount() == 4096) head.resize(last);
+  bool any = false, bad = false;
+  std::vector<std::string_view> tokens;
+  (void)ForEachLine(head, [&](std::string_view line, int) -> Status {
+    const std::string_view t = Trim(line);
+    if (t.rfind("imagesource:", 0) == 0 || t.rfind("gsd:", 0) == 0) return {};
+    SplitTokens(line, tokens);
+    bool ok = tokens.size() == 9 || tokens.size() == 10;
+    for (size_t i = 0; ok && i < 8; ++i) ok = ParseDouble(tokens[i]).has_value();
+    ok = ok && !ParseDouble(tokens[8]).has_value();
+    any = any || ok;
+    bad = bad || !ok;
+    return {};
+  });
+  if (bad) return Sniffed::kOther;
+  return any ? Sniffed::kDota : Sniffed::kEmpty;
+}
+
+Result<std::vector<DotaPart>> FindParts(const fs::path& path, fs::path& root) {
+  std::vector<DotaPart> parts;
+  if (!IsDir(path)) {
+    const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    const bool tree = folder.filename() == "labelTxt";
+    root = tree ? (folder.parent_path().empty() ? fs::path(".") : folder.parent_path()) : folder;
+    parts.push_back({folder, tree ? root / "images" : folder, "", {path}});
+    return parts;
+  }
+  root = path;
+  // <root>/labelTxt (samples without a split) and <root>/<split>/labelTxt, both allowed.
+  if (IsDir(path / "labelTxt")) parts.push_back({path / "labelTxt", path / "images", "", {}});
+  std::error_code ec;
+  std::vector<fs::path> subdirs;
+  for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+    if (IsDir(it->path() / "labelTxt")) subdirs.push_back(it->path());
+  std::sort(subdirs.begin(), subdirs.end());
+  for (const fs::path& dir : subdirs) parts.push_back({dir / "labelTxt", dir / "images", dir.filename().string(), {}});
+  if (parts.empty()) parts.push_back({path, path, "", {}});
+  size_t total = 0;
+  for (DotaPart& part : parts) {
+    GRASPKIT_TRY(part.files, ListFiles(part.labels, {".txt"}));
+    total += part.files.size();
+  }
+  if (total == 0) return Fail("no DOTA label files (labelTxt/*.txt)", path);
+  return parts;
+}
+
+struct ParsedFile {
+  Result<ParsedDotaLabel> label = Fail("not read");
+  Sample sample;
+  Report report;
+};
+
+}  // namespace
+
+int DetectDota(const fs::path& path) {
+  if (!IsDir(path)) return LowerExtension(path) == ".txt" && SniffDota(path) == Sniffed::kDota ? 40 : 0;
+  fs::path labels;
+  int score = 0;
+  if (IsDir(path / "labelTxt")) {
+    labels = path / "labelTxt";
+    score = 90;
+  } else {
+    std::error_code ec;
+    for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
+      if (IsDir(it->path() / "labelTxt")) {
+        labels = it->path() / "labelTxt";
+        score = 85;
+        break;
+      }
+    if (labels.empty()) {
+      labels = path;
+      score = 55;
+    }
+  }
+  auto files = ListFiles(labels, {".txt"});
+  if (!files || files->empty()) return 0;
+  // A labelTxt folder is evidence enough unless a file contradicts it; a plain folder of
+  // .txt files needs a file that reads as DOTA.
+  bool seen = false;
+  for (size_t i = 0, sampled = 0; i < files->size() && sampled < 5; ++i) {
+    const Sniffed sniffed = SniffDota((*files)[i]);
+    if (sniffed == Sniffed::kOther) return 0;
+    if (sniffed == Sniffed::kEmpty) continue;
+    seen = true;
+    ++sampled;
+  }
+  return seen || score > 55 ? score : 0;
+}
+
+Result<Dataset> ReadDota(const fs::path& path, const ReadOptions& options, Report& report) {
+  fs::path root;
+  GRASPKIT_TRY(const std::vector<DotaPart> parts, FindParts(path, root));
+  std::vector<std::pair<const DotaPart*, const fs::path*>> files;
+  for (const DotaPart& part : parts)
+    for (const fs::path& file : part.files) files.emplace_back(&part, &file);
+  std::map<const DotaPart*, ImageFolder> images;
+  for (const DotaPart& part : parts) images.emplace(&part, ImageFolder(part.images));
+
+  std::vector<ParsedFile> parsed(files.size());
+  tbb::parallel_for(size_t{0}, files.size(), [&](size_t i) {
+    const auto [part, file] = files[i];
+    ParsedFile& out = parsed[i];
+    Result<std::string> text = ReadFile(*file);
+    if (!text) {
+      out.label = tl::unexpected(text.error());
+      return;
+    }
+    out.label = ParseDotaLabel(*text, file->string(), options.lenient);
+    if (!out.label) return;
+    const std::string stem = file->stem().string();
+    const std::string image = images.at(part).Find(stem).value_or(stem + ".png");
+    out.sample.image_path = (part->images / image).lexically_relative(root).generic_string();
+    out.sample.split = part->split;
+    out.sample.attributes = std::move(out.label->attributes);
+    if (Status size = FillImageSize(out.sample, root / out.sample.image_path, out.report); !size)
+      out.label = tl::unexpected(size.error());
+  });
+
+  Dataset dataset;
+  dataset.root = root;
+  ClassResolver classes(options.class_names, dataset);
+  for (size_t i = 0; i < parsed.size(); ++i) {
+    ParsedFile& file = parsed[i];
+    if (!file.label) {
+      if (!options.lenient) return tl::unexpected(file.label.error());
+      NoteSkipped(file.label.error(), report);
+      continue;
+    }
+    report.Merge(file.report);
+    for (const Error& e : file.label->skipped) NoteSkipped(e, report);
+    for (ParsedDotaObject& o : file.label->objects) {
+      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].second->string(), LinePlace(o.line));
+      if (!id) {
+        if (!options.lenient) return tl::unexpected(id.error());
+        NoteSkipped(id.error(), report);
+        continue;
+      }
+      if (!*id) continue;
+      o.object.category_id = **id;
+      file.sample.objects.push_back(std::move(o.object));
+    }
+    dataset.samples.push_back(std::move(file.sample));
+  }
+  return dataset;
+}
+
+Result<std::vector<ImagePlacement>> WriteDota(const Dataset& dataset, const WriteTarget& target,
+                                              const WriteOptions& options, Report& report) {
+  GRASPKIT_TRY(const std::vector<std::string> names, OutputNames(dataset, options.six_digit_names, target));
+  const size_t n = dataset.samples.size();
+  std::vector<Report> reports(n);
+  std::vector<Status> written(n);
+  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+    const Sample& sample = dataset.samples[i];
+    const fs::path dir = sample.split.empty() ? target.staging : target.staging / sample.split;
+    written[i] = WriteFile(dir / "labelTxt" / (names[i] + ".txt"), FormatDotaLabel(sample, dataset, reports[i]));
+  });
+  std::vector<ImagePlacement> placements;
+  int64_t unwritten_attributes = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!written[i]) return tl::unexpected(written[i].error());
+    report.Merge(reports[i]);
+    const Sample& sample = dataset.samples[i];
+    for (const auto& [key, value] : sample.attributes)
+      unwritten_attributes += key != "imagesource" && key != "gsd" && !IsPrivateHintKey(key);
+    const fs::path dir = sample.split.empty() ? fs::path() : fs::path(sample.split);
+    if (HasImage(sample)) placements.push_back({i, dir / "images" / (names[i] + ImageExtension(sample))});
+  }
+  report.Count("samples' attributes dropped (not representable in DOTA)", unwritten_attributes);
+  if (n == 0) {
+    std::error_code ec;
+    fs::create_directories(target.staging / "labelTxt", ec);
+    if (ec) return Fail("cannot create folder: " + ec.message(), target.staging);
+  }
+  return placements;
+}
+
+Capabilities DotaCapabilities() {
+  Capabilities caps;
+  caps.geometry = {GeometryKind::kPolygon};
+  caps.polygon_max_rings = 1;
+  caps.polygon_vertices = 4;
+  caps.difficult = true;
+  caps.sample_attributes = true;  // imagesource and gsd; the writer counts the others
+  caps.splits = true;
+  return caps;
+}
+
+}  // namespace graspkit::formats

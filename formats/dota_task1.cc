@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: MIT
+// DOTA Task1 detection files (formats/dota.h): Task1_<class>.txt, one line per detection.
+#include <map>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "core/files.h"
+#include "core/geometry_ops.h"
+#include "formats/derive.h"
+#include "formats/dota.h"
+#include "formats/read_support.h"
+#include "formats/text_lines.h"
+#include "formats/text_numbers.h"
+
+namespace graspkit::formats {
+
+namespace {
+
+constexpr const char* kTask1Prefix = "Task1_";
+
+Result<std::vector<fs::path>> Task1Files(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) {
+    if (!fs::exists(path, ec)) return Fail("no such file or folder", path);
+    return std::vector<fs::path>{path};
+  }
+  GRASPKIT_TRY(const std::vector<fs::path> all, ListFiles(path, {".txt"}));
+  std::vector<fs::path> files;
+  for (const fs::path& f : all)
+    if (f.filename().string().rfind(kTask1Prefix, 0) == 0) files.push_back(f);
+  if (files.empty()) return Fail("no Task1_<class>.txt files", path);
+  return files;
+}
+
+// Image ids (sample stems) of the truth; a stem two samples share is ambiguous (-1).
+std::unordered_map<std::string, int64_t> SamplesByStem(const Dataset& truth) {
+  std::unordered_map<std::string, int64_t> by_stem;
+  for (size_t i = 0; i < truth.samples.size(); ++i) {
+    auto [it, fresh] = by_stem.emplace(truth.samples[i].Stem(), static_cast<int64_t>(i));
+    if (!fresh) it->second = -1;
+  }
+  return by_stem;
+}
+
+Status ReadTask1File(const fs::path& file, const Dataset& truth,
+                     const std::unordered_map<std::string, int64_t>& by_stem, const ReadOptions& options,
+                     DetectionTable& table, Report& report) {
+  const std::string path = file.string();
+  std::string class_name = file.stem().string();
+  if (class_name.rfind(kTask1Prefix, 0) != 0) return Fail("not a Task1_<class>.txt file name", file);
+  class_name = class_name.substr(std::string(kTask1Prefix).size());
+  const Category* category = truth.FindCategory(class_name);
+  if (!category) return Fail("class '" + class_name + "' (from the file name) is not in the ground truth", file);
+  GRASPKIT_TRY(const std::string text, ReadFile(file));
+  std::vector<std::string_view> tokens;
+  return ForEachLine(text, [&](std::string_view line, int number) -> Status {
+    auto parse = [&]() -> Status {
+      const std::string where = LinePlace(number);
+      SplitTokens(line, tokens);
+      if (tokens.size() != 10)
+        return Fail(fmt::format("expected an image id, a score and 8 coordinates, got {} field{}", tokens.size(),
+                                tokens.size() == 1 ? "" : "s"),
+                    path, where);
+      const auto it = by_stem.find(std::string(tokens[0]));
+      if (it == by_stem.end())
+        return Fail("image id '" + std::string(tokens[0]) + "' is not in the ground truth", path, where);
+      if (it->second < 0)
+        return Fail("image id '" + std::string(tokens[0]) + "' names two ground-truth samples", path, where);
+      GRASPKIT_TRY(const double score, ParseFinite(tokens[1], path, where));
+      std::vector<Point> quad(4);
+      for (int i = 0; i < 4; ++i) {
+        GRASPKIT_TRY(quad[i].x, ParseFinite(tokens[2 + 2 * i], path, where));
+        GRASPKIT_TRY(quad[i].y, ParseFinite(tokens[3 + 2 * i], path, where));
+      }
+      const Box box = BoundingBox(quad);
+      table.Add(static_cast<uint32_t>(it->second), category->id, score, box, Polygon{{std::move(quad)}});
+      return {};
+    };
+    Status status = parse();
+    if (status || !options.lenient) return status;
+    NoteSkipped(status.error(), report);
+    return {};
+  });
+}
+
+}  // namespace
+
+Result<DetectionTable> ReadDotaTask1(const fs::path& path, const Dataset& truth, const ReadOptions& options,
+                                     Report& report) {
+  GRASPKIT_TRY(const std::vector<fs::path> files, Task1Files(path));
+  const std::unordered_map<std::string, int64_t> by_stem = SamplesByStem(truth);
+  DetectionTable table;
+  for (const fs::path& file : files) {
+    Status status = ReadTask1File(file, truth, by_stem, options, table, report);
+    if (!status) {
+      if (!options.lenient) return tl::unexpected(status.error());
+      NoteSkipped(status.error(), report);
+    }
+  }
+  return table;
+}
+
+Result<Dataset> ReadDotaTask1Dataset(const fs::path& path, const Dataset& truth, const ReadOptions& options,
+                                     Report& report) {
+  GRASPKIT_TRY(const DetectionTable table, ReadDotaTask1(path, truth, options, report));
+  return table.ToDataset(truth);
+}
+
+Status WriteDotaTask1(const Dataset& detections, const fs::path& folder, Report& report) {
+  // Only the geometry is brought down to quadrilaterals: flags, splits and attributes are
+  // not a detection file's business, so they are neither written nor counted as lost.
+  Capabilities caps = DotaCapabilities();
+  caps.difficult = caps.truncated = caps.occluded = caps.iscrowd = caps.group_id = caps.track_id = true;
+  caps.score = caps.keypoints = caps.grasps = true;
+  caps.object_attributes = caps.sample_attributes = caps.dataset_attributes = caps.category_attributes = true;
+  caps.image_data = true;
+  const Dataset prepared = PrepareForWrite(detections, caps, Format::kDota, report);
+  std::map<int, std::string> lines;
+  int64_t unscored = 0;
+  for (const Sample& sample : prepared.samples) {
+    const std::string id = sample.Stem();
+    for (const Object& object : sample.objects) {
+      if (!object.score) {
+        ++unscored;
+        continue;
+      }
+      std::string& out = lines[object.category_id];
+      out += id + " " + FormatNumber(*object.score);
+      for (const Point& p : std::get<Polygon>(object.geometry).rings[0])
+        out += " " + FormatNumber(p.x) + " " + FormatNumber(p.y);
+      out += "\n";
+    }
+  }
+  report.Count("objects without a score left out of the Task1 files", unscored);
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) return Fail("cannot create folder: " + ec.message(), folder);
+  for (const auto& [category, text] : lines)
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(folder / (kTask1Prefix + prepared.CategoryName(category) + ".txt"), text));
+  return {};
+}
+
+}  // namespace graspkit::formats
