@@ -32,6 +32,9 @@ graspkit_add_library(formats
     voc_layout.cc
     write_support.cc
     xml_tree.cc
+    yolo.cc
+    yolo_layout.cc
+    yolo_yaml.cc
   PUBLIC_LINK_LIBS
     graspkit_core
   PRIVATE_LINK_LIBS
@@ -40,4 +43,5 @@ graspkit_add_library(formats
     fmt::fmt
     opencv_imgcodecs
     simdjson::simdjson
+    yaml-cpp
 )

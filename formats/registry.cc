@@ -6,6 +6,7 @@
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
+#include "formats/yolo.h"
 
 namespace graspkit::formats {
 
@@ -16,6 +17,9 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
       {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
+      {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities},
+      {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities},
+      {Format::kYoloObb, DetectYoloObb, ReadYoloObb, WriteYolo, YoloObbCapabilities},
   };
   return kFormats;
 }

@@ -5,6 +5,7 @@ graspkit_add_test(formats
     dota_task1_test.cc
     dota_test.cc
     json_stream_test.cc
+    yolo_test.cc
     generated_datasets.cc
   LINK_LIBS graspkit_formats
 )

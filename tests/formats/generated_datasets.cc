@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 
 #include <opencv2/imgcodecs.hpp>
@@ -120,7 +121,48 @@ Dataset SortedByImagePath(Dataset dataset) {
   return dataset;
 }
 
-void ExpectSameDataset(const Dataset& actual, const Dataset& expected) {
+namespace {
+
+// Every number of a geometry, in a fixed order.
+std::vector<double> Numbers(const Geometry& geometry) {
+  std::vector<double> out;
+  auto points = [&out](const std::vector<Point>& ps) {
+    for (const Point& p : ps) out.insert(out.end(), {p.x, p.y});
+  };
+  std::visit(
+      [&](const auto& g) {
+        using T = std::decay_t<decltype(g)>;
+        if constexpr (std::is_same_v<T, Box>) out = {g.x0, g.y0, g.x1, g.y1};
+        else if constexpr (std::is_same_v<T, RotatedBox>) out = {g.cx, g.cy, g.w, g.h, g.angle_rad};
+        else if constexpr (std::is_same_v<T, Polygon>) {
+          for (const auto& ring : g.rings) {
+            out.push_back(static_cast<double>(ring.size()));
+            points(ring);
+          }
+        } else if constexpr (std::is_same_v<T, Mask>) {
+          out = {double(g.height), double(g.width)};
+          for (uint32_t c : g.counts) out.push_back(c);
+        } else if constexpr (std::is_same_v<T, Polyline>) points(g.points);
+        else if constexpr (std::is_same_v<T, PointSet>) points(g.points);
+        else if constexpr (std::is_same_v<T, Circle>) out = {g.centre.x, g.centre.y, g.radius};
+        else if constexpr (std::is_same_v<T, Grasp>) out = {g.cx, g.cy, g.opening, g.jaw, g.angle_rad};
+      },
+      geometry);
+  return out;
+}
+
+bool Near(const Geometry& a, const Geometry& b, double tolerance) {
+  if (a.index() != b.index()) return false;
+  const std::vector<double> x = Numbers(a), y = Numbers(b);
+  if (x.size() != y.size()) return false;
+  for (size_t i = 0; i < x.size(); ++i)
+    if (std::abs(x[i] - y[i]) > tolerance) return false;
+  return true;
+}
+
+}  // namespace
+
+void ExpectSameDataset(const Dataset& actual, const Dataset& expected, double tolerance) {
   EXPECT_EQ(actual.root, expected.root);
   EXPECT_EQ(actual.categories, expected.categories);
   EXPECT_EQ(actual.attributes, expected.attributes);
@@ -129,8 +171,15 @@ void ExpectSameDataset(const Dataset& actual, const Dataset& expected) {
     const Sample& a = actual.samples[s];
     const Sample& e = expected.samples[s];
     ASSERT_EQ(a.objects.size(), e.objects.size()) << "sample " << s;
-    for (size_t o = 0; o < a.objects.size(); ++o)
-      EXPECT_EQ(a.objects[o], e.objects[o]) << "sample " << s << " object " << o;
+    for (size_t o = 0; o < a.objects.size(); ++o) {
+      if (tolerance > 0 && Near(a.objects[o].geometry, e.objects[o].geometry, tolerance)) {
+        Object same = a.objects[o];
+        same.geometry = e.objects[o].geometry;
+        EXPECT_EQ(same, e.objects[o]) << "sample " << s << " object " << o;
+      } else {
+        EXPECT_EQ(a.objects[o], e.objects[o]) << "sample " << s << " object " << o;
+      }
+    }
     EXPECT_EQ(a.image_path, e.image_path) << "sample " << s;
     EXPECT_EQ(a.width, e.width) << "sample " << s;
     EXPECT_EQ(a.height, e.height) << "sample " << s;

@@ -25,7 +25,9 @@ Dataset SortedByImagePath(Dataset dataset);
 
 // Expects `actual` to equal `expected` field by field (root, categories, samples, objects,
 // attributes), naming the sample and object that differ.
-void ExpectSameDataset(const Dataset& actual, const Dataset& expected);
+// With `tolerance` > 0, geometry coordinates may differ by that much (formats that store
+// normalised values cannot give the same doubles back).
+void ExpectSameDataset(const Dataset& actual, const Dataset& expected, double tolerance = 0);
 
 }  // namespace graspkit::testing
 

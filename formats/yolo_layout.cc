@@ -1,0 +1,389 @@
+// SPDX-License-Identifier: MIT
+// YOLO folder layouts, data.yaml and registry entries (formats/yolo.h).
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <tbb/parallel_for.h>
+
+#include "core/files.h"
+#include "formats/image_size.h"
+#include "formats/read_support.h"
+#include "formats/text_lines.h"
+#include "formats/text_numbers.h"
+#include "formats/write_support.h"
+#include "formats/yolo.h"
+#include "formats/yolo_yaml.h"
+
+namespace graspkit::formats {
+
+namespace {
+
+bool IsDir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+bool IsYaml(const fs::path& p) {
+  const std::string ext = LowerExtension(p);
+  return ext == ".yaml" || ext == ".yml";
+}
+
+// Ultralytics' img2label_paths: the last "images" folder of the path becomes "labels",
+// the extension ".txt"; an image outside any images/ folder has its labels beside it.
+fs::path LabelPathOf(const fs::path& image) {
+  std::vector<fs::path> parts(image.begin(), image.end());
+  for (size_t i = parts.size() - 1; i-- > 0;) {
+    if (parts[i] != "images") continue;
+    fs::path out;
+    for (size_t k = 0; k < parts.size(); ++k) out /= (k == i ? fs::path("labels") : parts[k]);
+    return out.replace_extension(".txt");
+  }
+  return fs::path(image).replace_extension(".txt");
+}
+
+// data.yaml of a folder: data.yaml, else the one .yaml file in it that names classes or
+// splits.
+std::optional<fs::path> FindYaml(const fs::path& path) {
+  if (!IsDir(path)) return IsYaml(path) ? std::optional<fs::path>(path) : std::nullopt;
+  if (fs::exists(path / "data.yaml")) return path / "data.yaml";
+  auto files = ListFiles(path, {".yaml", ".yml"});
+  if (!files) return std::nullopt;
+  std::vector<fs::path> candidates;
+  for (const fs::path& f : *files) {
+    std::ifstream in(f);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    if (text.find("names") != std::string::npos || text.find("train") != std::string::npos) candidates.push_back(f);
+  }
+  return candidates.size() == 1 ? std::optional<fs::path>(candidates[0]) : std::nullopt;
+}
+
+struct Layout {
+  fs::path root;
+  std::vector<std::pair<std::string, std::vector<fs::path>>> splits;
+  std::vector<std::string> names;
+  bool has_names = false;
+  Attributes extras;
+  std::set<fs::path> flat_sources;  // listed without their subfolders (which are splits)
+};
+
+Result<Layout> FindLayout(const fs::path& path, Report& report) {
+  Layout layout;
+  if (const std::optional<fs::path> yaml = FindYaml(path)) {
+    GRASPKIT_TRY(YoloDataYaml data, ReadDataYaml(*yaml, report));
+    layout.root = data.root;
+    layout.splits = std::move(data.splits);
+    layout.names = std::move(data.names);
+    layout.has_names = data.has_names;
+    layout.extras = std::move(data.extras);
+    if (layout.splits.empty()) return Fail("data.yaml names no existing image folder (train, val, test)", *yaml);
+    return layout;
+  }
+  if (!IsDir(path)) return Fail("not a YOLO dataset (a data.yaml, or a folder with images/ and labels/)", path);
+  layout.root = path;
+  const fs::path images = path / "images";
+  if (!IsDir(images) || !IsDir(path / "labels"))
+    return Fail("not a YOLO dataset: no data.yaml, and no images/ and labels/ folders", path);
+  std::error_code ec;
+  std::vector<fs::path> subdirs;
+  for (fs::directory_iterator it(images, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_directory(ec)) subdirs.push_back(it->path());
+  std::sort(subdirs.begin(), subdirs.end());
+  for (const fs::path& dir : subdirs) layout.splits.push_back({dir.filename().string(), {dir}});
+  auto flat = ListFiles(images, {});
+  bool flat_images = false;
+  if (flat)
+    for (const fs::path& f : *flat) flat_images = flat_images || IsImageExtension(LowerExtension(f));
+  if (flat_images || subdirs.empty()) {
+    layout.splits.insert(layout.splits.begin(), {"", {images}});
+    if (!subdirs.empty()) layout.flat_sources.insert(images);
+  }
+  return layout;
+}
+
+// The images a source names: a folder (searched below), or a .txt list of image paths
+// relative to the list's folder.
+Result<std::vector<fs::path>> ImagesOf(const fs::path& source, Recurse recurse) {
+  std::vector<fs::path> images;
+  if (IsDir(source)) {
+    GRASPKIT_TRY(const std::vector<fs::path> files, ListFiles(source, {}, recurse));
+    for (const fs::path& f : files)
+      if (IsImageExtension(LowerExtension(f))) images.push_back(f);
+    return images;
+  }
+  GRASPKIT_TRY(const std::string text, ReadFile(source));
+  GRASPKIT_RETURN_IF_ERROR(ForEachLine(text, [&](std::string_view line, int) -> Status {
+    fs::path p(std::string(Trim(line)));
+    if (p.is_relative()) p = source.parent_path() / p;
+    images.push_back(p.lexically_normal());
+    return {};
+  }));
+  return images;
+}
+
+struct ImageTask {
+  fs::path image;
+  std::string split;
+  Result<ParsedYoloLabel> label = Fail("not read");
+  Sample sample;
+};
+
+Result<Dataset> ReadVariant(const fs::path& path, Format format, const ReadOptions& options, Report& report) {
+  GRASPKIT_TRY(Layout layout, FindLayout(path, report));
+  if (!options.class_names.empty()) {
+    layout.names = options.class_names;
+    layout.has_names = true;
+  }
+  std::vector<ImageTask> tasks;
+  std::set<fs::path> seen;
+  int64_t twice = 0;
+  std::set<fs::path> label_dirs;
+  for (const auto& [split, sources] : layout.splits) {
+    for (const fs::path& source : sources) {
+      GRASPKIT_TRY(const std::vector<fs::path> images,
+                   ImagesOf(source, layout.flat_sources.count(source) ? Recurse::kNo : Recurse::kYes));
+      if (IsDir(source)) label_dirs.insert(LabelPathOf(source / "x").parent_path());
+      for (const fs::path& image : images) {
+        if (!seen.insert(image).second) {
+          ++twice;
+          continue;
+        }
+        ImageTask task;
+        task.image = image;
+        task.split = split;
+        tasks.push_back(std::move(task));
+      }
+    }
+  }
+  report.Count("images listed in more than one split (the first kept)", twice);
+  const int class_count = layout.has_names ? static_cast<int>(layout.names.size()) : 0;
+
+  tbb::parallel_for(size_t{0}, tasks.size(), [&](size_t i) {
+    ImageTask& task = tasks[i];
+    Result<ImageSize> size = ReadImageSize(task.image);
+    if (!size) {
+      task.label = tl::unexpected(size.error());
+      return;
+    }
+    task.sample.image_path = task.image.lexically_relative(layout.root).generic_string();
+    task.sample.width = size->width;
+    task.sample.height = size->height;
+    task.sample.channels = size->channels;
+    task.sample.split = task.split;
+    const fs::path label = LabelPathOf(task.image);
+    std::error_code ec;
+    if (!fs::exists(label, ec)) {
+      task.label = ParsedYoloLabel{};
+      return;
+    }
+    Result<std::string> text = ReadFile(label);
+    if (!text) {
+      task.label = tl::unexpected(text.error());
+      return;
+    }
+    task.label = ParseYoloLabel(*text, label.string(), format, size->width, size->height, class_count,
+                                options.lenient);
+  });
+
+  Dataset dataset;
+  dataset.root = layout.root;
+  dataset.attributes = std::move(layout.extras);
+  std::set<int> used;
+  std::set<fs::path> labels_read;
+  for (ImageTask& task : tasks) {
+    labels_read.insert(LabelPathOf(task.image));
+    if (!task.label) {
+      if (!options.lenient) return tl::unexpected(task.label.error());
+      NoteSkipped(task.label.error(), report);
+      continue;
+    }
+    for (const Error& e : task.label->skipped) NoteSkipped(e, report);
+    for (ParsedYoloObject& o : task.label->objects) {
+      used.insert(o.object.category_id);
+      task.sample.objects.push_back(std::move(o.object));
+    }
+    dataset.samples.push_back(std::move(task.sample));
+  }
+  // Categories: every named class (so indices survive), else the indices used.
+  if (layout.has_names) {
+    for (size_t k = 0; k < layout.names.size(); ++k)
+      dataset.categories.push_back({static_cast<int>(k) + 1, layout.names[k], "", {}});
+  } else {
+    for (int id : used) dataset.categories.push_back({id, std::to_string(id - 1), "", {}});
+    if (!used.empty()) report.Count("classes named by their index (no data.yaml names, no --classes)",
+                                    static_cast<int64_t>(used.size()));
+  }
+  int64_t orphans = 0;
+  for (const fs::path& dir : label_dirs) {
+    if (!IsDir(dir)) continue;
+    auto files = ListFiles(dir, {".txt"}, Recurse::kYes);
+    if (!files) continue;
+    for (const fs::path& f : *files) orphans += !labels_read.count(f);
+  }
+  report.Count("label files without an image (left out)", orphans);
+  return dataset;
+}
+
+// Which variant the label lines of a dataset show: kYolo for box lines only, kYoloObb
+// for 9-10 value lines only, kYoloSeg otherwise; nullopt when no line reads as YOLO.
+std::optional<Format> SniffVariant(const fs::path& path) {
+  Report ignored;
+  Result<Layout> layout = FindLayout(path, ignored);
+  if (!layout) return std::nullopt;
+  bool boxes = false, quads = false, polygons = false, other = false;
+  int sampled = 0;
+  std::vector<std::string_view> tokens;
+  for (const auto& [split, sources] : layout->splits) {
+    for (const fs::path& source : sources) {
+      const fs::path labels = IsDir(source) ? LabelPathOf(source / "x").parent_path() : fs::path();
+      if (labels.empty() || !IsDir(labels)) continue;
+      auto files = ListFiles(labels, {".txt"}, Recurse::kYes);
+      if (!files) continue;
+      for (const fs::path& f : *files) {
+        if (sampled >= 20) break;
+        Result<std::string> text = ReadFile(f);
+        if (!text || text->empty()) continue;
+        ++sampled;
+        (void)ForEachLine(*text, [&](std::string_view line, int) -> Status {
+          SplitTokens(line, tokens);
+          const size_t n = tokens.size();
+          if (n == 0 || !ParseInt(tokens[0])) other = true;
+          else if (n == 5 || n == 6) boxes = true;
+          else if (n == 9 || n == 10) quads = true;
+          else if (n >= 7) polygons = true;
+          else other = true;
+          return {};
+        });
+      }
+    }
+  }
+  if (other) return std::nullopt;
+  if (polygons || (quads && boxes)) return Format::kYoloSeg;
+  if (quads) return Format::kYoloObb;
+  return Format::kYolo;
+}
+
+int DetectVariant(const fs::path& path, Format format) {
+  int score = 0;
+  if (FindYaml(path)) score = 95;
+  else if (IsDir(path) && IsDir(path / "images") && IsDir(path / "labels")) score = 80;
+  if (score == 0) return 0;
+  const std::optional<Format> variant = SniffVariant(path);
+  return variant && *variant == format ? score : 0;
+}
+
+}  // namespace
+
+int DetectYolo(const fs::path& path) { return DetectVariant(path, Format::kYolo); }
+int DetectYoloSeg(const fs::path& path) { return DetectVariant(path, Format::kYoloSeg); }
+int DetectYoloObb(const fs::path& path) { return DetectVariant(path, Format::kYoloObb); }
+
+Result<Dataset> ReadYolo(const fs::path& path, const ReadOptions& options, Report& report) {
+  return ReadVariant(path, Format::kYolo, options, report);
+}
+Result<Dataset> ReadYoloSeg(const fs::path& path, const ReadOptions& options, Report& report) {
+  return ReadVariant(path, Format::kYoloSeg, options, report);
+}
+Result<Dataset> ReadYoloObb(const fs::path& path, const ReadOptions& options, Report& report) {
+  return ReadVariant(path, Format::kYoloObb, options, report);
+}
+
+Result<std::vector<ImagePlacement>> WriteYolo(const Dataset& dataset, const WriteTarget& target,
+                                              const WriteOptions& options, Report& report) {
+  GRASPKIT_TRY(const std::vector<std::string> names, OutputNames(dataset, options.six_digit_names, target));
+  std::vector<Category> categories = dataset.categories;
+  std::sort(categories.begin(), categories.end(), [](const Category& a, const Category& b) { return a.id < b.id; });
+  std::map<int, int> class_index;
+  std::vector<std::string> class_names;
+  for (const Category& c : categories) {
+    class_index[c.id] = static_cast<int>(class_names.size());
+    class_names.push_back(c.name);
+  }
+  for (const Sample& sample : dataset.samples)
+    for (const Object& object : sample.objects)
+      if (!class_index.count(object.category_id)) {
+        class_index[object.category_id] = static_cast<int>(class_names.size());
+        class_names.push_back(dataset.CategoryName(object.category_id));
+      }
+
+  const size_t n = dataset.samples.size();
+  std::vector<Report> reports(n);
+  std::vector<Status> written(n);
+  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
+    const Sample& sample = dataset.samples[i];
+    Sample s;
+    s.width = sample.width;
+    s.height = sample.height;
+    if (s.width <= 0 || s.height <= 0) {
+      std::error_code ec;
+      const fs::path image = dataset.root / sample.image_path;
+      Result<ImageSize> size = !sample.embedded_image.empty() ? ImageSizeOf(sample.embedded_image, sample.image_path)
+                               : (!sample.image_path.empty() && fs::is_regular_file(image, ec))
+                                   ? ReadImageSize(image)
+                                   : Result<ImageSize>(Fail("image size unknown: YOLO coordinates are normalised "
+                                                            "by it, and the image is not there to measure",
+                                                            image));
+      if (!size) {
+        written[i] = tl::unexpected(size.error());
+        return;
+      }
+      s.width = size->width;
+      s.height = size->height;
+    }
+    s.objects = sample.objects;
+    const std::string split = sample.split.empty() ? "train" : sample.split;
+    written[i] = WriteFile(target.staging / "labels" / split / (names[i] + ".txt"),
+                           FormatYoloLabel(s, class_index, options.format, reports[i]));
+  });
+  std::vector<ImagePlacement> placements;
+  std::set<std::string> splits;
+  int64_t unsplit = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!written[i]) return tl::unexpected(written[i].error());
+    report.Merge(reports[i]);
+    const Sample& sample = dataset.samples[i];
+    unsplit += sample.split.empty();
+    const std::string split = sample.split.empty() ? "train" : sample.split;
+    splits.insert(split);
+    if (HasImage(sample)) placements.push_back({i, fs::path("images") / split / (names[i] + ImageExtension(sample))});
+  }
+  report.Count("samples without a split written to the train split", unsplit);
+  std::vector<std::pair<std::string, std::string>> yaml_splits;
+  for (const char* key : {"train", "val", "test"})
+    if (splits.count(key)) yaml_splits.emplace_back(key, std::string("images/") + key);
+  for (const std::string& split : splits)
+    if (split != "train" && split != "val" && split != "test") yaml_splits.emplace_back(split, "images/" + split);
+  if (!splits.count("val") && splits.count("train")) {
+    yaml_splits.emplace_back("val", "images/train");
+    report.Warn("no val split: data.yaml's val names the train images (Ultralytics requires val)");
+  }
+  Attributes extras;
+  for (const auto& [key, value] : dataset.attributes)
+    if (!IsPrivateHintKey(key)) extras[key] = value;
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(target.staging / "data.yaml", FormatDataYaml(yaml_splits, class_names, extras)));
+  return placements;
+}
+
+Capabilities YoloCapabilities() {
+  Capabilities caps;
+  caps.geometry = {GeometryKind::kBox};
+  caps.score = true;
+  caps.splits = true;
+  caps.dataset_attributes = true;
+  return caps;
+}
+
+Capabilities YoloSegCapabilities() {
+  Capabilities caps = YoloCapabilities();
+  caps.geometry = {GeometryKind::kPolygon};
+  caps.polygon_max_rings = 1;
+  return caps;
+}
+
+Capabilities YoloObbCapabilities() {
+  Capabilities caps = YoloSegCapabilities();
+  caps.polygon_vertices = 4;
+  return caps;
+}
+
+}  // namespace graspkit::formats
