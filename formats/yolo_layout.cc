@@ -370,6 +370,7 @@ Capabilities YoloCapabilities() {
   caps.score = true;
   caps.splits = true;
   caps.dataset_attributes = true;
+  caps.unused_categories = true;  // data.yaml names every class
   return caps;
 }
 

@@ -133,7 +133,7 @@ TEST(DotaLayout, RoundTripOfEveryGeometryKindWithSplitsAndImages) {
   Report read_report;
   Result<Dataset> back = Read(dir / "dota", {}, read_report);
   ASSERT_TRUE(back) << back.error().ToString();
-  testing::ExpectSameDataset(*back, AsDotaHoldsIt(dataset, dir / "dota"));
+  testing::ExpectIdenticalDatasets(*back, AsDotaHoldsIt(dataset, dir / "dota"));
 }
 
 }  // namespace

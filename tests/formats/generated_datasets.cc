@@ -162,7 +162,7 @@ bool Near(const Geometry& a, const Geometry& b, double tolerance) {
 
 }  // namespace
 
-void ExpectSameDataset(const Dataset& actual, const Dataset& expected, double tolerance) {
+void ExpectIdenticalDatasets(const Dataset& actual, const Dataset& expected, double tolerance) {
   EXPECT_EQ(actual.root, expected.root);
   EXPECT_EQ(actual.categories, expected.categories);
   EXPECT_EQ(actual.attributes, expected.attributes);

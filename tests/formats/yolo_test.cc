@@ -112,7 +112,7 @@ TEST_P(YoloRoundTrip, EveryGeometryKindComesBackAsTheVariantHoldsIt) {
   Report read_report;
   Result<Dataset> back = Read(dir / "yolo", {}, read_report);
   ASSERT_TRUE(back) << back.error().ToString();
-  testing::ExpectSameDataset(testing::SortedByImagePath(*back), AsYoloHoldsIt(dataset, format, dir / "yolo"), 1e-9);
+  testing::ExpectIdenticalDatasets(testing::SortedByImagePath(*back), AsYoloHoldsIt(dataset, format, dir / "yolo"), 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, YoloRoundTrip, ::testing::Values(Format::kYolo, Format::kYoloSeg, Format::kYoloObb),
