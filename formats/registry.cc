@@ -2,9 +2,11 @@
 #include "formats/registry.h"
 
 #include "formats/coco.h"
+#include "formats/dota.h"
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
+#include "formats/yolo.h"
 
 namespace graspkit::formats {
 
@@ -13,7 +15,11 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities},
       {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities},
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
+      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
+      {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities},
+      {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities},
+      {Format::kYoloObb, DetectYoloObb, ReadYoloObb, WriteYolo, YoloObbCapabilities},
   };
   return kFormats;
 }

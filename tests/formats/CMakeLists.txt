@@ -4,6 +4,8 @@ graspkit_add_test(formats
     coco_results_test.cc
     coco_test.cc
     derive_test.cc
+    dota_task1_test.cc
+    dota_test.cc
     fixtures.cc
     generated_datasets.cc
     io_test.cc
@@ -13,6 +15,7 @@ graspkit_add_test(formats
     roundtrip_test.cc
     samples_test.cc
     voc_test.cc
+    yolo_test.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
 )
 
@@ -27,6 +30,7 @@ graspkit_add_test(formats_cli
 graspkit_add_test(formats_interop
   SRCS
     coco_interop_test.cc
+    dota_interop_test.cc
     generated_datasets.cc
     interop_test.cc
   LINK_LIBS graspkit_formats

@@ -118,7 +118,7 @@ TEST(CocoWrite, ReadWriteReadIsEqual) {
   Report write_report;
   Result<std::string> text = FormatCoco(dataset, {}, write_report);
   ASSERT_TRUE(text) << text.error().ToString();
-  testing::ExpectSameDataset(MustParse(*text, report), dataset);
+  testing::ExpectIdenticalDatasets(MustParse(*text, report), dataset);
   EXPECT_EQ(write_report.counts().size(), 0u) << write_report.ToText();
 }
 
@@ -179,7 +179,7 @@ TEST(CocoWrite, RoundTripOfEveryGeometryKindAndFlag) {
   Report read_report;
   const Dataset back = MustParse(*text, read_report);
   // What COCO holds comes back exactly (shortest round-trip decimals); the rest is counted.
-  testing::ExpectSameDataset(back, AsCocoHoldsIt(dataset));
+  testing::ExpectIdenticalDatasets(back, AsCocoHoldsIt(dataset));
   EXPECT_EQ(report.CountOf("rotated boxes written as polygons (exact)"), 1);
   EXPECT_EQ(report.CountOf("circles approximated by 32-gon polygons"), 1);
   EXPECT_EQ(report.CountOf("grasps written as polygons (their rectangle)"), 1);
