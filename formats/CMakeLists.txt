@@ -13,6 +13,8 @@ graspkit_add_library(formats
     dota_task1.cc
     detections.cc
     format.cc
+    grasp_layout.cc
+    grasp_lists.cc
     image_folder.cc
     image_size.cc
     info.cc

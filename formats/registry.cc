@@ -3,6 +3,7 @@
 
 #include "formats/coco.h"
 #include "formats/dota.h"
+#include "formats/grasp_lists.h"
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
@@ -20,6 +21,9 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities},
       {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities},
       {Format::kYoloObb, DetectYoloObb, ReadYoloObb, WriteYolo, YoloObbCapabilities},
+      {Format::kCornell, DetectCornell, ReadCornell, WriteCornell, CornellCapabilities},
+      {Format::kJacquard, DetectJacquard, ReadJacquard, WriteJacquard, JacquardCapabilities},
+      {Format::kBoxList, DetectBoxList, ReadBoxList, WriteBoxList, BoxListCapabilities},
   };
   return kFormats;
 }

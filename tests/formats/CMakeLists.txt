@@ -8,6 +8,7 @@ graspkit_add_test(formats
     dota_test.cc
     fixtures.cc
     generated_datasets.cc
+    grasp_lists_test.cc
     io_test.cc
     json_stream_test.cc
     labelme_test.cc
