@@ -1,0 +1,13 @@
+# The evaluator: matching, AP/F-score/grasp/prediction/latency metrics, reports, plots.
+graspkit_add_library(infer
+  SRCS
+    box_iou_model.cc
+    coco_eval.cc
+    eval_set.cc
+    iou_model.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+  PRIVATE_LINK_LIBS
+    fmt::fmt
+    TBB::tbb
+)

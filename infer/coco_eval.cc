@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: MIT
+#include "infer/coco_eval.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+#include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace graspkit::infer {
+namespace {
+
+constexpr int kT = kCocoIouThresholds, kR = kCocoRecallPoints, kA = 4, kM = 3;
+constexpr std::array<int, kM> kMaxDets = {1, 10, 100};
+// all, small, medium, large in square pixels; both ends inclusive (COCOeval's
+// `area < lo or area > hi` ignores).
+constexpr std::array<std::array<double, 2>, kA> kAreaRanges = {
+    {{0, 1e10}, {0, 32.0 * 32}, {32.0 * 32, 96.0 * 96}, {96.0 * 96, 1e10}}};
+constexpr std::array<const char*, kA> kAreaNames = {"all", "small", "medium", "large"};
+constexpr double kEps = std::numeric_limits<double>::epsilon();  // np.spacing(1)
+
+bool OutOfRange(double area, int a) { return area < kAreaRanges[a][0] || area > kAreaRanges[a][1]; }
+
+// Per detection, what evaluateImg decided for each area range: bit t of the low half is
+// "matched at threshold t", bit t of the high half "ignored at threshold t". rank is the
+// place among its (image, class) detections by score, -1 beyond maxDets[-1].
+struct Outcome {
+  int rank = -1;
+  std::array<uint32_t, kA> flags{};
+};
+
+std::vector<int> ImageOffsets(const std::vector<EvalObject>& objects, size_t images) {
+  std::vector<int> offsets(images + 1, 0);
+  for (const EvalObject& o : objects) ++offsets[o.image + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  return offsets;
+}
+
+// evaluateImg for one (image, class) at every area range and threshold.
+class ImageMatcher {
+ public:
+  ImageMatcher(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds)
+      : set_(set), model_(model), thresholds_(thresholds) {}
+
+  void Match(std::vector<int>& detections, const std::vector<int>& truths, std::vector<Outcome>& outcomes) {
+    // Score order, stable (COCOeval's mergesort), cut to maxDets[-1] before any IoU.
+    std::stable_sort(detections.begin(), detections.end(), [&](int a, int b) {
+      return set_.detections[a].score > set_.detections[b].score;
+    });
+    if (detections.size() > size_t(kMaxDets.back())) detections.resize(kMaxDets.back());
+    const int D = int(detections.size()), G = int(truths.size());
+    for (int r = 0; r < D; ++r) outcomes[detections[r]].rank = r;
+    ious_.resize(size_t(D) * G);
+    if (D > 0 && G > 0) model_.Compute(detections, truths, ious_.data());
+
+    for (int a = 0; a < kA; ++a) {
+      // Truths sorted with the not-ignored first, stable.
+      order_.clear();
+      ignored_.assign(G, 0);
+      for (int g = 0; g < G; ++g) {
+        const int t = truths[g];
+        ignored_[g] = set_.truths[t].object->iscrowd || OutOfRange(model_.TruthArea(t), a);
+      }
+      for (int pass = 0; pass < 2; ++pass)
+        for (int g = 0; g < G; ++g)
+          if (ignored_[g] == pass) order_.push_back(g);
+
+      std::vector<uint32_t> flags(D, 0);
+      for (int ti = 0; ti < kT && G > 0; ++ti) {
+        taken_.assign(G, 0);
+        for (int d = 0; d < D; ++d) {
+          double best = std::min(thresholds_[ti], 1 - 1e-10);
+          int m = -1;  // position in order_
+          for (int gi = 0; gi < G; ++gi) {
+            const int g = order_[gi];
+            if (taken_[gi] && !set_.truths[truths[g]].object->iscrowd) continue;
+            // A match to a regular truth is never traded for an ignored one.
+            if (m > -1 && !ignored_[order_[m]] && ignored_[g]) break;
+            const double iou = ious_[size_t(d) * G + g];
+            if (iou < best) continue;
+            best = iou;
+            m = gi;
+          }
+          if (m == -1) continue;
+          taken_[m] = 1;
+          flags[d] |= 1u << ti;
+          if (ignored_[order_[m]]) flags[d] |= 1u << (16 + ti);
+        }
+      }
+      // Unmatched detections outside the area range are ignored.
+      for (int d = 0; d < D; ++d) {
+        if (OutOfRange(model_.DetectionArea(detections[d]), a)) {
+          const uint32_t unmatched = ~flags[d] & ((1u << kT) - 1);
+          flags[d] |= unmatched << 16;
+        }
+        outcomes[detections[d]].flags[a] = flags[d];
+      }
+    }
+  }
+
+ private:
+  const EvalSet& set_;
+  const IouModel& model_;
+  const std::array<double, kT>& thresholds_;
+  std::vector<double> ious_;
+  std::vector<int> order_;
+  std::vector<char> ignored_, taken_;
+};
+
+// The (image, class) groups of one image, each in file order.
+void GroupByClass(const std::vector<EvalObject>& objects, int begin, int end, std::vector<int>& ids) {
+  ids.resize(end - begin);
+  std::iota(ids.begin(), ids.end(), begin);
+  std::stable_sort(ids.begin(), ids.end(),
+                   [&](int a, int b) { return objects[a].category < objects[b].category; });
+}
+
+void EvaluateImages(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds,
+                    std::vector<Outcome>& outcomes) {
+  const std::vector<int> truth_at = ImageOffsets(set.truths, set.images.size());
+  const std::vector<int> detection_at = ImageOffsets(set.detections, set.images.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, set.images.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
+    ImageMatcher matcher(set, model, thresholds);
+    std::vector<int> truths, detections, group_truths, group_detections;
+    for (size_t i = range.begin(); i != range.end(); ++i) {
+      GroupByClass(set.truths, truth_at[i], truth_at[i + 1], truths);
+      GroupByClass(set.detections, detection_at[i], detection_at[i + 1], detections);
+      size_t ti = 0, di = 0;
+      while (ti < truths.size() || di < detections.size()) {
+        int c = std::min(ti < truths.size() ? set.truths[truths[ti]].category : INT32_MAX,
+                         di < detections.size() ? set.detections[detections[di]].category : INT32_MAX);
+        group_truths.clear();
+        group_detections.clear();
+        while (ti < truths.size() && set.truths[truths[ti]].category == c) group_truths.push_back(truths[ti++]);
+        while (di < detections.size() && set.detections[detections[di]].category == c)
+          group_detections.push_back(detections[di++]);
+        matcher.Match(group_detections, group_truths, outcomes);
+      }
+    }
+  });
+}
+
+// accumulate() for one class: precision[t][r][a][m] and recall[t][a][m].
+struct ClassCurves {
+  std::vector<double> precision;  // ((t * kR + r) * kA + a) * kM + m, -1 where no truths
+  std::vector<double> recall;     // (t * kA + a) * kM + m
+  ClassCurves() : precision(size_t(kT) * kR * kA * kM, -1), recall(size_t(kT) * kA * kM, -1) {}
+};
+
+void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, std::vector<int>& detections,
+                     const std::array<int, kA>& truths_not_ignored, const std::array<double, kR>& recall_points,
+                     ClassCurves& curves) {
+  // COCOeval concatenates the images' score-sorted lists in image order and mergesorts
+  // by score: ties keep (image, rank) order.
+  std::sort(detections.begin(), detections.end(), [&](int a, int b) {
+    const EvalObject &x = set.detections[a], &y = set.detections[b];
+    if (x.score != y.score) return x.score > y.score;
+    if (x.image != y.image) return x.image < y.image;
+    return outcomes[a].rank < outcomes[b].rank;
+  });
+  std::vector<double> rc, pr;
+  rc.reserve(detections.size());
+  pr.reserve(detections.size());
+  for (int a = 0; a < kA; ++a) {
+    const int npig = truths_not_ignored[a];
+    if (npig == 0) continue;
+    for (int m = 0; m < kM; ++m) {
+      for (int t = 0; t < kT; ++t) {
+        rc.clear();
+        pr.clear();
+        double tp = 0, fp = 0;
+        // Ignored detections repeat the previous (recall, precision) pair, which changes
+        // neither the envelope nor the first index reaching a recall: they are skipped.
+        for (int d : detections) {
+          const Outcome& o = outcomes[d];
+          if (o.rank >= kMaxDets[m]) continue;
+          const uint32_t flags = o.flags[a];
+          if (flags & (1u << (16 + t))) continue;
+          if (flags & (1u << t)) {
+            tp += 1;
+          } else {
+            fp += 1;
+          }
+          rc.push_back(tp / npig);
+          pr.push_back(tp / (fp + tp + kEps));
+        }
+        curves.recall[(t * kA + a) * kM + m] = rc.empty() ? 0 : rc.back();
+        for (size_t i = pr.size(); i-- > 1;)
+          if (pr[i] > pr[i - 1]) pr[i - 1] = pr[i];
+        size_t j = 0;
+        for (int r = 0; r < kR; ++r) {
+          while (j < rc.size() && rc[j] < recall_points[r]) ++j;
+          curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] = j < rc.size() ? pr[j] : 0;
+        }
+      }
+    }
+  }
+}
+
+// Mean of the entries > -1, or -1 when there are none (COCOeval's _summarize).
+class MeanAboveMinusOne {
+ public:
+  void Add(double v) {
+    if (v > -1) {
+      sum_ += v;
+      ++n_;
+    }
+  }
+  double Value() const { return n_ == 0 ? -1 : double(sum_ / n_); }
+
+ private:
+  long double sum_ = 0;
+  int64_t n_ = 0;
+};
+
+}  // namespace
+
+std::array<double, kCocoIouThresholds> CocoIouThresholds() {
+  // np.linspace(.5, 0.95, 10): start + i * ((stop - start) / 9), the last set to stop.
+  std::array<double, kT> t;
+  const double step = (0.95 - 0.5) / (kT - 1);
+  for (int i = 0; i < kT; ++i) t[i] = i * step + 0.5;
+  t[kT - 1] = 0.95;
+  return t;
+}
+
+std::array<double, kCocoRecallPoints> CocoRecallPoints() {
+  std::array<double, kR> r;
+  const double step = 1.0 / (kR - 1);
+  for (int i = 0; i < kR; ++i) r[i] = i * step;
+  r[kR - 1] = 1.0;
+  return r;
+}
+
+CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model) {
+  const auto thresholds = CocoIouThresholds();
+  const auto recall_points = CocoRecallPoints();
+  const int K = int(set.classes.size());
+
+  std::vector<Outcome> outcomes(set.detections.size());
+  EvaluateImages(set, model, thresholds, outcomes);
+
+  std::vector<std::array<int, kA>> truths_not_ignored(K, std::array<int, kA>{});
+  for (int g = 0; g < int(set.truths.size()); ++g) {
+    const EvalObject& t = set.truths[g];
+    if (t.object->iscrowd) continue;
+    for (int a = 0; a < kA; ++a)
+      if (!OutOfRange(model.TruthArea(g), a)) ++truths_not_ignored[t.category][a];
+  }
+  std::vector<std::vector<int>> kept(K);
+  for (int d = 0; d < int(set.detections.size()); ++d)
+    if (outcomes[d].rank >= 0) kept[set.detections[d].category].push_back(d);
+
+  std::vector<ClassCurves> curves(K);
+  tbb::parallel_for(0, K, [&](int k) {
+    AccumulateClass(set, outcomes, kept[k], truths_not_ignored[k], recall_points, curves[k]);
+  });
+
+  auto precision = [&](int k, int t, int r, int a, int m) {
+    return curves[k].precision[((size_t(t) * kR + r) * kA + a) * kM + m];
+  };
+  auto recall = [&](int k, int t, int a, int m) { return curves[k].recall[(t * kA + a) * kM + m]; };
+  // t_only < 0: every threshold.
+  auto mean_precision = [&](int k_only, int t_only, int a, int m) {
+    MeanAboveMinusOne mean;
+    for (int t = 0; t < kT; ++t) {
+      if (t_only >= 0 && t != t_only) continue;
+      for (int r = 0; r < kR; ++r)
+        for (int k = 0; k < K; ++k)
+          if (k_only < 0 || k == k_only) mean.Add(precision(k, t, r, a, m));
+    }
+    return mean.Value();
+  };
+  auto mean_recall = [&](int k_only, int a, int m) {
+    MeanAboveMinusOne mean;
+    for (int t = 0; t < kT; ++t)
+      for (int k = 0; k < K; ++k)
+        if (k_only < 0 || k == k_only) mean.Add(recall(k, t, a, m));
+    return mean.Value();
+  };
+
+  // IoU 0.50 and 0.75 are thresholds 0 and 5 (COCOeval compares them with ==).
+  CocoEvaluation out;
+  out.stats = {mean_precision(-1, -1, 0, 2), mean_precision(-1, 0, 0, 2), mean_precision(-1, 5, 0, 2),
+               mean_precision(-1, -1, 1, 2), mean_precision(-1, -1, 2, 2), mean_precision(-1, -1, 3, 2),
+               mean_recall(-1, 0, 0),        mean_recall(-1, 0, 1),        mean_recall(-1, 0, 2),
+               mean_recall(-1, 1, 2),        mean_recall(-1, 2, 2),        mean_recall(-1, 3, 2)};
+  for (int k = 0; k < K; ++k) {
+    CocoClassFigures c;
+    c.name = set.classes[k];
+    c.ap = mean_precision(k, -1, 0, 2);
+    c.ap50 = mean_precision(k, 0, 0, 2);
+    c.ap75 = mean_precision(k, 5, 0, 2);
+    c.ar100 = mean_recall(k, 0, 2);
+    c.truths = truths_not_ignored[k][0];
+    c.detections = int(kept[k].size());
+    for (int r = 0; r < kR; ++r) c.precision50[r] = precision(k, 0, r, 0, 2);
+    out.classes.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::string CocoSummaryText(const CocoEvaluation& evaluation) {
+  struct Line {
+    bool ap;
+    const char* iou;
+    int area;
+    int max_dets;
+  };
+  static constexpr std::array<Line, 12> kLines = {{{true, "0.50:0.95", 0, 100},
+                                                   {true, "0.50", 0, 100},
+                                                   {true, "0.75", 0, 100},
+                                                   {true, "0.50:0.95", 1, 100},
+                                                   {true, "0.50:0.95", 2, 100},
+                                                   {true, "0.50:0.95", 3, 100},
+                                                   {false, "0.50:0.95", 0, 1},
+                                                   {false, "0.50:0.95", 0, 10},
+                                                   {false, "0.50:0.95", 0, 100},
+                                                   {false, "0.50:0.95", 1, 100},
+                                                   {false, "0.50:0.95", 2, 100},
+                                                   {false, "0.50:0.95", 3, 100}}};
+  std::string text;
+  for (size_t i = 0; i < kLines.size(); ++i) {
+    const Line& l = kLines[i];
+    text += fmt::format(" {:<18} {} @[ IoU={:<9} | area={:>6} | maxDets={:>3} ] = {:0.3f}\n",
+                        l.ap ? "Average Precision" : "Average Recall", l.ap ? "(AP)" : "(AR)", l.iou,
+                        kAreaNames[l.area], l.max_dets, evaluation.stats[i]);
+  }
+  return text;
+}
+
+}  // namespace graspkit::infer

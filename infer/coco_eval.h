@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// COCOeval (pycocotools, cocodataset/cocoapi) reproduced rule by rule: 10 IoU thresholds
+// 0.50:0.05:0.95 (np.linspace values), 101 recall points, maxDets 1/10/100 per image
+// *per category*, area ranges all/small/medium/large with inclusive ends, crowd truths
+// absorbing any number of detections, greedy score-order matching with fallback to the
+// next-best truth, stable (mergesort) tie order, and -1 for cells without truths.
+// See shared research metrics.md section 1.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "infer/eval_set.h"
+#include "infer/iou_model.h"
+
+namespace graspkit::infer {
+
+inline constexpr int kCocoIouThresholds = 10;
+inline constexpr int kCocoRecallPoints = 101;
+// stats[] names in COCOeval's order.
+inline constexpr std::array<const char*, 12> kCocoStatNames = {
+    "AP", "AP50", "AP75", "APs", "APm", "APl", "AR1", "AR10", "AR100", "ARs", "ARm", "ARl"};
+
+struct CocoClassFigures {
+  std::string name;
+  double ap = -1;    // AP @[.50:.95], all areas, 100 detections; -1 without truths
+  double ap50 = -1;
+  double ap75 = -1;
+  double ar100 = -1;
+  int truths = 0;      // not crowd
+  int detections = 0;  // kept (first 100 per image)
+  // Interpolated precision at the 101 recall points, IoU 0.5, all areas, 100 detections.
+  std::array<double, kCocoRecallPoints> precision50{};
+};
+
+struct CocoEvaluation {
+  std::array<double, 12> stats{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+  std::vector<CocoClassFigures> classes;
+};
+
+// The IoU thresholds and recall points exactly as COCOeval's np.linspace makes them.
+std::array<double, kCocoIouThresholds> CocoIouThresholds();
+std::array<double, kCocoRecallPoints> CocoRecallPoints();
+
+// Runs COCOeval's evaluate, accumulate and summarize over `set` with overlaps from
+// `model` (built for the same set). Parallel over images, then over classes.
+CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model);
+
+// The twelve lines COCOeval.summarize() prints, e.g.
+// " Average Precision  (AP) @[ IoU=0.50:0.95 | area=   all | maxDets=100 ] = 0.505".
+std::string CocoSummaryText(const CocoEvaluation& evaluation);
+
+}  // namespace graspkit::infer

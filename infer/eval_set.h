@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// Ground truth and detections brought onto shared image and class indices, the common
+// input of every detection metric. Images are matched by COCO image id when both sides
+// carry one, else by file stem; classes by name (by id when the detections carry no class
+// list, as COCO results do).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/dataset.h"
+#include "core/error.h"
+#include "core/report.h"
+
+namespace graspkit::infer {
+
+struct EvalObject {
+  const Object* object = nullptr;
+  int image = 0;     // index into EvalSet::images
+  int category = 0;  // index into EvalSet::classes
+  int index = 0;     // position among the objects of its image (file order)
+  double score = 1;  // detections only
+};
+
+struct EvalSet {
+  std::vector<const Sample*> images;  // ground-truth samples, in evaluation order
+  std::vector<std::string> classes;   // class names, in evaluation order
+  std::vector<int> class_ids;         // their ground-truth category ids
+  std::vector<EvalObject> truths;     // sorted by (image, file order)
+  std::vector<EvalObject> detections; // sorted by (image, file order)
+};
+
+struct EvalSetOptions {
+  std::string detections_path;  // named in messages
+  bool lenient = false;         // skip bad detections (counted) instead of failing
+};
+
+// Image order: by COCO image id when every ground-truth sample has one (COCOeval's
+// sorted imgIds), else ground-truth order. Class order: by ground-truth category id.
+// Fails (or, lenient, skips and counts) on detections for images or classes the ground
+// truth does not have, scores that are missing, NaN or outside [0, 1], and geometry
+// with NaN, negative sizes or polygons of fewer than 3 points.
+Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
+                             const EvalSetOptions& options, Report& report);
+
+// The check BuildEvalSet applies to each detection's geometry; empty when it is sound.
+std::string GeometryProblem(const Geometry& geometry);
+
+}  // namespace graspkit::infer

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+#include "infer/iou_model.h"
+
+namespace graspkit::infer {
+
+const char* IouTypeName(IouType type) {
+  switch (type) {
+    case IouType::kBbox: return "bbox";
+    case IouType::kSegm: return "segm";
+    case IouType::kRbox: return "rbox";
+    case IouType::kPolygon: return "polygon";
+  }
+  return "unknown";
+}
+
+}  // namespace graspkit::infer

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// How the COCO-style matcher measures overlap: one model per --iou-type, built once per
+// evaluation so that per-object work (box extraction, rasterising polygons, building
+// polygons) happens once, not once per pair.
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "infer/eval_set.h"
+
+namespace graspkit::infer {
+
+enum class IouType { kBbox, kSegm, kRbox, kPolygon };
+const char* IouTypeName(IouType type);  // "bbox", "segm", "rbox", "polygon"
+
+class IouModel {
+ public:
+  virtual ~IouModel() = default;
+  // Areas used for COCO's area ranges: a truth's stored `area` when it has one (COCO
+  // instances: the mask area), else its area in this model; a detection's area in this
+  // model (pycocotools loadRes: w * h for boxes, the pixel count for masks).
+  virtual double TruthArea(int truth) const = 0;
+  virtual double DetectionArea(int detection) const = 0;
+  // out[d * truths.size() + g] = IoU of detections[d] with truths[g] (indices into the
+  // EvalSet); for a crowd truth, intersection over the detection's area.
+  virtual void Compute(std::span<const int> detections, std::span<const int> truths, double* out) const = 0;
+};
+
+// Axis-aligned boxes exactly as pycocotools' bbIou (no +1): a truth's stored bbox when it
+// has one, else its geometry's enclosing box; a detection's box likewise.
+std::unique_ptr<IouModel> MakeBoxIouModel(const EvalSet& set);
+
+}  // namespace graspkit::infer
