@@ -3,8 +3,10 @@ graspkit_add_library(infer
   SRCS
     box_iou_model.cc
     coco_eval.cc
+    dota_poly_iou.cc
     eval_set.cc
     iou_model.cc
+    voc_eval.cc
   PUBLIC_LINK_LIBS
     graspkit_core
   PRIVATE_LINK_LIBS

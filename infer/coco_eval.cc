@@ -150,50 +150,71 @@ struct ClassCurves {
   ClassCurves() : precision(size_t(kT) * kR * kA * kM, -1), recall(size_t(kT) * kA * kM, -1) {}
 };
 
-void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, std::vector<int>& detections,
+// For each recall point, the fewest true positives whose recall tp / npig reaches it
+// (the same division COCOeval makes), or npig + 1 when none does.
+std::array<int, kR> TruePositivesNeeded(int npig, const std::array<double, kR>& recall_points) {
+  std::array<int, kR> needed;
+  int v = 0;
+  for (int r = 0; r < kR; ++r) {
+    while (v <= npig && double(v) / npig < recall_points[r]) ++v;
+    needed[r] = v;
+  }
+  return needed;
+}
+
+void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, const std::vector<int>& detections,
                      const std::array<int, kA>& truths_not_ignored, const std::array<double, kR>& recall_points,
                      ClassCurves& curves) {
   // COCOeval concatenates the images' score-sorted lists in image order and mergesorts
   // by score: ties keep (image, rank) order.
-  std::sort(detections.begin(), detections.end(), [&](int a, int b) {
-    const EvalObject &x = set.detections[a], &y = set.detections[b];
+  struct Key {
+    double score;
+    int image, rank, detection;
+  };
+  std::vector<Key> keys;
+  keys.reserve(detections.size());
+  for (int d : detections) keys.push_back(Key{set.detections[d].score, set.detections[d].image, outcomes[d].rank, d});
+  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
     if (x.score != y.score) return x.score > y.score;
     if (x.image != y.image) return x.image < y.image;
-    return outcomes[a].rank < outcomes[b].rank;
+    return x.rank < y.rank;
   });
-  std::vector<double> rc, pr;
-  rc.reserve(detections.size());
-  pr.reserve(detections.size());
-  for (int a = 0; a < kA; ++a) {
-    const int npig = truths_not_ignored[a];
-    if (npig == 0) continue;
-    for (int m = 0; m < kM; ++m) {
+  std::vector<uint32_t> flags;
+  flags.reserve(keys.size());
+  std::vector<double> precision_at;  // [v]: precision when the v-th true positive arrives
+  for (int m = 0; m < kM; ++m) {
+    for (int a = 0; a < kA; ++a) {
+      const int npig = truths_not_ignored[a];
+      if (npig == 0) continue;
+      flags.clear();
+      for (const Key& k : keys)
+        if (k.rank < kMaxDets[m]) flags.push_back(outcomes[k.detection].flags[a]);
+      const std::array<int, kR> needed = TruePositivesNeeded(npig, recall_points);
       for (int t = 0; t < kT; ++t) {
-        rc.clear();
-        pr.clear();
+        // Precision tp / (fp + tp + eps) only rises at a true positive, so the envelope at
+        // the first index reaching a recall is the best precision at that or a later true
+        // positive (or at the very first detection, for recall 0). Ignored detections
+        // repeat the previous point and change nothing.
+        precision_at.assign(flags.size() + 2, 0.0);
         double tp = 0, fp = 0;
-        // Ignored detections repeat the previous (recall, precision) pair, which changes
-        // neither the envelope nor the first index reaching a recall: they are skipped.
-        for (int d : detections) {
-          const Outcome& o = outcomes[d];
-          if (o.rank >= kMaxDets[m]) continue;
-          const uint32_t flags = o.flags[a];
-          if (flags & (1u << (16 + t))) continue;
-          if (flags & (1u << t)) {
+        for (uint32_t f : flags) {
+          if (f & (1u << (16 + t))) continue;
+          if (f & (1u << t)) {
             tp += 1;
+            precision_at[int(tp)] = tp / (fp + tp + kEps);
           } else {
             fp += 1;
           }
-          rc.push_back(tp / npig);
-          pr.push_back(tp / (fp + tp + kEps));
         }
-        curves.recall[(t * kA + a) * kM + m] = rc.empty() ? 0 : rc.back();
-        for (size_t i = pr.size(); i-- > 1;)
-          if (pr[i] > pr[i - 1]) pr[i - 1] = pr[i];
-        size_t j = 0;
+        const int found = int(tp);
+        curves.recall[(t * kA + a) * kM + m] = tp / npig;
+        for (int v = found; v-- > 1;) precision_at[v] = std::max(precision_at[v], precision_at[v + 1]);
+        // Recall 0 is reached at the first detection, where the envelope is the best
+        // precision of any true positive (0 without one); a recall beyond the last true
+        // positive is never reached (COCOeval's caught IndexError leaves 0).
         for (int r = 0; r < kR; ++r) {
-          while (j < rc.size() && rc[j] < recall_points[r]) ++j;
-          curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] = j < rc.size() ? pr[j] : 0;
+          const int v = std::max(needed[r], 1);
+          curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] = v > found ? 0 : precision_at[v];
         }
       }
     }
@@ -259,47 +280,46 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model) {
     AccumulateClass(set, outcomes, kept[k], truths_not_ignored[k], recall_points, curves[k]);
   });
 
+  // Means over the entries > -1 (COCOeval's _summarize), overall and per class. IoU 0.50
+  // and 0.75 are thresholds 0 and 5 (COCOeval selects them with ==).
   auto precision = [&](int k, int t, int r, int a, int m) {
     return curves[k].precision[((size_t(t) * kR + r) * kA + a) * kM + m];
   };
-  auto recall = [&](int k, int t, int a, int m) { return curves[k].recall[(t * kA + a) * kM + m]; };
-  // t_only < 0: every threshold.
-  auto mean_precision = [&](int k_only, int t_only, int a, int m) {
-    MeanAboveMinusOne mean;
-    for (int t = 0; t < kT; ++t) {
-      if (t_only >= 0 && t != t_only) continue;
-      for (int r = 0; r < kR; ++r)
-        for (int k = 0; k < K; ++k)
-          if (k_only < 0 || k == k_only) mean.Add(precision(k, t, r, a, m));
-    }
-    return mean.Value();
-  };
-  auto mean_recall = [&](int k_only, int a, int m) {
-    MeanAboveMinusOne mean;
+  auto add_precision = [&](MeanAboveMinusOne& mean, int k, int t_only, int a) {
     for (int t = 0; t < kT; ++t)
-      for (int k = 0; k < K; ++k)
-        if (k_only < 0 || k == k_only) mean.Add(recall(k, t, a, m));
-    return mean.Value();
+      if (t_only < 0 || t == t_only)
+        for (int r = 0; r < kR; ++r) mean.Add(precision(k, t, r, a, 2));
   };
-
-  // IoU 0.50 and 0.75 are thresholds 0 and 5 (COCOeval compares them with ==).
+  auto add_recall = [&](MeanAboveMinusOne& mean, int k, int a, int m) {
+    for (int t = 0; t < kT; ++t) mean.Add(curves[k].recall[(t * kA + a) * kM + m]);
+  };
+  std::array<MeanAboveMinusOne, 12> stats;
   CocoEvaluation out;
-  out.stats = {mean_precision(-1, -1, 0, 2), mean_precision(-1, 0, 0, 2), mean_precision(-1, 5, 0, 2),
-               mean_precision(-1, -1, 1, 2), mean_precision(-1, -1, 2, 2), mean_precision(-1, -1, 3, 2),
-               mean_recall(-1, 0, 0),        mean_recall(-1, 0, 1),        mean_recall(-1, 0, 2),
-               mean_recall(-1, 1, 2),        mean_recall(-1, 2, 2),        mean_recall(-1, 3, 2)};
   for (int k = 0; k < K; ++k) {
+    add_precision(stats[0], k, -1, 0);
+    add_precision(stats[1], k, 0, 0);
+    add_precision(stats[2], k, 5, 0);
+    for (int a = 1; a < kA; ++a) add_precision(stats[2 + a], k, -1, a);
+    for (int m = 0; m < kM; ++m) add_recall(stats[6 + m], k, 0, m);
+    for (int a = 1; a < kA; ++a) add_recall(stats[8 + a], k, a, 2);
+
+    std::array<MeanAboveMinusOne, 4> own;
+    add_precision(own[0], k, -1, 0);
+    add_precision(own[1], k, 0, 0);
+    add_precision(own[2], k, 5, 0);
+    add_recall(own[3], k, 0, 2);
     CocoClassFigures c;
     c.name = set.classes[k];
-    c.ap = mean_precision(k, -1, 0, 2);
-    c.ap50 = mean_precision(k, 0, 0, 2);
-    c.ap75 = mean_precision(k, 5, 0, 2);
-    c.ar100 = mean_recall(k, 0, 2);
+    c.ap = own[0].Value();
+    c.ap50 = own[1].Value();
+    c.ap75 = own[2].Value();
+    c.ar100 = own[3].Value();
     c.truths = truths_not_ignored[k][0];
     c.detections = int(kept[k].size());
     for (int r = 0; r < kR; ++r) c.precision50[r] = precision(k, 0, r, 0, 2);
     out.classes.push_back(std::move(c));
   }
+  for (int i = 0; i < 12; ++i) out.stats[i] = stats[i].Value();
   return out;
 }
 

@@ -122,6 +122,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
   }
 
   ImageIndex images(truth);
+  set.truths.reserve(truth.ObjectCount());
   for (int i : images.order()) {
     const Sample& s = truth.samples[i];
     int image = int(set.images.size());
@@ -143,7 +144,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
       auto at = std::find(set.classes.begin(), set.classes.end(), name);
       if (at != set.classes.end()) found = int(at - set.classes.begin());
     } else {
-      name = "#" + std::to_string(id);
+      name = fmt::format("#{}", id);
       if (auto it = class_of_truth_id.find(id); it != class_of_truth_id.end()) found = it->second;
     }
     if (found < 0) return Fail(fmt::format("detection of class '{}', which the ground truth does not have", name));
@@ -151,6 +152,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
     return found;
   };
 
+  set.detections.reserve(detections.ObjectCount());
   std::vector<int> next_index(set.images.size(), 0);
   int64_t skipped_image = 0, skipped_class = 0, skipped_score = 0, skipped_geometry = 0;
   for (const Sample& s : detections.samples) {

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// Per-class, all-images-at-once AP as Pascal VOC and DOTA_devkit compute it: detections
+// of a class sorted by score over all images, each matched to the single truth of its
+// image with the highest overlap *whether or not it is taken*; over the threshold and
+// difficult: ignored; over it and free: TP; over it and taken: FP (no fallback, unlike
+// COCO); otherwise FP. npos counts the non-difficult truths. See shared research
+// metrics.md sections 2 and 3.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "infer/eval_set.h"
+
+namespace graspkit::infer {
+
+enum class ApMode {
+  kElevenPoint,  // VOC2007: mean over t in {0, 0.1, ..., 1} of max precision at recall >= t
+  kAllPoint,     // VOC2010+: area under the monotone precision envelope
+};
+enum class IouTest {
+  kGreater,       // ov > t: py-faster-rcnn voc_eval.py and DOTA_devkit
+  kGreaterEqual,  // ov >= t: the Matlab VOC devkit and mmrotate
+};
+enum class Overlap {
+  // Axis-aligned boxes. The devkit's +1 widths on its 1-based inclusive integers equal
+  // plain widths in graspkit's pixel frame (its VOC readers shift xmin by -1), so this
+  // is the devkit's overlap on VOC-read data.
+  kBox,
+  // DOTA_devkit: polyiou over the polygons (first ring; boxes and rotated boxes by their
+  // corners), after the +1 horizontal-box prefilter.
+  kDotaPolygon,
+};
+
+struct VocOptions {
+  double iou_threshold = 0.5;  // in [0, 1]
+  IouTest test = IouTest::kGreater;
+  ApMode mode = ApMode::kElevenPoint;
+  Overlap overlap = Overlap::kBox;
+};
+
+struct VocClassResult {
+  std::string name;
+  double ap = 0;   // NaN for an all-point class without non-difficult truths (left out of mAP)
+  int npos = 0;    // non-difficult truths
+  int detections = 0;
+  int true_positives = 0;
+  int false_positives = 0;
+  std::vector<double> recall, precision;  // per detection in score order (the PR curve)
+};
+
+struct VocEvaluation {
+  double map = 0;  // mean AP over the classes with a defined AP
+  std::vector<VocClassResult> classes;
+};
+
+// Ties in score keep (image order, file order).
+VocEvaluation EvaluateVoc(const EvalSet& set, const VocOptions& options);
+
+// The two AP formulas on a PR curve, exactly as voc_ap() computes them.
+double ElevenPointAp(const std::vector<double>& recall, const std::vector<double>& precision);
+double AllPointAp(const std::vector<double>& recall, const std::vector<double>& precision);
+
+}  // namespace graspkit::infer
