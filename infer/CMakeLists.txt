@@ -5,7 +5,10 @@ graspkit_add_library(infer
     coco_eval.cc
     dota_poly_iou.cc
     eval_set.cc
+    fscore.cc
+    grasp_eval.cc
     iou_model.cc
+    overlap.cc
     voc_eval.cc
   PUBLIC_LINK_LIBS
     graspkit_core

@@ -10,6 +10,7 @@
 
 #include "core/geometry_ops.h"
 #include "infer/dota_poly_iou.h"
+#include "infer/overlap.h"
 
 namespace graspkit::infer {
 namespace {
@@ -21,22 +22,11 @@ struct Shape {
 
 Shape ShapeOf(const Object& o, Overlap overlap) {
   Shape s;
-  if (const Box* b = std::get_if<Box>(&o.geometry)) {
-    s.box = *b;
-  } else {
-    s.box = BoundingBox(o.geometry);
-  }
   if (overlap == Overlap::kDotaPolygon) {
-    if (const Polygon* p = std::get_if<Polygon>(&o.geometry); p && !p->rings.empty()) {
-      s.ring = p->rings.front();
-    } else if (const RotatedBox* r = std::get_if<RotatedBox>(&o.geometry)) {
-      auto c = Corners(*r);
-      s.ring.assign(c.begin(), c.end());
-    } else {
-      auto c = Corners(s.box);
-      s.ring.assign(c.begin(), c.end());
-    }
+    s.ring = OutlineOf(o.geometry);
     s.box = BoundingBox(s.ring);
+  } else {
+    s.box = EnclosingBox(o.geometry);
   }
   return s;
 }

@@ -3,6 +3,8 @@ graspkit_add_test(infer
     coco_eval_test.cc
     dota_poly_iou_test.cc
     eval_set_test.cc
+    fscore_test.cc
+    grasp_eval_test.cc
     voc_eval_test.cc
   LINK_LIBS graspkit_infer
 )

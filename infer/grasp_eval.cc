@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#include "infer/grasp_eval.h"
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "infer/overlap.h"
+
+namespace graspkit::infer {
+namespace {
+
+void CollectGrasps(const Object& o, std::vector<Grasp>& out) {
+  if (const Grasp* g = std::get_if<Grasp>(&o.geometry)) out.push_back(*g);
+  out.insert(out.end(), o.grasps.begin(), o.grasps.end());
+}
+
+}  // namespace
+
+double GraspAngleGap(double a_rad, double b_rad) {
+  const double pi = std::numbers::pi;
+  double m = std::fmod(a_rad - b_rad + pi / 2, pi);
+  if (m < 0) m += pi;
+  return std::fabs(m - pi / 2);
+}
+
+GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options) {
+  std::vector<std::vector<Grasp>> truths(set.images.size());
+  for (const EvalObject& t : set.truths) CollectGrasps(*t.object, truths[t.image]);
+  // Top-1: the highest score, the first in file order on ties.
+  std::vector<std::optional<Grasp>> top(set.images.size());
+  std::vector<double> top_score(set.images.size(), -1);
+  for (const EvalObject& d : set.detections) {
+    std::vector<Grasp> grasps;
+    CollectGrasps(*d.object, grasps);
+    if (!grasps.empty() && d.score > top_score[d.image]) {
+      top_score[d.image] = d.score;
+      top[d.image] = grasps.front();
+    }
+  }
+  const double max_gap = options.max_angle_deg * std::numbers::pi / 180;
+  GraspEvaluation out;
+  for (size_t i = 0; i < set.images.size(); ++i) {
+    if (truths[i].empty()) {
+      ++out.images_without_truth;
+      continue;
+    }
+    GraspImageResult r;
+    r.image = set.images[i]->Stem();
+    r.predicted = top[i].has_value();
+    if (r.predicted) {
+      for (const Grasp& g : truths[i]) {
+        const double gap = GraspAngleGap(top[i]->angle_rad, g.angle_rad);
+        if (gap > max_gap) continue;
+        const double iou = PairIou(*top[i], g, IouType::kRbox);
+        if (iou > r.best_iou) {
+          r.best_iou = iou;
+          r.angle_gap_deg = gap * 180 / std::numbers::pi;
+        }
+      }
+      r.success = r.best_iou > options.min_iou;
+    }
+    ++out.images;
+    out.successes += r.success;
+    out.per_image.push_back(std::move(r));
+  }
+  out.accuracy = out.images == 0 ? 0 : double(out.successes) / out.images;
+  return out;
+}
+
+}  // namespace graspkit::infer
