@@ -3,12 +3,15 @@ graspkit_add_library(infer
   SRCS
     box_iou_model.cc
     coco_eval.cc
+    csv_table.cc
     dota_poly_iou.cc
     eval_set.cc
     fscore.cc
     grasp_eval.cc
     iou_model.cc
+    latency_eval.cc
     overlap.cc
+    prediction_eval.cc
     voc_eval.cc
   PUBLIC_LINK_LIBS
     graspkit_core

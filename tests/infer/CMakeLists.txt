@@ -5,6 +5,8 @@ graspkit_add_test(infer
     eval_set_test.cc
     fscore_test.cc
     grasp_eval_test.cc
+    latency_eval_test.cc
+    prediction_eval_test.cc
     voc_eval_test.cc
   LINK_LIBS graspkit_infer
 )
