@@ -5,7 +5,9 @@ graspkit_add_library(infer
     coco_eval.cc
     csv_table.cc
     dota_poly_iou.cc
+    eval_report.cc
     eval_set.cc
+    evaluate.cc
     fscore.cc
     grasp_eval.cc
     iou_model.cc
@@ -15,6 +17,7 @@ graspkit_add_library(infer
     voc_eval.cc
   PUBLIC_LINK_LIBS
     graspkit_core
+    graspkit_formats
   PRIVATE_LINK_LIBS
     fmt::fmt
     TBB::tbb

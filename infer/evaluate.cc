@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+#include "infer/evaluate.h"
+
+#include <array>
+
+#include <fmt/format.h>
+
+#include "infer/eval_report.h"
+
+namespace graspkit::infer {
+namespace {
+
+constexpr std::array<std::pair<Metric, const char*>, 8> kMetrics = {{{Metric::kCoco, "coco"},
+                                                                     {Metric::kVoc07, "voc07"},
+                                                                     {Metric::kVoc, "voc"},
+                                                                     {Metric::kDota, "dota"},
+                                                                     {Metric::kFScore, "fscore"},
+                                                                     {Metric::kGrasp, "grasp"},
+                                                                     {Metric::kPrediction, "prediction"},
+                                                                     {Metric::kLatency, "latency"}}};
+
+Status InUnitRange(const char* field, double v) {
+  if (!(v >= 0 && v <= 1)) return Fail(fmt::format("EvalOptions.{} = {} is outside [0, 1]", field, v));
+  return {};
+}
+
+Result<EvalSet> ReadEvalSet(const EvalOptions& options, Dataset& truth, Dataset& detections, Report& report) {
+  formats::ReadOptions read;
+  read.class_names = options.class_names;
+  read.lenient = options.lenient;
+  read.format = options.truth_format;
+  GRASPKIT_TRY(truth, formats::Read(options.truth, read, report));
+  read.format = options.detections_format;
+  // Detections name their classes like the truth does (YOLO class indices).
+  if (read.class_names.empty())
+    for (const Category& c : truth.categories) read.class_names.push_back(c.name);
+  GRASPKIT_TRY(detections, formats::Read(options.detections, read, report));
+  if (detections.ObjectCount() == 0) return Fail("no detections", options.detections);
+  return BuildEvalSet(truth, detections, EvalSetOptions{options.detections.string(), options.lenient}, report);
+}
+
+}  // namespace
+
+const char* MetricName(Metric metric) {
+  for (const auto& [m, name] : kMetrics)
+    if (m == metric) return name;
+  return "unknown";
+}
+
+Result<Metric> ParseMetric(const std::string& name) {
+  for (const auto& [m, n] : kMetrics)
+    if (name == n) return m;
+  return Fail(fmt::format("unknown metric '{}' (coco, voc07, voc, dota, fscore, grasp, prediction, latency)", name));
+}
+
+Result<IouType> ParseIouType(const std::string& name) {
+  for (IouType t : {IouType::kBbox, IouType::kSegm, IouType::kRbox, IouType::kPolygon})
+    if (name == IouTypeName(t)) return t;
+  return Fail(fmt::format("unknown IoU type '{}' (bbox, segm, rbox, polygon)", name));
+}
+
+Status EvalOptions::Validate() const {
+  if (iou) GRASPKIT_RETURN_IF_ERROR(InUnitRange("iou", *iou));
+  GRASPKIT_RETURN_IF_ERROR(InUnitRange("confidence", confidence));
+  if (!(beta > 0)) return Fail(fmt::format("EvalOptions.beta = {} must be > 0", beta));
+  if (!(max_angle_deg >= 0 && max_angle_deg <= 90))
+    return Fail(fmt::format("EvalOptions.max_angle_deg = {} is outside [0, 90]", max_angle_deg));
+  if (!(cm_per_px >= 0)) return Fail(fmt::format("EvalOptions.cm_per_px = {} must be >= 0", cm_per_px));
+  if (metric == Metric::kCoco && iou)
+    return Fail("EvalOptions.iou is set for metric coco, which always uses 0.50:0.05:0.95");
+  if (metric != Metric::kLatency && truth.empty()) return Fail("EvalOptions.truth is empty (--gt is required)");
+  if (detections.empty()) return Fail("EvalOptions.detections is empty (--det is required)");
+  if ((metric == Metric::kCoco || metric == Metric::kFScore) && iou_type == IouType::kSegm)
+    return Fail("EvalOptions.iou_type = segm is not supported yet (bbox, rbox, polygon)");
+  return {};
+}
+
+Status Evaluate(const EvalOptions& options, Report& report) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  if (options.metric == Metric::kLatency) {
+    GRASPKIT_TRY(LatencyEvaluation e, EvaluateLatency(options.detections));
+    ReportLatency(e, report);
+    return {};
+  }
+  if (options.metric == Metric::kPrediction) {
+    GRASPKIT_TRY(auto truth, ReadGraspPointSequences(options.truth));
+    GRASPKIT_TRY(auto predicted, ReadGraspPointSequences(options.detections));
+    GRASPKIT_TRY(PredictionEvaluation e,
+                 EvaluatePredictions(truth, predicted, options.detections.string(),
+                                     PredictionOptions{options.cm_per_px, options.lenient}, report));
+    ReportPredictions(e, options.cm_per_px, report);
+    return {};
+  }
+  Dataset truth, detections;
+  GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, truth, detections, report));
+  switch (options.metric) {
+    case Metric::kCoco: {
+      if (options.iou_type != IouType::kBbox)
+        return Fail(fmt::format("coco with --iou-type {} is not supported yet", IouTypeName(options.iou_type)));
+      ReportCoco(EvaluateCoco(set, *MakeBoxIouModel(set)), report);
+      return {};
+    }
+    case Metric::kVoc07:
+    case Metric::kVoc:
+    case Metric::kDota: {
+      VocOptions voc;
+      voc.iou_threshold = options.iou.value_or(0.5);
+      voc.test = options.iou_test.value_or(IouTest::kGreater);
+      voc.mode = options.metric == Metric::kVoc ? ApMode::kAllPoint : ApMode::kElevenPoint;
+      voc.overlap = options.metric == Metric::kDota ? Overlap::kDotaPolygon : Overlap::kBox;
+      ReportVoc(EvaluateVoc(set, voc), MetricName(options.metric), report);
+      return {};
+    }
+    case Metric::kFScore: {
+      FScoreOptions f{options.iou_type, options.iou.value_or(0.5), options.confidence, options.beta};
+      ReportFScore(EvaluateFScore(set, f), set.classes, report);
+      return {};
+    }
+    case Metric::kGrasp: {
+      ReportGrasps(EvaluateGrasps(set, GraspOptions{options.max_angle_deg, options.iou.value_or(0.25)}), report);
+      return {};
+    }
+    default: break;
+  }
+  return Fail("unreachable metric");
+}
+
+}  // namespace graspkit::infer

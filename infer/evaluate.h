@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// `graspkit eval`: reads ground truth and detections (any format formats::Read knows),
+// runs one metric preset and fills a Report: a text table laid out like the reference
+// tool's summary, and figures named for --json.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/error.h"
+#include "core/report.h"
+#include "formats/format.h"
+#include "infer/iou_model.h"
+#include "infer/voc_eval.h"
+
+namespace graspkit::infer {
+
+enum class Metric { kCoco, kVoc07, kVoc, kDota, kFScore, kGrasp, kPrediction, kLatency };
+// coco, voc07, voc, dota, fscore, grasp, prediction, latency
+const char* MetricName(Metric metric);
+Result<Metric> ParseMetric(const std::string& name);
+Result<IouType> ParseIouType(const std::string& name);
+
+struct EvalOptions {
+  Metric metric = Metric::kCoco;
+  std::filesystem::path truth;       // dataset (prediction: sequences .json/.csv; latency: unused)
+  std::filesystem::path detections;  // detections (latency: the timing log)
+  std::optional<formats::Format> truth_format, detections_format;  // detected when empty
+  std::vector<std::string> class_names;  // for formats with class indices (YOLO)
+  IouType iou_type = IouType::kBbox;     // coco and fscore; voc/dota fix their own
+  std::optional<double> iou;             // in [0, 1]; default 0.5 (grasp: 0.25); not coco
+  std::optional<IouTest> iou_test;       // voc, voc07, dota: default > (their references)
+  double confidence = 0.5;               // fscore, in [0, 1]
+  double beta = 1;                       // fscore, > 0
+  double max_angle_deg = 30;             // grasp, in [0, 90]
+  double cm_per_px = 0;                  // prediction, >= 0 (0 = no centimetres)
+  bool lenient = false;
+
+  // Names the field, the value and the rule it breaks.
+  Status Validate() const;
+};
+
+Status Evaluate(const EvalOptions& options, Report& report);
+
+}  // namespace graspkit::infer
