@@ -10,3 +10,9 @@ graspkit_add_test(infer
     voc_eval_test.cc
   LINK_LIBS graspkit_infer
 )
+
+graspkit_add_test(infer_cli
+  SRCS
+    eval_cli_test.cc
+  LABELS cli
+)

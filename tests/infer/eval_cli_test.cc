@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// `graspkit eval` end to end on small VOC folders written here.
+#include <gtest/gtest.h>
+
+#include "tests/kit/test_kit.h"
+
+namespace graspkit {
+namespace {
+
+using testing::RunGraspkit;
+using testing::TempDir;
+using testing::WriteText;
+
+std::string VocObject(const std::string& name, bool difficult, const std::string& score, int x0, int y0, int x1, int y1) {
+  std::string s = "<object><name>" + name + "</name><difficult>" + (difficult ? "1" : "0") + "</difficult>";
+  if (!score.empty()) s += "<score>" + score + "</score>";
+  return s + "<bndbox><xmin>" + std::to_string(x0) + "</xmin><ymin>" + std::to_string(y0) + "</ymin><xmax>" +
+         std::to_string(x1) + "</xmax><ymax>" + std::to_string(y1) + "</ymax></bndbox></object>\n";
+}
+
+void WriteVoc(const std::filesystem::path& dir, const std::string& objects) {
+  WriteText(dir / "Annotations" / "a.xml",
+            "<annotation><filename>a.jpg</filename><size><width>400</width><height>300</height><depth>3</depth>"
+            "</size>\n" + objects + "</annotation>\n");
+}
+
+// Two cups and a box, one more cup difficult; detections hit both cups (one twice), the
+// difficult cup and the box.
+class EvalCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    WriteVoc(dir_ / "gt", VocObject("cup", false, "", 1, 1, 100, 100) + VocObject("cup", false, "", 201, 1, 300, 100) +
+                              VocObject("cup", true, "", 1, 151, 50, 200) + VocObject("box", false, "", 301, 151, 350, 200));
+    WriteVoc(dir_ / "det", VocObject("cup", false, "0.9", 1, 1, 100, 100) + VocObject("cup", false, "0.8", 2, 1, 100, 100) +
+                               VocObject("cup", false, "0.7", 201, 1, 300, 100) +
+                               VocObject("cup", false, "0.95", 1, 151, 50, 200) +
+                               VocObject("box", false, "0.6", 301, 151, 350, 200));
+  }
+  std::vector<std::string> Args(const std::string& metric) {
+    return {"eval", "--gt", (dir_ / "gt").string(), "--det", (dir_ / "det").string(), "--metric", metric};
+  }
+  TempDir dir_;
+};
+
+TEST_F(EvalCli, Voc07CountsTheDuplicateAndIgnoresTheDifficultCup) {
+  auto r = RunGraspkit(Args("voc07"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // cup: TP, FP, TP over 2 -> (6 + 5 * 2/3) / 11; box: 1.
+  EXPECT_NE(r.out.find("mAP: 0.9242424242"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, VocAllPointArea) {
+  auto r = RunGraspkit(Args("voc"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // cup: 0.5 + 0.5 * 2/3; box: 1.
+  EXPECT_NE(r.out.find("mAP: 0.9166666667"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, JsonNamesEveryFigure) {
+  std::vector<std::string> args = Args("fscore");
+  args.push_back("--json");
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"macro_f\": 0.9"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"best_confidence\": 0.7"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, CocoPrintsTheSummaryAndStats) {
+  auto r = RunGraspkit(Args("coco"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(" Average Precision  (AP) @[ IoU=0.50      | area=   all | maxDets=100 ] ="), std::string::npos);
+  EXPECT_NE(r.out.find("stats: "), std::string::npos);
+}
+
+TEST_F(EvalCli, BadOptionsAndInputsFailWithMessages) {
+  std::vector<std::string> args = Args("voc07");
+  args.insert(args.end(), {"--iou", "1.5"});
+  auto r = RunGraspkit(args);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "graspkit: error: EvalOptions.iou = 1.5 is outside [0, 1]\n");
+  r = RunGraspkit({"eval", "--gt", (dir_ / "gt").string(), "--det", "x", "--metric", "nope"});
+  EXPECT_EQ(r.err, "graspkit: error: unknown metric 'nope' (coco, voc07, voc, dota, fscore, grasp, prediction, latency)\n");
+  WriteVoc(dir_ / "det", "");
+  r = RunGraspkit(Args("voc07"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "graspkit: error: " + (dir_ / "det").string() + ": no detections\n");
+}
+
+TEST(EvalCliLatency, PrintsStagesAndTotal) {
+  TempDir dir;
+  WriteText(dir / "t.csv", "image,stage,milliseconds\na,detect,10\nb,detect,20\na,grasp,3\nb,grasp,5\n");
+  auto r = RunGraspkit({"eval", "--metric", "latency", "--det", (dir / "t.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("all              total                 2    13.000    25.000    19.000    19.000    24.400"),
+            std::string::npos)
+      << r.out;
+}
+
+}  // namespace
+}  // namespace graspkit
