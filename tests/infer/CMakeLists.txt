@@ -16,3 +16,10 @@ graspkit_add_test(infer_cli
     eval_cli_test.cc
   LABELS cli
 )
+
+graspkit_add_test(infer_interop
+  SRCS
+    coco_interop_test.cc
+  LINK_LIBS graspkit_infer graspkit_formats
+  LABELS interop
+)
