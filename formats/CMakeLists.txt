@@ -1,12 +1,20 @@
 graspkit_add_library(formats
   SRCS
     base64.cc
+    coco_json.cc
+    coco_layout.cc
+    coco_read.cc
+    coco_results.cc
+    coco_write.cc
     convert.cc
     derive.cc
+    detections.cc
     format.cc
     image_size.cc
     info.cc
     io.cc
+    json_input.cc
+    json_stream.cc
     json_support.cc
     labelme.cc
     labelme_format.cc
@@ -26,4 +34,5 @@ graspkit_add_library(formats
     TBB::tbb
     fmt::fmt
     opencv_imgcodecs
+    simdjson::simdjson
 )
