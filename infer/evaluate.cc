@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "core/files.h"
+#include "formats/coco.h"
+#include "formats/registry.h"
 #include "infer/eval_report.h"
 
 namespace graspkit::infer {
@@ -29,12 +32,30 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Dataset& truth, Dataset&
   read.class_names = options.class_names;
   read.lenient = options.lenient;
   read.format = options.truth_format;
-  GRASPKIT_TRY(truth, formats::Read(options.truth, read, report));
+  // Until the registry lists COCO, a .json truth file is read as COCO instances directly.
+  const bool coco_unregistered = !formats::FindFormat(formats::Format::kCoco) && !options.truth_format &&
+                                 LowerExtension(options.truth) == ".json";
+  if (coco_unregistered) {
+    GRASPKIT_TRY(truth, formats::ReadCoco(options.truth, read, report));
+  } else {
+    GRASPKIT_TRY(truth, formats::Read(options.truth, read, report));
+  }
   read.format = options.detections_format;
   // Detections name their classes like the truth does (YOLO class indices).
   if (read.class_names.empty())
     for (const Category& c : truth.categories) read.class_names.push_back(c.name);
-  GRASPKIT_TRY(detections, formats::Read(options.detections, read, report));
+  // A COCO results list names images and classes by the truth's ids: it is read against
+  // the truth.
+  Result<formats::Format> truth_format =
+      options.truth_format ? Result<formats::Format>(*options.truth_format) : formats::Detect(options.truth);
+  const bool coco_truth = coco_unregistered || (truth_format && *truth_format == formats::Format::kCoco);
+  const bool coco_results =
+      !options.detections_format && coco_truth && LowerExtension(options.detections) == ".json";
+  if (coco_results) {
+    GRASPKIT_TRY(detections, formats::ReadCocoResults(options.detections, truth, read, report));
+  } else {
+    GRASPKIT_TRY(detections, formats::Read(options.detections, read, report));
+  }
   if (detections.ObjectCount() == 0) return Fail("no detections", options.detections);
   return BuildEvalSet(truth, detections, EvalSetOptions{options.detections.string(), options.lenient}, report);
 }

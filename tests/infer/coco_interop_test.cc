@@ -2,7 +2,6 @@
 // COCO's own fake bbox results on 100 val2014 images, against pycocotools' stats.
 #include <gtest/gtest.h>
 
-#include "formats/registry.h"
 #include "infer/coco_eval.h"
 #include "infer/evaluate.h"
 #include "tests/kit/test_kit.h"
@@ -12,7 +11,6 @@ namespace {
 
 TEST(CocoInterop, FakeBboxResultsGivePycocotoolsTwelveStats) {
   GRASPKIT_REQUIRE_SHARED_DATA(shared);
-  if (!formats::FindFormat(formats::Format::kCoco)) GTEST_SKIP() << "this build has no COCO reader yet";
   EvalOptions options;
   options.metric = Metric::kCoco;
   options.truth = shared / "coco-eval" / "instances_val2014_100.json";
