@@ -2,37 +2,26 @@
 // The bbox IoU model of the COCO matcher.
 #include <vector>
 
-#include "core/geometry_ops.h"
 #include "infer/box_iou.h"
 #include "infer/iou_model.h"
 
 namespace graspkit::infer {
 namespace {
 
-Xywh BoxOf(const Object& o) {
-  Box b;
-  if (o.bbox) {
-    b = *o.bbox;
-  } else if (const Box* box = std::get_if<Box>(&o.geometry)) {
-    b = *box;
-  } else {
-    b = BoundingBox(o.geometry);
-  }
-  return Xywh{b.x0, b.y0, b.Width(), b.Height()};
-}
+Xywh XywhOf(const Box& b) { return Xywh{b.x0, b.y0, b.Width(), b.Height()}; }
 
 class BoxIouModel final : public IouModel {
  public:
   explicit BoxIouModel(const EvalSet& set) {
     truths_.reserve(set.truths.size());
     for (const EvalObject& t : set.truths) {
-      Xywh b = BoxOf(*t.object);
+      Xywh b = XywhOf(t.box);
       truths_.push_back(b);
       truth_area_.push_back(t.object->area ? *t.object->area : b.w * b.h);
       crowd_.push_back(t.object->iscrowd);
     }
     detections_.reserve(set.detections.size());
-    for (const EvalObject& d : set.detections) detections_.push_back(BoxOf(*d.object));
+    for (const EvalObject& d : set.detections) detections_.push_back(XywhOf(d.box));
   }
   double TruthArea(int truth) const override { return truth_area_[truth]; }
   double DetectionArea(int detection) const override {

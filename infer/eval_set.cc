@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "infer/overlap.h"
+
 namespace graspkit::infer {
 namespace {
 
@@ -102,10 +104,15 @@ class ImageIndex {
 
 }  // namespace
 
-std::string GeometryProblem(const Geometry& geometry) { return std::visit(GeometryChecker{}, geometry); }
+namespace {
 
-Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
-                             const EvalSetOptions& options, Report& report) {
+EvalObject Entry(const Object& o, int image, int category, int index, double score) {
+  return EvalObject{&o, &o.geometry, o.bbox ? *o.bbox : EnclosingBox(o.geometry), image, category, index, score};
+}
+
+// Classes, images and truths: the part of an EvalSet that depends on the truth only.
+// Fills `class_of_id` (truth category id -> class index).
+EvalSet TruthSide(const Dataset& truth, const ImageIndex& images, std::unordered_map<int, int>& class_of_id) {
   EvalSet set;
   // Classes: the listed categories by id, then ids objects use without a listing.
   std::vector<int> ids;
@@ -114,24 +121,62 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
     for (const Object& o : s.objects) ids.push_back(o.category_id);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::unordered_map<int, int> class_of_truth_id;
   for (int id : ids) {
-    class_of_truth_id.emplace(id, int(set.classes.size()));
+    class_of_id.emplace(id, int(set.classes.size()));
     set.classes.push_back(truth.CategoryName(id));
     set.class_ids.push_back(id);
   }
-
-  ImageIndex images(truth);
   set.truths.reserve(truth.ObjectCount());
   for (int i : images.order()) {
     const Sample& s = truth.samples[i];
     int image = int(set.images.size());
     set.images.push_back(&s);
-    for (int k = 0; k < int(s.objects.size()); ++k) {
-      const Object& o = s.objects[k];
-      set.truths.push_back(EvalObject{&o, image, class_of_truth_id.at(o.category_id), k, 1.0});
-    }
+    for (int k = 0; k < int(s.objects.size()); ++k)
+      set.truths.push_back(Entry(s.objects[k], image, class_of_id.at(s.objects[k].category_id), k, 1.0));
   }
+  return set;
+}
+
+std::string ScoreProblem(std::optional<double> score) {
+  if (!score) return "detection has no score";
+  if (!(*score >= 0 && *score <= 1)) return fmt::format("score {} is outside [0, 1]", *score);
+  return {};
+}
+
+// A detection's first problem (score, then geometry), empty when it is sound; `score_bad`
+// tells which kind it was.
+std::string DetectionProblem(std::optional<double> score, const Geometry& geometry, bool& score_bad) {
+  std::string problem = ScoreProblem(score);
+  score_bad = !problem.empty();
+  return score_bad ? problem : GeometryProblem(geometry);
+}
+
+void SortByImage(std::vector<EvalObject>& detections) {
+  auto by_image = [](const EvalObject& a, const EvalObject& b) { return a.image < b.image; };
+  if (!std::is_sorted(detections.begin(), detections.end(), by_image))
+    std::stable_sort(detections.begin(), detections.end(), by_image);
+}
+
+// What lenient reading skipped, counted into the report at the end.
+struct Skipped {
+  int64_t image = 0, category = 0, score = 0, geometry = 0;
+  void CountInto(Report& report) const {
+    report.Count("detections skipped: image not in the ground truth", image);
+    report.Count("detections skipped: class not in the ground truth", category);
+    report.Count("detections skipped: score missing, NaN or outside [0, 1]", score);
+    report.Count("detections skipped: bad geometry", geometry);
+  }
+};
+
+}  // namespace
+
+std::string GeometryProblem(const Geometry& geometry) { return std::visit(GeometryChecker{}, geometry); }
+
+Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
+                             const EvalSetOptions& options, Report& report) {
+  ImageIndex images(truth);
+  std::unordered_map<int, int> class_of_truth_id;
+  EvalSet set = TruthSide(truth, images, class_of_truth_id);
 
   // Detection classes: by name through the detections' own list, else by id.
   std::unordered_map<int, int> class_of_detection_id;
@@ -154,7 +199,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
 
   set.detections.reserve(detections.ObjectCount());
   std::vector<int> next_index(set.images.size(), 0);
-  int64_t skipped_image = 0, skipped_class = 0, skipped_score = 0, skipped_geometry = 0;
+  Skipped skipped;
   for (const Sample& s : detections.samples) {
     int image = images.Find(s);
     std::string key = ImageIndex::Key(s);
@@ -163,7 +208,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
       auto where = [&] { return fmt::format("image '{}', detection {}", key, k + 1); };
       if (image < 0) {
         if (options.lenient) {
-          ++skipped_image;
+          ++skipped.image;
           continue;
         }
         std::string why = image == ImageIndex::kAmbiguous ? "whose stem several ground-truth images share"
@@ -173,36 +218,60 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
       Result<int> category = detection_class(o.category_id);
       if (!category) {
         if (options.lenient) {
-          ++skipped_class;
+          ++skipped.category;
           continue;
         }
         return Fail(category.error().message, options.detections_path, where());
       }
-      if (!o.score || !(*o.score >= 0 && *o.score <= 1)) {
-        if (options.lenient) {
-          ++skipped_score;
-          continue;
-        }
-        std::string message = o.score ? fmt::format("score {} is outside [0, 1]", *o.score) : "detection has no score";
-        return Fail(message, options.detections_path, where());
+      bool score_bad = false;
+      if (std::string problem = DetectionProblem(o.score, o.geometry, score_bad); !problem.empty()) {
+        if (!options.lenient) return Fail(problem, options.detections_path, where());
+        ++(score_bad ? skipped.score : skipped.geometry);
+        continue;
       }
-      if (std::string problem = GeometryProblem(o.geometry); !problem.empty()) {
-        if (options.lenient) {
-          ++skipped_geometry;
-          continue;
-        }
-        return Fail(problem, options.detections_path, where());
-      }
-      set.detections.push_back(EvalObject{&o, image, *category, next_index[image]++, *o.score});
+      set.detections.push_back(Entry(o, image, *category, next_index[image]++, *o.score));
     }
   }
-  auto by_image = [](const EvalObject& a, const EvalObject& b) { return a.image < b.image; };
-  if (!std::is_sorted(set.detections.begin(), set.detections.end(), by_image))
-    std::stable_sort(set.detections.begin(), set.detections.end(), by_image);
-  report.Count("detections skipped: image not in the ground truth", skipped_image);
-  report.Count("detections skipped: class not in the ground truth", skipped_class);
-  report.Count("detections skipped: score missing, NaN or outside [0, 1]", skipped_score);
-  report.Count("detections skipped: bad geometry", skipped_geometry);
+  SortByImage(set.detections);
+  skipped.CountInto(report);
+  return set;
+}
+
+Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable& detections,
+                             const EvalSetOptions& options, Report& report) {
+  ImageIndex images(truth);
+  std::unordered_map<int, int> class_of_truth_id;
+  EvalSet set = TruthSide(truth, images, class_of_truth_id);
+  std::vector<int> image_of_sample(truth.samples.size());
+  for (int i = 0; i < int(images.order().size()); ++i) image_of_sample[images.order()[i]] = i;
+  const bool boxes_only = detections.shape.empty();
+  if (boxes_only) set.box_geometry.assign(detections.box.begin(), detections.box.end());
+  set.detections.reserve(detections.size());
+  std::vector<int> next_index(set.images.size(), 0);
+  Skipped skipped;
+  for (size_t d = 0; d < detections.size(); ++d) {
+    const Geometry& geometry = boxes_only ? set.box_geometry[d] : detections.shape[d];
+    const uint32_t sample = detections.sample[d];
+    auto category = class_of_truth_id.find(detections.category_id[d]);
+    if (sample >= image_of_sample.size() || category == class_of_truth_id.end())
+      return Fail("the detection table does not match the truth", options.detections_path,
+                  fmt::format("detection {}", d + 1));
+    bool score_bad = false;
+    std::string problem = DetectionProblem(detections.score[d], geometry, score_bad);
+    if (problem.empty() && !boxes_only) problem = GeometryProblem(detections.box[d]);
+    if (!problem.empty()) {
+      if (!options.lenient)
+        return Fail(problem, options.detections_path,
+                    fmt::format("image '{}', detection {}", truth.samples[sample].Stem(), d + 1));
+      ++(score_bad ? skipped.score : skipped.geometry);
+      continue;
+    }
+    const int image = image_of_sample[sample];
+    set.detections.push_back(EvalObject{nullptr, &geometry, detections.box[d], image, category->second,
+                                        next_index[image]++, detections.score[d]});
+  }
+  SortByImage(set.detections);
+  skipped.CountInto(report);
   return set;
 }
 

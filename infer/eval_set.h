@@ -11,11 +11,14 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/report.h"
+#include "formats/detections.h"
 
 namespace graspkit::infer {
 
 struct EvalObject {
-  const Object* object = nullptr;
+  const Object* object = nullptr;      // null for detections read into a DetectionTable
+  const Geometry* geometry = nullptr;  // never null
+  Box box;           // the stored box (COCO bbox) or the geometry's enclosing box
   int image = 0;     // index into EvalSet::images
   int category = 0;  // index into EvalSet::classes
   int index = 0;     // position among the objects of its image (file order)
@@ -28,6 +31,7 @@ struct EvalSet {
   std::vector<int> class_ids;         // their ground-truth category ids
   std::vector<EvalObject> truths;     // sorted by (image, file order)
   std::vector<EvalObject> detections; // sorted by (image, file order)
+  std::vector<Geometry> box_geometry;  // geometry of table detections that are plain boxes
 };
 
 struct EvalSetOptions {
@@ -41,6 +45,11 @@ struct EvalSetOptions {
 // truth does not have, scores that are missing, NaN or outside [0, 1], and geometry
 // with NaN, negative sizes or polygons of fewer than 3 points.
 Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
+                             const EvalSetOptions& options, Report& report);
+
+// The same from a DetectionTable read against `truth` (its sample indices and category ids
+// are the truth's), without building an Object per detection.
+Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable& detections,
                              const EvalSetOptions& options, Report& report);
 
 // The check BuildEvalSet applies to each detection's geometry; empty when it is sound.

@@ -27,7 +27,14 @@ Status InUnitRange(const char* field, double v) {
   return {};
 }
 
-Result<EvalSet> ReadEvalSet(const EvalOptions& options, Dataset& truth, Dataset& detections, Report& report) {
+// The inputs of the detection metrics. `truth` and `table` (or `detections`) keep the
+// objects the EvalSet points into.
+struct Inputs {
+  Dataset truth, detections;
+  formats::DetectionTable table;
+};
+
+Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& report) {
   formats::ReadOptions read;
   read.class_names = options.class_names;
   read.lenient = options.lenient;
@@ -36,28 +43,28 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Dataset& truth, Dataset&
   const bool coco_unregistered = !formats::FindFormat(formats::Format::kCoco) && !options.truth_format &&
                                  LowerExtension(options.truth) == ".json";
   if (coco_unregistered) {
-    GRASPKIT_TRY(truth, formats::ReadCoco(options.truth, read, report));
+    GRASPKIT_TRY(in.truth, formats::ReadCoco(options.truth, read, report));
   } else {
-    GRASPKIT_TRY(truth, formats::Read(options.truth, read, report));
+    GRASPKIT_TRY(in.truth, formats::Read(options.truth, read, report));
+  }
+  const EvalSetOptions set_options{options.detections.string(), options.lenient};
+  // A COCO results list names images and classes by the truth's ids: it is read against
+  // the truth, into the compact table (no Object per detection).
+  Result<formats::Format> truth_format =
+      options.truth_format ? Result<formats::Format>(*options.truth_format) : formats::Detect(options.truth);
+  const bool coco_truth = coco_unregistered || (truth_format && *truth_format == formats::Format::kCoco);
+  if (!options.detections_format && coco_truth && LowerExtension(options.detections) == ".json") {
+    GRASPKIT_TRY(in.table, formats::ReadCocoDetections(options.detections, in.truth, read, report));
+    if (in.table.size() == 0) return Fail("no detections", options.detections);
+    return BuildEvalSet(in.truth, in.table, set_options, report);
   }
   read.format = options.detections_format;
   // Detections name their classes like the truth does (YOLO class indices).
   if (read.class_names.empty())
-    for (const Category& c : truth.categories) read.class_names.push_back(c.name);
-  // A COCO results list names images and classes by the truth's ids: it is read against
-  // the truth.
-  Result<formats::Format> truth_format =
-      options.truth_format ? Result<formats::Format>(*options.truth_format) : formats::Detect(options.truth);
-  const bool coco_truth = coco_unregistered || (truth_format && *truth_format == formats::Format::kCoco);
-  const bool coco_results =
-      !options.detections_format && coco_truth && LowerExtension(options.detections) == ".json";
-  if (coco_results) {
-    GRASPKIT_TRY(detections, formats::ReadCocoResults(options.detections, truth, read, report));
-  } else {
-    GRASPKIT_TRY(detections, formats::Read(options.detections, read, report));
-  }
-  if (detections.ObjectCount() == 0) return Fail("no detections", options.detections);
-  return BuildEvalSet(truth, detections, EvalSetOptions{options.detections.string(), options.lenient}, report);
+    for (const Category& c : in.truth.categories) read.class_names.push_back(c.name);
+  GRASPKIT_TRY(in.detections, formats::Read(options.detections, read, report));
+  if (in.detections.ObjectCount() == 0) return Fail("no detections", options.detections);
+  return BuildEvalSet(in.truth, in.detections, set_options, report);
 }
 
 }  // namespace
@@ -112,8 +119,8 @@ Status Evaluate(const EvalOptions& options, Report& report) {
     ReportPredictions(e, options.cm_per_px, report);
     return {};
   }
-  Dataset truth, detections;
-  GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, truth, detections, report));
+  Inputs inputs;
+  GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, inputs, report));
   switch (options.metric) {
     case Metric::kCoco: {
       if (options.iou_type != IouType::kBbox)

@@ -46,7 +46,7 @@ std::vector<int> Match(const EvalSet& set, const FScoreOptions& options, double 
           if (by_class && truth.category != det.category) continue;
           if (Ignored(*truth.object) != (pass == 1)) continue;
           if (pass == 0 && taken[g - truth_at[i]]) continue;
-          const double iou = PairIou(det.object->geometry, truth.object->geometry, options.iou_type);
+          const double iou = PairIou(*det.geometry, *truth.geometry, options.iou_type);
           if (iou >= options.iou_threshold && (best < 0 || iou > best_iou)) {
             best = g;
             best_iou = iou;

@@ -10,9 +10,9 @@
 namespace graspkit::infer {
 namespace {
 
-void CollectGrasps(const Object& o, std::vector<Grasp>& out) {
-  if (const Grasp* g = std::get_if<Grasp>(&o.geometry)) out.push_back(*g);
-  out.insert(out.end(), o.grasps.begin(), o.grasps.end());
+void CollectGrasps(const EvalObject& o, std::vector<Grasp>& out) {
+  if (const Grasp* g = std::get_if<Grasp>(o.geometry)) out.push_back(*g);
+  if (o.object) out.insert(out.end(), o.object->grasps.begin(), o.object->grasps.end());
 }
 
 }  // namespace
@@ -26,13 +26,13 @@ double GraspAngleGap(double a_rad, double b_rad) {
 
 GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options) {
   std::vector<std::vector<Grasp>> truths(set.images.size());
-  for (const EvalObject& t : set.truths) CollectGrasps(*t.object, truths[t.image]);
+  for (const EvalObject& t : set.truths) CollectGrasps(t, truths[t.image]);
   // Top-1: the highest score, the first in file order on ties.
   std::vector<std::optional<Grasp>> top(set.images.size());
   std::vector<double> top_score(set.images.size(), -1);
   for (const EvalObject& d : set.detections) {
     std::vector<Grasp> grasps;
-    CollectGrasps(*d.object, grasps);
+    CollectGrasps(d, grasps);
     if (!grasps.empty() && d.score > top_score[d.image]) {
       top_score[d.image] = d.score;
       top[d.image] = grasps.front();

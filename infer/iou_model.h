@@ -27,8 +27,8 @@ class IouModel {
   virtual void Compute(std::span<const int> detections, std::span<const int> truths, double* out) const = 0;
 };
 
-// Axis-aligned boxes exactly as pycocotools' bbIou (no +1): a truth's stored bbox when it
-// has one, else its geometry's enclosing box; a detection's box likewise.
+// Axis-aligned boxes exactly as pycocotools' bbIou (no +1) over EvalObject::box: the
+// stored bbox when there is one, else the geometry's enclosing box.
 std::unique_ptr<IouModel> MakeBoxIouModel(const EvalSet& set);
 
 }  // namespace graspkit::infer

@@ -20,13 +20,13 @@ struct Shape {
   std::vector<Point> ring;   // kDotaPolygon only
 };
 
-Shape ShapeOf(const Object& o, Overlap overlap) {
+Shape ShapeOf(const EvalObject& o, Overlap overlap) {
   Shape s;
   if (overlap == Overlap::kDotaPolygon) {
-    s.ring = OutlineOf(o.geometry);
+    s.ring = OutlineOf(*o.geometry);
     s.box = BoundingBox(s.ring);
   } else {
-    s.box = EnclosingBox(o.geometry);
+    s.box = EnclosingBox(*o.geometry);
   }
   return s;
 }
@@ -140,9 +140,9 @@ VocEvaluation EvaluateVoc(const EvalSet& set, const VocOptions& options) {
   const int K = int(set.classes.size());
   std::vector<Shape> truth_shapes(set.truths.size()), detection_shapes(set.detections.size());
   tbb::parallel_for(size_t(0), set.truths.size(),
-                    [&](size_t i) { truth_shapes[i] = ShapeOf(*set.truths[i].object, options.overlap); });
+                    [&](size_t i) { truth_shapes[i] = ShapeOf(set.truths[i], options.overlap); });
   tbb::parallel_for(size_t(0), set.detections.size(),
-                    [&](size_t i) { detection_shapes[i] = ShapeOf(*set.detections[i].object, options.overlap); });
+                    [&](size_t i) { detection_shapes[i] = ShapeOf(set.detections[i], options.overlap); });
 
   std::vector<ClassTruths> truths(K);
   for (int g = 0; g < int(set.truths.size()); ++g) {  // set.truths is in (image, file) order
