@@ -169,11 +169,13 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
   // by score: ties keep (image, rank) order.
   struct Key {
     double score;
-    int image, rank, detection;
+    int image, rank;
+    std::array<uint32_t, kA> flags;
   };
   std::vector<Key> keys;
   keys.reserve(detections.size());
-  for (int d : detections) keys.push_back(Key{set.detections[d].score, set.detections[d].image, outcomes[d].rank, d});
+  for (int d : detections)
+    keys.push_back(Key{set.detections[d].score, set.detections[d].image, outcomes[d].rank, outcomes[d].flags});
   std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
     if (x.score != y.score) return x.score > y.score;
     if (x.image != y.image) return x.image < y.image;
@@ -181,40 +183,55 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
   });
   std::vector<uint32_t> flags;
   flags.reserve(keys.size());
-  std::vector<double> precision_at;  // [v]: precision when the v-th true positive arrives
-  for (int m = 0; m < kM; ++m) {
+  std::vector<int> fp_at;  // [v]: false positives seen when the v-th true positive arrives
+  std::vector<double> precision_at;
+  // maxDets from the largest down: a limit no image-class reaches gives the same curves
+  // as the next larger one, which are copied.
+  std::array<size_t, kM> kept_at{};
+  for (int m = kM; m-- > 0;) {
+    for (const Key& k : keys) kept_at[m] += k.rank < kMaxDets[m];
+    if (m + 1 < kM && kept_at[m] == kept_at[m + 1]) {
+      for (int t = 0; t < kT; ++t)
+        for (int a = 0; a < kA; ++a) {
+          curves.recall[(t * kA + a) * kM + m] = curves.recall[(t * kA + a) * kM + m + 1];
+          for (int r = 0; r < kR; ++r)
+            curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] =
+                curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m + 1];
+        }
+      continue;
+    }
     for (int a = 0; a < kA; ++a) {
       const int npig = truths_not_ignored[a];
       if (npig == 0) continue;
       flags.clear();
       for (const Key& k : keys)
-        if (k.rank < kMaxDets[m]) flags.push_back(outcomes[k.detection].flags[a]);
+        if (k.rank < kMaxDets[m]) flags.push_back(k.flags[a]);
       const std::array<int, kR> needed = TruePositivesNeeded(npig, recall_points);
+      fp_at.resize(flags.size() + 1);
       for (int t = 0; t < kT; ++t) {
         // Precision tp / (fp + tp + eps) only rises at a true positive, so the envelope at
         // the first index reaching a recall is the best precision at that or a later true
-        // positive (or at the very first detection, for recall 0). Ignored detections
-        // repeat the previous point and change nothing.
-        precision_at.assign(flags.size() + 2, 0.0);
-        double tp = 0, fp = 0;
+        // positive. Ignored detections repeat the previous point and change nothing. The
+        // loop is branch-free: slot 0 takes the writes of non-TP detections.
+        int tp = 0, fp = 0;
         for (uint32_t f : flags) {
-          if (f & (1u << (16 + t))) continue;
-          if (f & (1u << t)) {
-            tp += 1;
-            precision_at[int(tp)] = tp / (fp + tp + kEps);
-          } else {
-            fp += 1;
-          }
+          const int counted = ((f >> (16 + t)) & 1) ^ 1;
+          const int matched = (f >> t) & 1;
+          const int is_tp = matched & counted;
+          tp += is_tp;
+          fp += (matched ^ 1) & counted;
+          fp_at[is_tp ? tp : 0] = fp;
         }
-        const int found = int(tp);
-        curves.recall[(t * kA + a) * kM + m] = tp / npig;
-        for (int v = found; v-- > 1;) precision_at[v] = std::max(precision_at[v], precision_at[v + 1]);
+        curves.recall[(t * kA + a) * kM + m] = double(tp) / npig;
+        precision_at.assign(tp + 2, 0.0);
+        for (int v = 1; v <= tp; ++v) precision_at[v] = double(v) / (double(fp_at[v]) + double(v) + kEps);
+        for (int v = tp; v-- > 1;) precision_at[v] = std::max(precision_at[v], precision_at[v + 1]);
         // Recall 0 is reached at the first detection, where the envelope is the best
         // precision of any true positive (0 without one); a recall beyond the last true
         // positive is never reached (COCOeval's caught IndexError leaves 0).
         for (int r = 0; r < kR; ++r) {
           const int v = std::max(needed[r], 1);
-          curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] = v > found ? 0 : precision_at[v];
+          curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] = v > tp ? 0 : precision_at[v];
         }
       }
     }

@@ -256,9 +256,17 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable
     if (sample >= image_of_sample.size() || category == class_of_truth_id.end())
       return Fail("the detection table does not match the truth", options.detections_path,
                   fmt::format("detection {}", d + 1));
+    const Box& box = detections.box[d];
+    const double score = detections.score[d];
+    // The common case, a sound scored box, without building any message.
+    const bool sound_box = score >= 0 && score <= 1 && Finite({box.x0, box.y0, box.x1, box.y1}) &&
+                           box.x1 >= box.x0 && box.y1 >= box.y0;
     bool score_bad = false;
-    std::string problem = DetectionProblem(detections.score[d], geometry, score_bad);
-    if (problem.empty() && !boxes_only) problem = GeometryProblem(detections.box[d]);
+    std::string problem;
+    if (!sound_box || !boxes_only) {
+      problem = DetectionProblem(score, geometry, score_bad);
+      if (problem.empty() && !boxes_only) problem = GeometryProblem(box);
+    }
     if (!problem.empty()) {
       if (!options.lenient)
         return Fail(problem, options.detections_path,
