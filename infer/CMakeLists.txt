@@ -14,6 +14,7 @@ graspkit_add_library(infer
     latency_eval.cc
     overlap.cc
     prediction_eval.cc
+    shape_iou_models.cc
     voc_eval.cc
   PUBLIC_LINK_LIBS
     graspkit_core

@@ -98,8 +98,8 @@ Status EvalOptions::Validate() const {
     return Fail("EvalOptions.iou is set for metric coco, which always uses 0.50:0.05:0.95");
   if (metric != Metric::kLatency && truth.empty()) return Fail("EvalOptions.truth is empty (--gt is required)");
   if (detections.empty()) return Fail("EvalOptions.detections is empty (--det is required)");
-  if ((metric == Metric::kCoco || metric == Metric::kFScore) && iou_type == IouType::kSegm)
-    return Fail("EvalOptions.iou_type = segm is not supported yet (bbox, rbox, polygon)");
+  if (metric == Metric::kFScore && iou_type == IouType::kSegm)
+    return Fail("EvalOptions.iou_type = segm is not supported for fscore (bbox, rbox, polygon)");
   return {};
 }
 
@@ -123,9 +123,8 @@ Status Evaluate(const EvalOptions& options, Report& report) {
   GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, inputs, report));
   switch (options.metric) {
     case Metric::kCoco: {
-      if (options.iou_type != IouType::kBbox)
-        return Fail(fmt::format("coco with --iou-type {} is not supported yet", IouTypeName(options.iou_type)));
-      ReportCoco(EvaluateCoco(set, *MakeBoxIouModel(set)), report);
+      GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type));
+      ReportCoco(EvaluateCoco(set, *model), report);
       return {};
     }
     case Metric::kVoc07:

@@ -7,6 +7,7 @@
 #include <memory>
 #include <span>
 
+#include "core/error.h"
 #include "infer/eval_set.h"
 
 namespace graspkit::infer {
@@ -30,5 +31,19 @@ class IouModel {
 // Axis-aligned boxes exactly as pycocotools' bbIou (no +1) over EvalObject::box: the
 // stored bbox when there is one, else the geometry's enclosing box.
 std::unique_ptr<IouModel> MakeBoxIouModel(const EvalSet& set);
+
+// Masks exactly as pycocotools' rleIou: every geometry rasterised to a COCO RLE at its
+// image's size (polygons by pycocotools' frPoly, core/rle.h), a box-IoU prefilter, then
+// exact run merging; masks of another size than their partner's give -1. Fails when an
+// image has no size and a geometry there is not a mask.
+Result<std::unique_ptr<IouModel>> MakeMaskIouModel(const EvalSet& set);
+
+// Exact polygon IoU (DOTA_devkit's polyiou over the outlines: rotated boxes by their
+// corners, polygons by their first ring), for COCO-style matching of rotated boxes or
+// polygons without rasterising.
+std::unique_ptr<IouModel> MakePolygonIouModel(const EvalSet& set);
+
+// The model for `type`.
+Result<std::unique_ptr<IouModel>> MakeIouModel(const EvalSet& set, IouType type);
 
 }  // namespace graspkit::infer

@@ -7,6 +7,7 @@ graspkit_add_test(infer
     grasp_eval_test.cc
     latency_eval_test.cc
     prediction_eval_test.cc
+    shape_iou_models_test.cc
     voc_eval_test.cc
   LINK_LIBS graspkit_infer
 )
