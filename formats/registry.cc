@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "formats/registry.h"
 
+#include "formats/coco.h"
+#include "formats/dota.h"
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
@@ -12,6 +14,8 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities},
       {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities},
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
+      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities},
+      {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
   };
   return kFormats;
 }

@@ -2,6 +2,10 @@
 #include "tests/formats/generated_datasets.h"
 
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <iomanip>
+
+#include <opencv2/imgcodecs.hpp>
 
 namespace graspkit::testing {
 
@@ -101,6 +105,21 @@ Dataset FormatsTestDataset() {
   return dataset;
 }
 
+void WriteTestImages(Dataset& dataset, const std::filesystem::path& root) {
+  dataset.root = root;
+  for (const Sample& sample : dataset.samples) {
+    const std::filesystem::path file = root / sample.image_path;
+    std::filesystem::create_directories(file.parent_path());
+    cv::imwrite(file.string(), cv::Mat(sample.height, sample.width, CV_8UC3, cv::Scalar(0, 0, 0)));
+  }
+}
+
+Dataset SortedByImagePath(Dataset dataset) {
+  std::stable_sort(dataset.samples.begin(), dataset.samples.end(),
+                   [](const Sample& a, const Sample& b) { return a.image_path < b.image_path; });
+  return dataset;
+}
+
 void ExpectSameDataset(const Dataset& actual, const Dataset& expected) {
   EXPECT_EQ(actual.root, expected.root);
   EXPECT_EQ(actual.categories, expected.categories);
@@ -124,3 +143,49 @@ void ExpectSameDataset(const Dataset& actual, const Dataset& expected) {
 }
 
 }  // namespace graspkit::testing
+
+namespace graspkit {
+
+namespace {
+void PrintPoints(const std::vector<Point>& points, std::ostream* os) {
+  *os << "[";
+  for (const Point& p : points) *os << "(" << p.x << "," << p.y << ")";
+  *os << "]";
+}
+}  // namespace
+
+void PrintTo(const Geometry& geometry, std::ostream* os) {
+  *os << std::setprecision(17) << KindName(KindOf(geometry)) << " ";
+  if (const auto* b = std::get_if<Box>(&geometry)) *os << b->x0 << "," << b->y0 << "," << b->x1 << "," << b->y1;
+  if (const auto* r = std::get_if<RotatedBox>(&geometry))
+    *os << r->cx << "," << r->cy << "," << r->w << "," << r->h << "," << r->angle_rad;
+  if (const auto* p = std::get_if<Polygon>(&geometry))
+    for (const auto& ring : p->rings) PrintPoints(ring, os);
+  if (const auto* m = std::get_if<Mask>(&geometry)) {
+    *os << m->height << "x" << m->width << " counts";
+    for (uint32_t c : m->counts) *os << " " << c;
+  }
+  if (const auto* l = std::get_if<Polyline>(&geometry)) PrintPoints(l->points, os);
+  if (const auto* ps = std::get_if<PointSet>(&geometry)) PrintPoints(ps->points, os);
+  if (const auto* c = std::get_if<Circle>(&geometry)) *os << c->centre.x << "," << c->centre.y << " r " << c->radius;
+  if (const auto* g = std::get_if<Grasp>(&geometry))
+    *os << g->cx << "," << g->cy << " opening " << g->opening << " jaw " << g->jaw << " angle " << g->angle_rad;
+}
+
+void PrintTo(const Object& o, std::ostream* os) {
+  *os << "{category " << o.category_id << ", ";
+  PrintTo(o.geometry, os);
+  if (o.bbox) *os << ", bbox " << o.bbox->x0 << "," << o.bbox->y0 << "," << o.bbox->x1 << "," << o.bbox->y1;
+  if (o.area) *os << ", area " << *o.area;
+  if (o.keypoints) {
+    *os << ", keypoints ";
+    PrintPoints(o.keypoints->points, os);
+  }
+  *os << ", grasps " << o.grasps.size() << ", flags " << o.difficult << o.truncated << o.occluded << o.iscrowd;
+  if (o.group_id) *os << ", group " << *o.group_id;
+  if (o.track_id) *os << ", track " << *o.track_id;
+  if (o.score) *os << ", score " << *o.score;
+  *os << ", attributes " << nlohmann::json(o.attributes).dump() << "}";
+}
+
+}  // namespace graspkit

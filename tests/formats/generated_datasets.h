@@ -2,6 +2,9 @@
 // Generated datasets for the formats' round-trip tests: every geometry kind and flag.
 #pragma once
 
+#include <filesystem>
+#include <ostream>
+
 #include "core/dataset.h"
 
 namespace graspkit::testing {
@@ -13,8 +16,21 @@ namespace graspkit::testing {
 // loses precision is caught.
 Dataset FormatsTestDataset();
 
+// Writes a black image of each sample's size (3 channels) at root/image_path, so that
+// formats that need images (sizes, copying) can be round-tripped; sets dataset.root.
+void WriteTestImages(Dataset& dataset, const std::filesystem::path& root);
+
+// The samples sorted by image path (readers of folder layouts list files in name order).
+Dataset SortedByImagePath(Dataset dataset);
+
 // Expects `actual` to equal `expected` field by field (root, categories, samples, objects,
 // attributes), naming the sample and object that differ.
 void ExpectSameDataset(const Dataset& actual, const Dataset& expected);
 
 }  // namespace graspkit::testing
+
+namespace graspkit {
+// gtest printers (found by ADL), so that a failed comparison shows the values.
+void PrintTo(const Geometry& geometry, std::ostream* os);
+void PrintTo(const Object& object, std::ostream* os);
+}  // namespace graspkit
