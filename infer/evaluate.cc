@@ -7,7 +7,7 @@
 
 #include "core/files.h"
 #include "formats/coco.h"
-#include "formats/registry.h"
+#include "formats/dota.h"
 #include "infer/eval_report.h"
 
 namespace graspkit::infer {
@@ -27,6 +27,20 @@ Status InUnitRange(const char* field, double v) {
   return {};
 }
 
+bool IsTask1Name(const std::filesystem::path& p) {
+  return p.filename().string().rfind("Task1_", 0) == 0 && LowerExtension(p) == ".txt";
+}
+
+// A DOTA Task1 file, or a folder holding some.
+bool IsTask1(const std::filesystem::path& path) {
+  if (IsTask1Name(path)) return true;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) return false;
+  for (const auto& entry : std::filesystem::directory_iterator(path, ec))
+    if (IsTask1Name(entry.path())) return true;
+  return false;
+}
+
 // The inputs of the detection metrics. `truth` and `table` (or `detections`) keep the
 // objects the EvalSet points into.
 struct Inputs {
@@ -39,25 +53,21 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& repo
   read.class_names = options.class_names;
   read.lenient = options.lenient;
   read.format = options.truth_format;
-  // Until the registry lists COCO, a .json truth file is read as COCO instances directly.
-  const bool coco_unregistered = !formats::FindFormat(formats::Format::kCoco) && !options.truth_format &&
-                                 LowerExtension(options.truth) == ".json";
-  if (coco_unregistered) {
-    GRASPKIT_TRY(in.truth, formats::ReadCoco(options.truth, read, report));
-  } else {
-    GRASPKIT_TRY(in.truth, formats::Read(options.truth, read, report));
-  }
+  GRASPKIT_TRY(in.truth, formats::Read(options.truth, read, report));
   const EvalSetOptions set_options{options.detections.string(), options.lenient};
-  // A COCO results list names images and classes by the truth's ids: it is read against
-  // the truth, into the compact table (no Object per detection).
+  // Detection files that name images and classes by the truth's ids or stems are read
+  // against the truth, into the compact table (no Object per detection): a COCO results
+  // list beside COCO truth, DOTA Task1_<class>.txt files.
   Result<formats::Format> truth_format =
       options.truth_format ? Result<formats::Format>(*options.truth_format) : formats::Detect(options.truth);
-  const bool coco_truth = coco_unregistered || (truth_format && *truth_format == formats::Format::kCoco);
+  const bool coco_truth = truth_format && *truth_format == formats::Format::kCoco;
   if (!options.detections_format && coco_truth && LowerExtension(options.detections) == ".json") {
     GRASPKIT_TRY(in.table, formats::ReadCocoDetections(options.detections, in.truth, read, report));
-    if (in.table.size() == 0) return Fail("no detections", options.detections);
-    return BuildEvalSet(in.truth, in.table, set_options, report);
+  } else if (!options.detections_format && IsTask1(options.detections)) {
+    GRASPKIT_TRY(in.table, formats::ReadDotaTask1(options.detections, in.truth, read, report));
   }
+  if (in.table.size() > 0) return BuildEvalSet(in.truth, in.table, set_options, report);
+  if (coco_truth || IsTask1(options.detections)) return Fail("no detections", options.detections);
   read.format = options.detections_format;
   // Detections name their classes like the truth does (YOLO class indices).
   if (read.class_names.empty())

@@ -86,6 +86,23 @@ TEST_F(EvalCli, BadOptionsAndInputsFailWithMessages) {
   EXPECT_EQ(r.err, "graspkit: error: " + (dir_ / "det").string() + ": no detections\n");
 }
 
+// DOTA: two square planes; one detection on the first, and the diamond inscribed in the
+// second (polygon IoU 0.5: a miss for DOTA_devkit's strict > 0.5, a hit at 0.45).
+TEST(EvalCliDota, Task1FilesAgainstLabelTxt) {
+  TempDir dir;
+  WriteText(dir / "gt" / "labelTxt" / "P1.txt",
+            "imagesource:test\ngsd:0.5\n0 0 20 0 20 20 0 20 plane 0\n100 0 120 0 120 20 100 20 plane 0\n");
+  WriteText(dir / "det" / "Task1_plane.txt", "P1 0.9 0 0 20 0 20 20 0 20\nP1 0.8 110 0 120 10 110 20 100 10\n");
+  std::vector<std::string> args = {"eval", "--gt", (dir / "gt").string(), "--det", (dir / "det").string(),
+                                   "--metric", "dota"};
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("mAP: 0.5454545455"), std::string::npos) << r.out;  // recall 0.5 at precision 1
+  args.insert(args.end(), {"--iou", "0.45"});
+  r = RunGraspkit(args);
+  EXPECT_NE(r.out.find("mAP: 1.0000000000"), std::string::npos) << r.out;
+}
+
 TEST(EvalCliLatency, PrintsStagesAndTotal) {
   TempDir dir;
   WriteText(dir / "t.csv", "image,stage,milliseconds\na,detect,10\nb,detect,20\na,grasp,3\nb,grasp,5\n");
