@@ -12,6 +12,7 @@ namespace {
 struct EvalFlags {
   std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format;
   std::optional<double> iou;
+  bool overwrite = false;
   infer::EvalOptions options;
   OutputFlags output;
 };
@@ -21,6 +22,7 @@ void RunEval(EvalFlags& flags) {
   o.metric = OrDie(infer::ParseMetric(flags.metric));
   o.iou_type = OrDie(infer::ParseIouType(flags.iou_type));
   o.iou = flags.iou;
+  o.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
   if (!flags.iou_test.empty()) {
     if (flags.iou_test != "gt" && flags.iou_test != "ge") Die("--iou-test must be gt or ge, not '" + flags.iou_test + "'", 2);
     o.iou_test = flags.iou_test == "gt" ? infer::IouTest::kGreater : infer::IouTest::kGreaterEqual;
@@ -70,6 +72,10 @@ void RegisterInferCommands(CLI::App& app) {
   eval->add_option("--gt-format", flags->truth_format, "Format of --gt when detection is ambiguous");
   eval->add_option("--det-format", flags->detections_format, "Format of --det when detection is ambiguous");
   eval->add_option("--classes", flags->options.class_names, "Class names in index order (YOLO)");
+  eval->add_option("--plots", flags->options.plots,
+                   "Folder for plots, SVG and PNG: per-class precision-recall curves (coco, voc07, voc, dota), "
+                   "the confusion matrix (fscore)");
+  eval->add_flag("--overwrite", flags->overwrite, "Replace an existing --plots folder");
   eval->add_flag("--lenient", flags->options.lenient,
                  "Skip bad detections and detections on unknown images or classes, and count them");
   AddOutputFlags(*eval, flags->output);

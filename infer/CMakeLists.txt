@@ -5,6 +5,7 @@ graspkit_add_library(infer
     coco_eval.cc
     csv_table.cc
     dota_poly_iou.cc
+    eval_plots.cc
     eval_report.cc
     eval_set.cc
     evaluate.cc
@@ -13,6 +14,7 @@ graspkit_add_library(infer
     iou_model.cc
     latency_eval.cc
     overlap.cc
+    plot_canvas.cc
     prediction_eval.cc
     shape_iou_models.cc
     voc_eval.cc
@@ -22,4 +24,6 @@ graspkit_add_library(infer
   PRIVATE_LINK_LIBS
     fmt::fmt
     TBB::tbb
+    opencv_imgproc
+    opencv_imgcodecs
 )

@@ -8,6 +8,7 @@
 #include "core/files.h"
 #include "formats/coco.h"
 #include "formats/dota.h"
+#include "infer/eval_plots.h"
 #include "infer/eval_report.h"
 
 namespace graspkit::infer {
@@ -108,6 +109,9 @@ Status EvalOptions::Validate() const {
     return Fail("EvalOptions.iou is set for metric coco, which always uses 0.50:0.05:0.95");
   if (metric != Metric::kLatency && truth.empty()) return Fail("EvalOptions.truth is empty (--gt is required)");
   if (detections.empty()) return Fail("EvalOptions.detections is empty (--det is required)");
+  if (!plots.empty() && (metric == Metric::kGrasp || metric == Metric::kPrediction || metric == Metric::kLatency))
+    return Fail(fmt::format("EvalOptions.plots is set for metric {}, which has no plots (coco, voc07, voc, dota, fscore)",
+                            MetricName(metric)));
   if (metric == Metric::kFScore && iou_type == IouType::kSegm)
     return Fail("EvalOptions.iou_type = segm is not supported for fscore (bbox, rbox, polygon)");
   return {};
@@ -131,11 +135,21 @@ Status Evaluate(const EvalOptions& options, Report& report) {
   }
   Inputs inputs;
   GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, inputs, report));
+  std::vector<std::pair<std::string, PlotCanvas>> plots;
   switch (options.metric) {
     case Metric::kCoco: {
       GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type));
-      ReportCoco(EvaluateCoco(set, *model), report);
-      return {};
+      CocoEvaluation e = EvaluateCoco(set, *model);
+      ReportCoco(e, report);
+      const auto recall = CocoRecallPoints();
+      for (const CocoClassFigures& c : e.classes) {
+        if (c.ap50 < 0) continue;  // no truths
+        PrCurve curve{c.name, std::vector<double>(recall.begin(), recall.end()),
+                      std::vector<double>(c.precision50.begin(), c.precision50.end()),
+                      fmt::format("AP50 {:.4f}  AP {:.4f}", c.ap50, c.ap)};
+        plots.emplace_back("pr_" + SafeStem(c.name), PrPlot(curve, c.name + ": IoU 0.50, 101-point (coco)"));
+      }
+      break;
     }
     case Metric::kVoc07:
     case Metric::kVoc:
@@ -145,21 +159,32 @@ Status Evaluate(const EvalOptions& options, Report& report) {
       voc.test = options.iou_test.value_or(IouTest::kGreater);
       voc.mode = options.metric == Metric::kVoc ? ApMode::kAllPoint : ApMode::kElevenPoint;
       voc.overlap = options.metric == Metric::kDota ? Overlap::kDotaPolygon : Overlap::kBox;
-      ReportVoc(EvaluateVoc(set, voc), MetricName(options.metric), report);
-      return {};
+      VocEvaluation e = EvaluateVoc(set, voc);
+      ReportVoc(e, MetricName(options.metric), report);
+      for (const VocClassResult& c : e.classes)
+        plots.emplace_back("pr_" + SafeStem(c.name),
+                           PrPlot(PrCurve{c.name, c.recall, c.precision, fmt::format("AP {:.4f}", c.ap)},
+                                  fmt::format("{}: IoU {} ({})", c.name, voc.iou_threshold, MetricName(options.metric))));
+      break;
     }
     case Metric::kFScore: {
       FScoreOptions f{options.iou_type, options.iou.value_or(0.5), options.confidence, options.beta};
-      ReportFScore(EvaluateFScore(set, f), set.classes, report);
-      return {};
+      FScoreEvaluation e = EvaluateFScore(set, f);
+      ReportFScore(e, set.classes, report);
+      std::vector<std::string> labels = set.classes;
+      labels.push_back("background");
+      plots.emplace_back("confusion", ConfusionPlot(labels, e.confusion));
+      break;
     }
-    case Metric::kGrasp: {
+    case Metric::kGrasp:
       ReportGrasps(EvaluateGrasps(set, GraspOptions{options.max_angle_deg, options.iou.value_or(0.25)}), report);
       return {};
-    }
-    default: break;
+    default: return Fail("unreachable metric");
   }
-  return Fail("unreachable metric");
+  if (options.plots.empty()) return {};
+  GRASPKIT_RETURN_IF_ERROR(WritePlots(options.plots, options.overwrite, plots));
+  report.Count("plots written to " + options.plots.string() + " (SVG and PNG each)", int64_t(plots.size()));
+  return {};
 }
 
 }  // namespace graspkit::infer

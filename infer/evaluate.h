@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "core/report.h"
 #include "formats/format.h"
 #include "infer/iou_model.h"
@@ -36,6 +37,10 @@ struct EvalOptions {
   double max_angle_deg = 30;             // grasp, in [0, 90]
   double cm_per_px = 0;                  // prediction, >= 0 (0 = no centimetres)
   bool lenient = false;
+  // coco, voc07, voc, dota: per-class precision-recall curves; fscore: the confusion
+  // matrix; each as .svg and .png in this folder (empty: none).
+  std::filesystem::path plots;
+  Overwrite overwrite = Overwrite::kNo;  // replace an existing plots folder
 
   // Names the field, the value and the rule it breaks.
   Status Validate() const;

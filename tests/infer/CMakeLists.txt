@@ -2,6 +2,7 @@ graspkit_add_test(infer
   SRCS
     coco_eval_test.cc
     dota_poly_iou_test.cc
+    eval_plots_test.cc
     eval_set_test.cc
     fscore_test.cc
     grasp_eval_test.cc
@@ -9,7 +10,7 @@ graspkit_add_test(infer
     prediction_eval_test.cc
     shape_iou_models_test.cc
     voc_eval_test.cc
-  LINK_LIBS graspkit_infer
+  LINK_LIBS graspkit_infer opencv_imgcodecs
 )
 
 graspkit_add_test(infer_cli

@@ -10,6 +10,7 @@ namespace {
 using testing::RunGraspkit;
 using testing::TempDir;
 using testing::WriteText;
+namespace fs = std::filesystem;
 
 std::string VocObject(const std::string& name, bool difficult, const std::string& score, int x0, int y0, int x1, int y1) {
   std::string s = "<object><name>" + name + "</name><difficult>" + (difficult ? "1" : "0") + "</difficult>";
@@ -63,6 +64,21 @@ TEST_F(EvalCli, JsonNamesEveryFigure) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"macro_f\": 0.9"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"best_confidence\": 0.7"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, PlotsArePerClassCurvesOrTheConfusionMatrix) {
+  std::vector<std::string> args = Args("voc07");
+  args.insert(args.end(), {"--plots", (dir_ / "plots").string()});
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "pr_cup.svg"));
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "pr_box.png"));
+  args = Args("fscore");
+  args.insert(args.end(), {"--plots", (dir_ / "plots").string(), "--overwrite"});
+  r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "confusion.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "plots" / "pr_cup.svg"));
 }
 
 TEST_F(EvalCli, CocoPrintsTheSummaryAndStats) {
