@@ -32,13 +32,6 @@ struct Outcome {
   std::array<uint32_t, kA> flags{};
 };
 
-std::vector<int> ImageOffsets(const std::vector<EvalObject>& objects, size_t images) {
-  std::vector<int> offsets(images + 1, 0);
-  for (const EvalObject& o : objects) ++offsets[o.image + 1];
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-  return offsets;
-}
-
 // evaluateImg for one (image, class) at every area range and threshold.
 class ImageMatcher {
  public:

@@ -172,6 +172,13 @@ struct Skipped {
 
 std::string GeometryProblem(const Geometry& geometry) { return std::visit(GeometryChecker{}, geometry); }
 
+std::vector<int> ImageOffsets(const std::vector<EvalObject>& objects, size_t images) {
+  std::vector<int> offsets(images + 1, 0);
+  for (const EvalObject& o : objects) ++offsets[o.image + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  return offsets;
+}
+
 Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
                              const EvalSetOptions& options, Report& report) {
   ImageIndex images(truth);

@@ -52,6 +52,9 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
 Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable& detections,
                              const EvalSetOptions& options, Report& report);
 
+// offsets[i] .. offsets[i + 1] is the range of image i in `objects` (sorted by image).
+std::vector<int> ImageOffsets(const std::vector<EvalObject>& objects, size_t images);
+
 // The check BuildEvalSet applies to each detection's geometry; empty when it is sound.
 std::string GeometryProblem(const Geometry& geometry);
 

@@ -13,13 +13,6 @@ enum class Outcome : char { kFalsePositive, kTruePositive, kIgnored };
 
 bool Ignored(const Object& truth) { return truth.iscrowd || truth.difficult; }
 
-std::vector<int> ImageOffsets(const std::vector<EvalObject>& objects, size_t images) {
-  std::vector<int> offsets(images + 1, 0);
-  for (const EvalObject& o : objects) ++offsets[o.image + 1];
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-  return offsets;
-}
-
 // Greedy one-to-one matching over all images; matched[d] is the truth a detection took
 // (-1 for none). Detections below `confidence` are left out (matched -2).
 std::vector<int> Match(const EvalSet& set, const FScoreOptions& options, double confidence, bool by_class) {

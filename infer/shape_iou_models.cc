@@ -4,14 +4,13 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
 
 #include "core/geometry_ops.h"
 #include "core/rle.h"
 #include "infer/box_iou.h"
 #include "infer/dota_poly_iou.h"
-#include "infer/iou_model.h"
 #include "infer/overlap.h"
+#include "infer/shape_model.h"
 
 namespace graspkit::infer {
 namespace {
@@ -39,18 +38,9 @@ RasterisedMask Rasterise(const EvalObject& o, const Sample& image) {
   return r;
 }
 
-class MaskIouModel final : public IouModel {
+class MaskIouModel final : public ShapeIouModel<RasterisedMask> {
  public:
-  MaskIouModel(const EvalSet& set, std::vector<RasterisedMask> truths, std::vector<RasterisedMask> detections)
-      : truths_(std::move(truths)), detections_(std::move(detections)) {
-    for (size_t g = 0; g < truths_.size(); ++g) {
-      const Object& o = *set.truths[g].object;
-      truth_area_.push_back(o.area ? *o.area : truths_[g].area);
-      crowd_.push_back(o.iscrowd);
-    }
-  }
-  double TruthArea(int truth) const override { return truth_area_[truth]; }
-  double DetectionArea(int detection) const override { return detections_[detection].area; }
+  using ShapeIouModel::ShapeIouModel;
   void Compute(std::span<const int> detections, std::span<const int> truths, double* out) const override {
     for (int d : detections) {
       const RasterisedMask& dm = detections_[d];
@@ -69,11 +59,6 @@ class MaskIouModel final : public IouModel {
       }
     }
   }
-
- private:
-  std::vector<RasterisedMask> truths_, detections_;
-  std::vector<double> truth_area_;
-  std::vector<char> crowd_;
 };
 
 struct Outline {
@@ -90,21 +75,9 @@ Outline OutlineEntry(const EvalObject& o) {
   return out;
 }
 
-class PolygonIouModel final : public IouModel {
+class PolygonIouModel final : public ShapeIouModel<Outline> {
  public:
-  explicit PolygonIouModel(const EvalSet& set) {
-    truths_.resize(set.truths.size());
-    detections_.resize(set.detections.size());
-    tbb::parallel_for(size_t(0), truths_.size(), [&](size_t i) { truths_[i] = OutlineEntry(set.truths[i]); });
-    tbb::parallel_for(size_t(0), detections_.size(), [&](size_t i) { detections_[i] = OutlineEntry(set.detections[i]); });
-    for (size_t g = 0; g < truths_.size(); ++g) {
-      const Object& o = *set.truths[g].object;
-      truth_area_.push_back(o.area ? *o.area : truths_[g].area);
-      crowd_.push_back(o.iscrowd);
-    }
-  }
-  double TruthArea(int truth) const override { return truth_area_[truth]; }
-  double DetectionArea(int detection) const override { return detections_[detection].area; }
+  using ShapeIouModel::ShapeIouModel;
   void Compute(std::span<const int> detections, std::span<const int> truths, double* out) const override {
     for (int d : detections) {
       const Outline& p = detections_[d];
@@ -118,11 +91,6 @@ class PolygonIouModel final : public IouModel {
       }
     }
   }
-
- private:
-  std::vector<Outline> truths_, detections_;
-  std::vector<double> truth_area_;
-  std::vector<char> crowd_;
 };
 
 }  // namespace
@@ -137,16 +105,15 @@ Result<std::unique_ptr<IouModel>> MakeMaskIouModel(const EvalSet& set) {
   };
   for (const EvalObject& o : set.truths) GRASPKIT_RETURN_IF_ERROR(sized(o));
   for (const EvalObject& o : set.detections) GRASPKIT_RETURN_IF_ERROR(sized(o));
-  std::vector<RasterisedMask> truths(set.truths.size()), detections(set.detections.size());
-  tbb::parallel_for(size_t(0), truths.size(),
-                    [&](size_t i) { truths[i] = Rasterise(set.truths[i], *set.images[set.truths[i].image]); });
-  tbb::parallel_for(size_t(0), detections.size(), [&](size_t i) {
-    detections[i] = Rasterise(set.detections[i], *set.images[set.detections[i].image]);
-  });
-  return std::unique_ptr<IouModel>(std::make_unique<MaskIouModel>(set, std::move(truths), std::move(detections)));
+  auto rasterise = [&](const EvalObject& o) { return Rasterise(o, *set.images[o.image]); };
+  return std::unique_ptr<IouModel>(std::make_unique<MaskIouModel>(
+      set, BuildShapes<RasterisedMask>(set.truths, rasterise), BuildShapes<RasterisedMask>(set.detections, rasterise)));
 }
 
-std::unique_ptr<IouModel> MakePolygonIouModel(const EvalSet& set) { return std::make_unique<PolygonIouModel>(set); }
+std::unique_ptr<IouModel> MakePolygonIouModel(const EvalSet& set) {
+  return std::make_unique<PolygonIouModel>(set, BuildShapes<Outline>(set.truths, OutlineEntry),
+                                           BuildShapes<Outline>(set.detections, OutlineEntry));
+}
 
 Result<std::unique_ptr<IouModel>> MakeIouModel(const EvalSet& set, IouType type) {
   switch (type) {

@@ -16,10 +16,8 @@ using testing::CrowdBox;
 using testing::EmptyDataset;
 
 CocoEvaluation Evaluate(const Dataset& truth, const Dataset& detections) {
-  Report report;
-  Result<EvalSet> set = BuildEvalSet(truth, detections, {}, report);
-  EXPECT_TRUE(set) << set.error().ToString();
-  return EvaluateCoco(*set, *MakeBoxIouModel(*set));
+  EvalSet set = testing::BuildSet(truth, detections);
+  return EvaluateCoco(set, *MakeBoxIouModel(set));
 }
 
 TEST(CocoThresholds, AreNumpyLinspaceValues) {

@@ -5,7 +5,10 @@
 #include <optional>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "core/dataset.h"
+#include "infer/eval_set.h"
 
 namespace graspkit::testing {
 
@@ -37,6 +40,14 @@ inline Dataset EmptyDataset(int images, int classes) {
     d.samples.push_back(s);
   }
   return d;
+}
+
+// The evaluation set of `truth` and `detections`, failing the test when it cannot be built.
+inline infer::EvalSet BuildSet(const Dataset& truth, const Dataset& detections) {
+  Report report;
+  Result<infer::EvalSet> set = infer::BuildEvalSet(truth, detections, {}, report);
+  EXPECT_TRUE(set) << set.error().ToString();
+  return set ? std::move(*set) : infer::EvalSet{};
 }
 
 }  // namespace graspkit::testing

@@ -13,10 +13,8 @@ using testing::BoxObject;
 using testing::EmptyDataset;
 
 FScoreEvaluation Evaluate(const Dataset& truth, const Dataset& dets, FScoreOptions options = {}) {
-  Report report;
-  Result<EvalSet> set = BuildEvalSet(truth, dets, {}, report);
-  EXPECT_TRUE(set) << set.error().ToString();
-  return EvaluateFScore(*set, options);
+  EvalSet set = testing::BuildSet(truth, dets);
+  return EvaluateFScore(set, options);
 }
 
 TEST(FBeta, FollowsTheDefinition) {

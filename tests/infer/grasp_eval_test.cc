@@ -24,10 +24,8 @@ Object GraspObject(double cx, double angle_deg, std::optional<double> score = st
 }
 
 GraspEvaluation Evaluate(const Dataset& truth, const Dataset& dets) {
-  Report report;
-  Result<EvalSet> set = BuildEvalSet(truth, dets, {}, report);
-  EXPECT_TRUE(set) << set.error().ToString();
-  return EvaluateGrasps(*set, {});
+  EvalSet set = testing::BuildSet(truth, dets);
+  return EvaluateGrasps(set, {});
 }
 
 TEST(GraspAngleGap, IsSymmetricUnderHalfTurns) {

@@ -23,13 +23,6 @@ Object MaskObject(int x, int y, int w, int h, std::optional<double> score = std:
   return o;
 }
 
-EvalSet Set(const Dataset& truth, const Dataset& dets) {
-  Report report;
-  Result<EvalSet> set = BuildEvalSet(truth, dets, {}, report);
-  EXPECT_TRUE(set) << set.error().ToString();
-  return *set;
-}
-
 TEST(MaskIouModel, CountsPixelsAndCrowdUsesDetectionArea) {
   Dataset truth = EmptyDataset(1, 1), dets = EmptyDataset(1, 1);
   truth.samples[0].objects.push_back(MaskObject(0, 0, 10, 10));
@@ -38,7 +31,7 @@ TEST(MaskIouModel, CountsPixelsAndCrowdUsesDetectionArea) {
   truth.samples[0].objects.push_back(crowd);
   dets.samples[0].objects.push_back(MaskObject(5, 0, 10, 10, 0.9));     // 50 / 150 with the first
   dets.samples[0].objects.push_back(MaskObject(110, 110, 10, 10, 0.8));  // inside the crowd: 1
-  EvalSet set = Set(truth, dets);
+  EvalSet set = testing::BuildSet(truth, dets);
   Result<std::unique_ptr<IouModel>> model = MakeMaskIouModel(set);
   ASSERT_TRUE(model) << model.error().ToString();
   std::vector<int> d = {0, 1}, g = {0, 1};
@@ -57,7 +50,7 @@ TEST(MaskIouModel, RasterisesPolygonsAtTheImageSize) {
   square.geometry = Polygon{{{Point(0, 0), Point(10, 0), Point(10, 10), Point(0, 10)}}};
   truth.samples[0].objects.push_back(square);
   dets.samples[0].objects.push_back(MaskObject(0, 0, 10, 10, 0.9));
-  EvalSet set = Set(truth, dets);
+  EvalSet set = testing::BuildSet(truth, dets);
   CocoEvaluation e = EvaluateCoco(set, **MakeMaskIouModel(set));
   EXPECT_GT(e.stats[1], 0.99);  // frPoly's square matches the 10x10 mask at IoU 0.5
 }
@@ -70,7 +63,7 @@ TEST(MaskIouModel, NeedsImageSizesForPolygons) {
   square.geometry = Polygon{{{Point(0, 0), Point(10, 0), Point(10, 10)}}};
   truth.samples[0].objects.push_back(square);
   dets.samples[0].objects.push_back(MaskObject(0, 0, 10, 10, 0.9));
-  EvalSet set = Set(truth, dets);
+  EvalSet set = testing::BuildSet(truth, dets);
   EXPECT_EQ(MakeMaskIouModel(set).error().ToString(),
             "image 'img0' has no size, needed to rasterise its polygon for segm IoU");
 }
@@ -85,7 +78,7 @@ TEST(PolygonIouModel, RotatedBoxesAndCrowd) {
   d.geometry = RotatedBox{55, 50, 20, 10, 0.0};  // overlap 15 x 10 of 200: 150 / 250
   d.score = 0.5;
   dets.samples[0].objects.push_back(d);
-  EvalSet set = Set(truth, dets);
+  EvalSet set = testing::BuildSet(truth, dets);
   auto model = MakePolygonIouModel(set);
   std::vector<int> one = {0};
   double iou = 0;

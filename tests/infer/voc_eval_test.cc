@@ -15,10 +15,8 @@ using testing::BoxObject;
 using testing::EmptyDataset;
 
 VocEvaluation Evaluate(const Dataset& truth, const Dataset& dets, VocOptions options = {}) {
-  Report report;
-  Result<EvalSet> set = BuildEvalSet(truth, dets, {}, report);
-  EXPECT_TRUE(set) << set.error().ToString();
-  return EvaluateVoc(*set, options);
+  EvalSet set = testing::BuildSet(truth, dets);
+  return EvaluateVoc(set, options);
 }
 
 TEST(VocAp, ElevenPointAndAllPointOnAWorkedCurve) {
