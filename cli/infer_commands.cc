@@ -76,6 +76,8 @@ void RegisterInferCommands(CLI::App& app) {
                    "Folder for plots, SVG and PNG: per-class precision-recall curves (coco, voc07, voc, dota), "
                    "the confusion matrix (fscore)");
   eval->add_flag("--overwrite", flags->overwrite, "Replace an existing --plots folder");
+  eval->add_option("--threads", flags->options.threads, "Worker threads (0 = one per core); results do not depend on it")
+      ->capture_default_str();
   eval->add_flag("--lenient", flags->options.lenient,
                  "Skip bad detections and detections on unknown images or classes, and count them");
   AddOutputFlags(*eval, flags->output);

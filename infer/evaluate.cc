@@ -2,6 +2,9 @@
 #include "infer/evaluate.h"
 
 #include <array>
+#include <optional>
+
+#include <tbb/global_control.h>
 
 #include <fmt/format.h>
 
@@ -104,6 +107,7 @@ Status EvalOptions::Validate() const {
   if (!(beta > 0)) return Fail(fmt::format("EvalOptions.beta = {} must be > 0", beta));
   if (!(max_angle_deg >= 0 && max_angle_deg <= 90))
     return Fail(fmt::format("EvalOptions.max_angle_deg = {} is outside [0, 90]", max_angle_deg));
+  if (threads < 0) return Fail(fmt::format("EvalOptions.threads = {} must be >= 0", threads));
   if (!(cm_per_px >= 0)) return Fail(fmt::format("EvalOptions.cm_per_px = {} must be >= 0", cm_per_px));
   if (metric == Metric::kCoco && iou)
     return Fail("EvalOptions.iou is set for metric coco, which always uses 0.50:0.05:0.95");
@@ -119,6 +123,8 @@ Status EvalOptions::Validate() const {
 
 Status Evaluate(const EvalOptions& options, Report& report) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  std::optional<tbb::global_control> thread_limit;
+  if (options.threads > 0) thread_limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(options.threads));
   if (options.metric == Metric::kLatency) {
     GRASPKIT_TRY(LatencyEvaluation e, EvaluateLatency(options.detections));
     ReportLatency(e, report);

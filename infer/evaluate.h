@@ -37,6 +37,7 @@ struct EvalOptions {
   double max_angle_deg = 30;             // grasp, in [0, 90]
   double cm_per_px = 0;                  // prediction, >= 0 (0 = no centimetres)
   bool lenient = false;
+  int threads = 0;  // worker threads, >= 0; 0 = one per core (results do not depend on it)
   // coco, voc07, voc, dota: per-class precision-recall curves; fscore: the confusion
   // matrix; each as .svg and .png in this folder (empty: none).
   std::filesystem::path plots;

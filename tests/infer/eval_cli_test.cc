@@ -81,6 +81,15 @@ TEST_F(EvalCli, PlotsArePerClassCurvesOrTheConfusionMatrix) {
   EXPECT_FALSE(fs::exists(dir_ / "plots" / "pr_cup.svg"));
 }
 
+TEST_F(EvalCli, ThreadCountDoesNotChangeTheResult) {
+  std::vector<std::string> one = Args("coco"), many = Args("coco");
+  one.insert(one.end(), {"--threads", "1", "--json"});
+  many.insert(many.end(), {"--threads", "2", "--json"});
+  auto a = RunGraspkit(one), b = RunGraspkit(many);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
 TEST_F(EvalCli, CocoPrintsTheSummaryAndStats) {
   auto r = RunGraspkit(Args("coco"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
