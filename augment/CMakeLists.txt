@@ -1,0 +1,26 @@
+graspkit_add_library(augment
+  SRCS
+    clip.cc
+    compose.cc
+    config.cc
+    fuse.cc
+    geometric_transforms.cc
+    mask_warp.cc
+    params.cc
+    photometric.cc
+    photometric_transforms.cc
+    pipeline.cc
+    projective.cc
+    registry.cc
+    transform.cc
+    warp_image.cc
+    warp_object.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+    opencv_core
+  PRIVATE_LINK_LIBS
+    opencv_imgproc
+    opencv_imgcodecs
+    fmt::fmt
+    yaml-cpp
+)
