@@ -1,7 +1,17 @@
 graspkit_add_test(core
   SRCS
     files_test.cc
+    angle_conventions_test.cc
+    geometry_ops_test.cc
     random_test.cc
     report_test.cc
+    rle_test.cc
   LINK_LIBS graspkit_core
+)
+
+graspkit_add_test(core_interop
+  SRCS
+    coco_rle_interop_test.cc
+  LINK_LIBS graspkit_core
+  LABELS interop
 )
