@@ -68,9 +68,10 @@ struct WarpedObject {
 // clips it to warp.region:
 // - points, polygons and rotated boxes are mapped exactly. A rotated box that does not
 //   stay a rectangle (shear, perspective, uneven scale) becomes its exact quadrilateral
-//   polygon; one cut by the region becomes the box of the same angle enclosing its visible
-//   part. Polygon rings keep their orientation on screen and, under mirroring, their
-//   first edge (a DOTA quadrilateral stays clockwise, head first).
+//   polygon, and so does one cut by the region (its visible part, exactly; writers that
+//   need a rectangle derive one and count it). Polygon rings keep their orientation on
+//   screen and, under mirroring, their first edge (a DOTA quadrilateral stays clockwise,
+//   head first).
 // - masks are warped with nearest-neighbour sampling (mask_warp.h).
 // - plain boxes follow options.box_rule, then are clipped.
 // - grasps and keypoints move with the pixels: a grasp turns and mirrors with the object,

@@ -49,18 +49,6 @@ bool IsRectangle(const std::array<Point, 4>& q) {
          std::abs(cv::norm(b) - cv::norm(d)) <= 1e-9 * scale;
 }
 
-// The rotated box of angle `angle_rad` enclosing `points`.
-RotatedBox EnclosingAtAngle(const std::vector<Point>& points, double angle_rad) {
-  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
-  double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY;
-  for (const Point& p : points) {
-    const double u = c * p.x + s * p.y, v = -s * p.x + c * p.y;
-    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
-  }
-  const double uc = (u0 + u1) / 2, vc = (v0 + v1) / 2;
-  return Canonical({c * uc - s * vc, s * uc + c * vc, u1 - u0, v1 - v0, angle_rad});
-}
-
 Mapped MapPolygon(const Polygon& polygon, const Warp& warp) {
   Polygon out;
   double mapped_area = 0;
@@ -116,14 +104,10 @@ Mapped MapRotatedBox(const RotatedBox& box, const Warp& warp, Report& report) {
     report.Count("rotated boxes became quadrilaterals (shear, perspective or uneven scale)");
     return MapPolygon(PolygonOf(box), warp);
   }
-  const RotatedBox moved = Canonical(FromCornersKeepingStart(q));
-  if (ContainsAll(warp.region, ToVector(q))) return {moved, 1.0};
-  std::vector<Point> ring = ToVector(q);
-  if (SignedArea(ring) < 0) std::reverse(ring.begin(), ring.end());
-  const auto parts = ClipRing(ring, warp.region);
-  if (parts.empty()) return {RotatedBox{}, 0.0};
-  const double area = box.w * box.h > 0 ? TotalArea(parts) / std::abs(SignedArea(ring)) : 0.0;
-  return {EnclosingAtAngle(Flatten(parts), moved.angle_rad), std::min(1.0, area)};
+  if (ContainsAll(warp.region, ToVector(q))) return {Canonical(FromCornersKeepingStart(q)), 1.0};
+  // The visible part of a cut rectangle is no rectangle: keep it exactly.
+  report.Count("rotated boxes cut by the border became polygons");
+  return MapPolygon(PolygonOf(box), warp);
 }
 
 Mapped MapCircle(const Circle& circle, const Warp& warp, const ObjectWarpOptions& options, Report& report) {

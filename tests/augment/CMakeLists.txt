@@ -1,0 +1,9 @@
+add_library(graspkit_augment_test_scene STATIC scene.cc)
+target_link_libraries(graspkit_augment_test_scene PUBLIC graspkit_core opencv_imgproc)
+target_include_directories(graspkit_augment_test_scene PUBLIC ${PROJECT_SOURCE_DIR})
+
+graspkit_add_test(augment
+  SRCS
+    warp_pixels_test.cc
+  LINK_LIBS graspkit_augment graspkit_augment_test_scene
+)
