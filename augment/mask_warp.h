@@ -25,7 +25,8 @@ struct WarpedMask {
 
 // Warps `mask` by `dst_from_src` onto a canvas of `size`, keeping only pixels whose
 // centres lie in `region`. A destination pixel is set when its centre maps into a set
-// source pixel (nearest neighbour), exactly as WarpImage samples the image.
+// source pixel (nearest neighbour), as WarpImage samples the image (up to OpenCV's
+// 1/1024-pixel fixed-point rounding of sample positions: a pixel at an exact tie).
 WarpedMask WarpMask(const Mask& mask, const Homography& dst_from_src, cv::Size size, const ConvexRegion& region);
 
 }  // namespace graspkit::augment
