@@ -12,6 +12,7 @@ graspkit_add_library(augment
     pipeline.cc
     projective.cc
     registry.cc
+    stream.cc
     transform.cc
     warp_image.cc
     warp_object.cc
@@ -23,4 +24,5 @@ graspkit_add_library(augment
     opencv_imgcodecs
     fmt::fmt
     yaml-cpp
+    TBB::tbb
 )

@@ -5,6 +5,8 @@ target_include_directories(graspkit_augment_test_scene PUBLIC ${PROJECT_SOURCE_D
 graspkit_add_test(augment
   SRCS
     clip_test.cc
+    config_test.cc
+    pipeline_test.cc
     warp_object_test.cc
     warp_pixels_test.cc
   LINK_LIBS graspkit_augment graspkit_augment_test_scene

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: MIT
+#include "augment/stream.h"
+
+#include <atomic>
+#include <filesystem>
+#include <optional>
+#include <thread>
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+#include <tbb/global_control.h>
+#include <tbb/parallel_pipeline.h>
+
+#include "core/files.h"
+
+namespace graspkit::augment {
+
+namespace {
+
+struct ItemResult {
+  std::vector<Sample> outputs;
+  Report report;
+  std::optional<Error> error;
+};
+
+Result<std::string> Encode(const cv::Mat& image, const std::string& path, int jpeg_quality) {
+  std::string ext = LowerExtension(path);
+  if (ext.empty()) ext = ".png";
+  std::vector<int> params;
+  if (ext == ".jpg" || ext == ".jpeg") params = {cv::IMWRITE_JPEG_QUALITY, jpeg_quality};
+  std::vector<uint8_t> bytes;
+  try {
+    if (!cv::imencode(ext, image, bytes, params)) return Fail("cannot encode the augmented image as " + ext, path);
+  } catch (const cv::Exception& e) {
+    return Fail("cannot encode the augmented image as " + ext + ": " + e.err, path);
+  }
+  return std::string(bytes.begin(), bytes.end());
+}
+
+Status Process(const Pipeline& pipeline, const Sample& sample, const StreamIo& io, bool preview, ItemResult& result) {
+  const PipelineConfig& config = pipeline.config();
+  GRASPKIT_TRY(const std::string bytes, io.read(sample));
+  if (config.keep_original) {
+    GRASPKIT_RETURN_IF_ERROR(io.write(sample, bytes));
+    result.outputs.push_back(sample);
+  }
+  if (config.copies == 0) return {};
+  const cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+                                     cv::IMREAD_UNCHANGED);
+  if (image.empty()) return Fail("cannot decode the image", sample.image_path);
+  if (image.depth() != CV_8U) return Fail("augment works on 8-bit images; this one has more bits per channel", sample.image_path);
+  if ((sample.width && sample.width != image.cols) || (sample.height && sample.height != image.rows))
+    return Fail(fmt::format("the labels are for a {}x{} image but the image is {}x{}", sample.width, sample.height,
+                            image.cols, image.rows),
+                sample.image_path);
+  for (int copy = 1; copy <= config.copies; ++copy) {
+    RandomStream rng(config.seed, sample.image_path, static_cast<uint64_t>(copy));
+    Augmented augmented = pipeline.Apply(image, sample.objects, rng, result.report);
+    Sample out = sample;
+    out.image_path = CopyPath(sample.image_path, copy);
+    out.width = augmented.image.cols;
+    out.height = augmented.image.rows;
+    out.channels = augmented.image.channels();
+    out.objects = std::move(augmented.objects);
+    out.embedded_image.clear();  // the augmented pixels are in the written file
+    out.source_id.reset();       // the copy is a new image
+    GRASPKIT_TRY(const std::string encoded, Encode(augmented.image, out.image_path, config.jpeg_quality));
+    GRASPKIT_RETURN_IF_ERROR(io.write(out, encoded));
+    if (preview && copy == 1 && io.preview) GRASPKIT_RETURN_IF_ERROR(io.preview(image, sample, augmented.image, out));
+    result.outputs.push_back(std::move(out));
+  }
+  return {};
+}
+
+}  // namespace
+
+Status StreamOptions::Validate() const {
+  if (threads < 0 || threads > 1024) return Fail(fmt::format("threads must be within [0, 1024], got {}", threads));
+  if (preview < 0) return Fail(fmt::format("preview must be at least 0, got {}", preview));
+  return {};
+}
+
+std::string CopyPath(const std::string& image_path, int copy) {
+  if (copy == 0) return image_path;
+  const std::filesystem::path path(image_path);
+  const std::string name = path.stem().string() + "_aug" + std::to_string(copy) + path.extension().string();
+  return path.has_parent_path() ? (path.parent_path() / name).generic_string() : name;
+}
+
+Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, const std::vector<Sample>& samples,
+                                           const StreamIo& io, const StreamOptions& options, Report& report) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+
+  std::vector<Sample> outputs;
+  std::optional<Error> first_error;
+  std::atomic<bool> stop{false};
+  size_t next = 0, done = 0;
+  int64_t skipped = 0;
+  tbb::parallel_pipeline(
+      static_cast<size_t>(2 * threads),
+      tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order,
+                                     [&](tbb::flow_control& flow) -> size_t {
+                                       if (next >= samples.size() || stop) {
+                                         flow.stop();
+                                         return 0;
+                                       }
+                                       return next++;
+                                     }) &
+          tbb::make_filter<size_t, std::shared_ptr<ItemResult>>(
+              tbb::filter_mode::parallel,
+              [&](size_t i) {
+                auto result = std::make_shared<ItemResult>();
+                if (stop) return result;
+                const bool preview = i < static_cast<size_t>(options.preview);
+                if (Status status = Process(pipeline, samples[i], io, preview, *result); !status) {
+                  result->error = status.error();
+                }
+                return result;
+              }) &
+          tbb::make_filter<std::shared_ptr<ItemResult>, void>(
+              tbb::filter_mode::serial_in_order, [&](const std::shared_ptr<ItemResult>& result) {
+                if (stop) return;
+                if (result->error) {
+                  if (!options.lenient) {
+                    first_error = result->error;
+                    stop = true;
+                    return;
+                  }
+                  report.Warn("skipped: " + result->error->ToString());
+                  ++skipped;
+                } else {
+                  report.Merge(result->report);
+                  for (Sample& s : result->outputs) outputs.push_back(std::move(s));
+                }
+                if (io.progress) io.progress(++done, samples.size());
+              }));
+  if (first_error) return Fail(*first_error);
+  if (skipped) report.Count("images skipped (could not be augmented)", skipped);
+  return outputs;
+}
+
+}  // namespace graspkit::augment
