@@ -6,7 +6,9 @@ graspkit_add_test(augment
   SRCS
     clip_test.cc
     config_test.cc
+    photometric_test.cc
     pipeline_test.cc
+    stream_test.cc
     warp_object_test.cc
     warp_pixels_test.cc
   LINK_LIBS graspkit_augment graspkit_augment_test_scene
