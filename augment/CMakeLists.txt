@@ -1,5 +1,6 @@
 graspkit_add_library(augment
   SRCS
+    augment.cc
     clip.cc
     compose.cc
     config.cc
@@ -10,6 +11,7 @@ graspkit_add_library(augment
     photometric.cc
     photometric_transforms.cc
     pipeline.cc
+    preview.cc
     projective.cc
     registry.cc
     stream.cc
@@ -18,6 +20,7 @@ graspkit_add_library(augment
     warp_object.cc
   PUBLIC_LINK_LIBS
     graspkit_core
+    graspkit_formats
     opencv_core
   PRIVATE_LINK_LIBS
     opencv_imgproc

@@ -202,7 +202,48 @@ YAML::Node TransformNode(const Transform& transform, bool in_one_of) {
   return node;
 }
 
+nlohmann::ordered_json ParamsJson(const ParamList& params) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const Param& p : params.params()) {
+    j[p.key] = std::visit(
+        Overloaded{
+            [](const double* v) { return nlohmann::ordered_json(*v); },
+            [](const int* v) { return nlohmann::ordered_json(*v); },
+            [](const uint64_t* v) { return nlohmann::ordered_json(*v); },
+            [](const bool* v) { return nlohmann::ordered_json(*v); },
+            [](const Range* v) { return nlohmann::ordered_json::array({v->lo, v->hi}); },
+            [](const cv::Size* v) { return nlohmann::ordered_json::array({v->width, v->height}); },
+            [](const cv::Scalar* v) { return nlohmann::ordered_json::array({(*v)[0], (*v)[1], (*v)[2], (*v)[3]}); },
+            [](const std::optional<Point>* v) {
+              return *v ? nlohmann::ordered_json::array({(*v)->x, (*v)->y}) : nlohmann::ordered_json(nullptr);
+            },
+            [](const Choice& c) { return nlohmann::ordered_json(c.get()); },
+        },
+        p.target);
+  }
+  return j;
+}
+
+nlohmann::ordered_json TransformJson(const Transform& transform, bool in_one_of) {
+  nlohmann::ordered_json j;
+  j["type"] = transform.type();
+  const nlohmann::ordered_json params = ParamsJson(transform.Params(in_one_of));
+  for (const auto& [key, value] : params.items()) j[key] = value;
+  if (const auto* kids = transform.children()) {
+    j["transforms"] = nlohmann::ordered_json::array();
+    for (const auto& child : *kids) j["transforms"].push_back(TransformJson(*child, transform.type() == "one_of"));
+  }
+  return j;
+}
+
 }  // namespace
+
+nlohmann::ordered_json ConfigJson(const PipelineConfig& config) {
+  nlohmann::ordered_json j = ParamsJson(ConfigParams(config));
+  j["transforms"] = nlohmann::ordered_json::array();
+  for (const auto& transform : config.transforms) j["transforms"].push_back(TransformJson(*transform, false));
+  return j;
+}
 
 Result<PipelineConfig> ParseConfig(const std::string& yaml, const std::string& path) {
   YAML::Node root;

@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "augment/pipeline.h"
 #include "core/error.h"
 
@@ -30,5 +32,7 @@ Result<PipelineConfig> ReadConfig(const std::filesystem::path& path);
 // The effective configuration: every key with its value, defaults included, in a form
 // ParseConfig reads back to the same configuration.
 std::string WriteConfig(const PipelineConfig& config);
+// The same as JSON (YAML is a superset of JSON: ParseConfig reads its dump too).
+nlohmann::ordered_json ConfigJson(const PipelineConfig& config);
 
 }  // namespace graspkit::augment

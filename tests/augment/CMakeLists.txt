@@ -13,3 +13,10 @@ graspkit_add_test(augment
     warp_pixels_test.cc
   LINK_LIBS graspkit_augment graspkit_augment_test_scene
 )
+
+graspkit_add_test(augment_cli
+  SRCS
+    augment_cli_test.cc
+  LINK_LIBS graspkit_formats graspkit_augment_test_scene fmt::fmt opencv_imgcodecs
+  LABELS cli
+)

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+#include "augment/augment.h"
+
+#include <unistd.h>
+
+#include <atomic>
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "augment/config.h"
+#include "augment/preview.h"
+#include "core/files.h"
+#include "formats/io.h"
+
+namespace graspkit::augment {
+
+namespace {
+
+// A folder that is removed with everything in it when the object dies.
+class ScratchFolder {
+ public:
+  explicit ScratchFolder(fs::path path) : path_(std::move(path)) {}
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+fs::path ScratchPathFor(const fs::path& destination) {
+  static std::atomic<int> counter{0};
+  const fs::path absolute = fs::absolute(destination).lexically_normal();
+  return absolute.parent_path() /
+         fmt::format(".{}.augment-{}-{}", absolute.filename().string(), ::getpid(), counter++);
+}
+
+}  // namespace
+
+Status AugmentOptions::Validate() const {
+  if (config.empty()) return Fail("config: a pipeline configuration file is needed");
+  if (copies && (*copies < 0 || *copies > 10000)) return Fail(fmt::format("copies must be within [0, 10000], got {}", *copies));
+  if (threads < 0 || threads > 1024) return Fail(fmt::format("threads must be within [0, 1024], got {}", threads));
+  if (preview < 0) return Fail(fmt::format("preview must be at least 0, got {}", preview));
+  if (write.images == formats::ImageMode::kNone) return Fail("write.images = none: augment writes the images it makes");
+  return {};
+}
+
+fs::path PreviewPathFor(const fs::path& destination) {
+  fs::path name = destination.filename();
+  if (name.empty()) name = destination.parent_path().filename();
+  return destination.parent_path() / (name.string() + ".preview");
+}
+
+Status Augment(const fs::path& source, const fs::path& destination, const AugmentOptions& options, Report& report) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  std::error_code ec;
+  if (fs::exists(destination, ec) && options.write.overwrite == Overwrite::kNo)
+    return Fail("the output exists (use --overwrite to replace it)", destination);
+  if (fs::exists(destination, ec) && fs::equivalent(source, destination, ec))
+    return Fail("the output is the input (write to another path)", destination);
+
+  GRASPKIT_TRY(PipelineConfig config, ReadConfig(options.config));
+  if (options.seed) config.seed = *options.seed;
+  if (options.copies) config.copies = *options.copies;
+  Result<Pipeline> created = Pipeline::Create(std::move(config));
+  if (!created) {
+    Error e = created.error();
+    e.path = options.config.string();  // an override broke a rule: name the file it changes
+    return Fail(std::move(e));
+  }
+  const Pipeline& pipeline = *created;
+
+  formats::ReadOptions read = options.read;
+  if (!read.format) {
+    GRASPKIT_TRY(read.format, formats::Detect(source));
+  }
+  Report read_report;
+  GRASPKIT_TRY(const Dataset input, formats::Read(source, read, read_report));
+  report.Merge(read_report);
+
+  const ScratchFolder scratch(ScratchPathFor(destination));
+  fs::create_directories(scratch.path(), ec);
+  if (ec) return Fail("cannot create a temporary folder: " + ec.message(), scratch.path());
+  std::optional<AtomicOutput> previews;
+  if (options.preview > 0) {
+    GRASPKIT_TRY(AtomicOutput out, AtomicOutput::Create(PreviewPathFor(destination), Overwrite::kYes));
+    GRASPKIT_RETURN_IF_ERROR(out.MakeDirectory());
+    previews.emplace(std::move(out));
+  }
+
+  StreamIo io;
+  io.read = [&](const Sample& sample) -> Result<std::string> {
+    const fs::path path = input.root / sample.image_path;
+    if (!fs::is_regular_file(path, ec) && !sample.embedded_image.empty()) return sample.embedded_image;
+    return ReadFile(path);
+  };
+  io.write = [&](const Sample& output, const std::string& bytes) { return WriteFile(scratch.path() / output.image_path, bytes); };
+  io.preview = [&](const cv::Mat& before, const Sample& in, const cv::Mat& after, const Sample& out) -> Status {
+    const fs::path path = previews->staging() / (fs::path(out.image_path).stem().string() + ".jpg");
+    std::vector<uint8_t> bytes;
+    cv::imencode(".jpg", DrawPreview(before, in, after, out), bytes, {cv::IMWRITE_JPEG_QUALITY, 90});
+    return WriteFile(path, std::string(bytes.begin(), bytes.end()));
+  };
+  io.progress = options.progress;
+  StreamOptions stream{options.threads, read.lenient, options.preview};
+  Report augment_report;
+  GRASPKIT_TRY(std::vector<Sample> samples, AugmentSamples(pipeline, input.samples, io, stream, augment_report));
+
+  Dataset output = input;
+  output.root = scratch.path();
+  output.samples = std::move(samples);
+  formats::WriteOptions write = options.write;
+  write.format = options.to.value_or(*read.format);
+  write.images = formats::ImageMode::kCopy;
+  nlohmann::ordered_json effective;
+  effective["command"] = "augment";
+  effective["source"] = source.string();
+  effective["read"] = formats::ToJson(read);
+  effective["write"] = formats::ToJson(write);
+  effective["threads"] = options.threads;
+  effective["pipeline"] = ConfigJson(pipeline.config());
+  Report write_report;
+  GRASPKIT_RETURN_IF_ERROR(formats::WriteWithConfig(output, destination, write, effective, write_report));
+  if (previews) GRASPKIT_RETURN_IF_ERROR(previews->Commit());
+
+  const PipelineConfig& used = pipeline.config();
+  report.figures()["source"] = source.string();
+  report.figures()["from"] = formats::FormatName(*read.format);
+  report.figures()["images_read"] = input.samples.size();
+  report.figures()["objects_read"] = input.ObjectCount();
+  report.figures()["seed"] = used.seed;
+  report.figures()["copies"] = used.copies;
+  report.figures()["keep_original"] = used.keep_original;
+  report.Merge(augment_report);
+  report.Merge(write_report);
+  report.text() += fmt::format("augmented {} images into {} ({} objects) with seed {}: {} ({})\n", input.samples.size(),
+                               output.samples.size(), output.ObjectCount(), used.seed, destination.string(),
+                               formats::FormatName(write.format));
+  if (previews) report.text() += fmt::format("previews: {}\n", PreviewPathFor(destination).string());
+  return {};
+}
+
+}  // namespace graspkit::augment
