@@ -20,3 +20,10 @@ graspkit_add_test(augment_cli
   LINK_LIBS graspkit_formats graspkit_augment_test_scene fmt::fmt opencv_imgcodecs
   LABELS cli
 )
+
+graspkit_add_test(augment_interop
+  SRCS
+    augment_interop_test.cc
+  LINK_LIBS graspkit_augment graspkit_augment_test_scene
+  LABELS interop
+)
