@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "augment/config.h"
+#include "augment/registry.h"
 
 #include <gtest/gtest.h>
 
@@ -47,6 +48,30 @@ TEST(Config, EffectiveConfigurationReadsBackToItself) {
   EXPECT_EQ(WriteConfig(*again), written);
   EXPECT_NE(written.find("weight: 2"), std::string::npos) << written;
   EXPECT_NE(written.find("fill: [1, 2, 3]"), std::string::npos) << written;
+}
+
+TEST(Config, JsonFormOfTheEffectiveConfigurationIsAValidConfiguration) {
+  Result<PipelineConfig> config = ReadConfig(graspkit::testing::SourceDir() / "samples" / "sorting_paper.yaml");
+  ASSERT_TRUE(config);
+  Result<PipelineConfig> from_json = ParseConfig(ConfigJson(*config).dump(2), "effective.json");
+  ASSERT_TRUE(from_json) << from_json.error().ToString();
+  EXPECT_EQ(WriteConfig(*from_json), WriteConfig(*config));
+}
+
+TEST(Config, EveryKeyOfEveryTransformIsDocumented) {
+  const std::string docs = graspkit::testing::ReadText(graspkit::testing::SourceDir() / "docs" / "augment.md");
+  PipelineConfig config;
+  const ParamList top = ConfigParams(config);
+  for (const Param& p : top.params()) EXPECT_NE(docs.find("| `" + p.key + "` |"), std::string::npos) << p.key;
+  for (const std::string& type : TransformTypes()) {
+    const size_t section = docs.find("### `" + type + "`");
+    ASSERT_NE(section, std::string::npos) << type;
+    const size_t end = docs.find("\n### ", section + 1);
+    const std::string text = docs.substr(section, end - section);
+    const ParamList keys = MakeTransform(type)->Params(false);
+    for (const Param& p : keys.params())
+      if (p.key != "p") EXPECT_NE(text.find("| `" + p.key + "` |"), std::string::npos) << type << "." << p.key;
+  }
 }
 
 TEST(Config, ErrorsNameTheLineTheKeyPathTheValueAndTheRule) {
