@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "augment/photometric.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <vector>
@@ -33,6 +35,41 @@ void OnColour(cv::Mat& image, const std::function<void(cv::Mat&)>& op) {
   cv::merge(planes, image);
 }
 
+// A small, fast, well-mixed generator whose output is the same everywhere.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(uint64_t seed) : state_(seed) {}
+  uint64_t Next() {
+    uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+
+ private:
+  uint64_t state_;
+};
+
+constexpr size_t kQuantiles = 4096;
+
+// Standard normal quantiles at the midpoints (i + 0.5) / kQuantiles, by bisection on erfc.
+const std::vector<float>& NormalQuantiles() {
+  static const std::vector<float> table = [] {
+    std::vector<float> q(kQuantiles);
+    for (size_t i = 0; i < q.size(); ++i) {
+      const double p = (i + 0.5) / q.size();
+      double lo = -10, hi = 10;
+      for (int k = 0; k < 40; ++k) {
+        const double mid = (lo + hi) / 2;
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+      }
+      q[i] = static_cast<float>((lo + hi) / 2);
+    }
+    return q;
+  }();
+  return table;
+}
+
 void ApplyLut(cv::Mat& image, const std::function<double(int)>& f) {
   cv::Mat lut(1, 256, CV_8U);
   for (int v = 0; v < 256; ++v) lut.at<uint8_t>(v) = cv::saturate_cast<uint8_t>(f(v));
@@ -43,7 +80,12 @@ void ApplyLut(cv::Mat& image, const std::function<double(int)>& f) {
 
 void GaussianBlur(cv::Mat& image, double sigma_px) {
   const int k = 2 * static_cast<int>(std::ceil(3 * sigma_px)) + 1;
-  OnColour(image, [&](cv::Mat& m) { cv::GaussianBlur(m, m, cv::Size(k, k), sigma_px, sigma_px, cv::BORDER_REFLECT_101); });
+  // Out of place: in place, OpenCV leaves its fast fixed-point path (10x slower).
+  OnColour(image, [&](cv::Mat& m) {
+    cv::Mat out;
+    cv::GaussianBlur(m, out, cv::Size(k, k), sigma_px, sigma_px, cv::BORDER_REFLECT_101);
+    m = out;
+  });
 }
 
 void MotionBlur(cv::Mat& image, int length_px, double angle_rad) {
@@ -56,19 +98,37 @@ void MotionBlur(cv::Mat& image, int length_px, double angle_rad) {
   cv::line(kernel, {fixed(c - half * std::cos(angle_rad)), fixed(c - half * std::sin(angle_rad))},
            {fixed(c + half * std::cos(angle_rad)), fixed(c + half * std::sin(angle_rad))}, 1.0, 1, cv::LINE_AA, kShift);
   kernel /= cv::sum(kernel)[0];
-  OnColour(image, [&](cv::Mat& m) { cv::filter2D(m, m, -1, kernel, {-1, -1}, 0, cv::BORDER_REFLECT_101); });
+  OnColour(image, [&](cv::Mat& m) {
+    cv::Mat out;
+    cv::filter2D(m, out, -1, kernel, {-1, -1}, 0, cv::BORDER_REFLECT_101);
+    m = out;
+  });
 }
 
 void AddGaussianNoise(cv::Mat& image, double stddev, bool per_channel, uint64_t seed) {
   OnColour(image, [&](cv::Mat& m) {
-    cv::RNG rng(seed);
-    cv::Mat noise(m.size(), CV_16SC(per_channel ? m.channels() : 1));
-    rng.fill(noise, cv::RNG::NORMAL, 0, stddev);
-    if (!per_channel && m.channels() > 1) {
-      std::vector<cv::Mat> same(m.channels(), noise);
-      cv::merge(same, noise);
+    // Each draw is 12 random bits looked up in a table of the normal distribution's 4096
+    // quantiles (small enough to stay in the L1 cache): five draws per 64-bit number.
+    const std::vector<float>& quantiles = NormalQuantiles();
+    std::array<int16_t, kQuantiles> table;
+    for (size_t i = 0; i < table.size(); ++i)
+      table[i] = static_cast<int16_t>(std::clamp(std::lround(quantiles[i] * stddev), -255L, 255L));
+    SplitMix64 random(seed);
+    const int channels = m.channels();
+    const int draws = per_channel ? m.cols * channels : m.cols;
+    std::vector<int16_t> noise(static_cast<size_t>(m.cols * channels));
+    for (int y = 0; y < m.rows; ++y) {
+      for (int i = 0; i < draws;) {
+        uint64_t bits = random.Next();
+        for (int k = 0; k < 5 && i < draws; ++k, ++i, bits >>= 12) noise[i] = table[bits & (kQuantiles - 1)];
+      }
+      if (!per_channel) {
+        for (int x = m.cols - 1; x >= 0; --x)
+          for (int c = channels - 1; c >= 0; --c) noise[x * channels + c] = noise[x];
+      }
+      uint8_t* row = m.ptr<uint8_t>(y);
+      for (size_t i = 0; i < noise.size(); ++i) row[i] = static_cast<uint8_t>(std::clamp(row[i] + noise[i], 0, 255));
     }
-    cv::add(m, noise, m, cv::noArray(), CV_8U);
   });
 }
 

@@ -16,7 +16,9 @@ void GaussianBlur(cv::Mat& image, double sigma_px);
 // during the exposure.
 void MotionBlur(cv::Mat& image, int length_px, double angle_rad);
 // Adds zero-mean Gaussian noise of standard deviation `stddev` (intensity units, 0..255),
-// independently per channel or the same for all; `seed` fixes the noise.
+// independently per channel or the same for all; `seed` fixes the noise (splitmix64
+// bits through a 4096-quantile table of the normal distribution, rounded to whole
+// intensity steps: the same bytes on every platform).
 void AddGaussianNoise(cv::Mat& image, double stddev, bool per_channel, uint64_t seed);
 // v -> contrast * (v - m) + m + brightness * 255, with m the image's mean intensity.
 void AdjustBrightnessContrast(cv::Mat& image, double brightness, double contrast);

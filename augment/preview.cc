@@ -28,7 +28,10 @@ cv::Point Fixed(Point p) {
 void Ring(cv::Mat& image, const std::vector<Point>& points, bool closed, const cv::Scalar& colour, int thickness) {
   std::vector<cv::Point> fixed;
   for (const Point& p : points) fixed.push_back(Fixed(p));
-  if (fixed.size() >= 2) cv::polylines(image, fixed, closed, colour, thickness, cv::LINE_AA, kShift);
+  if (fixed.size() < 2) return;
+  // A dark halo keeps the outline visible on any background.
+  cv::polylines(image, fixed, closed, cv::Scalar::all(0), thickness + 2, cv::LINE_AA, kShift);
+  cv::polylines(image, fixed, closed, colour, thickness, cv::LINE_AA, kShift);
 }
 
 template <size_t N>
@@ -54,6 +57,7 @@ void DrawObject(cv::Mat& image, const Object& object) {
     case GeometryKind::kMask: {
       std::vector<std::vector<cv::Point>> contours;
       cv::findContours(rle::Decode(std::get<Mask>(g)), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+      cv::drawContours(image, contours, -1, cv::Scalar::all(0), t + 2);
       cv::drawContours(image, contours, -1, colour, t);
       break;
     }
