@@ -81,7 +81,9 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
     GRASPKIT_TRY(read.format, formats::Detect(source));
   }
   Report read_report;
-  GRASPKIT_TRY(const Dataset input, formats::Read(source, read, read_report));
+  GRASPKIT_TRY(Dataset input, formats::Read(source, read, read_report));
+  const size_t images_read = input.samples.size();
+  const size_t objects_read = input.ObjectCount();
   report.Merge(read_report);
 
   const ScratchFolder scratch(ScratchPathFor(destination));
@@ -94,9 +96,10 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
     previews.emplace(std::move(out));
   }
 
+  const fs::path input_root = input.root;
   StreamIo io;
   io.read = [&](const Sample& sample) -> Result<std::string> {
-    const fs::path path = input.root / sample.image_path;
+    const fs::path path = input_root / sample.image_path;
     if (!fs::is_regular_file(path, ec) && !sample.embedded_image.empty()) return sample.embedded_image;
     return ReadFile(path);
   };
@@ -110,11 +113,11 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   io.progress = options.progress;
   StreamOptions stream{options.threads, read.lenient, options.preview};
   Report augment_report;
-  GRASPKIT_TRY(std::vector<Sample> samples, AugmentSamples(pipeline, input.samples, io, stream, augment_report));
-
-  Dataset output = input;
+  Dataset output;
+  output.categories = input.categories;
+  output.attributes = input.attributes;
   output.root = scratch.path();
-  output.samples = std::move(samples);
+  GRASPKIT_TRY(output.samples, AugmentSamples(pipeline, std::move(input.samples), io, stream, augment_report));
   formats::WriteOptions write = options.write;
   write.format = options.to.value_or(*read.format);
   write.images = formats::ImageMode::kCopy;
@@ -132,14 +135,14 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   const PipelineConfig& used = pipeline.config();
   report.figures()["source"] = source.string();
   report.figures()["from"] = formats::FormatName(*read.format);
-  report.figures()["images_read"] = input.samples.size();
-  report.figures()["objects_read"] = input.ObjectCount();
+  report.figures()["images_read"] = images_read;
+  report.figures()["objects_read"] = objects_read;
   report.figures()["seed"] = used.seed;
   report.figures()["copies"] = used.copies;
   report.figures()["keep_original"] = used.keep_original;
   report.Merge(augment_report);
   report.Merge(write_report);
-  report.text() += fmt::format("augmented {} images into {} ({} objects) with seed {}: {} ({})\n", input.samples.size(),
+  report.text() += fmt::format("augmented {} images into {} ({} objects) with seed {}: {} ({})\n", images_read,
                                output.samples.size(), output.ObjectCount(), used.seed, destination.string(),
                                formats::FormatName(write.format));
   if (previews) report.text() += fmt::format("previews: {}\n", PreviewPathFor(destination).string());

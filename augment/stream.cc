@@ -18,6 +18,7 @@ namespace graspkit::augment {
 namespace {
 
 struct ItemResult {
+  size_t index = 0;
   std::vector<Sample> outputs;
   Report report;
   std::optional<Error> error;
@@ -87,8 +88,8 @@ std::string CopyPath(const std::string& image_path, int copy) {
   return path.has_parent_path() ? (path.parent_path() / name).generic_string() : name;
 }
 
-Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, const std::vector<Sample>& samples,
-                                           const StreamIo& io, const StreamOptions& options, Report& report) {
+Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector<Sample> samples, const StreamIo& io,
+                                           const StreamOptions& options, Report& report) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
@@ -112,6 +113,7 @@ Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, const std::
               tbb::filter_mode::parallel,
               [&](size_t i) {
                 auto result = std::make_shared<ItemResult>();
+                result->index = i;
                 if (stop) return result;
                 const bool preview = i < static_cast<size_t>(options.preview);
                 if (Status status = Process(pipeline, samples[i], io, preview, *result); !status) {
@@ -134,6 +136,7 @@ Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, const std::
                   report.Merge(result->report);
                   for (Sample& s : result->outputs) outputs.push_back(std::move(s));
                 }
+                samples[result->index] = Sample{};  // done with: its labels live on in the outputs
                 if (io.progress) io.progress(++done, samples.size());
               }));
   if (first_error) return Fail(*first_error);

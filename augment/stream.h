@@ -48,8 +48,9 @@ std::string CopyPath(const std::string& image_path, int copy);
 
 // The output samples, in input order (each input's original first when kept, then its
 // copies 1..copies). Images are decoded as stored (EXIF orientation not applied); a
-// sample whose recorded size differs from its image fails.
-Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, const std::vector<Sample>& samples,
-                                           const StreamIo& io, const StreamOptions& options, Report& report);
+// sample whose recorded size differs from its image fails. The input samples are
+// consumed as they are done, so labels are held about once, not twice.
+Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector<Sample> samples, const StreamIo& io,
+                                           const StreamOptions& options, Report& report);
 
 }  // namespace graspkit::augment

@@ -62,7 +62,7 @@ std::optional<cv::Mat> AxisAlignedWarp(const cv::Mat& src, const Homography& h, 
   // Output column x shows work column x - dx.
   const cv::Rect wanted(-*dx, -*dy, size.width, size.height);
   const cv::Rect have = wanted & cv::Rect(0, 0, work.cols, work.rows);
-  if (have == wanted) return work(wanted).clone();
+  if (have == wanted) return work.data == src.data ? work(wanted).clone() : work(wanted);
   cv::Mat out;
   if (have.empty()) {
     if (border.mode != BorderMode::kConstant) return std::nullopt;  // nothing to reflect from

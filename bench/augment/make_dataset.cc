@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The benchmark's input: N JPEG photos of 640 x 480 (textured background, quality 90)
+// The benchmark's input: N JPEG photos of 640 x 480 (textured background, quality 90,
+// about 100 KB: as much detail as real 640 x 480 photos, which come to 65-105 KB)
 // with 4 to 6 objects each, half polygons (8 to 12 vertices), half rotated boxes
 // (written as their 4-corner polygons, LabelMe having no rotated boxes), drawn into the
 // pixels. usage: augment_bench_data N OUT_FOLDER
@@ -23,10 +24,10 @@ cv::Mat Background(RandomStream& rng) {
   cv::Mat noise(480, 640, CV_8UC3);
   cv::RNG cv_rng(rng.Next());
   cv_rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
-  cv::GaussianBlur(noise, noise, {0, 0}, 1.2);
+  cv::GaussianBlur(noise, noise, {0, 0}, 0.85);
   cv::Mat base(480, 640, CV_8UC3, cv::Scalar(rng.Uniform(60, 160), rng.Uniform(60, 160), rng.Uniform(60, 160)));
   cv::Mat out;
-  cv::addWeighted(base, 0.6, noise, 0.4, 0, out);
+  cv::addWeighted(base, 0.5, noise, 0.5, 0, out);
   return out;
 }
 
