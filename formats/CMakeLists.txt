@@ -1,12 +1,24 @@
 graspkit_add_library(formats
   SRCS
     base64.cc
+    coco_json.cc
+    coco_layout.cc
+    coco_read.cc
+    coco_results.cc
+    coco_write.cc
     convert.cc
     derive.cc
+    dota.cc
+    dota_layout.cc
+    dota_task1.cc
+    detections.cc
     format.cc
+    image_folder.cc
     image_size.cc
     info.cc
     io.cc
+    json_input.cc
+    json_stream.cc
     json_support.cc
     labelme.cc
     labelme_format.cc
@@ -14,11 +26,15 @@ graspkit_add_library(formats
     read_support.cc
     registry.cc
     rolabelimg.cc
+    text_lines.cc
     text_numbers.cc
     voc.cc
     voc_layout.cc
     write_support.cc
     xml_tree.cc
+    yolo.cc
+    yolo_layout.cc
+    yolo_yaml.cc
   PUBLIC_LINK_LIBS
     graspkit_core
   PRIVATE_LINK_LIBS
@@ -26,4 +42,6 @@ graspkit_add_library(formats
     TBB::tbb
     fmt::fmt
     opencv_imgcodecs
+    simdjson::simdjson
+    yaml-cpp
 )
