@@ -1,0 +1,31 @@
+graspkit_add_library(augment
+  SRCS
+    augment.cc
+    clip.cc
+    compose.cc
+    config.cc
+    fuse.cc
+    geometric_transforms.cc
+    mask_warp.cc
+    params.cc
+    photometric.cc
+    photometric_transforms.cc
+    pipeline.cc
+    preview.cc
+    projective.cc
+    registry.cc
+    stream.cc
+    transform.cc
+    warp_image.cc
+    warp_object.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+    graspkit_formats
+    opencv_core
+  PRIVATE_LINK_LIBS
+    opencv_imgproc
+    opencv_imgcodecs
+    fmt::fmt
+    yaml-cpp
+    TBB::tbb
+)
