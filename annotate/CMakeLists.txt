@@ -1,0 +1,9 @@
+graspkit_add_library(annotate
+  SRCS
+    image_header.cc
+    split_plan.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+  PRIVATE_LINK_LIBS
+    fmt::fmt
+)
