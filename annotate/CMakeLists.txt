@@ -1,9 +1,14 @@
 graspkit_add_library(annotate
   SRCS
+    contact_sheet.cc
+    detection_match.cc
+    grasp_rules.cc
     image_header.cc
+    render.cc
     split_plan.cc
   PUBLIC_LINK_LIBS
     graspkit_core
   PRIVATE_LINK_LIBS
     fmt::fmt
+    opencv_imgproc
 )
