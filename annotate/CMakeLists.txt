@@ -4,6 +4,8 @@ graspkit_add_library(annotate
     detection_match.cc
     grasp_rules.cc
     image_header.cc
+    lint_finding.cc
+    lint_geometry.cc
     render.cc
     split_plan.cc
   PUBLIC_LINK_LIBS
