@@ -4,13 +4,24 @@ graspkit_add_library(annotate
     detection_match.cc
     grasp_rules.cc
     image_header.cc
+    lint.cc
+    lint_dataset.cc
     lint_finding.cc
     lint_geometry.cc
+    lint_images.cc
+    lint_raw.cc
+    lint_source.cc
+    lint_source_labelme.cc
+    lint_source_xml.cc
     render.cc
     split_plan.cc
+    thread_limit.cc
   PUBLIC_LINK_LIBS
     graspkit_core
+    graspkit_formats
   PRIVATE_LINK_LIBS
+    TBB::tbb
     fmt::fmt
+    opencv_imgcodecs
     opencv_imgproc
 )

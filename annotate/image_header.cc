@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include <sys/stat.h>
+
 namespace graspkit::annotate {
 namespace {
 
@@ -36,7 +38,7 @@ class StringSource : public ByteSource {
 
 class FileSource : public ByteSource {
  public:
-  static constexpr size_t kWindow = 16 * 1024;
+  static constexpr size_t kWindow = 4 * 1024;  // holds the SOF of most JPEGs
   explicit FileSource(std::FILE* file) : file_(file) {}
   bool Read(uint64_t offset, size_t n, uint8_t* out) override {
     if (offset < start_ || offset + n > start_ + window_.size()) {
@@ -177,14 +179,19 @@ Result<ImageHeader> Parse(ByteSource& src, const std::string& path) {
 
 Result<ImageHeader> ParseImageHeader(const std::string& bytes, const std::string& path) {
   StringSource src(bytes);
-  return Parse(src, path);
+  Result<ImageHeader> header = Parse(src, path);
+  if (header) header->file_bytes = static_cast<int64_t>(bytes.size());
+  return header;
 }
 
 Result<ImageHeader> ReadImageHeader(const std::filesystem::path& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) return Fail("cannot open image: " + std::string(std::strerror(errno)), path);
   FileSource src(file.get());
-  return Parse(src, path.string());
+  Result<ImageHeader> header = Parse(src, path.string());
+  struct stat info;
+  if (header && fstat(fileno(file.get()), &info) == 0) header->file_bytes = static_cast<int64_t>(info.st_size);
+  return header;
 }
 
 const char* ImageTypeName(ImageType type) {

@@ -4,6 +4,7 @@
 // This is what keeps `graspkit lint` bounded by header reads, not by image decoding.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -21,6 +22,8 @@ struct ImageHeader {
   // EXIF orientation tag (1..8; 1 = upright, also when absent). Orientations 5..8 turn
   // the picture a quarter: viewers and OpenCV's imread show it height x width.
   int exif_orientation = 1;
+  int64_t file_bytes = -1;  // size of the file (ReadImageHeader) or of the bytes given
+
 
   bool QuarterTurned() const { return exif_orientation >= 5 && exif_orientation <= 8; }
   int DisplayedWidth() const { return QuarterTurned() ? height : width; }

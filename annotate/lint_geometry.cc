@@ -15,7 +15,9 @@ namespace graspkit::annotate {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kEps = 1e-6;  // px; coordinates this close to the border are inside
+// px: coordinates this close past the border count as inside (labelling tools round to
+// 4 decimals, and rotated corners pick up the rounding of cx, cy, w, h and angle).
+constexpr double kEps = 1e-3;
 
 
 // Named numbers of a geometry, to say which one is not finite.
@@ -250,7 +252,16 @@ class Checker {
               true);
           return;
         }
-        CheckOutside(g, true, "");
+        Box inside = b;
+        if (c_.voc_one_based && (b.x0 == -1 || b.y0 == -1)) {
+          const std::string which = b.x0 == -1 && b.y0 == -1 ? "xmin 0 and ymin 0" : b.x0 == -1 ? "xmin 0" : "ymin 0";
+          Add(Severity::kWarning, "voc-zero-based",
+              which + " cannot occur in 1-based VOC coordinates: the file looks 0-based (read it with --voc-offset zero)",
+              true);
+          inside.x0 = std::max(inside.x0, 0.0);
+          inside.y0 = std::max(inside.y0, 0.0);
+        }
+        CheckOutside(inside, true, "");
         return;
       }
       case GeometryKind::kRotatedBox: {

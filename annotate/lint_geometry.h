@@ -17,6 +17,9 @@ struct ShapeContext {
   int height = 0;
   // DOTA: quadrilaterals list their vertices clockwise on screen, head first.
   bool clockwise_quadrilaterals = false;
+  // VOC read as 1-based: a box at x0 or y0 = -1 came from xmin or ymin 0, which 1-based
+  // files cannot hold; it is reported as a 0-based-looking file, not as outside.
+  bool voc_one_based = false;
 };
 
 // Where findings about the object are reported.

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// VOC and roLabelImg datasets read for lint: one read and one formats::ParseVocXml per
+// file, places kept, ImageSets/Main lists checked for samples in two splits.
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include "annotate/lint_raw.h"
+#include "annotate/lint_source_formats.h"
+#include "core/files.h"
+#include "formats/image_size.h"
+#include "formats/read_support.h"
+#include "formats/voc.h"
+
+namespace graspkit::annotate {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool IsDir(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+// An image folder listed once: <filename> is found by name, else by stem (roLabelImg
+// writes names without extension), else by the annotation file's stem.
+class ImageNames {
+ public:
+  explicit ImageNames(const fs::path& dir) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      if (!formats::IsImageExtension(LowerExtension(it->path()))) continue;
+      names_.insert(it->path().filename().string());
+      by_stem_[it->path().stem().string()].insert(it->path().filename().string());
+    }
+  }
+  std::string Resolve(const std::string& filename, const std::string& annotation_stem) const {
+    const std::string name = fs::path(filename).filename().string();
+    if (!name.empty() && names_.count(name)) return name;
+    for (const std::string& stem : {fs::path(name).stem().string(), annotation_stem}) {
+      auto it = by_stem_.find(stem);
+      if (!stem.empty() && it != by_stem_.end()) return *it->second.begin();
+    }
+    return name.empty() ? annotation_stem : name;
+  }
+
+ private:
+  std::set<std::string> names_;
+  std::unordered_map<std::string, std::set<std::string>> by_stem_;
+};
+
+struct FileRead {
+  Result<formats::ParsedXml> parsed = Fail("not read");
+  std::vector<Finding> raw;
+};
+
+int SplitPriority(const std::string& split) {
+  static const std::vector<std::string> kOrder = {"train", "val", "test"};
+  auto it = std::find(kOrder.begin(), kOrder.end(), split);
+  if (it != kOrder.end()) return static_cast<int>(it - kOrder.begin());
+  return split == "trainval" ? 4 : 3;
+}
+
+// ImageSets/Main/<split>.txt lists (per-class <class>_<split>.txt flag files excepted):
+// each sample takes the first of train, val, test, other lists, trainval naming it; an
+// id in two lists other than trainval, or without annotation file, is a finding.
+void ReadSplitLists(const fs::path& root, const std::vector<std::string>& ids, LintSource& source) {
+  const fs::path dir = root / "ImageSets" / "Main";
+  if (!IsDir(dir)) return;
+  Result<std::vector<fs::path>> files = ListFiles(dir, {".txt"});
+  if (!files) {
+    source.findings.push_back(RejectedByReader(files.error(), root));
+    return;
+  }
+  std::vector<std::pair<std::string, fs::path>> lists;
+  for (const fs::path& file : *files) {
+    const std::string stem = file.stem().string();
+    const size_t underscore = stem.rfind('_');
+    if (underscore != std::string::npos && source.dataset.FindCategory(stem.substr(0, underscore))) continue;
+    lists.emplace_back(stem, file);
+  }
+  std::stable_sort(lists.begin(), lists.end(),
+                   [](const auto& a, const auto& b) { return SplitPriority(a.first) < SplitPriority(b.first); });
+  std::unordered_map<std::string, size_t> index;
+  for (size_t i = 0; i < ids.size(); ++i) index.emplace(ids[i], i);
+  struct Listed {
+    std::string split, file;
+    int line = 0;
+  };
+  std::unordered_map<std::string, Listed> first;
+  for (const auto& [split, file] : lists) {
+    const std::string reported = ReportedPath(file, root);
+    Result<std::string> text = ReadFile(file);
+    if (!text) {
+      source.findings.push_back(RejectedByReader(text.error(), root));
+      continue;
+    }
+    std::istringstream lines(*text);
+    std::string line;
+    for (int number = 1; std::getline(lines, line); ++number) {
+      std::istringstream tokens(line);
+      std::string id;
+      if (!(tokens >> id)) continue;
+      auto sample = index.find(id);
+      if (sample == index.end()) {
+        source.findings.push_back(Finding{Severity::kWarning, "split-unknown-id", reported, "line " + std::to_string(number),
+                                          "'" + id + "' has no annotation file", false});
+        continue;
+      }
+      if (split == "trainval") continue;
+      auto [it, fresh] = first.emplace(id, Listed{split, reported, number});
+      if (fresh) {
+        source.dataset.samples[sample->second].split = split;
+      } else if (it->second.split != split) {
+        source.findings.push_back(Finding{
+            Severity::kError, "sample-in-two-splits", reported, "line " + std::to_string(number),
+            fmt::format("'{}' is also in {} ({} line {})", id, it->second.split, it->second.file, it->second.line), false});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, formats::VocOffset offset) {
+  LintSource source;
+  source.format = format;
+  source.path = path;
+  Dataset& dataset = source.dataset;
+  fs::path images_dir;
+  std::vector<fs::path> files;
+  const bool voc_tree = IsDir(path / "Annotations");
+  if (!IsDir(path)) {
+    dataset.root = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    images_dir = dataset.root;
+    files = {path};
+  } else {
+    dataset.root = path;
+    images_dir = voc_tree ? path / "JPEGImages" : path;
+    GRASPKIT_TRY(files, ListFiles(voc_tree ? path / "Annotations" : path, {".xml"}));
+    if (files.empty()) return Fail("no .xml annotation files", voc_tree ? path / "Annotations" : path);
+  }
+
+  std::vector<FileRead> reads(files.size());
+  tbb::parallel_for(size_t{0}, files.size(), [&](size_t i) {
+    Result<std::string> bytes = ReadFile(files[i]);
+    if (!bytes) {
+      reads[i].parsed = tl::unexpected(bytes.error());
+      return;
+    }
+    CheckXmlPrologue(*bytes, ReportedPath(files[i], dataset.root), reads[i].raw);
+    reads[i].parsed = formats::ParseVocXml(*bytes, files[i].string(), offset, /*lenient=*/true);
+  });
+
+  formats::ClassResolver classes({}, dataset);
+  const ImageNames images(images_dir);
+  const fs::path prefix = images_dir.lexically_relative(dataset.root);
+  std::vector<std::string> ids;
+  for (size_t i = 0; i < files.size(); ++i) {
+    FileRead& read = reads[i];
+    source.findings.insert(source.findings.end(), read.raw.begin(), read.raw.end());
+    if (!read.parsed) {
+      source.findings.push_back(RejectedByReader(read.parsed.error(), dataset.root));
+      continue;
+    }
+    formats::ParsedXml& file = *read.parsed;
+    for (const Error& e : file.skipped) source.findings.push_back(RejectedByReader(e, dataset.root));
+    Sample sample = std::move(file.sample);
+    const std::string stem = files[i].stem().string();
+    const std::string image = images.Resolve(file.filename, stem);
+    sample.image_path = (prefix.empty() || prefix == ".") ? image : (prefix / image).generic_string();
+    std::vector<std::string> places;
+    for (formats::ParsedXmlObject& o : file.objects) {
+      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), o.where);
+      o.object.category_id = id && *id ? **id : 0;  // without a class list every name resolves
+      sample.objects.push_back(std::move(o.object));
+      places.push_back(o.where);
+    }
+    source.label_file.push_back(ReportedPath(files[i], dataset.root));
+    source.image_where.push_back("annotation/filename");
+    source.object_where.push_back(std::move(places));
+    ids.push_back(stem);
+    dataset.samples.push_back(std::move(sample));
+  }
+  if (voc_tree) ReadSplitLists(dataset.root, ids, source);
+  return source;
+}
+
+}  // namespace graspkit::annotate
