@@ -2,7 +2,9 @@ graspkit_add_library(annotate
   SRCS
     contact_sheet.cc
     detection_match.cc
+    draw.cc
     grasp_rules.cc
+    grasps.cc
     image_header.cc
     lint.cc
     lint_dataset.cc
@@ -14,6 +16,7 @@ graspkit_add_library(annotate
     lint_source_labelme.cc
     lint_source_xml.cc
     render.cc
+    split.cc
     split_plan.cc
     thread_limit.cc
   PUBLIC_LINK_LIBS

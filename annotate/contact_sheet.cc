@@ -10,6 +10,17 @@
 
 namespace graspkit::annotate {
 
+cv::Mat FitIntoSquare(const cv::Mat& image, int tile_px) {
+  if (image.empty()) return image;
+  const double scale = std::min(static_cast<double>(tile_px) / image.cols, static_cast<double>(tile_px) / image.rows);
+  const int w = std::max(1, static_cast<int>(std::lround(image.cols * scale)));
+  const int h = std::max(1, static_cast<int>(std::lround(image.rows * scale)));
+  if (w == image.cols && h == image.rows) return image;
+  cv::Mat scaled;
+  cv::resize(image, scaled, {w, h}, 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+  return scaled;
+}
+
 cv::Mat ContactSheet(const std::vector<cv::Mat>& images, const std::vector<std::string>& captions, int tile_px) {
   GRASPKIT_CHECK(tile_px >= 32, "tile_px must be >= 32");
   GRASPKIT_CHECK(captions.empty() || captions.size() == images.size(), "one caption per image");
@@ -26,12 +37,8 @@ cv::Mat ContactSheet(const std::vector<cv::Mat>& images, const std::vector<std::
     cv::Mat tile = sheet(cv::Rect(x, y, tile_px, tile_px));
     tile.setTo(cv::Scalar(48, 48, 48));
     if (!image.empty()) {
-      const double scale = std::min(static_cast<double>(tile_px) / image.cols, static_cast<double>(tile_px) / image.rows);
-      const int w = std::max(1, static_cast<int>(std::lround(image.cols * scale)));
-      const int h = std::max(1, static_cast<int>(std::lround(image.rows * scale)));
-      cv::Mat scaled;
-      cv::resize(image, scaled, {w, h}, 0, 0, scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
-      scaled.copyTo(tile(cv::Rect((tile_px - w) / 2, (tile_px - h) / 2, w, h)));
+      const cv::Mat scaled = FitIntoSquare(image, tile_px);
+      scaled.copyTo(tile(cv::Rect((tile_px - scaled.cols) / 2, (tile_px - scaled.rows) / 2, scaled.cols, scaled.rows)));
     }
     if (!captions.empty()) {
       std::string text = captions[i];

@@ -15,4 +15,8 @@ namespace graspkit::annotate {
 // captions[i] written under it. `captions` is empty or one per image. tile_px >= 32.
 cv::Mat ContactSheet(const std::vector<cv::Mat>& images, const std::vector<std::string>& captions, int tile_px);
 
+// `image` scaled (aspect kept) to fit a tile_px x tile_px square: what a tile holds, so
+// that callers need not keep full-size images for a whole sheet.
+cv::Mat FitIntoSquare(const cv::Mat& image, int tile_px);
+
 }  // namespace graspkit::annotate

@@ -50,7 +50,7 @@ void HeadTick(cv::Mat& canvas, Point a, Point b, Point centre, const cv::Scalar&
   if (n <= 0) return;
   normal *= 1.0 / n;
   if ((mid - centre).dot(normal) < 0) normal *= -1.0;
-  const double length = std::max(6.0, 4.0 * style.thickness);
+  const double length = std::max(10.0, 6.0 * style.thickness);
   Segment(canvas, mid, mid + normal * length, colour, style.thickness, RenderStyle::Line::kSolid);
 }
 
