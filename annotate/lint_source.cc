@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "annotate/lint_source.h"
 
+#include <map>
+
 #include <fmt/format.h>
 
 #include "annotate/lint_source_formats.h"
@@ -10,8 +12,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Any format through formats::Read: objects are placed by index only, and what the
-// reader skipped is known from its report's reasons.
+// A reader's "skipped: path:where: message" warning back as a finding.
+Finding SkippedRecord(const std::string& warning, const fs::path& root) {
+  Error error;
+  error.message = warning.substr(9);
+  const size_t colon = error.message.find(": ");
+  const size_t place = error.message.rfind(':', colon);
+  if (colon != std::string::npos && place != std::string::npos && place > 0) {
+    error.path = error.message.substr(0, place);
+    error.where = error.message.substr(place + 1, colon - place - 1);
+    error.message = error.message.substr(colon + 2);
+  }
+  return RejectedByReader(error, root);
+}
+
+// Any format through formats::Read. Places: COCO annotations by their id and images by
+// their index in the file; other formats' objects by index in their image.
 Result<LintSource> ReadGenericForLint(const fs::path& path, formats::Format format, formats::VocOffset offset) {
   formats::ReadOptions options;
   options.format = format;
@@ -22,19 +38,36 @@ Result<LintSource> ReadGenericForLint(const fs::path& path, formats::Format form
   LintSource source;
   source.format = format;
   source.path = path;
-  source.places_exact = false;
+  source.places_exact = format == formats::Format::kCoco;
   source.dataset = std::move(dataset);
+  const bool folder = fs::is_directory(path);
+  std::map<std::string, int> image_index;  // per label file
   for (const Sample& s : source.dataset.samples) {
-    source.label_file.push_back(ReportedPath(path, source.dataset.root));
-    source.image_where.push_back("image '" + s.image_path + "'");
+    std::string label = ReportedPath(path, source.dataset.root);
+    if (format == formats::Format::kCoco && folder && !s.split.empty())
+      label = (path / "annotations" / ("instances_" + s.split + ".json")).generic_string();
+    source.label_file.push_back(label);
+    const int index = image_index[label]++;
+    source.image_where.push_back(format == formats::Format::kCoco ? fmt::format("$.images[{}]", index)
+                                                                  : "image '" + s.image_path + "'");
     std::vector<std::string> places;
-    for (size_t k = 0; k < s.objects.size(); ++k) places.push_back(fmt::format("image '{}' object[{}]", s.image_path, k + 1));
+    for (size_t k = 0; k < s.objects.size(); ++k) {
+      auto id = s.objects[k].attributes.find("id");
+      places.push_back(id != s.objects[k].attributes.end() && id->second.is_number_integer()
+                           ? fmt::format("annotation id {}", id->second.get<int64_t>())
+                           : fmt::format("image '{}' object[{}]", s.image_path, k + 1));
+    }
     source.object_where.push_back(std::move(places));
   }
   for (const std::string& warning : report.warnings())
-    if (warning.rfind("skipped: ", 0) == 0)
-      source.findings.push_back(Finding{Severity::kError, "rejected-record", ReportedPath(path, source.dataset.root), "",
-                                        warning.substr(9), false});
+    if (warning.rfind("skipped: ", 0) == 0) source.findings.push_back(SkippedRecord(warning, source.dataset.root));
+  const int64_t skipped = report.CountOf("bad records skipped (--lenient)");
+  const int64_t listed = static_cast<int64_t>(source.findings.size());
+  if (skipped > listed)
+    source.findings.push_back(Finding{Severity::kError, "rejected-record", ReportedPath(path, source.dataset.root), "",
+                                      fmt::format("{} more records the reader rejects (it lists the first {})",
+                                                  skipped - listed, listed),
+                                      false});
   return source;
 }
 
