@@ -14,6 +14,21 @@
 namespace graspkit::annotate {
 namespace {
 
+// 64-bit hash of a byte run, eight bytes at a time (a multiply-xorshift mix; only for
+// telling files apart in one process, never stored).
+uint64_t HashBytes(const uint8_t* data, size_t n) {
+  uint64_t h = 0x9E3779B97F4A7C15ull ^ n;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t w;
+    std::memcpy(&w, data + i, 8);
+    h = (h ^ w) * 0xFF51AFD7ED558CCDull;
+    h ^= h >> 32;
+  }
+  for (; i < n; ++i) h = (h ^ data[i]) * 0x100000001B3ull;
+  return h ^ (h >> 29);
+}
+
 // Random access to the first bytes of an image: a string, or a file read through one
 // small window so that seeking past large JPEG segments costs no extra reads.
 class ByteSource {
@@ -40,21 +55,29 @@ class FileSource : public ByteSource {
  public:
   static constexpr size_t kWindow = 4 * 1024;  // holds the SOF of most JPEGs
   explicit FileSource(std::FILE* file) : file_(file) {}
+
   bool Read(uint64_t offset, size_t n, uint8_t* out) override {
-    if (offset < start_ || offset + n > start_ + window_.size()) {
+    if (!filled_ || offset < start_ || offset + n > start_ + window_.size()) {
       if (std::fseek(file_, static_cast<long>(offset), SEEK_SET) != 0) return false;
       window_.resize(std::max(kWindow, n));
       window_.resize(std::fread(window_.data(), 1, window_.size(), file_));
       start_ = offset;
+      if (!filled_ && offset == 0)
+        prefix_hash_ = HashBytes(window_.data(), std::min(window_.size(), ImageHeader::kPrefixBytes));
+      filled_ = true;
       if (n > window_.size()) return false;
     }
     std::memcpy(out, window_.data() + (offset - start_), n);
     return true;
   }
 
+  uint64_t prefix_hash() const { return prefix_hash_; }
+
  private:
   std::FILE* file_;
   uint64_t start_ = 0;
+  bool filled_ = false;
+  uint64_t prefix_hash_ = 0;
   std::vector<uint8_t> window_;
 };
 
@@ -180,7 +203,11 @@ Result<ImageHeader> Parse(ByteSource& src, const std::string& path) {
 Result<ImageHeader> ParseImageHeader(const std::string& bytes, const std::string& path) {
   StringSource src(bytes);
   Result<ImageHeader> header = Parse(src, path);
-  if (header) header->file_bytes = static_cast<int64_t>(bytes.size());
+  if (header) {
+    header->file_bytes = static_cast<int64_t>(bytes.size());
+    header->prefix_hash = HashBytes(reinterpret_cast<const uint8_t*>(bytes.data()),
+                                    std::min(bytes.size(), ImageHeader::kPrefixBytes));
+  }
   return header;
 }
 
@@ -191,6 +218,7 @@ Result<ImageHeader> ReadImageHeader(const std::filesystem::path& path) {
   Result<ImageHeader> header = Parse(src, path.string());
   struct stat info;
   if (header && fstat(fileno(file.get()), &info) == 0) header->file_bytes = static_cast<int64_t>(info.st_size);
+  if (header) header->prefix_hash = src.prefix_hash();
   return header;
 }
 

@@ -23,6 +23,10 @@ struct ImageHeader {
   // the picture a quarter: viewers and OpenCV's imread show it height x width.
   int exif_orientation = 1;
   int64_t file_bytes = -1;  // size of the file (ReadImageHeader) or of the bytes given
+  // Hash of the first kPrefixBytes bytes (or all, when fewer): with file_bytes, a
+  // fingerprint that tells most different files apart without reading them again.
+  uint64_t prefix_hash = 0;
+  static constexpr size_t kPrefixBytes = 4096;
 
 
   bool QuarterTurned() const { return exif_orientation >= 5 && exif_orientation <= 8; }

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
@@ -49,6 +50,7 @@ std::vector<Finding> CheckOne(const LintSource& source, size_t i, bool decode, I
   }
   facts.readable = true;
   facts.file_bytes = facts.file.empty() ? -1 : header->file_bytes;
+  facts.prefix_hash = header->prefix_hash;
   const int stored_w = header->width, stored_h = header->height;
   const int shown_w = header->DisplayedWidth(), shown_h = header->DisplayedHeight();
   const bool declared = s.width > 0 && s.height > 0;
@@ -92,14 +94,14 @@ std::vector<ImageFacts> CheckImages(const LintSource& source, bool decode, std::
 
 void CheckDuplicateImages(const LintSource& source, const std::vector<ImageFacts>& facts, std::vector<Finding>& out) {
   // Distinct files by size; one image path used by two samples is not a duplicate file.
-  std::map<int64_t, std::vector<size_t>> by_size;
-  std::map<fs::path, size_t> seen;
+  std::map<std::pair<int64_t, uint64_t>, std::vector<size_t>> by_size;
+  std::unordered_set<std::string> seen;
   for (size_t i = 0; i < facts.size(); ++i) {
     if (facts[i].file.empty() || facts[i].file_bytes <= 0) continue;
-    if (!seen.emplace(facts[i].file.lexically_normal(), i).second) continue;
-    by_size[facts[i].file_bytes].push_back(i);
+    if (!seen.insert(facts[i].file.lexically_normal().generic_string()).second) continue;
+    by_size[{facts[i].file_bytes, facts[i].prefix_hash}].push_back(i);
   }
-  for (const auto& [bytes, samples] : by_size) {
+  for (const auto& [fingerprint, samples] : by_size) {
     if (samples.size() < 2) continue;
     std::vector<size_t> originals;  // first sample of each distinct content
     for (size_t i : samples) {

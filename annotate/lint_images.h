@@ -20,6 +20,7 @@ struct ImageFacts {
   int width = 0;   // the size shapes are measured in: the label's, else the displayed one
   int height = 0;
   int64_t file_bytes = -1;
+  uint64_t prefix_hash = 0;  // of the first 4 KiB (annotate/image_header.h)
 };
 
 // Reads every sample's image header (in parallel) and appends image findings. With
@@ -28,7 +29,8 @@ std::vector<ImageFacts> CheckImages(const LintSource& source, bool decode, std::
 
 // The same bytes stored under two image paths: an error when the two samples sit in
 // different splits (the test set leaks into training), else a warning. Only files of
-// equal size are read, so a dataset of distinct images costs no extra reads.
+// equal size whose first 4 KiB hash alike are read again (in full, to compare), so a
+// dataset of distinct images costs no extra reads.
 void CheckDuplicateImages(const LintSource& source, const std::vector<ImageFacts>& facts, std::vector<Finding>& out);
 
 }  // namespace graspkit::annotate

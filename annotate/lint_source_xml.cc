@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -50,7 +51,7 @@ class ImageNames {
   }
 
  private:
-  std::set<std::string> names_;
+  std::unordered_set<std::string> names_;
   std::unordered_map<std::string, std::set<std::string>> by_stem_;
 };
 
