@@ -34,7 +34,7 @@ TEST(CocoInterop, Val2014GroundTruthReadsWritesAndReadsBackEqual) {
   Result<Dataset> back = ReadCoco(out, {}, report);
   ASSERT_TRUE(back) << back.error().ToString();
   back->root = truth->root;
-  testing::ExpectSameDataset(*back, *truth);
+  testing::ExpectIdenticalDatasets(*back, *truth);
 }
 
 TEST(CocoInterop, FakeBboxResultsRead) {

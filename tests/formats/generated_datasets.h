@@ -2,6 +2,7 @@
 // Generated datasets for the formats' round-trip tests: every geometry kind and flag.
 #pragma once
 
+#include <filesystem>
 #include <ostream>
 
 #include "core/dataset.h"
@@ -15,9 +16,18 @@ namespace graspkit::testing {
 // loses precision is caught.
 Dataset FormatsTestDataset();
 
-// Expects `actual` to equal `expected` field by field (root, categories, samples, objects,
+// Writes a black image of each sample's size (3 channels) at root/image_path, so that
+// formats that need images (sizes, copying) can be round-tripped; sets dataset.root.
+void WriteTestImages(Dataset& dataset, const std::filesystem::path& root);
+
+// The samples sorted by image path (readers of folder layouts list files in name order).
+Dataset SortedByImagePath(Dataset dataset);
+
+// Expects `actual` to equal `expected` exactly, field by field (root, categories, samples, objects,
 // attributes), naming the sample and object that differ.
-void ExpectSameDataset(const Dataset& actual, const Dataset& expected);
+// With `tolerance` > 0, geometry coordinates may differ by that much (formats that store
+// normalised values cannot give the same doubles back).
+void ExpectIdenticalDatasets(const Dataset& actual, const Dataset& expected, double tolerance = 0);
 
 }  // namespace graspkit::testing
 
