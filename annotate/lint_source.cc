@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "annotate/lint_source.h"
 
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -12,15 +13,42 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The label file of a sample in the formats with one label file per image, by their
+// layout rules: DOTA <part>/labelTxt/<stem>.txt beside <part>/images/; YOLO the image path
+// with its last "images" folder turned "labels" and the extension ".txt". "" otherwise.
+std::string LabelFileOf(formats::Format format, const Sample& s) {
+  const fs::path image(s.image_path);
+  std::vector<std::string> parts;
+  for (const fs::path& p : image.parent_path()) parts.push_back(p.string());
+  auto last_images = std::find(parts.rbegin(), parts.rend(), "images");
+  fs::path label;
+  switch (format) {
+    case formats::Format::kDota:
+      if (last_images != parts.rend()) *last_images = "labelTxt";
+      break;
+    case formats::Format::kYolo:
+    case formats::Format::kYoloSeg:
+    case formats::Format::kYoloObb:
+      if (last_images == parts.rend()) return {};
+      *last_images = "labels";
+      break;
+    default: return {};
+  }
+  for (const std::string& p : parts) label /= p;
+  return (label / (image.stem().string() + ".txt")).generic_string();
+}
+
 // A reader's "skipped: path:where: message" warning back as a finding.
 Finding SkippedRecord(const std::string& warning, const fs::path& root) {
   Error error;
   error.message = warning.substr(9);
+  // Error::ToString() is "path:where: message" or "path: message".
   const size_t colon = error.message.find(": ");
-  const size_t place = error.message.rfind(':', colon);
-  if (colon != std::string::npos && place != std::string::npos && place > 0) {
-    error.path = error.message.substr(0, place);
-    error.where = error.message.substr(place + 1, colon - place - 1);
+  if (colon != std::string::npos && colon > 0) {
+    const size_t place = error.message.rfind(':', colon - 1);
+    const size_t path_end = place == std::string::npos ? colon : place;
+    error.path = error.message.substr(0, path_end);
+    if (place != std::string::npos) error.where = error.message.substr(place + 1, colon - place - 1);
     error.message = error.message.substr(colon + 2);
   }
   return RejectedByReader(error, root);
@@ -43,7 +71,8 @@ Result<LintSource> ReadGenericForLint(const fs::path& path, formats::Format form
   const bool folder = fs::is_directory(path);
   std::map<std::string, int> image_index;  // per label file
   for (const Sample& s : source.dataset.samples) {
-    std::string label = ReportedPath(path, source.dataset.root);
+    std::string label = LabelFileOf(format, s);
+    if (label.empty()) label = ReportedPath(path, source.dataset.root);
     if (format == formats::Format::kCoco && folder && !s.split.empty())
       label = (path / "annotations" / ("instances_" + s.split + ".json")).generic_string();
     source.label_file.push_back(label);
@@ -55,7 +84,7 @@ Result<LintSource> ReadGenericForLint(const fs::path& path, formats::Format form
       auto id = s.objects[k].attributes.find("id");
       places.push_back(id != s.objects[k].attributes.end() && id->second.is_number_integer()
                            ? fmt::format("annotation id {}", id->second.get<int64_t>())
-                           : fmt::format("image '{}' object[{}]", s.image_path, k + 1));
+                           : fmt::format("object[{}]", k + 1));
     }
     source.object_where.push_back(std::move(places));
   }
@@ -86,6 +115,8 @@ Finding RejectedByReader(const Error& error, const fs::path& root) {
   if (m.find("not a finite number") != std::string::npos) code = "not-finite";
   else if (m.find("no area") != std::string::npos) code = "degenerate-shape";
   else if (m.find(" needs ") != std::string::npos && m.find("point") != std::string::npos) code = "too-few-points";
+  else if (m.find("normalised to [0, 1]") != std::string::npos) code = "yolo-out-of-range";
+  else if (m.find("zero size") != std::string::npos) code = "degenerate-shape";
   return Finding{Severity::kError, code, error.path.empty() ? std::string() : ReportedPath(error.path, root), error.where,
                  "the reader rejects this record: " + m, code != "rejected-record"};
 }

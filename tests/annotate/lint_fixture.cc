@@ -14,6 +14,8 @@
 //   LabelMe (WriteLabelMeFixture): a01 clean, a02 polygon of 2 points, a03 self-
 //   intersecting polygon, a04 repeated vertex, a05 group_id over two labels, a06 polygon
 //   outside the image.
+//   DOTA (WriteDotaFixture): a clean, b counter-clockwise, c NaN coordinate.
+//   YOLO (WriteYoloFixture): a clean, b x = 1.2 on its second line.
 #include "tests/annotate/lint_fixture.h"
 
 #include <fmt/format.h>
@@ -157,6 +159,32 @@ fs::path WriteLabelMeFixture(const fs::path& root) {
 )",
                           shapes, files[i].first));
     WriteText(root / (files[i].first + ".jpg"), EncodedImage(".jpg", 64, 48, 3, static_cast<int>(11 * i)));
+  }
+  return root;
+}
+
+fs::path WriteDotaFixture(const fs::path& root) {
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"a", "imagesource:GoogleEarth\ngsd:0.5\n5 5 30 5 30 20 5 20 plane 0\n35 5 60 5 60 20 35 20 ship 0\n"},
+      {"b", "5 5 5 20 30 20 30 5 ship 0\n"},
+      {"c", "35 5 60 5 60 20 35 20 plane 0\n5 5 30 5 30 nan 5 20 plane 0\n"},
+  };
+  for (size_t i = 0; i < files.size(); ++i) {
+    WriteText(root / "labelTxt" / (files[i].first + ".txt"), files[i].second);
+    WriteText(root / "images" / (files[i].first + ".png"), EncodedImage(".png", 64, 48, 3, static_cast<int>(5 * i)));
+  }
+  return root;
+}
+
+fs::path WriteYoloFixture(const fs::path& root) {
+  WriteText(root / "data.yaml", "path: .\ntrain: images/train\nnames:\n  0: cup\n  1: bowl\n");
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"a", "0 0.5 0.5 0.2 0.2\n1 0.3 0.3 0.1 0.1\n"},
+      {"b", "0 0.5 0.5 0.2 0.2\n1 1.2 0.3 0.1 0.1\n"},
+  };
+  for (size_t i = 0; i < files.size(); ++i) {
+    WriteText(root / "labels" / "train" / (files[i].first + ".txt"), files[i].second);
+    WriteText(root / "images" / "train" / (files[i].first + ".jpg"), EncodedImage(".jpg", 64, 48, 3, static_cast<int>(9 * i)));
   }
   return root;
 }

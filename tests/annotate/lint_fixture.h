@@ -29,4 +29,9 @@ fs::path WriteClassList(const fs::path& file);
 // A LabelMe folder with 64 x 48 images: polygon problems and a group_id over two labels.
 fs::path WriteLabelMeFixture(const fs::path& root);
 
+// DOTA (labelTxt/ + images/): a clean, b counter-clockwise quadrilateral, c NaN.
+fs::path WriteDotaFixture(const fs::path& root);
+// YOLO (data.yaml, images/train, labels/train): a clean, b a value of 1.2 on line 2.
+fs::path WriteYoloFixture(const fs::path& root);
+
 }  // namespace graspkit::annotate::test

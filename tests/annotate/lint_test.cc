@@ -111,6 +111,31 @@ TEST(Lint, LabelMePolygonsAndGroups) {
       << AllText(*result);
 }
 
+TEST(Lint, DotaOrderAndYoloRange) {
+  TempDir dir;
+  LintOptions options;
+  options.min_instances = 0;
+  auto dota = Lint(test::WriteDotaFixture(dir / "dota"), options);
+  ASSERT_TRUE(dota) << dota.error().ToString();
+  EXPECT_EQ(dota->format, formats::Format::kDota);
+  EXPECT_EQ(Summary(*dota), (std::vector<std::string>{"warning counter-clockwise labelTxt/b.txt | object[1]",
+                                                      "error not-finite labelTxt/c.txt | line 2"}))
+      << AllText(*dota);
+  auto yolo = Lint(test::WriteYoloFixture(dir / "yolo"), options);
+  ASSERT_TRUE(yolo) << yolo.error().ToString();
+  EXPECT_EQ(Summary(*yolo), std::vector<std::string>{"error yolo-out-of-range labels/train/b.txt | line 2"})
+      << AllText(*yolo);
+
+  // --fix reorders the quadrilateral with its head first, and drops what the readers reject.
+  FixOptions fix;
+  fix.out = dir / "dota_fixed";
+  Report report;
+  auto fixed = LintAndFix(dir / "dota", options, fix, report);
+  ASSERT_TRUE(fixed) << fixed.error().ToString();
+  EXPECT_EQ(Summary(fixed->after), std::vector<std::string>{}) << AllText(fixed->after);
+  EXPECT_EQ(testing::ReadText(dir / "dota_fixed" / "labelTxt" / "b.txt"), "5 5 30 5 30 20 5 20 ship 0\n");
+}
+
 TEST(Lint, FixRepairsAndTheOutputLintsClean) {
   TempDir dir;
   const test::XmlFixture f = test::WriteXmlFixture(dir / "set", /*only_fixable=*/true);
