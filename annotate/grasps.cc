@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "annotate/io_support.h"
 #include "formats/io.h"
 #include "formats/registry.h"
 
@@ -26,11 +27,7 @@ Status DeriveGraspLabels(const std::filesystem::path& path, const formats::ReadO
   }
   GRASPKIT_TRY(Dataset dataset, formats::Read(path, reading, report));
   DeriveGrasps(dataset, rule, report);
-  formats::WriteOptions write;
-  write.format = to;
-  write.images = output.images;
-  write.overwrite = output.overwrite;
-  write.voc_offset = read.voc_offset;
+  const formats::WriteOptions write = WriteOptionsFor(to, output.images, output.overwrite, read.voc_offset);
   nlohmann::ordered_json config = formats::ToJson(write);
   config["grasps"] = {{"rule", GraspRuleName(rule.rule)},
                       {"max_opening_px", rule.max_opening_px},

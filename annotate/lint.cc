@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "annotate/image_header.h"
+#include "annotate/io_support.h"
 #include "annotate/lint_dataset.h"
 #include "annotate/lint_geometry.h"
 #include "annotate/lint_images.h"
@@ -186,11 +187,7 @@ Result<FixResult> LintAndFix(const fs::path& path, const LintOptions& options, c
   }
   RepairDataset(dataset, linted, options, result.changes);
 
-  formats::WriteOptions write;
-  write.format = linted.result.format;
-  write.images = fix.images;
-  write.overwrite = fix.overwrite;
-  write.voc_offset = options.voc_offset;
+  const formats::WriteOptions write = WriteOptionsFor(linted.result.format, fix.images, fix.overwrite, options.voc_offset);
   GRASPKIT_RETURN_IF_ERROR(formats::Write(dataset, fix.out, write, report));
 
   LintOptions again = options;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 
+#include "annotate/io_support.h"
 #include "annotate/lint_raw.h"
 #include "annotate/lint_source_formats.h"
 #include "core/files.h"
@@ -22,11 +23,6 @@ namespace graspkit::annotate {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool IsDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(p, ec);
-}
 
 // An image folder listed once: <filename> is found by name, else by stem (roLabelImg
 // writes names without extension), else by the annotation file's stem.

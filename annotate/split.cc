@@ -5,17 +5,13 @@
 
 #include <fmt/format.h>
 
+#include "annotate/io_support.h"
 #include "formats/io.h"
 
 namespace graspkit::annotate {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool IsDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(p, ec);
-}
 
 // Text files written together: every target is claimed (refused if it exists without
 // overwrite) before any is written, then all are renamed into place.
@@ -86,10 +82,9 @@ void VocLists(const Dataset& dataset, const SplitPlan& plan, const fs::path& roo
 Status WriteCocoSplits(const Dataset& dataset, const SplitPlan& plan, const fs::path& dir, const SplitOutput& output,
                        Report& report) {
   for (size_t j = 0; j < plan.names.size(); ++j) {
-    formats::WriteOptions write;
-    write.format = formats::Format::kCoco;
-    write.images = output.out.empty() ? formats::ImageMode::kNone : output.images;
-    write.overwrite = output.overwrite;
+    const formats::WriteOptions write =
+        WriteOptionsFor(formats::Format::kCoco, output.out.empty() ? formats::ImageMode::kNone : output.images,
+                        output.overwrite, formats::VocOffset::kOneBased);
     Report local;
     GRASPKIT_RETURN_IF_ERROR(
         formats::Write(SplitSubset(dataset, plan, static_cast<int>(j)), dir / ("instances_" + plan.names[j] + ".json"),
@@ -133,11 +128,7 @@ Result<SplitPlan> Split(const fs::path& path, const formats::ReadOptions& read, 
     if (to == formats::Format::kCoco) {
       GRASPKIT_RETURN_IF_ERROR(WriteCocoSplits(dataset, plan, output.out, output, report));
     } else {
-      formats::WriteOptions write;
-      write.format = to;
-      write.images = output.images;
-      write.overwrite = output.overwrite;
-      write.voc_offset = read.voc_offset;
+      const formats::WriteOptions write = WriteOptionsFor(to, output.images, output.overwrite, read.voc_offset);
       nlohmann::ordered_json config = formats::ToJson(write);
       config["split"] = {{"ratios", options.ratios},   {"names", plan.names}, {"stratify", options.stratify},
                          {"group_by", options.group_by}, {"seed", options.seed}};
