@@ -1,0 +1,30 @@
+graspkit_add_library(annotate
+  SRCS
+    contact_sheet.cc
+    detection_match.cc
+    draw.cc
+    grasp_rules.cc
+    grasps.cc
+    image_header.cc
+    lint.cc
+    lint_dataset.cc
+    lint_finding.cc
+    lint_geometry.cc
+    lint_images.cc
+    lint_raw.cc
+    lint_source.cc
+    lint_source_labelme.cc
+    lint_source_xml.cc
+    render.cc
+    split.cc
+    split_plan.cc
+    thread_limit.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+    graspkit_formats
+  PRIVATE_LINK_LIBS
+    TBB::tbb
+    fmt::fmt
+    opencv_imgcodecs
+    opencv_imgproc
+)
