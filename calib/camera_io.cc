@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: MIT
+#include "calib/camera_io.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <opencv2/calib3d.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "core/files.h"
+
+namespace graspkit::calib {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Checks the numbers and brings the distortion vector to the model's length.
+Result<Camera> Finish(Camera camera, const fs::path& path) {
+  for (double v : {camera.fx, camera.fy, camera.cx, camera.cy})
+    if (!std::isfinite(v)) return Fail("camera matrix has a value that is not a finite number", path);
+  if (camera.fx <= 0 || camera.fy <= 0)
+    return Fail(fmt::format("focal lengths must be positive (fx {}, fy {})", camera.fx, camera.fy), path);
+  for (double v : camera.distortion)
+    if (!std::isfinite(v)) return Fail("distortion coefficient is not a finite number", path);
+  const size_t n = static_cast<size_t>(DistortionCount(camera.model));
+  std::vector<double>& d = camera.distortion;
+  if (camera.model == CameraModel::kPinhole && (d.empty() || d.size() == 4)) d.resize(5, 0.0);
+  if (d.size() > n) {
+    for (size_t k = n; k < d.size(); ++k)
+      if (d[k] != 0)
+        return Fail(fmt::format("{} distortion coefficients given; the {} model has {} (extra ones must be 0)",
+                                d.size(), CameraModelName(camera.model), n),
+                    path);
+    d.resize(n);
+  }
+  if (d.size() != n)
+    return Fail(fmt::format("{} distortion coefficients given; the {} model has {}", d.size(),
+                            CameraModelName(camera.model), n),
+                path);
+  return camera;
+}
+
+Result<Camera> ReadOpenCv(const std::string& text, const fs::path& path) {
+  Camera camera;
+  try {
+    cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!storage.isOpened()) return Fail("cannot parse as OpenCV FileStorage", path);
+    cv::Mat k, d;
+    storage["camera_matrix"] >> k;
+    if (k.empty()) return Fail("missing camera_matrix", path);
+    if (k.rows != 3 || k.cols != 3) return Fail(fmt::format("camera_matrix is {} x {}, not 3 x 3", k.rows, k.cols), path);
+    k.convertTo(k, CV_64F);
+    storage["distortion_coefficients"] >> d;
+    d.convertTo(d, CV_64F);
+    const std::string model = storage["camera_model"].empty() ? "pinhole" : std::string(storage["camera_model"]);
+    if (model == "fisheye") {
+      camera.model = CameraModel::kFisheye;
+    } else if (model != "pinhole") {
+      return Fail(fmt::format("unknown camera_model '{}' (pinhole or fisheye)", model), path);
+    }
+    if (!storage["image_width"].empty()) camera.width = static_cast<int>(storage["image_width"]);
+    if (!storage["image_height"].empty()) camera.height = static_cast<int>(storage["image_height"]);
+    camera.fx = k.at<double>(0, 0);
+    camera.fy = k.at<double>(1, 1);
+    camera.cx = k.at<double>(0, 2);
+    camera.cy = k.at<double>(1, 2);
+    camera.distortion.assign(d.begin<double>(), d.end<double>());
+  } catch (const cv::Exception& e) {
+    return Fail(fmt::format("cannot parse as OpenCV FileStorage: {}", e.err), path);
+  }
+  return Finish(camera, path);
+}
+
+Result<std::vector<double>> Numbers(const YAML::Node& node, const std::string& key, const fs::path& path) {
+  if (!node.IsSequence()) return Fail("expected a list of numbers", path, key);
+  std::vector<double> out;
+  for (size_t k = 0; k < node.size(); ++k) {
+    try {
+      out.push_back(node[k].as<double>());
+    } catch (const YAML::Exception&) {
+      return Fail(fmt::format("'{}' is not a number", node[k].Scalar()), path, fmt::format("{}[{}]", key, k));
+    }
+  }
+  return out;
+}
+
+Result<double> Number(const YAML::Node& map, const std::string& key, const std::string& where, const fs::path& path) {
+  if (!map[key]) return Fail(fmt::format("missing key '{}'", key), path, where);
+  try {
+    return map[key].as<double>();
+  } catch (const YAML::Exception&) {
+    return Fail(fmt::format("'{}' is not a number", map[key].Scalar()), path, where.empty() ? key : where + "." + key);
+  }
+}
+
+Result<Camera> ReadYaml(const std::string& text, const fs::path& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    return Fail(e.msg, path, fmt::format("line {}", e.mark.line + 1));
+  }
+  if (!root.IsMap()) return Fail("expected a map of camera parameters", path);
+  Camera camera;
+  if (root["image_width"]) camera.width = root["image_width"].as<int>(0);
+  if (root["image_height"]) camera.height = root["image_height"].as<int>(0);
+  if (root["camera_matrix"]) {  // ROS camera_info
+    GRASPKIT_TRY(const std::vector<double> k, Numbers(root["camera_matrix"]["data"], "camera_matrix.data", path));
+    if (k.size() != 9) return Fail(fmt::format("{} values, expected 9", k.size()), path, "camera_matrix.data");
+    camera.fx = k[0];
+    camera.fy = k[4];
+    camera.cx = k[2];
+    camera.cy = k[5];
+    const std::string model = root["distortion_model"] ? root["distortion_model"].as<std::string>() : "plumb_bob";
+    if (model == "equidistant") {
+      camera.model = CameraModel::kFisheye;
+    } else if (model != "plumb_bob" && model != "rational_polynomial") {
+      return Fail(fmt::format("unsupported distortion_model '{}' (plumb_bob, rational_polynomial with zero "
+                              "k4..k6, or equidistant)",
+                              model),
+                  path, "distortion_model");
+    }
+    if (root["distortion_coefficients"]) {
+      GRASPKIT_TRY(camera.distortion,
+                   Numbers(root["distortion_coefficients"]["data"], "distortion_coefficients.data", path));
+    } else {
+      camera.distortion.clear();
+    }
+    return Finish(camera, path);
+  }
+  const YAML::Node plain = root["intrinsics"] ? root["intrinsics"] : root;
+  const std::string where = root["intrinsics"] ? "intrinsics" : "";
+  if (!plain.IsMap() || !plain["fx"])
+    return Fail("no camera_matrix (OpenCV or ROS camera_info) and no fx/fy/cx/cy keys", path);
+  GRASPKIT_TRY(camera.fx, Number(plain, "fx", where, path));
+  GRASPKIT_TRY(camera.fy, Number(plain, "fy", where, path));
+  GRASPKIT_TRY(camera.cx, Number(plain, "cx", where, path));
+  GRASPKIT_TRY(camera.cy, Number(plain, "cy", where, path));
+  camera.distortion.clear();
+  if (plain["distortion"]) {
+    GRASPKIT_TRY(camera.distortion, Numbers(plain["distortion"], "distortion", path));
+  }
+  if (plain["camera_model"] && plain["camera_model"].as<std::string>() == "fisheye") camera.model = CameraModel::kFisheye;
+  return Finish(camera, path);
+}
+
+}  // namespace
+
+Result<Camera> ReadCamera(const fs::path& path) {
+  GRASPKIT_TRY(const std::string text, ReadFile(path));
+  const bool opencv = text.rfind("%YAML", 0) == 0 || text.find("opencv-matrix") != std::string::npos ||
+                      text.rfind("<?xml", 0) == 0 || LowerExtension(path) == ".json";
+  return opencv ? ReadOpenCv(text, path) : ReadYaml(text, path);
+}
+
+std::string OpenCvCameraYaml(const Camera& camera, double rms_px) {
+  cv::FileStorage storage(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  storage << "image_width" << camera.width << "image_height" << camera.height;
+  storage << "camera_model" << CameraModelName(camera.model);
+  storage << "camera_matrix" << cv::Mat(camera.K());
+  storage << "distortion_coefficients" << camera.Distortion();
+  if (rms_px >= 0) storage << "rms_reprojection_px" << rms_px;
+  return storage.releaseAndGetString();
+}
+
+std::string RosCameraInfoYaml(const Camera& camera, const std::string& camera_name) {
+  const cv::Size size(camera.width, camera.height);
+  cv::Matx33d p;
+  if (camera.model == CameraModel::kPinhole) {
+    p = cv::getOptimalNewCameraMatrix(camera.K(), camera.Distortion(), size, 0.0);
+  } else {
+    cv::Mat out;
+    cv::fisheye::estimateNewCameraMatrixForUndistortRectify(camera.K(), camera.Distortion(), size,
+                                                            cv::Matx33d::eye(), out, 0.0);
+    p = cv::Matx33d(out);
+  }
+  auto row = [](std::vector<double> v) { return fmt::format("[{}]", fmt::join(v, ", ")); };
+  std::string out;
+  out += fmt::format("image_width: {}\nimage_height: {}\ncamera_name: {}\n", camera.width, camera.height, camera_name);
+  out += fmt::format("camera_matrix:\n  rows: 3\n  cols: 3\n  data: {}\n",
+                     row({camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1}));
+  out += fmt::format("distortion_model: {}\n", camera.model == CameraModel::kPinhole ? "plumb_bob" : "equidistant");
+  out += fmt::format("distortion_coefficients:\n  rows: 1\n  cols: {}\n  data: {}\n", camera.distortion.size(),
+                     row(camera.distortion));
+  out += "rectification_matrix:\n  rows: 3\n  cols: 3\n  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]\n";
+  out += fmt::format("projection_matrix:\n  rows: 3\n  cols: 4\n  data: {}\n",
+                     row({p(0, 0), 0, p(0, 2), 0, 0, p(1, 1), p(1, 2), 0, 0, 0, 1, 0}));
+  return out;
+}
+
+}  // namespace graspkit::calib
