@@ -7,12 +7,22 @@ graspkit_add_library(calib
     board_render.cc
     camera.cc
     camera_io.cc
+    corners_io.cc
+    hand_eye.cc
+    hand_eye_closed_form.cc
+    hand_eye_command.cc
+    hand_eye_refine.cc
     intrinsics.cc
     intrinsics_run.cc
+    motion_check.cc
     output.cc
+    pnp.cc
+    pose_io.cc
     reprojection.cc
+    simulate.cc
     solver_util.cc
     transform.cc
+    transform_io.cc
     views.cc
   PUBLIC_LINK_LIBS
     graspkit_core

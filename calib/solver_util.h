@@ -2,6 +2,7 @@
 // calib-private: how calib runs Ceres and reads uncertainties from it.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <ceres/ceres.h>
@@ -10,8 +11,10 @@
 namespace graspkit::calib {
 
 // Levenberg-Marquardt to tight tolerances, single-threaded (callers parallelise outside).
+// `ordering` (optional) names the blocks a Schur solver eliminates first (group 0).
 ceres::Solver::Summary Solve(ceres::Problem& problem, ceres::LinearSolverType linear_solver,
-                             int max_iterations = 200);
+                             int max_iterations = 200,
+                             std::shared_ptr<ceres::ParameterBlockOrdering> ordering = nullptr);
 
 // Estimated variance of one residual component, 2 cost / (residuals - free parameters),
 // which scales Ceres' unit-variance covariance to the data's real noise.
