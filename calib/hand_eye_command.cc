@@ -5,6 +5,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "calib/camera_io.h"
 #include "calib/corners_io.h"
@@ -114,20 +115,22 @@ Result<HandEyeProblem> LoadHandEyeProblem(const HandEyeOptions& options, std::ve
   const char* what = options.corners.empty() ? "image" : "view";
   GRASPKIT_TRY(const auto pairs, Match(robot, options.poses, views.views, source, what,
                                        [](const View& v) { return v.name; }, true));
-  int found = 0;
+  std::vector<std::string> missing;
   for (const auto& [pose, view] : pairs) {
     if (view->corners.empty()) {
-      warnings.push_back(fmt::format("{} {}: board not found; pose skipped", what,
-                                     options.corners.empty() ? view->image.filename().string() : view->name));
+      missing.push_back(options.corners.empty() ? view->image.filename().string() : view->name);
+      warnings.push_back(fmt::format("{} {}: board not found; pose skipped", what, missing.back()));
       continue;
     }
-    ++found;
     problem.views.push_back({view->name, pose->parent_from_child, view->corners, std::nullopt});
   }
-  if (found < 3)
-    return Fail(fmt::format("board {} found in {} of {} {}s; hand-eye calibration needs at least 3", board.text, found,
-                            views.views.size(), what),
+  if (problem.views.size() < 3) {
+    if (missing.size() > 8) missing.resize(8), missing.push_back("...");
+    return Fail(fmt::format("board {} found in {} of {} {}s; hand-eye calibration needs at least 3{}", board.text,
+                            problem.views.size(), views.views.size(), what,
+                            missing.empty() ? "" : fmt::format(" (not found in {})", fmt::join(missing, ", "))),
                 source);
+  }
   return problem;
 }
 
