@@ -15,6 +15,17 @@ graspkit_add_library(augment
     transform.cc
     warp_image.cc
     warp_object.cc
+    # synthesis: composite scenes and mask sequences
+    composite.cc
+    composite_background.cc
+    composite_blend.cc
+    composite_config.cc
+    composite_run.cc
+    composite_scene.cc
+    cutout.cc
+    param_yaml.cc
+    stacking.cc
+    synth_progress.cc
   PUBLIC_LINK_LIBS
     graspkit_core
     opencv_core
@@ -23,4 +34,6 @@ graspkit_add_library(augment
     opencv_imgcodecs
     fmt::fmt
     yaml-cpp
+    opencv_photo
+    TBB::tbb
 )
