@@ -23,9 +23,16 @@ graspkit_add_library(augment
     composite_run.cc
     composite_scene.cc
     cutout.cc
+    mask_grasp.cc
+    mask_noise.cc
+    npy.cc
     param_yaml.cc
+    platform.cc
+    sequence.cc
+    sequence_config.cc
+    sequence_run.cc
     stacking.cc
-    synth_progress.cc
+    synth_run.cc
   PUBLIC_LINK_LIBS
     graspkit_core
     opencv_core

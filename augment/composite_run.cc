@@ -7,18 +7,12 @@
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
-#include "augment/synth_progress.h"
+#include "augment/synth_run.h"
 #include "core/files.h"
 
 namespace graspkit::augment {
-
-std::string SceneName(int64_t index, int64_t count) {
-  const int digits = std::max<int>(6, static_cast<int>(std::to_string(std::max<int64_t>(count - 1, 0)).size()));
-  return fmt::format("{:0{}d}", index, digits);
-}
 
 Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Category>& categories, const CompositeRun& run,
                                const std::filesystem::path& image_dir, const std::filesystem::path& graph_dir,
@@ -43,13 +37,12 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
   tbb::enumerable_thread_specific<Report> reports;
   ProgressBar progress("images", run.count, run.progress);
 
-  std::optional<tbb::global_control> limit;
-  if (run.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, run.threads);
+  const ThreadLimit limit(run.threads);
   tbb::parallel_for(int64_t{0}, run.count, [&](int64_t i) {
     Report& local = reports.local();
     std::string background;
     Result<Scene> scene = maker.Make(static_cast<uint64_t>(i), background, local);
-    const std::string name = SceneName(i, run.count);
+    const std::string name = PaddedIndex(i, run.count);
     const std::string file = name + (jpeg ? ".jpg" : ".png");
     if (!scene) {
       errors[i] = scene.error();
@@ -64,7 +57,8 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
     graph["image"] = file;
     graph["background"] = background;
     graph["edge"] = EdgeModeName(config.edge);
-    for (auto& [key, value] : scene->graph.ToJson().items()) graph[key] = value;
+    const nlohmann::ordered_json body = scene->graph.ToJson();
+    for (const auto& [key, value] : body.items()) graph[key] = value;
     Status written = WriteFile(image_dir / file, std::string(bytes.begin(), bytes.end()));
     if (written) written = WriteFile(graph_dir / (name + ".json"), graph.dump(1) + "\n");
     if (!written) {

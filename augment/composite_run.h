@@ -28,7 +28,4 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
                                const std::filesystem::path& image_dir, const std::filesystem::path& graph_dir,
                                Report& report);
 
-// The name of scene `index` among `count` scenes, without extension ("000042").
-std::string SceneName(int64_t index, int64_t count);
-
 }  // namespace graspkit::augment

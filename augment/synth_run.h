@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: MIT
-// A progress bar on stderr for long synthesis runs, safe to tick from many threads. It
-// draws only when enabled and stderr is a terminal, at most ten times a second.
+// What the synthesis runners (composite scenes, mask sequences) share: a progress bar,
+// a thread limit, the names of numbered outputs.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 
 namespace graspkit::augment {
 
+// A progress bar on stderr, safe to tick from many threads. It draws only when enabled
+// and stderr is a terminal, at most ten times a second.
 class ProgressBar {
  public:
   // `what` names the items ("images"); `enabled` false (--quiet) never draws.
@@ -32,5 +35,19 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_, last_draw_;
   bool drew_ = false;
 };
+
+// Caps the threads TBB uses while alive; `threads` 0 leaves every core.
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads);
+  ~ThreadLimit();
+
+ private:
+  std::unique_ptr<struct ThreadLimitState> state_;
+};
+
+// Item `index` of `count`, zero-padded to at least 6 digits ("000042"), so names sort in
+// index order.
+std::string PaddedIndex(int64_t index, int64_t count);
 
 }  // namespace graspkit::augment

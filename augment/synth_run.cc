@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
-#include "augment/synth_progress.h"
+#include "augment/synth_run.h"
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include <fmt/format.h>
+#include <tbb/global_control.h>
 
 namespace graspkit::augment {
 
@@ -40,6 +43,21 @@ void ProgressBar::Draw(int64_t done) {
   const std::string bar = std::string(filled, '#') + std::string(kWidth - filled, '.');
   std::fputs(fmt::format("\r[{}] {}/{} {} ({:.0f}/s)", bar, done, total_, what_, rate).c_str(), stderr);
   std::fflush(stderr);
+}
+
+struct ThreadLimitState {
+  std::optional<tbb::global_control> control;
+};
+
+ThreadLimit::ThreadLimit(int threads) : state_(std::make_unique<ThreadLimitState>()) {
+  if (threads > 0) state_->control.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+}
+
+ThreadLimit::~ThreadLimit() = default;
+
+std::string PaddedIndex(int64_t index, int64_t count) {
+  const int digits = std::max<int>(6, static_cast<int>(std::to_string(std::max<int64_t>(count - 1, 0)).size()));
+  return fmt::format("{:0{}d}", index, digits);
 }
 
 }  // namespace graspkit::augment

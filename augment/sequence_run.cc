@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include "augment/sequence_run.h"
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <optional>
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
+
+#include "augment/npy.h"
+#include "augment/synth_run.h"
+#include "core/angle_conventions.h"
+
+namespace graspkit::augment {
+
+namespace {
+
+constexpr const char* kSchema = "graspkit-prediction/1";
+
+double Rounded(double v, double step) { return std::round(v / step) * step; }
+
+nlohmann::ordered_json GraspJson(const Grasp& g) {
+  const auto [sin2, cos2] = EncodeGraspAngle(g.angle_rad);
+  nlohmann::ordered_json j;
+  j["x"] = Rounded(g.cx, 1e-4);
+  j["y"] = Rounded(g.cy, 1e-4);
+  j["sin2"] = Rounded(sin2, 1e-6);
+  j["cos2"] = Rounded(cos2, 1e-6);
+  return j;
+}
+
+struct Shard {
+  int64_t index = 0;
+  int64_t first = 0;  // global index of its first sample
+  std::vector<uint8_t> masks;
+  std::vector<SequenceSample> samples;
+  Report report;
+};
+
+std::string ShardName(int64_t shard) { return fmt::format("shard_{:05d}", shard); }
+
+Shard MakeShard(const SequenceMaker& maker, int64_t shard, int64_t count) {
+  const int64_t size = maker.config().shard_size;
+  Shard out;
+  out.index = shard;
+  out.first = shard * size;
+  const int64_t n = std::min(size, count - out.first);
+  const size_t bytes = maker.SampleBytes();
+  out.masks.resize(static_cast<size_t>(n) * bytes);
+  out.samples.resize(static_cast<size_t>(n));
+  std::vector<Report> reports(static_cast<size_t>(n));
+  tbb::parallel_for(int64_t{0}, n, [&](int64_t i) {
+    out.samples[i] = maker.Make(static_cast<uint64_t>(out.first + i), out.masks.data() + i * bytes, reports[i]);
+  });
+  for (const Report& r : reports) out.report.Merge(r);
+  return out;
+}
+
+Status WritePngs(const SequenceConfig& config, const Shard& shard, int64_t count, const fs::path& dir) {
+  const double gain = 255.0 / config.objects.hi;  // ids spread over the grey levels
+  const size_t frame_bytes = static_cast<size_t>(config.size.area());
+  for (size_t i = 0; i < shard.samples.size(); ++i) {
+    for (int t = 0; t < config.frames; ++t) {
+      const cv::Mat frame(config.size, CV_8U, const_cast<uint8_t*>(shard.masks.data()) + (i * config.frames + t) * frame_bytes);
+      const fs::path path = dir / fmt::format("{}_f{}.png", PaddedIndex(shard.first + static_cast<int64_t>(i), count), t);
+      if (!cv::imwrite(path.string(), frame * gain)) return Fail("cannot write image", path);
+    }
+  }
+  return {};
+}
+
+Status WriteShard(const SequenceConfig& config, const Shard& shard, int64_t count, const fs::path& dir) {
+  const std::string name = ShardName(shard.index);
+  const std::vector<int64_t> shape = {static_cast<int64_t>(shard.samples.size()), config.frames, config.size.height,
+                                      config.size.width};
+  GRASPKIT_RETURN_IF_ERROR(WriteNpy(dir / (name + ".npy"), shape, shard.masks.data()));
+  const auto labels = ShardLabels(config, shard.samples, shard.first, count, name + ".npy");
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (name + ".json"), labels.dump() + "\n"));
+  if (config.png) GRASPKIT_RETURN_IF_ERROR(WritePngs(config, shard, count, dir / "png"));
+  return {};
+}
+
+}  // namespace
+
+nlohmann::ordered_json ShardLabels(const SequenceConfig& config, const std::vector<SequenceSample>& samples, int64_t first,
+                                   int64_t count, const std::string& masks) {
+  nlohmann::ordered_json j;
+  j["schema"] = kSchema;
+  j["masks"] = masks;
+  j["frames"] = config.frames;
+  j["horizon"] = config.horizon;
+  j["interval_frames"] = config.interval;
+  j["future_interval_frames"] = config.FutureInterval();
+  j["fps"] = config.fps;
+  j["width"] = config.size.width;
+  j["height"] = config.size.height;
+  j["px_per_cm"] = config.platform.px_per_cm;
+  j["platform"] = PlatformName(config.platform.kind);
+  j["samples"] = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < samples.size(); ++i) {
+    nlohmann::ordered_json sample;
+    sample["sample"] = PaddedIndex(first + static_cast<int64_t>(i), count);
+    sample["index"] = i;
+    sample["objects"] = nlohmann::ordered_json::array();
+    for (const SequenceObject& object : samples[i].objects) {
+      nlohmann::ordered_json o;
+      o["id"] = object.id;
+      o["class"] = object.class_name;
+      o["source"] = object.source;
+      o["frames"] = nlohmann::ordered_json::array();
+      for (int t = 0; t < static_cast<int>(object.frames.size()); ++t) {
+        nlohmann::ordered_json g = {{"t_s", Rounded(config.FrameTime(t), 1e-9)}};
+        g.update(GraspJson(object.frames[t]));
+        o["frames"].push_back(std::move(g));
+      }
+      o["future"] = nlohmann::ordered_json::array();
+      for (int k = 1; k <= static_cast<int>(object.future.size()); ++k) {
+        nlohmann::ordered_json g = {{"step", k}, {"t_s", Rounded(config.StepTime(k), 1e-9)}};
+        g.update(GraspJson(object.future[k - 1]));
+        o["future"].push_back(std::move(g));
+      }
+      sample["objects"].push_back(std::move(o));
+    }
+    j["samples"].push_back(std::move(sample));
+  }
+  return j;
+}
+
+Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const fs::path& out, Report& report) {
+  if (run.count < 1) return Fail(fmt::format("count must be at least 1, got {}", run.count));
+  if (run.threads < 0) return Fail(fmt::format("threads must be 0 (every core) or more, got {}", run.threads));
+  const SequenceConfig& config = maker.config();
+  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, run.overwrite));
+  GRASPKIT_RETURN_IF_ERROR(output.MakeDirectory());
+  const fs::path dir = output.staging();
+  if (config.png) {
+    std::error_code ec;
+    fs::create_directories(dir / "png", ec);
+    if (ec) return Fail("cannot create folder: " + ec.message(), dir / "png");
+  }
+
+  const int64_t shards = (run.count + config.shard_size - 1) / config.shard_size;
+  const ThreadLimit limit(run.threads);
+  ProgressBar progress("samples", run.count, run.progress);
+  std::optional<Error> failure;
+  std::atomic<bool> failed{false};
+  int64_t next = 0;
+  // At most two shards in flight: one being made while the one before is written.
+  tbb::parallel_pipeline(
+      2,
+      tbb::make_filter<void, int64_t>(tbb::filter_mode::serial_in_order,
+                                      [&](tbb::flow_control& fc) -> int64_t {
+                                        if (next >= shards || failed) {
+                                          fc.stop();
+                                          return 0;
+                                        }
+                                        return next++;
+                                      }) &
+          tbb::make_filter<int64_t, std::shared_ptr<Shard>>(
+              tbb::filter_mode::parallel,
+              [&](int64_t shard) { return std::make_shared<Shard>(MakeShard(maker, shard, run.count)); }) &
+          tbb::make_filter<std::shared_ptr<Shard>, void>(tbb::filter_mode::serial_in_order, [&](std::shared_ptr<Shard> shard) {
+            if (failed) return;
+            if (Status written = WriteShard(config, *shard, run.count, dir); !written) {
+              failure = written.error();
+              failed = true;
+              return;
+            }
+            report.Merge(shard->report);
+            progress.Tick(static_cast<int64_t>(shard->samples.size()));
+          }));
+  if (failure) return Fail(*failure);
+
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / "sequences.yaml", WriteSequenceConfig(config)));
+  GRASPKIT_RETURN_IF_ERROR(output.Commit());
+  report.figures()["output"] = out.string();
+  report.figures()["samples"] = run.count;
+  report.figures()["shards"] = shards;
+  report.figures()["platform"] = PlatformName(config.platform.kind);
+  report.figures()["mask_shape"] = {config.frames, config.size.height, config.size.width};
+  return {};
+}
+
+}  // namespace graspkit::augment

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// Many mask-sequence samples made in parallel and written as packed shards: per shard a
+// .npy array [samples, T, H, W] of uint8 masks and a JSON labels file in the schema of
+// the evaluator's `prediction` metric (docs/synthesis.md "Sequence labels"). Memory is
+// bounded by two shards, whatever the count; the same seed gives the same bytes whatever
+// the thread count.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "augment/sequence.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/report.h"
+
+namespace graspkit::augment {
+
+struct SequenceRun {
+  int64_t count = 0;      // samples, >= 1
+  int threads = 0;        // 0 = every core
+  bool progress = false;  // progress bar on stderr (only on a terminal)
+  Overwrite overwrite = Overwrite::kNo;
+};
+
+// Writes the folder `out` atomically: shard_<n>.npy and shard_<n>.json for each shard
+// of config.shard_size samples (the last may be smaller), png/<sample>_f<t>.png when
+// config.png, and sequences.yaml (the effective configuration, seed included).
+Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const std::filesystem::path& out, Report& report);
+
+// The labels of one shard. `first` is the global index of its first sample, `count` the
+// run's sample count (for names), `masks` the shard's .npy file name.
+nlohmann::ordered_json ShardLabels(const SequenceConfig& config, const std::vector<SequenceSample>& samples, int64_t first,
+                                   int64_t count, const std::string& masks);
+
+}  // namespace graspkit::augment

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "augment/sequence_run.h"
+
+#include <gtest/gtest.h>
+
+#include "augment/npy.h"
+#include "tests/augment/synth_fixtures.h"
+#include "tests/kit/test_kit.h"
+
+namespace graspkit::augment {
+namespace {
+
+using graspkit::testing::ReadText;
+using graspkit::testing::TempDir;
+using testing::CutoutOf;
+using testing::Rect;
+
+std::vector<Cutout> Sources() {
+  return {CutoutOf(Rect(40, 60, 160, 100), "slab", {255, 255, 255}, true), CutoutOf(testing::Star({100, 80}, 50, 25), "star", {255, 255, 255})};
+}
+
+SequenceConfig Small() {
+  SequenceConfig config;
+  config.size = {48, 40};
+  config.object_scale = {0.1, 0.15};
+  config.objects = {1, 2};
+  config.shard_size = 10;
+  config.noise.p = 0.5;
+  config.noise.boundary_jitter_px = 1;
+  config.frame_jitter_px = 0.5;
+  return config;
+}
+
+TEST(WriteSequences, WritesShardsOfMasksAndLabels) {
+  const std::vector<Cutout> cutouts = Sources();
+  SequenceConfig config = Small();
+  config.png = true;
+  const SequenceMaker maker = *SequenceMaker::Create(cutouts, config);
+  TempDir dir;
+  Report report;
+  ASSERT_TRUE(WriteSequences(maker, {.count = 25}, dir / "seq", report));
+  for (const auto& [shard, n] : std::vector<std::pair<std::string, int>>{{"shard_00000", 10}, {"shard_00001", 10}, {"shard_00002", 5}}) {
+    const auto masks = ReadNpy(dir / "seq" / (shard + ".npy"));
+    ASSERT_TRUE(masks) << masks.error().ToString();
+    EXPECT_EQ(masks->shape, (std::vector<int64_t>{n, 3, 40, 48}));
+    const auto labels = nlohmann::json::parse(ReadText(dir / "seq" / (shard + ".json")));
+    EXPECT_EQ(labels["schema"], "graspkit-prediction/1");
+    EXPECT_EQ(labels["masks"], shard + ".npy");
+    EXPECT_EQ(labels["samples"].size(), static_cast<size_t>(n));
+    EXPECT_FALSE(labels["samples"][0].contains("future"));  // futures belong to objects
+    const auto& object = labels["samples"][0]["objects"][0];
+    EXPECT_EQ(object["id"], 1);
+    EXPECT_EQ(object["future"].size(), 5u);
+    EXPECT_EQ(object["future"][4]["step"], 5);
+    EXPECT_DOUBLE_EQ(object["future"][0]["t_s"], 1.5);  // frame 2 at 1 s, then 20 frames at 40 fps
+  }
+  const auto last = nlohmann::json::parse(ReadText(dir / "seq" / "shard_00002.json"));
+  EXPECT_EQ(last["samples"][4]["sample"], "000024");
+  EXPECT_EQ(last["samples"][4]["index"], 4);
+  EXPECT_TRUE(fs::exists(dir / "seq" / "png" / "000024_f2.png"));
+  EXPECT_TRUE(ParseSequenceConfig(ReadText(dir / "seq" / "sequences.yaml"), "sequences.yaml"));
+  EXPECT_EQ(report.figures()["shards"], 3);
+}
+
+TEST(WriteSequences, SameBytesWithOneOrTwoThreads) {
+  const std::vector<Cutout> cutouts = Sources();
+  const SequenceMaker maker = *SequenceMaker::Create(cutouts, Small());
+  TempDir dir;
+  Report report;
+  ASSERT_TRUE(WriteSequences(maker, {.count = 45, .threads = 1}, dir / "one", report));
+  ASSERT_TRUE(WriteSequences(maker, {.count = 45, .threads = 2}, dir / "two", report));
+  for (const std::string name : {"shard_00000.npy", "shard_00000.json", "shard_00004.npy", "shard_00004.json", "sequences.yaml"})
+    EXPECT_EQ(ReadText(dir / "one" / name), ReadText(dir / "two" / name)) << name;
+}
+
+TEST(WriteSequences, RefusesAnExistingOutputAndABadCount) {
+  const std::vector<Cutout> cutouts = Sources();
+  const SequenceMaker maker = *SequenceMaker::Create(cutouts, Small());
+  TempDir dir;
+  fs::create_directories(dir / "seq");
+  Report report;
+  const Status exists = WriteSequences(maker, {.count = 1}, dir / "seq", report);
+  ASSERT_FALSE(exists);
+  const Status negative = WriteSequences(maker, {.count = -3}, dir / "other", report);
+  ASSERT_FALSE(negative);
+  EXPECT_EQ(negative.error().ToString(), "count must be at least 1, got -3");
+  EXPECT_FALSE(fs::exists(dir / "other"));
+}
+
+TEST(Npy, HeaderIsWhatNumpyWrites) {
+  // numpy.save of np.zeros((2, 3, 4, 5), np.uint8) writes this header (numpy 1.24).
+  const std::string dict = "{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3, 4, 5), }";
+  EXPECT_EQ(NpyHeader({2, 3, 4, 5}), std::string("\x93NUMPY\x01\x00v\x00", 10) + dict + std::string(128 - 10 - 65 - 1, ' ') + "\n");
+  EXPECT_NE(NpyHeader({7}).find("'shape': (7,), }"), std::string::npos);
+}
+
+TEST(Npy, RoundTrip) {
+  TempDir dir;
+  const std::vector<uint8_t> data = {1, 2, 3, 4, 5, 6};
+  ASSERT_TRUE(WriteNpy(dir / "a.npy", {2, 3}, data.data()));
+  const auto back = ReadNpy(dir / "a.npy");
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->shape, (std::vector<int64_t>{2, 3}));
+  EXPECT_EQ(back->data, data);
+}
+
+}  // namespace
+}  // namespace graspkit::augment
