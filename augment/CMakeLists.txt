@@ -1,5 +1,6 @@
 graspkit_add_library(augment
   SRCS
+    augment.cc
     clip.cc
     compose.cc
     config.cc
@@ -10,8 +11,10 @@ graspkit_add_library(augment
     photometric.cc
     photometric_transforms.cc
     pipeline.cc
+    preview.cc
     projective.cc
     registry.cc
+    stream.cc
     transform.cc
     warp_image.cc
     warp_object.cc
@@ -35,6 +38,7 @@ graspkit_add_library(augment
     synth_run.cc
   PUBLIC_LINK_LIBS
     graspkit_core
+    graspkit_formats
     opencv_core
   PRIVATE_LINK_LIBS
     opencv_imgproc

@@ -1,3 +1,33 @@
+add_library(graspkit_augment_test_scene STATIC scene.cc)
+target_link_libraries(graspkit_augment_test_scene PUBLIC graspkit_core opencv_imgproc)
+target_include_directories(graspkit_augment_test_scene PUBLIC ${PROJECT_SOURCE_DIR})
+
+graspkit_add_test(augment
+  SRCS
+    clip_test.cc
+    config_test.cc
+    photometric_test.cc
+    pipeline_test.cc
+    stream_test.cc
+    warp_object_test.cc
+    warp_pixels_test.cc
+  LINK_LIBS graspkit_augment graspkit_augment_test_scene
+)
+
+graspkit_add_test(augment_cli
+  SRCS
+    augment_cli_test.cc
+  LINK_LIBS graspkit_formats graspkit_augment_test_scene fmt::fmt opencv_imgcodecs
+  LABELS cli
+)
+
+graspkit_add_test(augment_interop
+  SRCS
+    augment_interop_test.cc
+  LINK_LIBS graspkit_augment graspkit_augment_test_scene
+  LABELS interop
+)
+
 # Synthesis: composite scenes and mask sequences (augment/composite*, sequence*, ...).
 graspkit_add_test(augment_synth
   SRCS
