@@ -14,6 +14,7 @@ graspkit_add_library(augment
     preview.cc
     projective.cc
     registry.cc
+    scratch_folder.cc
     stream.cc
     transform.cc
     warp_image.cc

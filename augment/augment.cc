@@ -1,46 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "augment/augment.h"
 
-#include <unistd.h>
-
-#include <atomic>
-
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "augment/config.h"
 #include "augment/preview.h"
+#include "augment/scratch_folder.h"
 #include "core/files.h"
 #include "formats/io.h"
 
 namespace graspkit::augment {
-
-namespace {
-
-// A folder that is removed with everything in it when the object dies.
-class ScratchFolder {
- public:
-  explicit ScratchFolder(fs::path path) : path_(std::move(path)) {}
-  ~ScratchFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-fs::path ScratchPathFor(const fs::path& destination) {
-  static std::atomic<int> counter{0};
-  const fs::path absolute = fs::absolute(destination).lexically_normal();
-  return absolute.parent_path() /
-         fmt::format(".{}.augment-{}-{}", absolute.filename().string(), ::getpid(), counter++);
-}
-
-}  // namespace
 
 Status AugmentOptions::Validate() const {
   if (config.empty()) return Fail("config: a pipeline configuration file is needed");
@@ -84,7 +54,7 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   GRASPKIT_TRY(const Dataset input, formats::Read(source, read, read_report));
   report.Merge(read_report);
 
-  const ScratchFolder scratch(ScratchPathFor(destination));
+  const ScratchFolder scratch(ScratchPathFor(destination, "augment"));
   fs::create_directories(scratch.path(), ec);
   if (ec) return Fail("cannot create a temporary folder: " + ec.message(), scratch.path());
   std::optional<AtomicOutput> previews;

@@ -9,8 +9,12 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include "augment/composite_config.h"
+#include "augment/param_yaml.h"
+#include "augment/scratch_folder.h"
 #include "augment/synth_run.h"
 #include "core/files.h"
+#include "formats/io.h"
 
 namespace graspkit::augment {
 
@@ -80,6 +84,87 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
   report.figures()["objects"] = dataset.ObjectCount();
   report.figures()["edge"] = EdgeModeName(config.edge);
   return dataset;
+}
+
+Status CompositeOptions::Validate() const {
+  if (count < 1) return Fail(fmt::format("count must be at least 1, got {}", count));
+  if (threads < 0 || threads > 1024) return Fail(fmt::format("threads must be within [0, 1024], got {}", threads));
+  if (background_cache_mb < 0) return Fail(fmt::format("background cache must be at least 0 MB, got {}", background_cache_mb));
+  if (write.images == formats::ImageMode::kNone) return Fail("write.images = none: composite writes the images it makes");
+  return {};
+}
+
+fs::path StackingPathFor(const fs::path& destination) {
+  fs::path name = destination.filename();
+  if (name.empty()) name = destination.parent_path().filename();
+  return destination.parent_path() / (name.string() + ".stacking");
+}
+
+Status Composite(const fs::path& destination, const CompositeOptions& options, Report& report) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  std::error_code ec;
+  if (fs::exists(destination, ec) && options.write.overwrite == Overwrite::kNo)
+    return Fail("the output exists (use --overwrite to replace it)", destination);
+
+  CompositeConfig config;
+  if (!options.config.empty()) {
+    GRASPKIT_TRY(config, ReadCompositeConfig(options.config));
+  }
+  if (options.seed) config.seed = *options.seed;
+
+  formats::ReadOptions read = options.read;
+  if (!read.format) {
+    GRASPKIT_TRY(read.format, formats::Detect(options.objects));
+  }
+  Report read_report;
+  GRASPKIT_TRY(const Dataset source, formats::Read(options.objects, read, read_report));
+  report.Merge(read_report);
+  CutoutOptions cut_options;  // the margin the edge blend reads, and bilinear sampling's pixel
+  cut_options.margin_px = 2 + BlendMargin({config.edge, config.feather_px, config.blur_sigma_px});
+  GRASPKIT_TRY(const std::vector<Cutout> cutouts, LoadCutouts(source, cut_options, report));
+  GRASPKIT_TRY(const BackgroundSet backgrounds,
+               BackgroundSet::Open(options.backgrounds, config, static_cast<size_t>(options.background_cache_mb) << 20));
+  Result<SceneMaker> maker = SceneMaker::Create(cutouts, backgrounds, config);
+  if (!maker) {
+    Error e = maker.error();
+    if (e.path.empty()) e.path = options.config.string();  // a configuration rule: name the file
+    return Fail(std::move(e));
+  }
+
+  const ScratchFolder scratch(ScratchPathFor(destination, "composite"));
+  GRASPKIT_TRY(AtomicOutput graphs, AtomicOutput::Create(StackingPathFor(destination), Overwrite::kYes));
+  Report make_report;
+  GRASPKIT_TRY(Dataset output, MakeComposites(*maker, source.categories, {options.count, options.threads, options.progress},
+                                              scratch.path(), graphs.staging(), make_report));
+  output.attributes = source.attributes;
+
+  formats::WriteOptions write = options.write;
+  write.format = options.to.value_or(*read.format);
+  write.images = formats::ImageMode::kCopy;
+  nlohmann::ordered_json effective;
+  effective["command"] = "composite";
+  effective["objects"] = options.objects.string();
+  effective["backgrounds"] = options.backgrounds.string();
+  effective["count"] = options.count;
+  effective["threads"] = options.threads;
+  effective["read"] = formats::ToJson(read);
+  effective["write"] = formats::ToJson(write);
+  YamlParamReader reader("effective");
+  effective["composite"] = YamlToJson(*reader.Load(WriteCompositeConfig(config)));
+  Report write_report;
+  GRASPKIT_RETURN_IF_ERROR(formats::WriteWithConfig(output, destination, write, effective, write_report));
+  GRASPKIT_RETURN_IF_ERROR(graphs.Commit());
+
+  report.figures()["objects"] = options.objects.string();
+  report.figures()["from"] = formats::FormatName(*read.format);
+  report.figures()["backgrounds"] = backgrounds.size();
+  report.figures()["seed"] = config.seed;
+  report.Merge(make_report);
+  report.Merge(write_report);
+  report.text() += fmt::format("made {} composite images ({} objects, {} edges) with seed {}: {} ({}), stacking graphs in {}\n",
+                               output.samples.size(), output.ObjectCount(), EdgeModeName(config.edge), config.seed,
+                               destination.string(), formats::FormatName(write.format), StackingPathFor(destination).string());
+  return {};
 }
 
 }  // namespace graspkit::augment

@@ -177,6 +177,29 @@ std::string ToYamlText(const YAML::Node& node) {
   return std::string(out.c_str()) + "\n";
 }
 
+nlohmann::ordered_json YamlToJson(const YAML::Node& node) {
+  if (node.IsMap()) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::object();
+    for (auto it = node.begin(); it != node.end(); ++it) j[it->first.Scalar()] = YamlToJson(it->second);
+    return j;
+  }
+  if (node.IsSequence()) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::array();
+    for (const YAML::Node& item : node) j.push_back(YamlToJson(item));
+    return j;
+  }
+  if (!node.IsScalar() || node.Scalar() == "null" || node.Scalar() == "~") return nullptr;
+  int64_t whole = 0;
+  uint64_t large = 0;
+  double number = 0;
+  bool flag = false;
+  if (YAML::convert<int64_t>::decode(node, whole)) return whole;
+  if (YAML::convert<uint64_t>::decode(node, large)) return large;
+  if (YAML::convert<double>::decode(node, number)) return number;
+  if (YAML::convert<bool>::decode(node, flag)) return flag;
+  return node.Scalar();
+}
+
 std::string NodeText(const YAML::Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   YAML::Emitter out;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "augment/params.h"
@@ -56,6 +57,9 @@ class YamlParamReader {
 YAML::Node ParamsNode(const ParamList& params);
 // A node as YAML text with a trailing newline.
 std::string ToYamlText(const YAML::Node& node);
+// YAML as JSON: maps, lists, and scalars as numbers, booleans and null where they read
+// as such, strings otherwise. For effective configurations recorded in JSON.
+nlohmann::ordered_json YamlToJson(const YAML::Node& node);
 // How a node reads in an error message: 'text' for scalars, flow YAML otherwise.
 std::string NodeText(const YAML::Node& node);
 

@@ -12,8 +12,10 @@
 #include <tbb/parallel_pipeline.h>
 
 #include "augment/npy.h"
+#include "augment/param_yaml.h"
 #include "augment/synth_run.h"
 #include "core/angle_conventions.h"
+#include "formats/io.h"
 
 namespace graspkit::augment {
 
@@ -175,13 +177,72 @@ Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const 
           }));
   if (failure) return Fail(*failure);
 
-  GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / "sequences.yaml", WriteSequenceConfig(config)));
   GRASPKIT_RETURN_IF_ERROR(output.Commit());
   report.figures()["output"] = out.string();
   report.figures()["samples"] = run.count;
   report.figures()["shards"] = shards;
   report.figures()["platform"] = PlatformName(config.platform.kind);
   report.figures()["mask_shape"] = {config.frames, config.size.height, config.size.width};
+  return {};
+}
+
+Status Sequences(const fs::path& destination, const SequenceOptions& options, Report& report) {
+  SequenceConfig config;
+  if (!options.config.empty()) {
+    GRASPKIT_TRY(config, ReadSequenceConfig(options.config));
+  }
+  if (options.platform) config.platform.kind = *options.platform;
+  if (options.frames) config.frames = *options.frames;
+  if (options.horizon) config.horizon = *options.horizon;
+  if (options.interval) config.interval = *options.interval;
+  if (options.shard_size) config.shard_size = *options.shard_size;
+  if (options.size) config.size = *options.size;
+  if (options.seed) config.seed = *options.seed;
+  if (options.png) config.png = *options.png;
+  if (Status valid = config.Validate(); !valid) {
+    Error e = valid.error();
+    e.path = options.config.string();
+    return Fail(std::move(e));
+  }
+  if (options.run.count < 1) return Fail(fmt::format("count must be at least 1, got {}", options.run.count));
+  std::error_code ec;
+  if (fs::exists(destination, ec) && options.run.overwrite == Overwrite::kNo)
+    return Fail("the output exists (use --overwrite to replace it)", destination);
+
+  formats::ReadOptions read = options.read;
+  if (!read.format) {
+    GRASPKIT_TRY(read.format, formats::Detect(options.objects));
+  }
+  Report read_report;
+  GRASPKIT_TRY(const Dataset source, formats::Read(options.objects, read, read_report));
+  report.Merge(read_report);
+  CutoutOptions cut_options;
+  cut_options.margin_px = 0;
+  cut_options.pixels = CutoutPixels::kMaskOnly;
+  GRASPKIT_TRY(const std::vector<Cutout> cutouts, LoadCutouts(source, cut_options, report));
+  GRASPKIT_TRY(const SequenceMaker maker, SequenceMaker::Create(cutouts, config));
+
+  GRASPKIT_TRY(AtomicOutput config_output, AtomicOutput::Create(formats::ConfigPathFor(destination), Overwrite::kYes));
+  nlohmann::ordered_json effective;
+  effective["command"] = "sequences";
+  effective["objects"] = options.objects.string();
+  effective["read"] = formats::ToJson(read);
+  effective["count"] = options.run.count;
+  effective["threads"] = options.run.threads;
+  YamlParamReader reader("effective");
+  effective["sequences"] = YamlToJson(*reader.Load(WriteSequenceConfig(config)));
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(config_output.staging(), effective.dump(2) + "\n"));
+  Report run_report;
+  GRASPKIT_RETURN_IF_ERROR(WriteSequences(maker, options.run, destination, run_report));
+  GRASPKIT_RETURN_IF_ERROR(config_output.Commit());
+
+  report.figures()["objects"] = options.objects.string();
+  report.figures()["from"] = formats::FormatName(*read.format);
+  report.figures()["seed"] = config.seed;
+  report.Merge(run_report);
+  report.text() += fmt::format("made {} {} sequences of {} frames at {}x{} px with {} future steps, seed {}: {}\n",
+                               options.run.count, PlatformName(config.platform.kind), config.frames, config.size.width,
+                               config.size.height, config.horizon, config.seed, destination.string());
   return {};
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/report.h"
+#include "formats/format.h"
 
 namespace graspkit::augment {
 
@@ -26,13 +28,31 @@ struct SequenceRun {
 };
 
 // Writes the folder `out` atomically: shard_<n>.npy and shard_<n>.json for each shard
-// of config.shard_size samples (the last may be smaller), png/<sample>_f<t>.png when
-// config.png, and sequences.yaml (the effective configuration, seed included).
+// of config.shard_size samples (the last may be smaller), and png/<sample>_f<t>.png when
+// config.png.
 Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const std::filesystem::path& out, Report& report);
 
 // The labels of one shard. `first` is the global index of its first sample, `count` the
 // run's sample count (for names), `masks` the shard's .npy file name.
 nlohmann::ordered_json ShardLabels(const SequenceConfig& config, const std::vector<SequenceSample>& samples, int64_t first,
                                    int64_t count, const std::string& masks);
+
+// `graspkit sequences` as one library call. Command-line values replace the
+// configuration's.
+struct SequenceOptions {
+  std::filesystem::path objects;  // labelled objects (polygons or masks), any format
+  formats::ReadOptions read;
+  std::filesystem::path config;   // sequences.yaml; empty = every default
+  std::optional<PlatformKind> platform;
+  std::optional<int> frames, horizon, interval, shard_size;
+  std::optional<cv::Size> size;
+  std::optional<uint64_t> seed;
+  std::optional<bool> png;
+  SequenceRun run;
+};
+
+// Reads the objects' masks and writes run.count samples to `destination` (WriteSequences)
+// with the effective configuration (seed included) in DESTINATION.graspkit.json.
+Status Sequences(const std::filesystem::path& destination, const SequenceOptions& options, Report& report);
 
 }  // namespace graspkit::augment

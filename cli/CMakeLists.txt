@@ -15,6 +15,7 @@ graspkit_add_executable(graspkit
     calib_commands.cc
     formats_commands.cc
     infer_commands.cc
+    synth_commands.cc
   LINK_LIBS
     ${graspkit_cli_libs}
     CLI11::CLI11

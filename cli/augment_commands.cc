@@ -125,6 +125,9 @@ void RegisterAugment(CLI::App& app) {
 
 }  // namespace
 
-void RegisterAugmentCommands(CLI::App& app) { RegisterAugment(app); }
+void RegisterAugmentCommands(CLI::App& app) {
+  RegisterAugment(app);
+  RegisterSynthCommands(app);  // cli/synth_commands.cc
+}
 
 }  // namespace graspkit::cli

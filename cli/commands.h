@@ -10,6 +10,7 @@ namespace graspkit::cli {
 void RegisterFormatsCommands(CLI::App& app);   // convert, info
 void RegisterAnnotateCommands(CLI::App& app);  // lint, split, draw, grasps
 void RegisterAugmentCommands(CLI::App& app);   // augment, composite, sequences
+void RegisterSynthCommands(CLI::App& app);     // composite, sequences (called by RegisterAugmentCommands)
 void RegisterCalibCommands(CLI::App& app);     // calib ...
 void RegisterInferCommands(CLI::App& app);     // eval, ...
 

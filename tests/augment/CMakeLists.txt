@@ -40,3 +40,17 @@ graspkit_add_test(augment_synth
     sequence_test.cc
   LINK_LIBS graspkit_augment
 )
+
+graspkit_add_test(augment_synth_cli
+  SRCS
+    synth_cli_test.cc
+  LINK_LIBS graspkit_augment
+  LABELS cli
+)
+
+graspkit_add_test(augment_synth_interop
+  SRCS
+    synth_interop_test.cc
+  LINK_LIBS graspkit_augment graspkit_formats
+  LABELS interop
+)
