@@ -27,3 +27,30 @@ graspkit_add_test(augment_interop
   LINK_LIBS graspkit_augment graspkit_augment_test_scene
   LABELS interop
 )
+
+# Synthesis: composite scenes and mask sequences (augment/composite*, sequence*, ...).
+graspkit_add_test(augment_synth
+  SRCS
+    composite_config_test.cc
+    composite_run_test.cc
+    composite_test.cc
+    cutout_test.cc
+    sequence_config_test.cc
+    sequence_run_test.cc
+    sequence_test.cc
+  LINK_LIBS graspkit_augment
+)
+
+graspkit_add_test(augment_synth_cli
+  SRCS
+    synth_cli_test.cc
+  LINK_LIBS graspkit_augment
+  LABELS cli
+)
+
+graspkit_add_test(augment_synth_interop
+  SRCS
+    synth_interop_test.cc
+  LINK_LIBS graspkit_augment graspkit_formats
+  LABELS interop
+)
