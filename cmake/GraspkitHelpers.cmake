@@ -33,9 +33,6 @@ function(graspkit_add_test name)
   endif()
   add_executable(test_${name} ${ARG_SRCS})
   target_link_libraries(test_${name} PRIVATE graspkit_warnings graspkit_test_kit ${ARG_LINK_LIBS})
-  target_compile_definitions(test_${name} PRIVATE
-    GRASPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    GRASPKIT_BINARY="$<TARGET_FILE:graspkit>")
   gtest_discover_tests(test_${name}
     TEST_PREFIX "${name}/"
     PROPERTIES LABELS "${ARG_LABELS}"
