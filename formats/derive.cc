@@ -211,49 +211,74 @@ void DropFlag(bool held, bool& flag, const std::string& what, const std::string&
   report.Count(what + " dropped (not representable in " + format + ")");
 }
 
-// Removes other formats' hints; returns true when real (non-hint) attributes remain.
-bool StripForeignHints(Attributes& attributes, const std::string& own_prefix) {
-  bool real = false;
-  for (auto it = attributes.begin(); it != attributes.end();) {
-    if (IsPrivateHintKey(it->first)) {
-      if (it->first.rfind(own_prefix, 0) != 0) {
-        it = attributes.erase(it);
-        continue;
-      }
-    } else {
-      real = true;
-    }
-    ++it;
-  }
-  return real;
+bool IsForeignHint(const std::string& key, const std::string& own_prefix) {
+  return IsPrivateHintKey(key) && key.rfind(own_prefix, 0) != 0;
 }
 
-void DropAttributes(bool held, Attributes& attributes, const std::string& own_prefix, const std::string& what,
-                    const std::string& format, Report& report) {
-  const bool real = StripForeignHints(attributes, own_prefix);
-  if (held || !real) return;
-  for (auto it = attributes.begin(); it != attributes.end();)
-    it = IsPrivateHintKey(it->first) ? std::next(it) : attributes.erase(it);
-  report.Count(what + " dropped (not representable in " + format + ")");
+// The attributes a format keeps: its own hints always, real ones when `held`; other
+// formats' hints never. Dropping real ones is counted.
+Attributes KeptAttributes(const Attributes& in, bool held, const std::string& own_prefix, const std::string& what,
+                          const std::string& format, Report& report) {
+  Attributes out;
+  bool dropped = false;
+  for (const auto& [key, value] : in) {
+    if (IsForeignHint(key, own_prefix)) continue;
+    if (!IsPrivateHintKey(key) && !held) {
+      dropped = true;
+      continue;
+    }
+    out.emplace_hint(out.end(), key, value);
+  }
+  if (dropped) report.Count(what + " dropped (not representable in " + format + ")");
+  return out;
 }
+
+bool AttributesFit(const Attributes& attributes, bool held, const std::string& own_prefix) {
+  for (const auto& [key, value] : attributes) {
+    if (IsForeignHint(key, own_prefix)) return false;
+    if (!held && !IsPrivateHintKey(key)) return false;
+  }
+  return true;
+}
+
+bool ObjectFits(const Object& o, const Capabilities& caps, const std::string& own_prefix) {
+  return caps.Holds(o.geometry) && (caps.difficult || !o.difficult) && (caps.truncated || !o.truncated) &&
+         (caps.occluded || !o.occluded) && (caps.iscrowd || !o.iscrowd) && (caps.group_id || !o.group_id) &&
+         (caps.track_id || !o.track_id) && (caps.score || !o.score) && (caps.keypoints || !o.keypoints) &&
+         (caps.grasps || o.grasps.empty()) && AttributesFit(o.attributes, caps.object_attributes, own_prefix);
+}
+
+std::string OwnPrefix(Format target) { return std::string(FormatName(target)) + ":"; }
 
 }  // namespace
 
-Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format target, Report& report) {
-  const std::string format = DisplayName(target);
-  const std::string own_prefix = std::string(FormatName(target)) + ":";
-  Dataset out;
-  out.root = dataset.root;
-  out.attributes = dataset.attributes;
-  out.categories = dataset.categories;
-  {
-    const bool real = StripForeignHints(out.attributes, own_prefix);
-    if (!caps.dataset_attributes && real) {
-      report.Count("dataset attributes dropped (not representable in " + format + ")",
-                   static_cast<int64_t>(out.attributes.size()));
-      out.attributes.clear();
+bool FitsAlready(const Dataset& dataset, const Capabilities& caps, Format target) {
+  const std::string own_prefix = OwnPrefix(target);
+  if (!AttributesFit(dataset.attributes, caps.dataset_attributes, own_prefix)) return false;
+  std::set<int> used;
+  for (const Sample& s : dataset.samples) {
+    if (!caps.splits && !s.split.empty()) return false;
+    if (!AttributesFit(s.attributes, caps.sample_attributes, own_prefix)) return false;
+    for (const Object& o : s.objects) {
+      if (!ObjectFits(o, caps, own_prefix)) return false;
+      used.insert(o.category_id);
     }
   }
+  for (const Category& c : dataset.categories) {
+    if (!caps.category_attributes && (!c.supercategory.empty() || !c.attributes.empty())) return false;
+    if (!caps.unused_categories && !used.count(c.id)) return false;
+  }
+  return true;
+}
+
+Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format target, Report& report) {
+  const std::string format = DisplayName(target);
+  const std::string own_prefix = OwnPrefix(target);
+  Dataset out;
+  out.root = dataset.root;
+  out.attributes = KeptAttributes(dataset.attributes, caps.dataset_attributes, own_prefix, "datasets' attributes",
+                                  format, report);
+  out.categories = dataset.categories;
   for (Category& c : out.categories) {
     if (caps.category_attributes) continue;
     if (!c.supercategory.empty() || !c.attributes.empty()) {
@@ -269,47 +294,45 @@ Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format
     s.width = in.width;
     s.height = in.height;
     s.channels = in.channels;
-    s.split = in.split;
     s.source_id = in.source_id;
     s.embedded_image = in.embedded_image;
-    s.attributes = in.attributes;
-    if (!caps.splits && !s.split.empty()) {
-      s.split.clear();
+    if (caps.splits) {
+      s.split = in.split;
+    } else if (!in.split.empty()) {
       report.Count("sample splits dropped (not representable in " + format + ")");
     }
-    DropAttributes(caps.sample_attributes, s.attributes, own_prefix, "samples' attributes", format, report);
+    s.attributes = KeptAttributes(in.attributes, caps.sample_attributes, own_prefix, "samples' attributes", format,
+                                  report);
     s.objects.reserve(in.objects.size());
     for (const Object& object : in.objects) {
       std::optional<Geometry> g = DeriveGeometry(object, in, caps, format, report);
       if (!g) continue;
-      Object o = object;
+      Object o;
+      o.category_id = object.category_id;
       o.geometry = std::move(*g);
+      o.bbox = object.bbox;
+      o.area = object.area;
+      o.difficult = object.difficult;
+      o.truncated = object.truncated;
+      o.occluded = object.occluded;
+      o.iscrowd = object.iscrowd;
       DropFlag(caps.difficult, o.difficult, "difficult flags", format, report);
       DropFlag(caps.truncated, o.truncated, "truncated flags", format, report);
       DropFlag(caps.occluded, o.occluded, "occluded flags", format, report);
       DropFlag(caps.iscrowd, o.iscrowd, "crowd flags", format, report);
-      if (!caps.group_id && o.group_id) {
-        o.group_id.reset();
-        report.Count("group ids dropped (not representable in " + format + ")");
-      }
-      if (!caps.track_id && o.track_id) {
-        o.track_id.reset();
-        report.Count("track ids dropped (not representable in " + format + ")");
-      }
-      if (!caps.score && o.score) {
-        o.score.reset();
-        report.Count("scores dropped (not representable in " + format + ")");
-      }
-      if (!caps.keypoints && o.keypoints) {
-        o.keypoints.reset();
-        report.Count("keypoint sets dropped (not representable in " + format + ")");
-      }
-      if (!caps.grasps && !o.grasps.empty()) {
-        report.Count("grasps on objects dropped (not representable in " + format + ")",
-                     static_cast<int64_t>(o.grasps.size()));
-        o.grasps.clear();
-      }
-      DropAttributes(caps.object_attributes, o.attributes, own_prefix, "objects' attributes", format, report);
+      if (caps.group_id) o.group_id = object.group_id;
+      else if (object.group_id) report.Count("group ids dropped (not representable in " + format + ")");
+      if (caps.track_id) o.track_id = object.track_id;
+      else if (object.track_id) report.Count("track ids dropped (not representable in " + format + ")");
+      if (caps.score) o.score = object.score;
+      else if (object.score) report.Count("scores dropped (not representable in " + format + ")");
+      if (caps.keypoints) o.keypoints = object.keypoints;
+      else if (object.keypoints) report.Count("keypoint sets dropped (not representable in " + format + ")");
+      if (caps.grasps) o.grasps = object.grasps;
+      else report.Count("grasps on objects dropped (not representable in " + format + ")",
+                        static_cast<int64_t>(object.grasps.size()));
+      o.attributes = KeptAttributes(object.attributes, caps.object_attributes, own_prefix, "objects' attributes",
+                                    format, report);
       s.objects.push_back(std::move(o));
     }
     out.samples.push_back(std::move(s));

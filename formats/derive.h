@@ -59,6 +59,10 @@ inline constexpr int kCirclePolygonVertices = 32;
 std::optional<Geometry> DeriveGeometry(const Object& object, const Sample& sample, const Capabilities& caps,
                                        const std::string& format, Report& report);
 
+// Whether `dataset` already holds only what `caps` can represent for `format` (no other
+// format's hints either): PrepareForWrite would change nothing.
+bool FitsAlready(const Dataset& dataset, const Capabilities& caps, Format format);
+
 // A copy of `dataset` holding only what `caps` can represent for `format`, every change
 // counted; other formats' private hints are removed.
 Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format format, Report& report);

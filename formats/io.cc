@@ -4,6 +4,7 @@
 #include "formats/io.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <tbb/parallel_for.h>
 
@@ -172,7 +173,11 @@ Status WriteWithConfig(const Dataset& dataset, const fs::path& out, const WriteO
   if (options.images != ImageMode::kNone) GRASPKIT_RETURN_IF_ERROR(CheckImagesExist(dataset));
 
   Report local;
-  const Dataset prepared = PrepareForWrite(dataset, entry->capabilities(), options.format, local);
+  // Most conversions change something; when nothing needs to, the copy is skipped.
+  const Capabilities caps = entry->capabilities();
+  std::optional<Dataset> copy;
+  if (!FitsAlready(dataset, caps, options.format)) copy = PrepareForWrite(dataset, caps, options.format, local);
+  const Dataset& prepared = copy ? *copy : dataset;
   GRASPKIT_TRY(const std::vector<ImagePlacement> placements,
                entry->write(prepared, WriteTarget{output.staging(), out}, options, local));
   GRASPKIT_RETURN_IF_ERROR(PlaceImages(prepared, placements, output.staging(), options.images, local));

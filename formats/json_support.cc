@@ -97,6 +97,8 @@ std::string Describe(const json& value) {
   }
 }
 
+bool HasType(const json& value, json::value_t type) { return SameType(value.type(), type); }
+
 Status ExpectType(const json& value, json::value_t type, const std::string& path, const std::string& where) {
   if (SameType(value.type(), type)) return {};
   return Fail(std::string("expected ") + TypeWithArticle(type) + ", got " + Describe(value), path, where);

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <cmath>
 #include <string>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +25,9 @@ std::string JsonKey(const std::string& where, const std::string& key);
 // "a string", "the number 3", "an array", ... for messages.
 std::string Describe(const nlohmann::json& value);
 
+// Whether `value` has `type` (any number type matching any number type).
+bool HasType(const nlohmann::json& value, nlohmann::json::value_t type);
+
 // Fails with "expected <type>, got <Describe(value)>" at `where`.
 Status ExpectType(const nlohmann::json& value, nlohmann::json::value_t type, const std::string& path,
                   const std::string& where);
@@ -30,5 +35,27 @@ Status ExpectType(const nlohmann::json& value, nlohmann::json::value_t type, con
 Result<int64_t> ExpectInteger(const nlohmann::json& value, const std::string& path, const std::string& where);
 // A finite number, else "expected a number, got ..." / "not a finite number".
 Result<double> ExpectFinite(const nlohmann::json& value, const std::string& path, const std::string& where);
+
+// The same with `where()` called only to report an error, so that the hot path builds no
+// JSON path strings.
+template <typename Where, typename = std::enable_if_t<std::is_invocable_v<Where>>>
+Status ExpectType(const nlohmann::json& value, nlohmann::json::value_t type, const std::string& path,
+                  Where&& where) {
+  if (HasType(value, type)) return {};
+  return ExpectType(value, type, path, std::string(where()));
+}
+template <typename Where, typename = std::enable_if_t<std::is_invocable_v<Where>>>
+Result<int64_t> ExpectInteger(const nlohmann::json& value, const std::string& path, Where&& where) {
+  if (value.is_number_integer()) return value.get<int64_t>();
+  return ExpectInteger(value, path, std::string(where()));
+}
+template <typename Where, typename = std::enable_if_t<std::is_invocable_v<Where>>>
+Result<double> ExpectFinite(const nlohmann::json& value, const std::string& path, Where&& where) {
+  if (value.is_number()) {
+    const double d = value.get<double>();
+    if (std::isfinite(d)) return d;
+  }
+  return ExpectFinite(value, path, std::string(where()));
+}
 
 }  // namespace graspkit::formats

@@ -80,7 +80,7 @@ Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Re
     for (const Error& e : parsed[i]->skipped) NoteSkipped(e, report);
     Sample sample = std::move(parsed[i]->sample);
     for (ParsedLabelMeObject& o : parsed[i]->objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), o.where);
+      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), [&] { return o.where; });
       if (!id) {
         if (!options.lenient) return tl::unexpected(id.error());
         NoteSkipped(id.error(), report);

@@ -153,7 +153,7 @@ class FileParser {
         sample.attributes["labelme:version"] = value;
       } else if (key == "flags") {
         if (value.is_null()) continue;
-        GRASPKIT_RETURN_IF_ERROR(ExpectFlags(value, "$.flags"));
+        GRASPKIT_RETURN_IF_ERROR(ExpectFlags(value, [] { return std::string("$.flags"); }));
         if (!value.empty()) sample.attributes["flags"] = value;
       } else if (key == "split") {
         GRASPKIT_RETURN_IF_ERROR(ExpectType(value, json::value_t::string, path_, "$.split"));
@@ -165,23 +165,32 @@ class FileParser {
     return {};
   }
 
-  Status ExpectFlags(const json& flags, const std::string& where) {
+  template <typename Where>
+  Status ExpectFlags(const json& flags, Where&& where) {
     GRASPKIT_RETURN_IF_ERROR(ExpectType(flags, json::value_t::object, path_, where));
     for (const auto& [name, value] : flags.items())
-      GRASPKIT_RETURN_IF_ERROR(ExpectType(value, json::value_t::boolean, path_, JsonKey(where, name)));
+      GRASPKIT_RETURN_IF_ERROR(
+          ExpectType(value, json::value_t::boolean, path_, [&] { return JsonKey(where(), name); }));
     return {};
   }
 
   Result<std::vector<Point>> ParsePoints(const json& shape, const std::string& where) {
     const json* points = Find(shape, "points");
     if (!points) return Fail("missing \"points\"", path_, where);
-    const std::string points_where = where + ".points";
-    GRASPKIT_RETURN_IF_ERROR(ExpectType(*points, json::value_t::array, path_, points_where));
+    GRASPKIT_RETURN_IF_ERROR(ExpectType(*points, json::value_t::array, path_, [&] { return where + ".points"; }));
     std::vector<Point> out;
     out.reserve(points->size());
     for (size_t i = 0; i < points->size(); ++i) {
       const json& p = (*points)[i];
-      const std::string p_where = points_where + "[" + std::to_string(i) + "]";
+      if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number()) {
+        const double x = p[0].get<double>(), y = p[1].get<double>();
+        if (std::isfinite(x) && std::isfinite(y)) {
+          out.emplace_back(x, y);
+          continue;
+        }
+      }
+      // Not a good point: say exactly what is wrong, and where.
+      const std::string p_where = where + ".points[" + std::to_string(i) + "]";
       if (!p.is_array() || p.size() != 2)
         return Fail("expected a point [x, y], got " + Describe(p), path_, p_where);
       GRASPKIT_TRY(const double x, ExpectFinite(p[0], path_, p_where + "[0]"));
@@ -226,21 +235,22 @@ class FileParser {
   }
 
   Result<Shape> ParseShape(const json& j, const std::string& where, const Sample& sample) {
-    GRASPKIT_RETURN_IF_ERROR(ExpectType(j, json::value_t::object, path_, where));
+    GRASPKIT_RETURN_IF_ERROR(ExpectType(j, json::value_t::object, path_, [&] { return where; }));
     Shape shape;
     shape.where = where;
     const json* label = Find(j, "label");
     if (!label) return Fail("missing \"label\"", path_, where);
-    GRASPKIT_RETURN_IF_ERROR(ExpectType(*label, json::value_t::string, path_, where + ".label"));
+    GRASPKIT_RETURN_IF_ERROR(ExpectType(*label, json::value_t::string, path_, [&] { return where + ".label"; }));
     shape.label = label->get<std::string>();
     if (shape.label.empty()) return Fail("empty label", path_, where + ".label");
     shape.type = "polygon";  // labelme 3 files have no shape_type
     if (const json* type = Find(j, "shape_type"); type && !type->is_null()) {
-      GRASPKIT_RETURN_IF_ERROR(ExpectType(*type, json::value_t::string, path_, where + ".shape_type"));
+      GRASPKIT_RETURN_IF_ERROR(
+          ExpectType(*type, json::value_t::string, path_, [&] { return where + ".shape_type"; }));
       shape.type = type->get<std::string>();
     }
     if (const json* gid = Find(j, "group_id"); gid && !gid->is_null()) {
-      GRASPKIT_TRY(const int64_t id, ExpectInteger(*gid, path_, where + ".group_id"));
+      GRASPKIT_TRY(const int64_t id, ExpectInteger(*gid, path_, [&] { return where + ".group_id"; }));
       shape.group_id = static_cast<int>(id);
     }
     GRASPKIT_TRY(std::vector<Point> points, ParsePoints(j, where));
@@ -309,7 +319,8 @@ class FileParser {
     for (const auto& [key, value] : j.items()) {
       if (key == "flags") {
         if (value.is_null()) continue;
-        GRASPKIT_RETURN_IF_ERROR(ExpectFlags(value, where + ".flags"));
+        GRASPKIT_RETURN_IF_ERROR(ExpectFlags(value, [&] { return where + ".flags"; }));
+        if (value.empty()) continue;
         json rest = json::object();
         for (const auto& [name, flag] : value.items()) {
           bool model = false;
@@ -320,7 +331,8 @@ class FileParser {
         if (!rest.empty()) o.attributes["flags"] = std::move(rest);
       } else if (key == "description") {
         if (value.is_null()) continue;
-        GRASPKIT_RETURN_IF_ERROR(ExpectType(value, json::value_t::string, path_, where + ".description"));
+        GRASPKIT_RETURN_IF_ERROR(
+            ExpectType(value, json::value_t::string, path_, [&] { return where + ".description"; }));
         if (!value.get_ref<const std::string&>().empty()) o.attributes["description"] = value;
       } else if (key == "score" && value.is_number()) {
         GRASPKIT_TRY(o.score, ExpectFinite(value, path_, where + ".score"));

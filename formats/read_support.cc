@@ -34,21 +34,16 @@ Result<std::vector<std::string>> ReadClassNames(const fs::path& path) {
 
 ClassResolver::ClassResolver(const std::vector<std::string>& class_names, Dataset& dataset)
     : dataset_(dataset), fixed_(!class_names.empty()) {
-  for (const std::string& name : class_names) {
-    if (name == kIgnoreLabel) {
-      ignore_listed_ = true;
-      continue;
-    }
-    dataset_.AddCategory(name);
-  }
+  for (const std::string& name : class_names)
+    ids_[name] = name == kIgnoreLabel ? kIgnored : dataset_.AddCategory(name);
+  for (const Category& c : dataset_.categories) ids_.emplace(c.name, c.id);
 }
 
-Result<std::optional<int>> ClassResolver::Resolve(const std::string& name, const std::string& path,
-                                                  const std::string& where) {
-  if (ignore_listed_ && name == kIgnoreLabel) return std::optional<int>();
-  if (!fixed_) return std::optional<int>(dataset_.AddCategory(name));
-  if (const Category* c = dataset_.FindCategory(name)) return std::optional<int>(c->id);
-  return Fail("unknown class '" + name + "' (not in the class list)", path, where);
+const int* ClassResolver::Lookup(const std::string& name) {
+  auto it = ids_.find(name);
+  if (it != ids_.end()) return &it->second;
+  if (fixed_) return nullptr;
+  return &ids_.emplace(name, dataset_.AddCategory(name)).first->second;
 }
 
 void NoteSkipped(const Error& error, Report& report) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/dataset.h"
@@ -30,12 +31,21 @@ class ClassResolver {
  public:
   ClassResolver(const std::vector<std::string>& class_names, Dataset& dataset);
   // The category id; nullopt for an object labelled kIgnoreLabel when the list names it.
-  Result<std::optional<int>> Resolve(const std::string& name, const std::string& path, const std::string& where);
+  // `where()` gives the place for the unknown-class error (built only then).
+  template <typename Where>
+  Result<std::optional<int>> Resolve(const std::string& name, const std::string& path, Where&& where) {
+    if (const int* id = Lookup(name)) return *id == kIgnored ? std::optional<int>() : std::optional<int>(*id);
+    return Fail("unknown class '" + name + "' (not in the class list)", path, where());
+  }
 
  private:
+  static constexpr int kIgnored = -1;
+  // The id (or kIgnored) of `name`, adding it when there is no fixed list; null when unknown.
+  const int* Lookup(const std::string& name);
+
   Dataset& dataset_;
   bool fixed_ = false;
-  bool ignore_listed_ = false;
+  std::unordered_map<std::string, int> ids_;
 };
 
 // --lenient: a bad record is skipped; the report counts it and keeps the first reasons.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "formats/rolabelimg.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/angle_conventions.h"
@@ -18,7 +20,9 @@ Result<double> Field(const XMLElement* parent, const char* name, const std::stri
                      const std::string& element_path) {
   const XMLElement* child = parent->FirstChildElement(name);
   if (!child) return Fail(std::string("missing <") + name + ">", path, Place(element_path, parent));
-  return ParseFinite(TextOf(child), path, Place(element_path + "/" + name, child));
+  const std::string_view text = TextOf(child);
+  if (const std::optional<double> value = ParseDouble(text); value && std::isfinite(*value)) return *value;
+  return ParseFinite(text, path, Place(element_path + "/" + name, child));  // the error, with its place
 }
 
 }  // namespace

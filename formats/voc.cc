@@ -39,18 +39,21 @@ nlohmann::json ExtraChildren(const XMLElement* element, std::initializer_list<co
   return nlohmann::json(extra);
 }
 
-Result<bool> ParseFlag(const XMLElement* element, const std::string& path, const std::string& element_path) {
+Result<bool> ParseFlag(const XMLElement* element, const std::string& path, const std::string& object_path) {
   const std::string_view text = TextOf(element);
   if (text.empty() || text == "0" || text == "false") return false;
   if (text == "1" || text == "true") return true;
-  return Fail("expected 0 or 1, got '" + std::string(text) + "'", path, Place(element_path, element));
+  return Fail("expected 0 or 1, got '" + std::string(text) + "'", path,
+              Place(object_path + "/" + element->Name(), element));
 }
 
 Result<double> ChildNumber(const XMLElement* parent, const char* name, const std::string& path,
                            const std::string& parent_path) {
   const XMLElement* child = parent->FirstChildElement(name);
   if (!child) return Fail(std::string("missing <") + name + ">", path, Place(parent_path, parent));
-  return ParseFinite(TextOf(child), path, Place(parent_path + "/" + name, child));
+  const std::string_view text = TextOf(child);
+  if (const std::optional<double> value = ParseDouble(text); value && std::isfinite(*value)) return *value;
+  return ParseFinite(text, path, Place(parent_path + "/" + name, child));  // the error, with its place
 }
 
 Result<Box> ParseBndBox(const XMLElement* e, const std::string& path, const std::string& where, VocOffset offset) {
@@ -68,15 +71,13 @@ Result<Box> ParseBndBox(const XMLElement* e, const std::string& path, const std:
   return box;
 }
 
-Result<ParsedXmlObject> ParseObject(const XMLElement* e, const std::string& path, const std::string& where,
-                                    VocOffset offset) {
-  ParsedXmlObject parsed;
-  parsed.where = Place(where, e);
-  Object& object = parsed.object;
+Result<Object> ParseObject(const XMLElement* e, const std::string& path, const std::string& where, VocOffset offset,
+                           std::string& class_name) {
+  Object object;
   const XMLElement* name = e->FirstChildElement("name");
   if (!name) return Fail("object has no <name>", path, Place(where, e));
-  parsed.class_name = std::string(TextOf(name));
-  if (parsed.class_name.empty()) return Fail("empty <name>", path, Place(where + "/name", name));
+  class_name = std::string(TextOf(name));
+  if (class_name.empty()) return Fail("empty <name>", path, Place(where + "/name", name));
 
   const XMLElement* type = e->FirstChildElement("type");
   const XMLElement* bndbox = e->FirstChildElement("bndbox");
@@ -102,27 +103,28 @@ Result<ParsedXmlObject> ParseObject(const XMLElement* e, const std::string& path
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
     object.attributes[std::string("@") + a->Name()] = a->Value();
   for (const XMLElement* child = e->FirstChildElement(); child; child = child->NextSiblingElement()) {
-    const std::string tag = child->Name();
-    const std::string child_path = where + "/" + tag;
+    const std::string_view tag = child->Name();
     if (tag == "name" || tag == "type" || tag == "bndbox" || tag == "robndbox") continue;
     if (tag == "truncated") {
-      GRASPKIT_TRY(object.truncated, ParseFlag(child, path, child_path));
+      GRASPKIT_TRY(object.truncated, ParseFlag(child, path, where));
     } else if (tag == "difficult") {
-      GRASPKIT_TRY(object.difficult, ParseFlag(child, path, child_path));
+      GRASPKIT_TRY(object.difficult, ParseFlag(child, path, where));
     } else if (tag == "occluded") {
-      GRASPKIT_TRY(object.occluded, ParseFlag(child, path, child_path));
+      GRASPKIT_TRY(object.occluded, ParseFlag(child, path, where));
     } else if (tag == "iscrowd") {
-      GRASPKIT_TRY(object.iscrowd, ParseFlag(child, path, child_path));
+      GRASPKIT_TRY(object.iscrowd, ParseFlag(child, path, where));
     } else if (tag == "group_id" || tag == "track_id") {
+      const std::string child_path = where + "/" + child->Name();
       GRASPKIT_TRY(const int64_t id, ParseInteger(TextOf(child), path, Place(child_path, child)));
       (tag == "group_id" ? object.group_id : object.track_id) = static_cast<int>(id);
     } else if (tag == "score") {
+      const std::string child_path = where + "/" + child->Name();
       GRASPKIT_TRY(object.score, ParseFinite(TextOf(child), path, Place(child_path, child)));
     } else {
-      AddAttribute(object.attributes, tag, ElementToJson(child));
+      AddAttribute(object.attributes, child->Name(), ElementToJson(child));
     }
   }
-  return parsed;
+  return object;
 }
 
 Result<int> SizeField(const XMLElement* size, const char* name, const std::string& path) {
@@ -169,6 +171,10 @@ void AppendExtraChildren(XMLElement* element, const Attributes& attributes, cons
 
 }  // namespace
 
+std::string ParsedXml::ObjectWhere(size_t k) const {
+  return "annotation/object[" + std::to_string(object_numbers[k]) + "] (line " + std::to_string(object_lines[k]) + ")";
+}
+
 Result<ParsedXml> ParseVocXml(const std::string& bytes, const std::string& path, VocOffset offset, bool lenient) {
   tinyxml2::XMLDocument doc;
   GRASPKIT_RETURN_IF_ERROR(ParseXml(doc, bytes, path));
@@ -188,7 +194,7 @@ Result<ParsedXml> ParseVocXml(const std::string& bytes, const std::string& path,
     if (tag == "filename") {
       parsed.filename = std::string(TextOf(child));
     } else if (tag == "size") {
-      parsed.size_where = Place("annotation/size", child);
+      parsed.size_line = child->GetLineNum();
       GRASPKIT_TRY(sample.width, SizeField(child, "width", path));
       GRASPKIT_TRY(sample.height, SizeField(child, "height", path));
       GRASPKIT_TRY(sample.channels, SizeField(child, "depth", path));
@@ -196,9 +202,13 @@ Result<ParsedXml> ParseVocXml(const std::string& bytes, const std::string& path,
         sample.attributes["size"] = std::move(extra);
     } else if (tag == "object") {
       const std::string where = "annotation/object[" + std::to_string(++object_index) + "]";
-      Result<ParsedXmlObject> object = ParseObject(child, path, where, offset);
+      std::string class_name;
+      Result<Object> object = ParseObject(child, path, where, offset, class_name);
       if (object) {
-        parsed.objects.push_back(std::move(*object));
+        sample.objects.push_back(std::move(*object));
+        parsed.class_names.push_back(std::move(class_name));
+        parsed.object_numbers.push_back(object_index);
+        parsed.object_lines.push_back(child->GetLineNum());
       } else if (lenient) {
         parsed.skipped.push_back(object.error());
       } else {

@@ -30,19 +30,18 @@ namespace graspkit::formats {
 // writes rotated boxes as <robndbox>. Both are read by the same parser.
 enum class XmlDialect { kVoc, kRoLabelImg };
 
-struct ParsedXmlObject {
-  Object object;  // category_id not yet set
-  std::string class_name;
-  std::string where;  // place of the object, for class errors
-};
-
 // One annotation file, before class names become category ids.
 struct ParsedXml {
-  Sample sample;  // size, channels, attributes; image_path not yet set
-  std::string filename;  // text of <filename>
-  std::string size_where;  // place of <size>, for size errors
-  std::vector<ParsedXmlObject> objects;
-  std::vector<Error> skipped;  // lenient: bad objects left out
+  Sample sample;                         // objects in file order, category_id not yet set
+  std::vector<std::string> class_names;  // the <name> of each object
+  std::vector<int> object_numbers;       // each object's place among the <object>s, from 1
+  std::vector<int> object_lines;         // the line of each <object>
+  std::string filename;                  // text of <filename>
+  int size_line = 0;                     // of <size>, for size errors
+  std::vector<Error> skipped;            // lenient: bad objects left out
+
+  // "annotation/object[3] (line 40)" for messages about object k.
+  std::string ObjectWhere(size_t k) const;
 };
 
 // Parses one annotation file. Bad input fails naming `path` and the element (and line);

@@ -69,15 +69,20 @@ class ImageFolder {
   }
 
   // The image a file names in <filename> (maybe without extension, as roLabelImg
-  // writes it), else the one named like the annotation file; as named when absent.
-  std::string Resolve(const std::string& filename, const std::string& annotation_stem) const {
+  // writes it), else the one named like the annotation file; as named (and not found)
+  // when there is none.
+  struct Found {
+    std::string name;
+    bool exists = false;
+  };
+  Found Resolve(const std::string& filename, const std::string& annotation_stem) const {
     const std::string name = fs::path(filename).filename().string();
-    if (!name.empty() && names_.count(name)) return name;
+    if (!name.empty() && names_.count(name)) return {name, true};
     for (const std::string& stem : {fs::path(name).stem().string(), annotation_stem}) {
       auto it = by_stem_.find(stem);
-      if (!stem.empty() && it != by_stem_.end()) return *it->second.begin();
+      if (!stem.empty() && it != by_stem_.end()) return {*it->second.begin(), true};
     }
-    return name.empty() ? annotation_stem : name;
+    return {name.empty() ? annotation_stem : name, false};
   }
 
  private:
@@ -233,8 +238,6 @@ Status WriteSplits(const fs::path& staging, const Dataset& dataset, const std::v
 // The image's own size against <size>: fills an absent size, fails on a mismatch (with
 // lenient: keeps the label's size and counts it).
 Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& path, bool lenient, Report& report) {
-  std::error_code ec;
-  if (!fs::is_regular_file(image, ec)) return {};
   GRASPKIT_TRY(const ImageSize actual, ReadImageSize(image));
   Sample& sample = parsed.sample;
   if (sample.width == 0 && sample.height == 0) {
@@ -248,7 +251,7 @@ Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& pa
   if (!lenient)
     return Fail(fmt::format("<size> {}x{} does not match the image file {} ({}x{} pixels)", sample.width,
                             sample.height, image.filename().string(), actual.width, actual.height),
-                path, parsed.size_where);
+                path, "annotation/size (line " + std::to_string(parsed.size_line) + ")");
   report.Count("annotation sizes that disagree with their image files (the annotation's kept)");
   return {};
 }
@@ -292,8 +295,10 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
     parsed[i] = ParseVocXml(*bytes, file, options.voc_offset, options.lenient);
     if (!parsed[i]) return;
     Sample& sample = parsed[i]->sample;
-    const std::string image = images.Resolve(parsed[i]->filename, layout.files[i].stem().string());
-    sample.image_path = (image_prefix.empty() || image_prefix == ".") ? image : (image_prefix / image).generic_string();
+    const ImageFolder::Found image = images.Resolve(parsed[i]->filename, layout.files[i].stem().string());
+    sample.image_path =
+        (image_prefix.empty() || image_prefix == ".") ? image.name : (image_prefix / image.name).generic_string();
+    if (!image.exists) return;
     Status size = CheckSize(*parsed[i], layout.root / sample.image_path, file, options.lenient, reports[i]);
     if (!size) parsed[i] = tl::unexpected(size.error());
   });
@@ -314,8 +319,10 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
     for (const Error& e : file.skipped) NoteSkipped(e, report);
     Sample sample = std::move(file.sample);
     const std::string stem = layout.files[i].stem().string();
-    for (ParsedXmlObject& o : file.objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, layout.files[i].string(), o.where);
+    size_t kept = 0;
+    for (size_t k = 0; k < sample.objects.size(); ++k) {
+      Result<std::optional<int>> id = classes.Resolve(file.class_names[k], layout.files[i].string(),
+                                                              [&] { return file.ObjectWhere(k); });
       if (!id) {
         if (!options.lenient) return tl::unexpected(id.error());
         NoteSkipped(id.error(), report);
@@ -325,9 +332,11 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
         ++ignored;
         continue;
       }
-      o.object.category_id = **id;
-      sample.objects.push_back(std::move(o.object));
+      sample.objects[k].category_id = **id;
+      if (kept != k) sample.objects[kept] = std::move(sample.objects[k]);
+      ++kept;
     }
+    sample.objects.resize(kept);
     ids.push_back(stem);
     dataset.samples.push_back(std::move(sample));
   }

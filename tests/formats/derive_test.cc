@@ -45,6 +45,23 @@ TEST(Derive, VocGetsBoxesOfEverythingAndSaysSo) {
   EXPECT_EQ(std::get<Box>(voc.samples[0].objects[5].geometry), (Box{44, 5.75, 57, 18.75}));  // the circle's box
 }
 
+TEST(Derive, PreparedDatasetsFitAndAreLeftAsTheyAre) {
+  testing::TempDir tmp;
+  const Dataset d = testing::MakeEveryKindDataset(tmp.path());
+  for (const FormatEntry& entry : RegisteredFormats()) {
+    SCOPED_TRACE(FormatName(entry.format));
+    const Capabilities caps = entry.capabilities();
+    Report first, second;
+    const Dataset prepared = PrepareForWrite(d, caps, entry.format, first);
+    EXPECT_FALSE(FitsAlready(d, caps, entry.format)) << "the every-kind dataset has something for every format to lose";
+    EXPECT_TRUE(FitsAlready(prepared, caps, entry.format));
+    const Dataset again = PrepareForWrite(prepared, caps, entry.format, second);
+    EXPECT_TRUE(second.counts().empty()) << second.ToText();
+    EXPECT_EQ(again.samples, prepared.samples);
+    EXPECT_EQ(again.categories, prepared.categories);
+  }
+}
+
 TEST(Derive, CirclesBecome32GonsWherePolygonsAreHeld) {
   Capabilities polygons;
   polygons.geometry = {GeometryKind::kPolygon};

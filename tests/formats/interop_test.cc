@@ -52,11 +52,11 @@ TEST(LabelMeInterop, BoxesToVocAgreeWithLabelme2voc) {
       EXPECT_EQ(ours->filename, theirs->filename);
       EXPECT_EQ(ours->sample.width, theirs->sample.width);
       EXPECT_EQ(ours->sample.height, theirs->sample.height);
-      ASSERT_EQ(ours->objects.size(), theirs->objects.size()) << sample.Stem();
-      for (size_t k = 0; k < ours->objects.size(); ++k) {
-        EXPECT_EQ(ours->objects[k].class_name, theirs->objects[k].class_name);
-        const Box a = std::get<Box>(ours->objects[k].object.geometry);
-        const Box b = std::get<Box>(theirs->objects[k].object.geometry);
+      ASSERT_EQ(ours->sample.objects.size(), theirs->sample.objects.size()) << sample.Stem();
+      for (size_t k = 0; k < ours->sample.objects.size(); ++k) {
+        EXPECT_EQ(ours->class_names[k], theirs->class_names[k]);
+        const Box a = std::get<Box>(ours->sample.objects[k].geometry);
+        const Box b = std::get<Box>(theirs->sample.objects[k].geometry);
         EXPECT_EQ(a.x0, b.x0 + shift);
         EXPECT_EQ(a.y0, b.y0 + shift);
         EXPECT_EQ(a.x1, b.x1);

@@ -28,10 +28,10 @@ const char* const kMixed =
 TEST(RoLabelImg, ReadsRotatedBoxesIntoTheCanonicalForm) {
   const Result<ParsedXml> parsed = ParseVocXml(kMixed, "demo.xml", VocOffset::kOneBased, false);
   ASSERT_TRUE(parsed) << parsed.error().ToString();
-  ASSERT_EQ(parsed->objects.size(), 2u);
-  EXPECT_EQ(std::get<Box>(parsed->objects[0].object.geometry), (Box{240, 51, 383, 107}));
+  ASSERT_EQ(parsed->sample.objects.size(), 2u);
+  EXPECT_EQ(std::get<Box>(parsed->sample.objects[0].geometry), (Box{240, 51, 383, 107}));
   // w < h in the file: the canonical box swaps them and turns the angle by pi/2.
-  const RotatedBox r = std::get<RotatedBox>(parsed->objects[1].object.geometry);
+  const RotatedBox r = std::get<RotatedBox>(parsed->sample.objects[1].geometry);
   EXPECT_DOUBLE_EQ(r.cx, 528.0957);
   EXPECT_DOUBLE_EQ(r.cy, 392.4731);
   EXPECT_DOUBLE_EQ(r.w, 783.2257);
@@ -45,9 +45,10 @@ TEST(RoLabelImg, WritesTypeVerifiedAndRoLabelImgAngles) {
   ASSERT_TRUE(parsed);
   Dataset dataset;
   Sample sample = parsed->sample;
-  for (const ParsedXmlObject& o : parsed->objects) {
-    sample.objects.push_back(o.object);
-    sample.objects.back().category_id = dataset.AddCategory(o.class_name);
+  sample.objects.clear();
+  for (size_t k = 0; k < parsed->sample.objects.size(); ++k) {
+    sample.objects.push_back(parsed->sample.objects[k]);
+    sample.objects.back().category_id = dataset.AddCategory(parsed->class_names[k]);
   }
   Report report;
   const std::string xml = FormatVocXml(sample, dataset, "demo.png", XmlDialect::kRoLabelImg, VocOffset::kOneBased,
@@ -59,8 +60,8 @@ TEST(RoLabelImg, WritesTypeVerifiedAndRoLabelImgAngles) {
   EXPECT_NE(xml.find("<h>207.4283</h>"), std::string::npos);
   const Result<ParsedXml> again = ParseVocXml(xml, "demo.xml", VocOffset::kOneBased, false);
   ASSERT_TRUE(again);
-  const RotatedBox a = std::get<RotatedBox>(parsed->objects[1].object.geometry);
-  const RotatedBox b = std::get<RotatedBox>(again->objects[1].object.geometry);
+  const RotatedBox a = std::get<RotatedBox>(parsed->sample.objects[1].geometry);
+  const RotatedBox b = std::get<RotatedBox>(again->sample.objects[1].geometry);
   for (size_t k = 0; k < 4; ++k) {
     EXPECT_NEAR(Corners(a)[k].x, Corners(b)[k].x, 1e-9);
     EXPECT_NEAR(Corners(a)[k].y, Corners(b)[k].y, 1e-9);

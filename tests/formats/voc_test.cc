@@ -48,8 +48,8 @@ TEST(Voc, ReadsDeclarationBomAndWindowsLineEndsAlike) {
     const Result<ParsedXml> other = Parse(variant);
     ASSERT_TRUE(other) << other.error().ToString();
     EXPECT_EQ(other->sample, plain->sample);
-    ASSERT_EQ(other->objects.size(), 1u);
-    EXPECT_EQ(other->objects[0].object, plain->objects[0].object);
+    ASSERT_EQ(other->sample.objects.size(), 1u);
+    EXPECT_EQ(other->sample.objects[0], plain->sample.objects[0]);
   }
 }
 
@@ -66,8 +66,8 @@ TEST(Voc, KeepsEveryElement) {
             nlohmann::json({{"database", "The VOC2007 Database"}, {"flickrid", "325991873"}}));
   EXPECT_EQ(s.attributes.at("owner"), nlohmann::json({{"flickrid", "archintent louisville"}}));
   EXPECT_EQ(s.attributes.at("segmented"), "0");
-  const Object& o = parsed->objects[0].object;
-  EXPECT_EQ(parsed->objects[0].class_name, "person");
+  const Object& o = parsed->sample.objects[0];
+  EXPECT_EQ(parsed->class_names[0], "person");
   EXPECT_EQ(std::get<Box>(o.geometry), (Box{262, 210, 324, 339}));
   EXPECT_TRUE(o.truncated);
   EXPECT_FALSE(o.difficult);
@@ -84,7 +84,7 @@ TEST(Voc, WritesEveryElementBack) {
   ASSERT_TRUE(parsed);
   Dataset dataset;
   Sample sample = parsed->sample;
-  Object object = parsed->objects[0].object;
+  Object object = parsed->sample.objects[0];
   object.category_id = dataset.AddCategory("person");
   sample.objects = {object};
   Report report;
@@ -92,7 +92,7 @@ TEST(Voc, WritesEveryElementBack) {
   const Result<ParsedXml> again = Parse(xml);
   ASSERT_TRUE(again) << again.error().ToString() << "\n" << xml;
   EXPECT_EQ(again->sample, parsed->sample);
-  EXPECT_EQ(again->objects[0].object, parsed->objects[0].object);
+  EXPECT_EQ(again->sample.objects[0], parsed->sample.objects[0]);
   EXPECT_TRUE(report.counts().empty());
   EXPECT_NE(xml.find("<xmin>263</xmin>"), std::string::npos);
   EXPECT_NE(xml.find("<grip quality=\"good\">pinch</grip>"), std::string::npos) << xml;
@@ -104,7 +104,7 @@ TEST(Voc, ReadsDecimalCoordinates) {
       "<xmax>313.0</xmax><ymax>329.5</ymax></bndbox></object></annotation>",
       "a.xml", VocOffset::kZeroBased, false);
   ASSERT_TRUE(parsed);
-  EXPECT_EQ(std::get<Box>(parsed->objects[0].object.geometry), (Box{191.0, 107.369, 313.0, 329.5}));
+  EXPECT_EQ(std::get<Box>(parsed->sample.objects[0].geometry), (Box{191.0, 107.369, 313.0, 329.5}));
 }
 
 // A VOC tree with train/val splits and per-class flags.
