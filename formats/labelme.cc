@@ -48,9 +48,11 @@ std::string ImagePathFor(const Dataset& dataset, const Sample& sample, const std
 }  // namespace
 
 int DetectLabelMe(const fs::path& path) {
-  Result<std::vector<fs::path>> files = LabelFiles(path);
-  if (!files || files->empty() || LowerExtension(files->front()) != ".json") return 0;
-  return LooksLikeLabelMe(files->front()) ? 80 : 0;
+  std::error_code ec;
+  const std::vector<fs::path> files =
+      fs::is_directory(path, ec) ? SomeFiles(path, ".json", 1) : std::vector<fs::path>{path};
+  if (files.empty() || LowerExtension(files.front()) != ".json") return 0;
+  return LooksLikeLabelMe(files.front()) ? 80 : 0;
 }
 
 Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Report& report) {

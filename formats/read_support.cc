@@ -46,6 +46,14 @@ const int* ClassResolver::Lookup(const std::string& name) {
   return &ids_.emplace(name, dataset_.AddCategory(name)).first->second;
 }
 
+std::vector<fs::path> SomeFiles(const fs::path& dir, const std::string& extension, size_t n) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end && out.size() < n; it.increment(ec))
+    if (it->is_regular_file(ec) && LowerExtension(it->path()) == extension) out.push_back(it->path());
+  return out;
+}
+
 void NoteSkipped(const Error& error, Report& report) {
   if (report.CountOf(kSkippedCount) < kMaxSkipWarnings) report.Warn("skipped: " + error.ToString());
   report.Count(kSkippedCount);

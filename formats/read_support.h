@@ -48,6 +48,10 @@ class ClassResolver {
   std::unordered_map<std::string, int> ids_;
 };
 
+// Up to `n` regular files in `dir` whose lower-case extension is `extension` (".xml"), in
+// directory order: what a detector sniffs, without listing a large folder.
+std::vector<std::filesystem::path> SomeFiles(const std::filesystem::path& dir, const std::string& extension, size_t n);
+
 // --lenient: a bad record is skipped; the report counts it and keeps the first reasons.
 void NoteSkipped(const Error& error, Report& report);
 

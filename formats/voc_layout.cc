@@ -267,9 +267,8 @@ int DetectXmlDataset(const fs::path& path, XmlDialect dialect) {
     base = 50;
   } else {
     const bool tree = IsDir(path / "Annotations");
-    auto files = ListFiles(tree ? path / "Annotations" : path, {".xml"});
-    if (!files || files->empty()) return 0;
-    candidates.assign(files->begin(), files->begin() + std::min<size_t>(files->size(), 5));
+    candidates = SomeFiles(tree ? path / "Annotations" : path, ".xml", 5);
+    if (candidates.empty()) return 0;
     base = tree ? 90 : 60;
   }
   bool typed = false, any = false;
