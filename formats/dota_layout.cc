@@ -114,8 +114,9 @@ int DetectDota(const fs::path& path) {
   }
   auto files = ListFiles(labels, {".txt"});
   if (!files || files->empty()) return 0;
-  // A labelTxt folder is evidence enough unless a file contradicts it; a plain folder of
-  // .txt files needs a file that reads as DOTA.
+  // A labelTxt folder is evidence enough (a malformed line is the reader's to report); a
+  // plain folder of .txt files needs files that read as DOTA.
+  if (score > 55) return score;
   bool seen = false;
   for (size_t i = 0, sampled = 0; i < files->size() && sampled < 5; ++i) {
     const Sniffed sniffed = SniffDota((*files)[i]);
@@ -124,7 +125,7 @@ int DetectDota(const fs::path& path) {
     seen = true;
     ++sampled;
   }
-  return seen || score > 55 ? score : 0;
+  return seen ? score : 0;
 }
 
 Result<Dataset> ReadDota(const fs::path& path, const ReadOptions& options, Report& report) {

@@ -22,6 +22,7 @@ graspkit_add_test(formats
 
 graspkit_add_test(formats_cli
   SRCS
+    cli_bad_input_test.cc
     cli_test.cc
     fixtures.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
