@@ -2,9 +2,12 @@
 #include "formats/registry.h"
 
 #include "formats/coco.h"
+#include "formats/dota.h"
+#include "formats/grasp_lists.h"
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
+#include "formats/yolo.h"
 
 namespace graspkit::formats {
 
@@ -13,7 +16,14 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities},
       {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities},
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
+      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
+      {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities},
+      {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities},
+      {Format::kYoloObb, DetectYoloObb, ReadYoloObb, WriteYolo, YoloObbCapabilities},
+      {Format::kCornell, DetectCornell, ReadCornell, WriteCornell, CornellCapabilities},
+      {Format::kJacquard, DetectJacquard, ReadJacquard, WriteJacquard, JacquardCapabilities},
+      {Format::kBoxList, DetectBoxList, ReadBoxList, WriteBoxList, BoxListCapabilities},
   };
   return kFormats;
 }

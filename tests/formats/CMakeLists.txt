@@ -4,8 +4,11 @@ graspkit_add_test(formats
     coco_results_test.cc
     coco_test.cc
     derive_test.cc
+    dota_task1_test.cc
+    dota_test.cc
     fixtures.cc
     generated_datasets.cc
+    grasp_lists_test.cc
     io_test.cc
     json_stream_test.cc
     labelme_test.cc
@@ -13,11 +16,13 @@ graspkit_add_test(formats
     roundtrip_test.cc
     samples_test.cc
     voc_test.cc
+    yolo_test.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
 )
 
 graspkit_add_test(formats_cli
   SRCS
+    cli_bad_input_test.cc
     cli_test.cc
     fixtures.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
@@ -27,6 +32,7 @@ graspkit_add_test(formats_cli
 graspkit_add_test(formats_interop
   SRCS
     coco_interop_test.cc
+    dota_interop_test.cc
     generated_datasets.cc
     interop_test.cc
   LINK_LIBS graspkit_formats
