@@ -18,8 +18,9 @@
 //     recomputed. So an object's box is `bbox ? *bbox : BoundingBox(geometry)`.
 //   * iscrowd (0/1) -> Object::iscrowd; keypoints [x, y, v, ...] -> Object::keypoints;
 //     score (detections kept in instances form, as Datumaro writes them) -> Object::score.
-//   * `id` is kept in Object::attributes["id"]; the writer reuses such ids when they are
-//     unique integers and renumbers all annotations 1.. otherwise.
+//   * `id` is kept in the hint Object::attributes["coco:id"] (an empty segmentation list
+//     in "coco:empty_segmentation"); the writer reuses such ids when they are unique
+//     integers and renumbers all annotations 1.. otherwise. Other formats ignore hints.
 //   * graspkit flags COCO has no key for travel in the annotation's `attributes` object
 //     (Datumaro/CVAT's convention): difficult, truncated, occluded, group_id, track_id.
 // Frame: COCO's pixel frame is graspkit's (core/geometry.h); nothing is shifted.

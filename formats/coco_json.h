@@ -13,6 +13,16 @@
 #include "core/report.h"
 #include "formats/json_input.h"
 
+namespace graspkit::formats {
+
+// COCO's own bookkeeping kept for its writer as private hints (formats/derive.h), so that
+// other formats neither write them nor count them as lost: the annotation id, and an empty
+// "segmentation": [] list.
+inline constexpr const char* kCocoIdHint = "coco:id";
+inline constexpr const char* kCocoEmptySegmentationHint = "coco:empty_segmentation";
+
+}  // namespace graspkit::formats
+
 namespace graspkit::formats::coco {
 
 // [x, y, w, h] with w > 0 and h > 0.

@@ -176,6 +176,8 @@ class CocoReader {
         GRASPKIT_TRY(object.area, doc_.Number(field.value, path.Key("area")));
       } else if (key == "iscrowd") {
         GRASPKIT_TRY(object.iscrowd, doc_.Flag(field.value, path.Key("iscrowd")));
+      } else if (key == "id") {
+        object.attributes[kCocoIdHint] = json::ToNlohmann(field.value);
       } else if (key == "score") {
         GRASPKIT_TRY(object.score, doc_.Number(field.value, path.Key("score")));
       } else if (key == "attributes" && field.value.is_object()) {
@@ -205,7 +207,7 @@ class CocoReader {
     if (has_segmentation) {
       GRASPKIT_TRY(shape, coco::ReadSegmentation(doc_, segmentation, path.Key("segmentation"), sample.width,
                                                  sample.height, report_));
-      if (!shape) object.attributes["segmentation"] = nlohmann::json::array();  // kept: written back as []
+      if (!shape) object.attributes[kCocoEmptySegmentationHint] = true;  // written back as []
     }
     if (shape) {
       object.geometry = std::move(*shape);

@@ -27,7 +27,7 @@ std::vector<int64_t> AnnotationIds(const Dataset& dataset, Report& report) {
   size_t with_id = 0;
   for (const Sample& sample : dataset.samples) {
     for (const Object& object : sample.objects) {
-      const auto it = object.attributes.find("id");
+      const auto it = object.attributes.find(kCocoIdHint);
       if (it != object.attributes.end() && it->second.is_number_integer()) {
         const int64_t id = it->second.get<int64_t>();
         ++with_id;
@@ -103,9 +103,10 @@ class CocoWriter {
   }
 
  private:
+  // Extra keys; hints (ours, "coco:...") are not keys of the file.
   static void AddAttributes(ojson& item, const Attributes& attributes) {
     for (const auto& [name, value] : attributes)
-      if (!item.contains(name)) item[name] = value;
+      if (!IsPrivateHintKey(name) && !item.contains(name)) item[name] = value;
   }
 
   ojson ImageJson(const Sample& sample, int64_t id) const {
@@ -146,6 +147,7 @@ class CocoWriter {
     item["image_id"] = image_id;
     item["category_id"] = object.category_id;
     if (std::optional<ojson> segmentation = Segmentation(object)) item["segmentation"] = std::move(*segmentation);
+    else if (object.attributes.count(kCocoEmptySegmentationHint)) item["segmentation"] = ojson::array();
     item["bbox"] = coco::BoxJson(object.bbox ? *object.bbox : BoundingBox(object.geometry));
     if (object.area && !options_.recompute_area) {
       item["area"] = *object.area;

@@ -76,7 +76,7 @@ TEST(CocoRead, AnnotationGeometryAreaAndFlags) {
   EXPECT_EQ(polygon.rings[0], (std::vector<Point>{{1, 1.5}, {4, 1.5}, {4, 3.5}}));
   EXPECT_EQ(objects[0].bbox, (Box{1, 1.5, 4, 3.5}));
   EXPECT_EQ(objects[0].area, 4.25);  // carried, not the polygon's area
-  EXPECT_EQ(objects[0].attributes.at("id"), 5);
+  EXPECT_EQ(objects[0].attributes.at("coco:id"), 5);
 
   const Mask& mask = std::get<Mask>(objects[1].geometry);
   EXPECT_EQ(mask.height, 6);
@@ -90,7 +90,7 @@ TEST(CocoRead, AnnotationGeometryAreaAndFlags) {
   EXPECT_TRUE(objects[2].occluded);
   EXPECT_EQ(objects[2].track_id, 3);
   EXPECT_EQ(objects[2].attributes.at("attributes"), nlohmann::json::parse(R"({"colour": "red"})"));
-  EXPECT_EQ(objects[2].attributes.at("segmentation"), nlohmann::json::array());
+  EXPECT_EQ(objects[2].attributes.at("coco:empty_segmentation"), true);
 
   const Object& person = dataset.samples[1].objects.at(0);
   EXPECT_EQ(person.geometry, Geometry(Box{0.5, 0.5, 2.5, 1.5}));
@@ -158,7 +158,7 @@ Dataset AsCocoHoldsIt(const Dataset& dataset) {
       if (!std::holds_alternative<Box>(original) && !object.bbox) object.bbox = BoundingBox(original);
       if (!object.area) object.area = Area(object.geometry);  // of what is written
       object.grasps.clear();
-      object.attributes["id"] = next_id++;
+      object.attributes["coco:id"] = next_id++;
       if (object.keypoints) {
         int labelled = 0;
         for (int v : object.keypoints->visibility) labelled += v > 0;
