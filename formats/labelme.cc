@@ -48,9 +48,11 @@ std::string ImagePathFor(const Dataset& dataset, const Sample& sample, const std
 }  // namespace
 
 int DetectLabelMe(const fs::path& path) {
-  Result<std::vector<fs::path>> files = LabelFiles(path);
-  if (!files || files->empty() || LowerExtension(files->front()) != ".json") return 0;
-  return LooksLikeLabelMe(files->front()) ? 80 : 0;
+  std::error_code ec;
+  const std::vector<fs::path> files =
+      fs::is_directory(path, ec) ? SomeFiles(path, ".json", 1) : std::vector<fs::path>{path};
+  if (files.empty() || LowerExtension(files.front()) != ".json") return 0;
+  return LooksLikeLabelMe(files.front()) ? 80 : 0;
 }
 
 Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Report& report) {
@@ -80,7 +82,7 @@ Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Re
     for (const Error& e : parsed[i]->skipped) NoteSkipped(e, report);
     Sample sample = std::move(parsed[i]->sample);
     for (ParsedLabelMeObject& o : parsed[i]->objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), o.where);
+      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), [&] { return o.where; });
       if (!id) {
         if (!options.lenient) return tl::unexpected(id.error());
         NoteSkipped(id.error(), report);
