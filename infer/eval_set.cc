@@ -252,12 +252,12 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable
   std::vector<int> image_of_sample(truth.samples.size());
   for (int i = 0; i < int(images.order().size()); ++i) image_of_sample[images.order()[i]] = i;
   const bool boxes_only = detections.shape.empty();
-  if (boxes_only) set.box_geometry.assign(detections.box.begin(), detections.box.end());
+  Geometry scratch;
   set.detections.reserve(detections.size());
   std::vector<int> next_index(set.images.size(), 0);
   Skipped skipped;
   for (size_t d = 0; d < detections.size(); ++d) {
-    const Geometry& geometry = boxes_only ? set.box_geometry[d] : detections.shape[d];
+    const Geometry* shape = boxes_only ? nullptr : &detections.shape[d];
     const uint32_t sample = detections.sample[d];
     auto category = class_of_truth_id.find(detections.category_id[d]);
     if (sample >= image_of_sample.size() || category == class_of_truth_id.end())
@@ -271,7 +271,8 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable
     bool score_bad = false;
     std::string problem;
     if (!sound_box || !boxes_only) {
-      problem = DetectionProblem(score, geometry, score_bad);
+      scratch = box;
+      problem = DetectionProblem(score, shape ? *shape : scratch, score_bad);
       if (problem.empty() && !boxes_only) problem = GeometryProblem(box);
     }
     if (!problem.empty()) {
@@ -282,7 +283,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable
       continue;
     }
     const int image = image_of_sample[sample];
-    set.detections.push_back(EvalObject{nullptr, &geometry, detections.box[d], image, category->second,
+    set.detections.push_back(EvalObject{nullptr, shape, box, image, category->second,
                                         next_index[image]++, detections.score[d]});
   }
   SortByImage(set.detections);

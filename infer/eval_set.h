@@ -17,7 +17,7 @@ namespace graspkit::infer {
 
 struct EvalObject {
   const Object* object = nullptr;      // null for detections read into a DetectionTable
-  const Geometry* geometry = nullptr;  // never null
+  const Geometry* geometry = nullptr;  // null for a table detection that is just its box
   Box box;           // the stored box (COCO bbox) or the geometry's enclosing box
   int image = 0;     // index into EvalSet::images
   int category = 0;  // index into EvalSet::classes
@@ -31,8 +31,14 @@ struct EvalSet {
   std::vector<int> class_ids;         // their ground-truth category ids
   std::vector<EvalObject> truths;     // sorted by (image, file order)
   std::vector<EvalObject> detections; // sorted by (image, file order)
-  std::vector<Geometry> box_geometry;  // geometry of table detections that are plain boxes
 };
+
+// The geometry of `o`: *o.geometry, or o.box held in `scratch`.
+inline const Geometry& GeometryOf(const EvalObject& o, Geometry& scratch) {
+  if (o.geometry) return *o.geometry;
+  scratch = o.box;
+  return scratch;
+}
 
 struct EvalSetOptions {
   std::string detections_path;  // named in messages

@@ -28,6 +28,7 @@ std::vector<int> Match(const EvalSet& set, const FScoreOptions& options, double 
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return set.detections[a].score > set.detections[b].score; });
     taken.assign(truth_at[i + 1] - truth_at[i], 0);
+    Geometry det_scratch;
     for (int d : order) {
       const EvalObject& det = set.detections[d];
       int best = -1;
@@ -39,7 +40,7 @@ std::vector<int> Match(const EvalSet& set, const FScoreOptions& options, double 
           if (by_class && truth.category != det.category) continue;
           if (Ignored(*truth.object) != (pass == 1)) continue;
           if (pass == 0 && taken[g - truth_at[i]]) continue;
-          const double iou = PairIou(*det.geometry, *truth.geometry, options.iou_type);
+          const double iou = PairIou(GeometryOf(det, det_scratch), *truth.geometry, options.iou_type);
           if (iou >= options.iou_threshold && (best < 0 || iou > best_iou)) {
             best = g;
             best_iou = iou;

@@ -11,7 +11,7 @@ namespace graspkit::infer {
 namespace {
 
 void CollectGrasps(const EvalObject& o, std::vector<Grasp>& out) {
-  if (const Grasp* g = std::get_if<Grasp>(o.geometry)) out.push_back(*g);
+  if (const Grasp* g = o.geometry ? std::get_if<Grasp>(o.geometry) : nullptr) out.push_back(*g);
   if (o.object) out.insert(out.end(), o.object->grasps.begin(), o.object->grasps.end());
 }
 

@@ -32,7 +32,8 @@ struct RasterisedMask {
 
 RasterisedMask Rasterise(const EvalObject& o, const Sample& image) {
   RasterisedMask r;
-  r.mask = MaskOf(*o.geometry, image.height, image.width);
+  Geometry scratch;
+  r.mask = MaskOf(GeometryOf(o, scratch), image.height, image.width);
   r.box = XywhOf(rle::BoundingBox(r.mask));
   r.area = rle::Area(r.mask);
   return r;
@@ -69,7 +70,8 @@ struct Outline {
 
 Outline OutlineEntry(const EvalObject& o) {
   Outline out;
-  out.ring = OutlineOf(*o.geometry);
+  Geometry scratch;
+  out.ring = OutlineOf(GeometryOf(o, scratch));
   out.box = BoundingBox(out.ring);
   out.area = std::fabs(SignedArea(out.ring));
   return out;
@@ -98,9 +100,11 @@ class PolygonIouModel final : public ShapeIouModel<Outline> {
 Result<std::unique_ptr<IouModel>> MakeMaskIouModel(const EvalSet& set) {
   auto sized = [&](const EvalObject& o) -> Status {
     const Sample& s = *set.images[o.image];
-    if ((s.height <= 0 || s.width <= 0) && !std::holds_alternative<Mask>(*o.geometry))
+    Geometry scratch;
+    const Geometry& g = GeometryOf(o, scratch);
+    if ((s.height <= 0 || s.width <= 0) && !std::holds_alternative<Mask>(g))
       return Fail(fmt::format("image '{}' has no size, needed to rasterise its {} for segm IoU", s.Stem(),
-                              KindName(KindOf(*o.geometry))));
+                              KindName(KindOf(g))));
     return {};
   };
   for (const EvalObject& o : set.truths) GRASPKIT_RETURN_IF_ERROR(sized(o));

@@ -22,11 +22,13 @@ struct Shape {
 
 Shape ShapeOf(const EvalObject& o, Overlap overlap) {
   Shape s;
+  Geometry scratch;
+  const Geometry& g = GeometryOf(o, scratch);
   if (overlap == Overlap::kDotaPolygon) {
-    s.ring = OutlineOf(*o.geometry);
+    s.ring = OutlineOf(g);
     s.box = BoundingBox(s.ring);
   } else {
-    s.box = EnclosingBox(*o.geometry);
+    s.box = EnclosingBox(g);
   }
   return s;
 }
