@@ -13,6 +13,8 @@ graspkit_add_library(formats
     dota_task1.cc
     detections.cc
     format.cc
+    grasp_layout.cc
+    grasp_lists.cc
     image_folder.cc
     image_size.cc
     info.cc
@@ -32,6 +34,9 @@ graspkit_add_library(formats
     voc_layout.cc
     write_support.cc
     xml_tree.cc
+    yolo.cc
+    yolo_layout.cc
+    yolo_yaml.cc
   PUBLIC_LINK_LIBS
     graspkit_core
   PRIVATE_LINK_LIBS
@@ -40,4 +45,5 @@ graspkit_add_library(formats
     fmt::fmt
     opencv_imgcodecs
     simdjson::simdjson
+    yaml-cpp
 )

@@ -3,9 +3,11 @@
 
 #include "formats/coco.h"
 #include "formats/dota.h"
+#include "formats/grasp_lists.h"
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
+#include "formats/yolo.h"
 
 namespace graspkit::formats {
 
@@ -16,6 +18,12 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
       {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
+      {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities},
+      {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities},
+      {Format::kYoloObb, DetectYoloObb, ReadYoloObb, WriteYolo, YoloObbCapabilities},
+      {Format::kCornell, DetectCornell, ReadCornell, WriteCornell, CornellCapabilities},
+      {Format::kJacquard, DetectJacquard, ReadJacquard, WriteJacquard, JacquardCapabilities},
+      {Format::kBoxList, DetectBoxList, ReadBoxList, WriteBoxList, BoxListCapabilities},
   };
   return kFormats;
 }

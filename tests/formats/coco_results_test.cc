@@ -83,7 +83,7 @@ TEST(CocoResults, WriteThenReadIsEqual) {
   ASSERT_TRUE(text);
   Result<Dataset> back = Parse(*text, report);
   ASSERT_TRUE(back) << back.error().ToString();
-  testing::ExpectSameDataset(*back, *dt);
+  testing::ExpectIdenticalDatasets(*back, *dt);
 }
 
 TEST(CocoResultsErrors, NotAList) {

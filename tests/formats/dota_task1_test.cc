@@ -54,7 +54,7 @@ TEST(DotaTask1, WriteThenReadIsEqual) {
             "P0001 0.5 0 0 4 0 4 4 0 4.5\nP0002 0.9 1 2 10 2 10 8 1 8\n");
   Result<Dataset> back = ReadDotaTask1Dataset(dir / "out", Truth(), {}, report);
   ASSERT_TRUE(back);
-  testing::ExpectSameDataset(*back, *detections);
+  testing::ExpectIdenticalDatasets(*back, *detections);
 }
 
 TEST(DotaTask1Errors, BadLinesUnknownImagesAndClasses) {

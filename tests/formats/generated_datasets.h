@@ -23,9 +23,11 @@ void WriteTestImages(Dataset& dataset, const std::filesystem::path& root);
 // The samples sorted by image path (readers of folder layouts list files in name order).
 Dataset SortedByImagePath(Dataset dataset);
 
-// Expects `actual` to equal `expected` field by field (root, categories, samples, objects,
+// Expects `actual` to equal `expected` exactly, field by field (root, categories, samples, objects,
 // attributes), naming the sample and object that differ.
-void ExpectSameDataset(const Dataset& actual, const Dataset& expected);
+// With `tolerance` > 0, geometry coordinates may differ by that much (formats that store
+// normalised values cannot give the same doubles back).
+void ExpectIdenticalDatasets(const Dataset& actual, const Dataset& expected, double tolerance = 0);
 
 }  // namespace graspkit::testing
 
