@@ -71,6 +71,8 @@ Plan Pipeline::Draw(cv::Size size, const std::vector<Object>& objects, RandomStr
 }
 
 Augmented Pipeline::Run(const Plan& plan, const cv::Mat& image, const std::vector<Object>& objects, Report& report) const {
+  GRASPKIT_CHECK(!image.empty(), "an image to augment");
+  GRASPKIT_CHECK(image.size() == plan.source_size, "the plan drawn for this image's size");
   Augmented out;
   out.image = image;
   bool owned = false;  // out.image still shares the caller's pixels
