@@ -30,7 +30,9 @@ std::vector<Finding> CheckOne(const LintSource& source, size_t i, bool decode, I
   std::error_code ec;
   if (!s.image_path.empty()) {
     facts.file = source.dataset.root / s.image_path;
-    header = ReadImageHeader(facts.file);  // one open; the file's existence is asked only on failure
+    // One open; the file's existence is asked only on failure.
+    const bool read = i < source.image_headers.size() && source.image_headers[i].has_value();
+    header = read ? *source.image_headers[i] : ReadImageHeader(facts.file);
     if (!header && !fs::exists(facts.file, ec)) facts.file.clear();
   }
   if (facts.file.empty() && !s.embedded_image.empty()) {

@@ -7,9 +7,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "annotate/image_header.h"
 #include "annotate/lint_finding.h"
 #include "core/dataset.h"
 #include "core/error.h"
@@ -25,6 +27,9 @@ struct LintSource {
   std::vector<std::string> image_where;                // per sample: where the label names its image
   std::vector<std::vector<std::string>> object_where;  // per sample, per object: its place
   std::vector<Finding> findings;  // records the reader rejected, byte-level traps, split lists
+  // Per sample, the image header when the reading pass already read it (VOC: in the same
+  // parallel pass as the labels); empty = read it in annotate/lint_images.h.
+  std::vector<std::optional<Result<ImageHeader>>> image_headers;
   bool places_exact = true;       // false when a format gives objects only by index
 };
 

@@ -5,7 +5,6 @@
 #include "annotate/lint_source_formats.h"
 #include "core/files.h"
 #include "formats/labelme.h"
-#include "formats/read_support.h"
 
 namespace graspkit::annotate {
 
@@ -38,7 +37,6 @@ Result<LintSource> ReadLabelMeForLint(const fs::path& path) {
                       : Result<formats::ParsedLabelMe>(tl::unexpected(bytes.error()));
   });
 
-  formats::ClassResolver classes({}, dataset);
   for (size_t i = 0; i < files.size(); ++i) {
     if (!parsed[i]) {
       source.findings.push_back(RejectedByReader(parsed[i].error(), dataset.root));
@@ -48,10 +46,9 @@ Result<LintSource> ReadLabelMeForLint(const fs::path& path) {
     Sample sample = std::move(parsed[i]->sample);
     std::vector<std::string> places;
     for (formats::ParsedLabelMeObject& o : parsed[i]->objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), o.where);
-      o.object.category_id = id && *id ? **id : 0;
+      o.object.category_id = dataset.AddCategory(o.class_name);  // ids in first-seen order, as the reader
       sample.objects.push_back(std::move(o.object));
-      places.push_back(o.where);
+      places.push_back(std::move(o.where));
     }
     source.label_file.push_back(ReportedPath(files[i], dataset.root));
     source.image_where.push_back("$.imagePath");

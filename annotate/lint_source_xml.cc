@@ -16,7 +16,6 @@
 #include "annotate/lint_source_formats.h"
 #include "core/files.h"
 #include "formats/image_size.h"
-#include "formats/read_support.h"
 #include "formats/voc.h"
 
 namespace graspkit::annotate {
@@ -54,6 +53,8 @@ class ImageNames {
 struct FileRead {
   Result<formats::ParsedXml> parsed = Fail("not read");
   std::vector<Finding> raw;
+  std::string image_path;
+  Result<ImageHeader> header = Fail("not read");
 };
 
 int SplitPriority(const std::string& split) {
@@ -143,6 +144,19 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     if (files.empty()) return Fail("no .xml annotation files", voc_tree ? path / "Annotations" : path);
   }
 
+  // Reported names: the files sit in one folder, so one prefix serves them all.
+  const std::string prefix_of_files = files.size() == 1 ? std::string() : ReportedPath(files[0].parent_path(), dataset.root);
+  std::vector<std::string> reported(files.size());
+  for (size_t i = 0; i < files.size(); ++i)
+    reported[i] = files.size() == 1 ? ReportedPath(files[i], dataset.root)
+                  : prefix_of_files.empty() || prefix_of_files == "." ? files[i].filename().string()
+                                                                      : prefix_of_files + "/" + files[i].filename().string();
+  const ImageNames images(images_dir);
+  const fs::path prefix = images_dir.lexically_relative(dataset.root);
+  auto image_path_of = [&](const formats::ParsedXml& file, size_t i) {
+    const std::string image = images.Resolve(file.filename, files[i].stem().string());
+    return (prefix.empty() || prefix == ".") ? image : (prefix / image).generic_string();
+  };
   std::vector<FileRead> reads(files.size());
   tbb::parallel_for(size_t{0}, files.size(), [&](size_t i) {
     Result<std::string> bytes = ReadFile(files[i]);
@@ -150,13 +164,16 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
       reads[i].parsed = tl::unexpected(bytes.error());
       return;
     }
-    CheckXmlPrologue(*bytes, ReportedPath(files[i], dataset.root), reads[i].raw);
+    CheckXmlPrologue(*bytes, reported[i], reads[i].raw);
     reads[i].parsed = formats::ParseVocXml(*bytes, files[i].string(), offset, /*lenient=*/true);
+    // The image header in the same pass, while this file is being handled.
+    if (reads[i].parsed) {
+      reads[i].image_path = image_path_of(*reads[i].parsed, i);
+      reads[i].header = ReadImageHeader(dataset.root / reads[i].image_path);
+    }
   });
 
-  formats::ClassResolver classes({}, dataset);
-  const ImageNames images(images_dir);
-  const fs::path prefix = images_dir.lexically_relative(dataset.root);
+  dataset.samples.reserve(files.size());
   std::vector<std::string> ids;
   for (size_t i = 0; i < files.size(); ++i) {
     FileRead& read = reads[i];
@@ -169,16 +186,17 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     for (const Error& e : file.skipped) source.findings.push_back(RejectedByReader(e, dataset.root));
     Sample sample = std::move(file.sample);
     const std::string stem = files[i].stem().string();
-    const std::string image = images.Resolve(file.filename, stem);
-    sample.image_path = (prefix.empty() || prefix == ".") ? image : (prefix / image).generic_string();
+    sample.image_path = std::move(read.image_path);
+    source.image_headers.push_back(std::move(read.header));
     std::vector<std::string> places;
+    places.reserve(file.objects.size());
+    sample.objects.reserve(file.objects.size());
     for (formats::ParsedXmlObject& o : file.objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), o.where);
-      o.object.category_id = id && *id ? **id : 0;  // without a class list every name resolves
+      o.object.category_id = dataset.AddCategory(o.class_name);  // ids in first-seen order, as the reader
       sample.objects.push_back(std::move(o.object));
-      places.push_back(o.where);
+      places.push_back(std::move(o.where));
     }
-    source.label_file.push_back(ReportedPath(files[i], dataset.root));
+    source.label_file.push_back(std::move(reported[i]));
     source.image_where.push_back("annotation/filename");
     source.object_where.push_back(std::move(places));
     ids.push_back(stem);
