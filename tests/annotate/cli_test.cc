@@ -80,6 +80,11 @@ TEST(GraspsCommand, UnknownRuleNamesTheKnownOnes) {
   auto r = RunGraspkit({"grasps", f.root.string(), (dir / "out").string(), "--rule", "pinch"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "graspkit: error: unknown grasp rule 'pinch' (known: narrow-side, principal-axes)\n");
+  // VOC has no place for grasps: refused before anything is read or written.
+  auto voc = RunGraspkit({"grasps", f.root.string(), (dir / "out").string(), "--rule", "narrow-side", "--to", "voc"});
+  EXPECT_EQ(voc.exit_code, 1);
+  EXPECT_EQ(voc.err.rfind("graspkit: error: format voc cannot hold grasps; write one of: ", 0), 0u) << voc.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 }  // namespace

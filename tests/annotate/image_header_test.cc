@@ -75,6 +75,20 @@ TEST(ImageHeader, SeeksPastLargeSegmentsInAFile) {
   EXPECT_EQ(header->exif_orientation, 8);
 }
 
+TEST(ImageHeader, FileSizeAndPrefixFingerprint) {
+  TempDir dir;
+  const std::string a = test::EncodedImage(".png", 40, 30, 3, 1), b = test::EncodedImage(".png", 40, 30, 3, 2);
+  WriteText(dir / "a.png", a);
+  WriteText(dir / "a_copy.png", a);
+  WriteText(dir / "b.png", b);
+  auto ha = ReadImageHeader(dir / "a.png"), hc = ReadImageHeader(dir / "a_copy.png"), hb = ReadImageHeader(dir / "b.png");
+  ASSERT_TRUE(ha && hb && hc);
+  EXPECT_EQ(ha->file_bytes, static_cast<int64_t>(a.size()));
+  EXPECT_EQ(ha->prefix_hash, hc->prefix_hash);
+  EXPECT_NE(ha->prefix_hash, hb->prefix_hash);
+  EXPECT_EQ(ParseImageHeader(a)->prefix_hash, ha->prefix_hash);  // the same fingerprint from bytes in memory
+}
+
 TEST(ImageHeader, TruncatedPrefixSaysTruncated) {
   const std::string jpeg = test::WithAppSegment(test::EncodedImage(".jpg", 40, 30, 3), 0xE2, 5000);
   auto header = ParseImageHeader(jpeg.substr(0, 3000), "x.jpg");
