@@ -8,6 +8,7 @@ graspkit_add_test(formats
     dota_test.cc
     fixtures.cc
     generated_datasets.cc
+    grasp_lists_test.cc
     io_test.cc
     json_stream_test.cc
     labelme_test.cc
@@ -21,6 +22,7 @@ graspkit_add_test(formats
 
 graspkit_add_test(formats_cli
   SRCS
+    cli_bad_input_test.cc
     cli_test.cc
     fixtures.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
