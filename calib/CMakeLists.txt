@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: MIT
+# Calibration: intrinsics, hand-eye / eye-to-hand, point registration, pose files,
+# simulation. Needs only core; Ceres and yaml-cpp stay inside.
+graspkit_add_library(calib
+  SRCS
+    board.cc
+    board_render.cc
+    camera.cc
+    camera_io.cc
+    corners_io.cc
+    hand_eye.cc
+    hand_eye_closed_form.cc
+    hand_eye_command.cc
+    hand_eye_refine.cc
+    intrinsics.cc
+    intrinsics_run.cc
+    motion_check.cc
+    output.cc
+    pnp.cc
+    pose_io.cc
+    reprojection.cc
+    simulate.cc
+    solver_util.cc
+    transform.cc
+    transform_io.cc
+    views.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+    opencv_calib3d
+    opencv_aruco
+    Eigen3::Eigen
+  PRIVATE_LINK_LIBS
+    Ceres::ceres
+    yaml-cpp
+    fmt::fmt
+    opencv_imgcodecs
+    TBB::tbb
+)

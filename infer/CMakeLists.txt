@@ -1,0 +1,29 @@
+# The evaluator: matching, AP/F-score/grasp/prediction/latency metrics, reports, plots.
+graspkit_add_library(infer
+  SRCS
+    box_iou_model.cc
+    coco_eval.cc
+    csv_table.cc
+    dota_poly_iou.cc
+    eval_plots.cc
+    eval_report.cc
+    eval_set.cc
+    evaluate.cc
+    fscore.cc
+    grasp_eval.cc
+    iou_model.cc
+    latency_eval.cc
+    overlap.cc
+    plot_canvas.cc
+    prediction_eval.cc
+    shape_iou_models.cc
+    voc_eval.cc
+  PUBLIC_LINK_LIBS
+    graspkit_core
+    graspkit_formats
+  PRIVATE_LINK_LIBS
+    fmt::fmt
+    TBB::tbb
+    opencv_imgproc
+    opencv_imgcodecs
+)
