@@ -17,6 +17,8 @@ graspkit_add_library(calib
     motion_check.cc
     output.cc
     pnp.cc
+    points.cc
+    points_io.cc
     pose_io.cc
     reprojection.cc
     simulate.cc

@@ -5,6 +5,7 @@
 
 #include "calib/hand_eye_command.h"
 #include "calib/intrinsics.h"
+#include "calib/points.h"
 #include "calib/simulate.h"
 #include "cli/cli_util.h"
 #include "cli/commands.h"
@@ -241,6 +242,72 @@ void AddSimulate(CLI::App& calib) {
   });
 }
 
+void AddPoints(CLI::App& calib) {
+  struct Flags {
+    calib::PointsOptions options;
+    std::string units = "m";
+    std::string loss = "huber";
+    bool overwrite = false;
+    OutputFlags output;
+  };
+  auto flags = std::make_shared<Flags>();
+  CLI::App* cmd = calib.add_subcommand(
+      "points",
+      "base_from_camera from matched 3-D points (camera-frame and base-frame coordinates of the same points): "
+      "Umeyama's closed form, then Ceres with a robust loss; RMS, per-point residuals, outliers, and a "
+      "leave-one-out error (the honest accuracy: a low fit residual is not accuracy). Files: CSV [name,] x, y, z, "
+      "JSON or YAML lists; named points are matched by name, others by order.");
+  cmd->add_option("--camera", flags->options.camera_points, "Points in the camera frame")->required();
+  cmd->add_option("--base", flags->options.base_points, "The same points in the base frame")->required();
+  cmd->add_option("--units", flags->units, "Units of both point files")->check(CLI::IsMember({"m", "mm"}))->capture_default_str();
+  cmd->add_option("--loss", flags->loss, "huber, cauchy or none")->check(CLI::IsMember({"huber", "cauchy", "none"}))->capture_default_str();
+  cmd->add_option("--loss-scale-mm", flags->options.loss_scale_mm, "Robust loss scale, mm (0 = automatic)")->capture_default_str();
+  cmd->add_option("--outlier-factor", flags->options.outlier_factor, "Outlier: residual > factor x median ...")->capture_default_str();
+  cmd->add_option("--outlier-min-mm", flags->options.outlier_min_mm, "... and > this many mm")->capture_default_str();
+  cmd->add_option("--out", flags->options.output, "Write the result as YAML");
+  cmd->add_option("--base-frame", flags->options.base_frame, "Name of the base frame")->capture_default_str();
+  cmd->add_option("--camera-frame", flags->options.camera_frame, "Name of the camera frame")->capture_default_str();
+  cmd->add_flag("--overwrite", flags->overwrite, "Replace an existing output file");
+  AddOutputFlags(*cmd, flags->output);
+  cmd->callback([flags] {
+    flags->options.unit = OrDie(calib::ParseLengthUnit(flags->units));
+    flags->options.loss = flags->loss == "huber" ? calib::Loss::kHuber
+                          : flags->loss == "cauchy" ? calib::Loss::kCauchy : calib::Loss::kNone;
+    flags->options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    PrintReport(OrDie(calib::RunPoints(flags->options)), flags->output);
+  });
+}
+
+void AddApply(CLI::App& calib) {
+  struct Flags {
+    calib::ApplyOptions options;
+    std::vector<double> point;
+    std::string units = "m";
+    bool overwrite = false;
+    OutputFlags output;
+  };
+  auto flags = std::make_shared<Flags>();
+  CLI::App* cmd = calib.add_subcommand(
+      "apply",
+      "Applies a transform a_from_b to points given in frame b, giving them in frame a (for example an object centre "
+      "in the camera frame to the base frame with base_from_camera). Transform files: graspkit's hand-eye or points "
+      "results, a 4 x 4 `matrix` (row-major, metres), or x, y, z, qx, qy, qz, qw.");
+  cmd->add_option("--transform", flags->options.transform, "Transform file")->required();
+  cmd->add_flag("--inverse", flags->options.inverse, "Apply the inverse (b_from_a)");
+  cmd->add_option("--points", flags->options.points, "Point file (CSV, JSON or YAML)");
+  cmd->add_option("--point", flags->point, "One point: X Y Z")->expected(3);
+  cmd->add_option("--units", flags->units, "Units of the points in and out")->check(CLI::IsMember({"m", "mm"}))->capture_default_str();
+  cmd->add_option("--out", flags->options.output, "Write the points as CSV (name, x, y, z)");
+  cmd->add_flag("--overwrite", flags->overwrite, "Replace an existing output file");
+  AddOutputFlags(*cmd, flags->output);
+  cmd->callback([flags] {
+    if (flags->point.size() == 3) flags->options.point = Eigen::Vector3d(flags->point[0], flags->point[1], flags->point[2]);
+    flags->options.unit = OrDie(calib::ParseLengthUnit(flags->units));
+    flags->options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    PrintReport(OrDie(calib::RunApply(flags->options)), flags->output);
+  });
+}
+
 }  // namespace
 
 void RegisterCalibCommands(CLI::App& app) {
@@ -248,6 +315,8 @@ void RegisterCalibCommands(CLI::App& app) {
   calib->require_subcommand(1);
   AddIntrinsics(*calib);
   AddHandEye(*calib);
+  AddPoints(*calib);
+  AddApply(*calib);
   AddSimulate(*calib);
 }
 

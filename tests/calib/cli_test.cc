@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `graspkit calib ...` end to end: the real binary on data `calib simulate` writes.
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -150,6 +154,43 @@ TEST(CalibCli, HelpStatesTheConventions) {
   EXPECT_NE(r.out.find("base_from_gripper"), std::string::npos);
   EXPECT_NE(r.out.find("xyzw"), std::string::npos);
   EXPECT_NE(r.out.find("--pose-units"), std::string::npos);
+}
+
+Eigen::Vector3d PointOf(int i, const double (&pts)[6][3]) { return Eigen::Vector3d(pts[i][0], pts[i][1], pts[i][2]); }
+
+// The fetch-robot thesis' object-centre-to-base step: calibrate from points, then apply.
+TEST(CalibCli, PointsThenApply) {
+  TempDir tmp;
+  // Points in the camera frame and, through -90 deg about z then 120 deg about y and
+  // (-130, 0, 310) mm, in the base frame (mm, named, given in different orders).
+  const double c = std::cos(2 * M_PI / 3), s = std::sin(2 * M_PI / 3);
+  const Eigen::Matrix3d r = (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished() *
+                            (Eigen::Matrix3d() << c, 0, s, 0, 1, 0, -s, 0, c).finished();
+  std::ostringstream camera, base;
+  camera << "name,x,y,z\n";
+  base << "name,x,y,z\n";
+  const double pts[6][3] = {{0, 0, 500}, {100, 0, 600}, {0, 120, 550}, {-90, 40, 700}, {60, -80, 450}, {-20, -30, 800}};
+  camera.precision(17);
+  base.precision(17);
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d p(pts[i][0], pts[i][1], pts[i][2]);
+    const Eigen::Vector3d q = r * PointOf(5 - i, pts) + Eigen::Vector3d(-130, 0, 310);
+    camera << "p" << i << "," << p.x() << "," << p.y() << "," << p.z() << "\n";
+    base << "p" << 5 - i << "," << q.x() << "," << q.y() << "," << q.z() << "\n";
+  }
+  testing::WriteText(tmp / "camera.csv", camera.str());
+  testing::WriteText(tmp / "base.csv", base.str());
+  const testing::CommandResult fit = RunGraspkit({"calib", "points", "--camera", (tmp / "camera.csv").string(), "--base",
+                                                  (tmp / "base.csv").string(), "--units", "mm", "--out",
+                                                  (tmp / "base_from_camera.yaml").string()});
+  ASSERT_EQ(fit.exit_code, 0) << fit.err;
+  const testing::CommandResult applied =
+      RunGraspkit({"calib", "apply", "--transform", (tmp / "base_from_camera.yaml").string(), "--point", "0", "0", "500",
+                   "--units", "mm", "--json"});
+  ASSERT_EQ(applied.exit_code, 0) << applied.err;
+  const nlohmann::json xyz = nlohmann::json::parse(applied.out)["result"]["points"][0]["xyz"];
+  const Eigen::Vector3d expected = r * Eigen::Vector3d(0, 0, 500) + Eigen::Vector3d(-130, 0, 310);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(xyz[k].get<double>(), expected[k], 0.01);
 }
 
 }  // namespace
