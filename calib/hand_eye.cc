@@ -381,12 +381,14 @@ Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEy
       pnp_errors.insert(pnp_errors.end(), e.begin(), e.end());
     }
     const double pnp_px = pixel_scale(pnp_errors);
-    if (noise.pixel_px > 2.0 * pnp_px)
+    std::vector<ChainView> final_views = used_views();
+    const double chain_px = pixel_scale(Flatten(ChainErrors(final_views, problem.board, s.camera, s.x, s.b, options)));
+    if (chain_px > 2.0 * pnp_px)
       s.warnings.push_back(fmt::format(
           "robot pose error dominates the residuals (the chain leaves {:.2f} px of noise per corner, each view's own "
           "PnP {:.2f} px): the standard deviations assume independent corner noise and are optimistic; "
           "--robot-noise auto models the robot error and gives realistic ones",
-          noise.pixel_px, pnp_px));
+          chain_px, pnp_px));
   }
   if (corners && s.rms_px > 10)
     s.warnings.push_back(fmt::format("RMS reprojection error {:.1f} px is large: check the pose units, quaternion "

@@ -29,7 +29,7 @@ struct HandEyeOptions {
   std::filesystem::path output;             // YAML result; empty: not written
   std::filesystem::path json_output;        // JSON result (the report's figures); empty: not written
   std::string base_frame = "base";
-  std::string gripper_frame = "tool0";
+  std::string gripper_frame = "gripper";
   std::string camera_frame = "camera";
   std::string target_frame = "target";
   Overwrite overwrite = Overwrite::kNo;

@@ -40,14 +40,14 @@ TEST(CalibCli, SimulateThenHandEyeRecoversTheTruth) {
   const testing::CommandResult r = RunGraspkit(HandEyeArgs(tmp / "sim", {"--json", "--out", (tmp / "he.yaml").string()}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json result = nlohmann::json::parse(r.out)["result"];
-  EXPECT_EQ(result["transform"], "tool0_from_camera");
+  EXPECT_EQ(result["transform"], "gripper_from_camera");
   const std::string truth = testing::ReadText(tmp / "sim" / "truth.yaml");
   // truth.yaml: "translation_m: [x, y, z]" of gripper_from_camera comes first.
   const size_t at = truth.find("translation_m: [");
   ASSERT_NE(at, std::string::npos);
   double x = 0, y = 0, z = 0;
   ASSERT_EQ(std::sscanf(truth.c_str() + at, "translation_m: [%lf, %lf, %lf]", &x, &y, &z), 3);
-  const auto& t = result["tool0_from_camera"]["translation_m"];
+  const auto& t = result["gripper_from_camera"]["translation_m"];
   EXPECT_NEAR(t[0].get<double>(), x, 0.01);
   EXPECT_NEAR(t[1].get<double>(), y, 0.01);
   EXPECT_NEAR(t[2].get<double>(), z, 0.01);
