@@ -130,9 +130,8 @@ void SceneStack::Paste(Placement placement, const cv::Mat& colours) {
   pasted_.push_back(std::move(placement));
 }
 
-Scene SceneStack::Finish(const SceneLabels& rules, Report& report) const {
+Scene SceneStack::Finish(const SceneLabels& rules, Report& report) {
   Scene scene;
-  scene.image = canvas_.clone();
   scene.graph.edges = edges_;
   for (size_t k = 0; k < pasted_.size(); ++k) {
     const Placement& p = pasted_[k];
@@ -185,6 +184,7 @@ Scene SceneStack::Finish(const SceneLabels& rules, Report& report) const {
     }
     scene.graph.objects.push_back(std::move(so));
   }
+  scene.image = std::move(canvas_);
   return scene;
 }
 

@@ -67,7 +67,8 @@ class SceneStack {
   // covers keeps its mapped labels; a covered one becomes its visible pixels (a mask,
   // or their outline with LabelGeometry::kPolygon). Fully covered objects are dropped;
   // those below min_visible_fraction are dropped or marked occluded. Counted in `report`.
-  Scene Finish(const SceneLabels& rules, Report& report) const;
+  // The stack gives its image away: call it once, last.
+  Scene Finish(const SceneLabels& rules, Report& report);
 
  private:
   cv::Mat canvas_;

@@ -35,28 +35,50 @@ nlohmann::ordered_json GraspJson(const Grasp& g) {
   return j;
 }
 
+// Mask buffers of whole shards, reused: a fresh one would be zeroed and faulted in page
+// by page for every shard, which cost as much as rendering the masks.
+class BufferPool {
+ public:
+  explicit BufferPool(size_t bytes) : bytes_(bytes) {}
+  std::shared_ptr<uint8_t[]> Take() {
+    std::lock_guard lock(mutex_);
+    if (free_.empty()) free_.emplace_back(new uint8_t[bytes_]);  // not zeroed: every byte is rendered
+    std::unique_ptr<uint8_t[]> buffer = std::move(free_.back());
+    free_.pop_back();
+    return std::shared_ptr<uint8_t[]>(buffer.release(), [this](uint8_t* p) {
+      std::lock_guard lock(mutex_);
+      free_.emplace_back(p);
+    });
+  }
+
+ private:
+  size_t bytes_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<uint8_t[]>> free_;
+};
+
 struct Shard {
   int64_t index = 0;
   int64_t first = 0;  // global index of its first sample
-  std::vector<uint8_t> masks;
+  std::shared_ptr<uint8_t[]> masks;  // samples.size() * SampleBytes()
   std::vector<SequenceSample> samples;
   Report report;
 };
 
 std::string ShardName(int64_t shard) { return fmt::format("shard_{:05d}", shard); }
 
-Shard MakeShard(const SequenceMaker& maker, int64_t shard, int64_t count) {
+Shard MakeShard(const SequenceMaker& maker, int64_t shard, int64_t count, BufferPool& pool) {
   const int64_t size = maker.config().shard_size;
   Shard out;
   out.index = shard;
   out.first = shard * size;
   const int64_t n = std::min(size, count - out.first);
   const size_t bytes = maker.SampleBytes();
-  out.masks.resize(static_cast<size_t>(n) * bytes);
+  out.masks = pool.Take();
   out.samples.resize(static_cast<size_t>(n));
   std::vector<Report> reports(static_cast<size_t>(n));
   tbb::parallel_for(int64_t{0}, n, [&](int64_t i) {
-    out.samples[i] = maker.Make(static_cast<uint64_t>(out.first + i), out.masks.data() + i * bytes, reports[i]);
+    out.samples[i] = maker.Make(static_cast<uint64_t>(out.first + i), out.masks.get() + i * bytes, reports[i]);
   });
   for (const Report& r : reports) out.report.Merge(r);
   return out;
@@ -67,7 +89,7 @@ Status WritePngs(const SequenceConfig& config, const Shard& shard, int64_t count
   const size_t frame_bytes = static_cast<size_t>(config.size.area());
   for (size_t i = 0; i < shard.samples.size(); ++i) {
     for (int t = 0; t < config.frames; ++t) {
-      const cv::Mat frame(config.size, CV_8U, const_cast<uint8_t*>(shard.masks.data()) + (i * config.frames + t) * frame_bytes);
+      const cv::Mat frame(config.size, CV_8U, shard.masks.get() + (i * config.frames + t) * frame_bytes);
       const fs::path path = dir / fmt::format("{}_f{}.png", PaddedIndex(shard.first + static_cast<int64_t>(i), count), t);
       if (!cv::imwrite(path.string(), frame * gain)) return Fail("cannot write image", path);
     }
@@ -79,7 +101,7 @@ Status WriteShard(const SequenceConfig& config, const Shard& shard, int64_t coun
   const std::string name = ShardName(shard.index);
   const std::vector<int64_t> shape = {static_cast<int64_t>(shard.samples.size()), config.frames, config.size.height,
                                       config.size.width};
-  GRASPKIT_RETURN_IF_ERROR(WriteNpy(dir / (name + ".npy"), shape, shard.masks.data()));
+  GRASPKIT_RETURN_IF_ERROR(WriteNpy(dir / (name + ".npy"), shape, shard.masks.get()));
   const auto labels = ShardLabels(config, shard.samples, shard.first, count, name + ".npy");
   GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (name + ".json"), labels.dump() + "\n"));
   if (config.png) GRASPKIT_RETURN_IF_ERROR(WritePngs(config, shard, count, dir / "png"));
@@ -148,6 +170,7 @@ Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const 
   const int64_t shards = (run.count + config.shard_size - 1) / config.shard_size;
   const ThreadLimit limit(run.threads);
   ProgressBar progress("samples", run.count, run.progress);
+  BufferPool pool(static_cast<size_t>(std::min<int64_t>(config.shard_size, run.count)) * maker.SampleBytes());
   std::optional<Error> failure;
   std::atomic<bool> failed{false};
   int64_t next = 0;
@@ -164,7 +187,7 @@ Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const 
                                       }) &
           tbb::make_filter<int64_t, std::shared_ptr<Shard>>(
               tbb::filter_mode::parallel,
-              [&](int64_t shard) { return std::make_shared<Shard>(MakeShard(maker, shard, run.count)); }) &
+              [&](int64_t shard) { return std::make_shared<Shard>(MakeShard(maker, shard, run.count, pool)); }) &
           tbb::make_filter<std::shared_ptr<Shard>, void>(tbb::filter_mode::serial_in_order, [&](std::shared_ptr<Shard> shard) {
             if (failed) return;
             if (Status written = WriteShard(config, *shard, run.count, dir); !written) {

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Commands of the augment library's synthesis: composite, sequences.
+#include <malloc.h>
+
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +45,14 @@ constexpr const char* kSequencesFooter =
     "Writes DST/shard_<n>.npy (uint8 [samples, frames, height, width]) and shard_<n>.json\n"
     "(labels, docs/synthesis.md) atomically, DST/png/ with --png, and the effective\n"
     "configuration to DST.graspkit.json. Deterministic with any --threads.";
+
+// Keeps freed image buffers for the next image instead of returning them to the kernel
+// and faulting them in again (the same tuning as `graspkit augment`, whose measurement is
+// in bench/augment/RESULTS.md).
+void KeepFreedMemory() {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
 
 struct ReadFlags {
   std::string from, classes;
@@ -108,6 +118,7 @@ void RegisterComposite(CLI::App& app) {
     options.threads = flags->threads;
     options.progress = !flags->output.quiet;
     options.background_cache_mb = flags->cache_mb;
+    KeepFreedMemory();
     Report report;
     OrDie(augment::Composite(flags->out, options, report));
     PrintReport(report, flags->output);
@@ -166,6 +177,7 @@ void RegisterSequences(CLI::App& app) {
     options.run.threads = flags->threads;
     options.run.progress = !flags->output.quiet;
     options.run.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    KeepFreedMemory();
     Report report;
     OrDie(augment::Sequences(flags->out, options, report));
     PrintReport(report, flags->output);
