@@ -189,12 +189,11 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     sample.image_path = std::move(read.image_path);
     source.image_headers.push_back(std::move(read.header));
     std::vector<std::string> places;
-    places.reserve(file.objects.size());
-    sample.objects.reserve(file.objects.size());
-    for (formats::ParsedXmlObject& o : file.objects) {
-      o.object.category_id = dataset.AddCategory(o.class_name);  // ids in first-seen order, as the reader
-      sample.objects.push_back(std::move(o.object));
-      places.push_back(std::move(o.where));
+    places.reserve(sample.objects.size());
+    for (size_t k = 0; k < sample.objects.size(); ++k) {
+      // ids in first-seen order, as the reader gives them
+      sample.objects[k].category_id = dataset.AddCategory(file.class_names[k]);
+      places.push_back(file.ObjectWhere(k));
     }
     source.label_file.push_back(std::move(reported[i]));
     source.image_where.push_back("annotation/filename");
