@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -32,10 +33,13 @@ class ClassResolver {
   ClassResolver(const std::vector<std::string>& class_names, Dataset& dataset);
   // The category id; nullopt for an object labelled kIgnoreLabel when the list names it.
   // `where()` gives the place for the unknown-class error (built only then).
-  template <typename Where>
+  template <typename Where, typename = std::enable_if_t<std::is_invocable_v<Where>>>
   Result<std::optional<int>> Resolve(const std::string& name, const std::string& path, Where&& where) {
     if (const int* id = Lookup(name)) return *id == kIgnored ? std::optional<int>() : std::optional<int>(*id);
     return Fail("unknown class '" + name + "' (not in the class list)", path, where());
+  }
+  Result<std::optional<int>> Resolve(const std::string& name, const std::string& path, const std::string& where) {
+    return Resolve(name, path, [&where] { return where; });
   }
 
  private:
