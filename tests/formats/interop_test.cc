@@ -3,6 +3,7 @@
 // wrote, apart from the documented convention differences stated in each test.
 #include <array>
 #include <map>
+#include <sstream>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -149,8 +150,9 @@ TEST(LabelMeInterop, InstancesToCocoAgreeWithLabelme2coco) {
 // clockwise) has four corners p_k = centre + R(angle) o_k, o = (-w/2,-h/2), (w/2,-h/2),
 // (w/2,h/2), (-w/2,h/2); the figures below were worked out from the files' numbers by hand
 // (one checked digit by digit: demo.xml's second box, cos 2.434159 = -0.76013,
-// sin = 0.64977). demo4.png is not the image demo4.xml was drawn on (2880x1620 against
-// <size> 1146x818): read leniently, the mismatch is counted.
+// sin = 0.64977). Written as DOTA, each rotated box gives the same four corners. demo4.png
+// is not the image demo4.xml was drawn on (2880x1620 against <size> 1146x818): read
+// leniently, the mismatch is counted.
 TEST(RoLabelImgInterop, RotatedBoxCornersMatchTheHandComputation) {
   GRASPKIT_REQUIRE_SHARED_DATA(data);
   ReadOptions options;
@@ -168,25 +170,52 @@ TEST(RoLabelImgInterop, RotatedBoxCornersMatchTheHandComputation) {
       {689.2558, 276.2843, 455.0075, 286.4403, 451.5914, 207.6487, 685.8397, 197.4927},
       {809.6019, 683.8002, 628.5053, 784.9462, 246.5895, 101.1460, 427.6861, 0.0000},
   };
+  // Each hand corner must be one of the box's corners (the canonical box may start its
+  // corners elsewhere).
+  auto expect_corners = [](const std::array<Point, 4>& corners, const std::array<double, 8>& hand,
+                           const std::string& what) {
+    for (int k = 0; k < 4; ++k) {
+      double nearest = 1e9;
+      for (const Point& c : corners) nearest = std::min(nearest, std::hypot(c.x - hand[2 * k], c.y - hand[2 * k + 1]));
+      EXPECT_LT(nearest, 1e-4) << what << " corner " << k;
+    }
+  };
   size_t next = 0;
   for (const Sample& s : d->samples) {
     for (const Object& o : s.objects) {
       const RotatedBox* box = std::get_if<RotatedBox>(&o.geometry);
       if (!box) continue;
       ASSERT_LT(next, expected.size());
-      const std::array<double, 8>& hand = expected[next++];
-      // The canonical box may start its corners elsewhere: each hand corner must be one.
-      const std::array<Point, 4> corners = Corners(*box);
-      for (int k = 0; k < 4; ++k) {
-        double nearest = 1e9;
-        for (const Point& c : corners) nearest = std::min(nearest, std::hypot(c.x - hand[2 * k], c.y - hand[2 * k + 1]));
-        EXPECT_LT(nearest, 1e-4) << s.image_path << " corner " << k;
-      }
+      expect_corners(Corners(*box), expected[next++], s.image_path);
     }
   }
   EXPECT_EQ(next, expected.size());
   // The axis-aligned boxes keep their integers (1-based VOC, as labelImg writes them).
   EXPECT_EQ(std::get<Box>(d->samples[0].objects[0].geometry), (Box{240, 51, 383, 107}));
+
+  // Converted to DOTA, every rotated box is its four corners, unrounded.
+  TempDir tmp;
+  WriteOptions write;
+  write.format = Format::kDota;
+  write.images = ImageMode::kNone;
+  ASSERT_TRUE(Write(*d, tmp / "dota", write, report));
+  next = 0;
+  for (const char* stem : {"demo", "demo2", "demo3", "demo4"}) {
+    std::istringstream lines(ReadText(tmp / "dota/labelTxt" / (std::string(stem) + ".txt")));
+    std::string line;
+    while (std::getline(lines, line)) {
+      std::istringstream tokens(line);
+      std::array<double, 8> xy{};
+      std::array<Point, 4> corners;
+      for (int k = 0; k < 8; ++k) tokens >> xy[k];
+      for (int k = 0; k < 4; ++k) corners[k] = Point(xy[2 * k], xy[2 * k + 1]);
+      const bool axis_aligned = corners[0].y == corners[1].y && corners[1].x == corners[2].x;
+      if (axis_aligned) continue;  // a <bndbox>
+      ASSERT_LT(next, expected.size());
+      expect_corners(corners, expected[next++], std::string(stem) + ".txt: " + line);
+    }
+  }
+  EXPECT_EQ(next, expected.size());
 }
 
 }  // namespace
