@@ -81,8 +81,10 @@ Result<LintSource> ReadGenericForLint(const fs::path& path, formats::Format form
                                                                   : "image '" + s.image_path + "'");
     std::vector<std::string> places;
     for (size_t k = 0; k < s.objects.size(); ++k) {
-      auto id = s.objects[k].attributes.find("id");
-      places.push_back(id != s.objects[k].attributes.end() && id->second.is_number_integer()
+      const Attributes& a = s.objects[k].attributes;
+      auto id = a.find("coco:id");  // the COCO reader's hint for the annotation id (older: "id")
+      if (id == a.end()) id = a.find("id");
+      places.push_back(id != a.end() && id->second.is_number_integer()
                            ? fmt::format("annotation id {}", id->second.get<int64_t>())
                            : fmt::format("object[{}]", k + 1));
     }
