@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `graspkit eval` end to end on small VOC folders written here.
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "tests/kit/test_kit.h"
 
@@ -126,6 +127,36 @@ TEST(EvalCliDota, Task1FilesAgainstLabelTxt) {
   args.insert(args.end(), {"--iou", "0.45"});
   r = RunGraspkit(args);
   EXPECT_NE(r.out.find("mAP: 1.0000000000"), std::string::npos) << r.out;
+}
+
+// YOLO detections with a confidence column against YOLO truth (100 x 100 images).
+TEST(EvalCliYolo, ConfidenceColumnIsTheScore) {
+  TempDir dir;
+  for (const char* side : {"gt", "det"}) {
+    std::filesystem::create_directories(dir / side / "images");
+    cv::imwrite((dir / side / "images" / "a.png").string(), cv::Mat(100, 100, CV_8UC3, cv::Scalar(0, 0, 0)));
+  }
+  // Truth: a cup [10, 30] x [10, 30]; detections: the cup (0.9) and a box on nothing (0.8).
+  WriteText(dir / "gt" / "labels" / "a.txt", "0 0.2 0.2 0.2 0.2\n");
+  WriteText(dir / "det" / "labels" / "a.txt", "0 0.2 0.2 0.2 0.2 0.9\n1 0.7 0.7 0.2 0.2 0.8\n");
+  auto r = RunGraspkit({"eval", "--gt", (dir / "gt").string(), "--det", (dir / "det").string(), "--metric", "fscore",
+                        "--classes", "cup", "box", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"overall\": {\n      \"name\": \"all\",\n      \"tp\": 1,\n      \"fp\": 1,"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(EvalCliPrediction, ErrorsFromSequenceFiles) {
+  TempDir dir;
+  WriteText(dir / "truth.csv", "sample,step,x,y,angle_deg\ns1,1,10,20,5\ns1,2,12,22,175\n");
+  WriteText(dir / "pred.json", R"({"samples": [{"id": "s1", "steps": [{"x": 11, "y": 18, "angle_deg": 7},
+                                                                      {"x": 16, "y": 22, "angle_deg": -3}]}]})");
+  auto r = RunGraspkit({"eval", "--metric", "prediction", "--gt", (dir / "truth.csv").string(), "--det",
+                        (dir / "pred.json").string(), "--cm-per-px", "0.1", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"mean_dx_px\": 2.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"mean_dx_cm\": 0.25"), std::string::npos) << r.out;
 }
 
 TEST(EvalCliLatency, PrintsStagesAndTotal) {
