@@ -107,12 +107,30 @@ bool ContainsAll(const ConvexRegion& region, const std::vector<Point>& points) {
   return std::all_of(points.begin(), points.end(), [&](Point p) { return Contains(region, p); });
 }
 
+void SnapInside(std::vector<Point>& points, const ConvexRegion& region, double tolerance) {
+  for (Point& p : points) {
+    for (size_t e = 0; e < region.size(); ++e) {
+      const Point a = region[e], b = region[(e + 1) % region.size()];
+      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      const double inside = Cross(a, b, p) / len;  // signed distance, positive inside
+      if (inside >= 0 || inside < -tolerance) continue;
+      // Onto the edge's line; exact for axis-aligned edges (one coordinate is set).
+      if (a.x == b.x) p.x = a.x;
+      else if (a.y == b.y) p.y = a.y;
+      else p += Point(-(b.y - a.y), b.x - a.x) * (-inside / len);
+    }
+  }
+}
+
 bool CoversCanvas(const ConvexRegion& region, cv::Size size) { return ContainsAll(region, CanvasRegion(size)); }
 
 std::vector<std::vector<Point>> ClipRing(const std::vector<Point>& input, const ConvexRegion& region) {
   std::vector<Point> ring = WithoutRepeats(input);
   if (ring.size() < 3 || region.empty()) return {};
-  if (ContainsAll(region, ring)) return {ring};
+  if (ContainsAll(region, ring)) {
+    SnapInside(ring, region);
+    return {ring};
+  }
   const bool clockwise = SignedArea(ring) >= 0;
   std::vector<std::vector<Point>> parts;
   const BPolygon subject = ToBoost(ring);
@@ -130,7 +148,10 @@ std::vector<std::vector<Point>> ClipRing(const std::vector<Point>& input, const 
     std::vector<Point> part = WithoutRepeats(ClipConvex(ring, region));
     if (part.size() >= 3 && std::abs(SignedArea(part)) > kEps) parts.push_back(std::move(part));
   }
-  for (std::vector<Point>& part : parts) Orient(part, clockwise, ring.front());
+  for (std::vector<Point>& part : parts) {
+    SnapInside(part, region);
+    Orient(part, clockwise, ring.front());
+  }
   return parts;
 }
 
@@ -139,6 +160,7 @@ std::vector<std::vector<Point>> ClipPolyline(const std::vector<Point>& line, con
   if (region.empty()) return parts;
   if (line.size() == 1) {
     if (Contains(region, line[0])) parts.push_back(line);
+    for (auto& part : parts) SnapInside(part, region);
     return parts;
   }
   std::vector<Point> current;
@@ -175,6 +197,7 @@ std::vector<std::vector<Point>> ClipPolyline(const std::vector<Point>& line, con
     }
   }
   if (current.size() >= 2) parts.push_back(std::move(current));
+  for (auto& part : parts) SnapInside(part, region);
   return parts;
 }
 

@@ -32,6 +32,11 @@ bool ContainsAll(const ConvexRegion& region, const std::vector<Point>& points);
 // True when the region includes the whole canvas of `size`.
 bool CoversCanvas(const ConvexRegion& region, cv::Size size);
 
+// Moves points that lie outside the region by rounding (within `tolerance` px of it)
+// onto its boundary, so that clipped shapes lie inside exactly (a canvas edge at x = W
+// gives x = W, never W + 1e-6). Boost.Geometry's robust overlay rounds to ~1e-5 px.
+void SnapInside(std::vector<Point>& points, const ConvexRegion& region, double tolerance = 1e-3);
+
 // The parts of a closed ring inside the region: 0..n rings, each with the orientation of
 // the input ring and starting at the vertex nearest to the input's first vertex (the
 // same vertex when it is inside). A self-intersecting ring is clipped by

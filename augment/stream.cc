@@ -3,7 +3,9 @@
 
 #include <atomic>
 #include <filesystem>
+#include <numeric>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include <fmt/format.h>
@@ -38,7 +40,8 @@ Result<std::string> Encode(const cv::Mat& image, const std::string& path, int jp
   return std::string(bytes.begin(), bytes.end());
 }
 
-Status Process(const Pipeline& pipeline, const Sample& sample, const StreamIo& io, bool preview, ItemResult& result) {
+Status Process(const Pipeline& pipeline, const Sample& sample, const std::vector<std::string>& copy_paths,
+               const StreamIo& io, bool preview, ItemResult& result) {
   const PipelineConfig& config = pipeline.config();
   GRASPKIT_TRY(const std::string bytes, io.read(sample));
   if (config.keep_original) {
@@ -58,7 +61,7 @@ Status Process(const Pipeline& pipeline, const Sample& sample, const StreamIo& i
     RandomStream rng(config.seed, sample.image_path, static_cast<uint64_t>(copy));
     Augmented augmented = pipeline.Apply(image, sample.objects, rng, result.report);
     Sample out = sample;
-    out.image_path = CopyPath(sample.image_path, copy);
+    out.image_path = copy_paths[copy - 1];
     out.width = augmented.image.cols;
     out.height = augmented.image.rows;
     out.channels = augmented.image.channels();
@@ -81,11 +84,24 @@ Status StreamOptions::Validate() const {
   return {};
 }
 
-std::string CopyPath(const std::string& image_path, int copy) {
-  if (copy == 0) return image_path;
-  const std::filesystem::path path(image_path);
-  const std::string name = path.stem().string() + "_aug" + std::to_string(copy) + path.extension().string();
-  return path.has_parent_path() ? (path.parent_path() / name).generic_string() : name;
+std::vector<std::vector<std::string>> CopyPaths(const std::vector<Sample>& samples, int copies) {
+  std::set<std::string> taken;
+  for (const Sample& s : samples) taken.insert(std::filesystem::path(s.image_path).stem().string());
+  std::vector<size_t> order(samples.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return samples[a].image_path < samples[b].image_path; });
+  std::vector<std::vector<std::string>> paths(samples.size());
+  for (size_t i : order) {
+    const std::filesystem::path path(samples[i].image_path);
+    for (int copy = 1; copy <= copies; ++copy) {
+      std::string stem = path.stem().string() + "_aug" + std::to_string(copy);
+      for (int n = 2; taken.count(stem); ++n) stem = path.stem().string() + "_aug" + std::to_string(copy) + "_" + std::to_string(n);
+      taken.insert(stem);
+      const std::string name = stem + path.extension().string();
+      paths[i].push_back(path.has_parent_path() ? (path.parent_path() / name).generic_string() : name);
+    }
+  }
+  return paths;
 }
 
 Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector<Sample> samples, const StreamIo& io,
@@ -94,6 +110,7 @@ Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
 
+  const std::vector<std::vector<std::string>> copy_paths = CopyPaths(samples, pipeline.config().copies);
   std::vector<Sample> outputs;
   std::optional<Error> first_error;
   std::atomic<bool> stop{false};
@@ -116,7 +133,7 @@ Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector
                 result->index = i;
                 if (stop) return result;
                 const bool preview = i < static_cast<size_t>(options.preview);
-                if (Status status = Process(pipeline, samples[i], io, preview, *result); !status) {
+                if (Status status = Process(pipeline, samples[i], copy_paths[i], io, preview, *result); !status) {
                   result->error = status.error();
                 }
                 return result;

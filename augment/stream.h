@@ -42,9 +42,12 @@ struct StreamOptions {
   Status Validate() const;
 };
 
-// Copy `copy` of an image: the path itself for copy 0 (the original), else
-// "dir/stem_aug<copy>.ext".
-std::string CopyPath(const std::string& image_path, int copy);
+// The image paths of copies 1..copies of every sample: "dir/stem_aug<k>.ext" beside the
+// original, or "dir/stem_aug<k>_<n>.ext" with the smallest n >= 2 that keeps every file
+// stem in the output distinct (writers name label files by stem), given that the
+// originals' stems are taken. Depends on the set of paths only, not on their order.
+// paths[i][k - 1] is copy k of samples[i].
+std::vector<std::vector<std::string>> CopyPaths(const std::vector<Sample>& samples, int copies);
 
 // The output samples, in input order (each input's original first when kept, then its
 // copies 1..copies). Images are decoded as stored (EXIF orientation not applied); a

@@ -149,6 +149,7 @@ Mapped MapPointSet(const PointSet& set, const Warp& warp) {
     out.points.push_back(p);
     if (i < set.visibility.size()) out.visibility.push_back(set.visibility[i]);
   }
+  SnapInside(out.points, warp.region);
   const double visibility = set.points.empty() ? 0.0 : static_cast<double>(out.points.size()) / set.points.size();
   return {std::move(out), visibility};
 }

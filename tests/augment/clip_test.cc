@@ -37,6 +37,19 @@ TEST(ClipRing, RingInsideIsReturnedUnchangedAndCutRingStartsNearItsStart) {
   EXPECT_NEAR(SignedArea(cut[0]), 18, 1e-9);
 }
 
+TEST(ClipRing, CutPartsLieExactlyInsideTheCanvas) {
+  // Vertices a hair outside (as after a chain of transforms) and far outside.
+  const std::vector<Point> ring = {{-30, 10}, {250.5, -1e-5}, {500.00001, 170.3}, {464.3, 338.0000115}, {20.2, 360}};
+  const auto parts = ClipRing(ring, CanvasRegion({500, 338}));
+  ASSERT_EQ(parts.size(), 1u);
+  for (const Point& p : parts[0]) {
+    EXPECT_GE(p.x, 0);
+    EXPECT_LE(p.x, 500);
+    EXPECT_GE(p.y, 0);
+    EXPECT_LE(p.y, 338);
+  }
+}
+
 TEST(ClipRing, InvalidRingIsClippedBySutherlandHodgman) {
   // A spike (out along x = 10 and back) makes the ring invalid for Boost.Geometry.
   const std::vector<Point> spiked = {{0, 0}, {10, 0}, {10, 10}, {10, 20}, {10, 10}, {0, 10}};
