@@ -113,12 +113,7 @@ Status Composite(const fs::path& destination, const CompositeOptions& options, R
   if (options.seed) config.seed = *options.seed;
 
   formats::ReadOptions read = options.read;
-  if (!read.format) {
-    GRASPKIT_TRY(read.format, formats::Detect(options.objects));
-  }
-  Report read_report;
-  GRASPKIT_TRY(const Dataset source, formats::Read(options.objects, read, read_report));
-  report.Merge(read_report);
+  GRASPKIT_TRY(const Dataset source, ReadCutoutSource(options.objects, read, report));
   CutoutOptions cut_options;  // the margin the edge blend reads, and bilinear sampling's pixel
   cut_options.margin_px = 2 + BlendMargin({config.edge, config.feather_px, config.blur_sigma_px});
   GRASPKIT_TRY(const std::vector<Cutout> cutouts, LoadCutouts(source, cut_options, report));

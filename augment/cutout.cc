@@ -93,6 +93,13 @@ std::optional<Cutout> MakeCutout(const cv::Mat& photo, const Object& object, con
   return cut;
 }
 
+Result<Dataset> ReadCutoutSource(const fs::path& path, formats::ReadOptions& read, Report& report) {
+  if (!read.format) {
+    GRASPKIT_TRY(read.format, formats::Detect(path));
+  }
+  return formats::Read(path, read, report);
+}
+
 Result<std::vector<Cutout>> LoadCutouts(const Dataset& dataset, const CutoutOptions& options, Report& report) {
   GRASPKIT_CHECK(options.margin_px >= 0 && options.margin_px <= 64, "margin_px must be within [0, 64]");
   std::vector<Result<std::vector<Cutout>>> per_sample(dataset.samples.size(), std::vector<Cutout>{});

@@ -14,6 +14,7 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/report.h"
+#include "formats/format.h"
 
 namespace graspkit::augment {
 
@@ -43,6 +44,10 @@ struct CutoutOptions {
 // image. Fails on an unreadable photo, a mask whose size differs from its photo, or a
 // dataset with no usable object ("no object with a polygon or mask ...").
 Result<std::vector<Cutout>> LoadCutouts(const Dataset& dataset, const CutoutOptions& options, Report& report);
+
+// Reads the dataset objects are cut from (formats::Read), detecting its format when
+// read.format is empty and recording it there.
+Result<Dataset> ReadCutoutSource(const std::filesystem::path& path, formats::ReadOptions& read, Report& report);
 
 // A cutout from an object already in memory (tests, callers with their own photos): the
 // photo may be empty for mask-only use. Returns nothing for an unusable object.

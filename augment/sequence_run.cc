@@ -233,12 +233,7 @@ Status Sequences(const fs::path& destination, const SequenceOptions& options, Re
     return Fail("the output exists (use --overwrite to replace it)", destination);
 
   formats::ReadOptions read = options.read;
-  if (!read.format) {
-    GRASPKIT_TRY(read.format, formats::Detect(options.objects));
-  }
-  Report read_report;
-  GRASPKIT_TRY(const Dataset source, formats::Read(options.objects, read, read_report));
-  report.Merge(read_report);
+  GRASPKIT_TRY(const Dataset source, ReadCutoutSource(options.objects, read, report));
   CutoutOptions cut_options;
   cut_options.margin_px = 0;
   cut_options.pixels = CutoutPixels::kMaskOnly;

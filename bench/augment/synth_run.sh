@@ -17,7 +17,7 @@ mkdir -p "$work"
 
 measure() {  # label, command...: prints "label: wall s, peak RSS"
   local label=$1; shift
-  /usr/bin/time -f "$label: %e s wall, %U s user, %M KB peak RSS" "$@" >/dev/null 2>"$work/time.txt" || { cat "$work/time.txt"; exit 1; }
+  /usr/bin/time -f "$label: %e s wall, %U s user, %S s sys, %M KB peak RSS" "$@" >/dev/null 2>"$work/time.txt" || { cat "$work/time.txt"; exit 1; }
   tail -1 "$work/time.txt"
 }
 
