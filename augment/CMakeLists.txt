@@ -14,10 +14,29 @@ graspkit_add_library(augment
     preview.cc
     projective.cc
     registry.cc
+    scratch_folder.cc
     stream.cc
     transform.cc
     warp_image.cc
     warp_object.cc
+    # synthesis: composite scenes and mask sequences
+    composite.cc
+    composite_background.cc
+    composite_blend.cc
+    composite_config.cc
+    composite_run.cc
+    composite_scene.cc
+    cutout.cc
+    mask_grasp.cc
+    mask_noise.cc
+    npy.cc
+    param_yaml.cc
+    platform.cc
+    sequence.cc
+    sequence_config.cc
+    sequence_run.cc
+    stacking.cc
+    synth_run.cc
   PUBLIC_LINK_LIBS
     graspkit_core
     graspkit_formats
@@ -27,5 +46,6 @@ graspkit_add_library(augment
     opencv_imgcodecs
     fmt::fmt
     yaml-cpp
+    opencv_photo
     TBB::tbb
 )

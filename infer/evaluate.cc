@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+#include "infer/evaluate.h"
+
+#include <array>
+#include <optional>
+
+#include <tbb/global_control.h>
+
+#include <fmt/format.h>
+
+#include "core/files.h"
+#include "formats/coco.h"
+#include "formats/dota.h"
+#include "infer/eval_plots.h"
+#include "infer/eval_report.h"
+
+namespace graspkit::infer {
+namespace {
+
+constexpr std::array<std::pair<Metric, const char*>, 8> kMetrics = {{{Metric::kCoco, "coco"},
+                                                                     {Metric::kVoc07, "voc07"},
+                                                                     {Metric::kVoc, "voc"},
+                                                                     {Metric::kDota, "dota"},
+                                                                     {Metric::kFScore, "fscore"},
+                                                                     {Metric::kGrasp, "grasp"},
+                                                                     {Metric::kPrediction, "prediction"},
+                                                                     {Metric::kLatency, "latency"}}};
+
+Status InUnitRange(const char* field, double v) {
+  if (!(v >= 0 && v <= 1)) return Fail(fmt::format("EvalOptions.{} = {} is outside [0, 1]", field, v));
+  return {};
+}
+
+bool IsTask1Name(const std::filesystem::path& p) {
+  return p.filename().string().rfind("Task1_", 0) == 0 && LowerExtension(p) == ".txt";
+}
+
+// A DOTA Task1 file, or a folder holding some.
+bool IsTask1(const std::filesystem::path& path) {
+  if (IsTask1Name(path)) return true;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) return false;
+  for (const auto& entry : std::filesystem::directory_iterator(path, ec))
+    if (IsTask1Name(entry.path())) return true;
+  return false;
+}
+
+// The inputs of the detection metrics. `truth` and `table` (or `detections`) keep the
+// objects the EvalSet points into.
+struct Inputs {
+  Dataset truth, detections;
+  formats::DetectionTable table;
+};
+
+Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& report) {
+  formats::ReadOptions read;
+  read.class_names = options.class_names;
+  read.lenient = options.lenient;
+  read.format = options.truth_format;
+  GRASPKIT_TRY(in.truth, formats::Read(options.truth, read, report));
+  const EvalSetOptions set_options{options.detections.string(), options.lenient};
+  // Detection files that name images and classes by the truth's ids or stems are read
+  // against the truth, into the compact table (no Object per detection): a COCO results
+  // list beside COCO truth, DOTA Task1_<class>.txt files.
+  Result<formats::Format> truth_format =
+      options.truth_format ? Result<formats::Format>(*options.truth_format) : formats::Detect(options.truth);
+  const bool coco_truth = truth_format && *truth_format == formats::Format::kCoco;
+  if (!options.detections_format && coco_truth && LowerExtension(options.detections) == ".json") {
+    GRASPKIT_TRY(in.table, formats::ReadCocoDetections(options.detections, in.truth, read, report));
+  } else if (!options.detections_format && IsTask1(options.detections)) {
+    GRASPKIT_TRY(in.table, formats::ReadDotaTask1(options.detections, in.truth, read, report));
+  }
+  if (in.table.size() > 0) return BuildEvalSet(in.truth, in.table, set_options, report);
+  if (coco_truth || IsTask1(options.detections)) return Fail("no detections", options.detections);
+  read.format = options.detections_format;
+  // Detections name their classes like the truth does (YOLO class indices).
+  if (read.class_names.empty())
+    for (const Category& c : in.truth.categories) read.class_names.push_back(c.name);
+  GRASPKIT_TRY(in.detections, formats::Read(options.detections, read, report));
+  if (in.detections.ObjectCount() == 0) return Fail("no detections", options.detections);
+  return BuildEvalSet(in.truth, in.detections, set_options, report);
+}
+
+}  // namespace
+
+const char* MetricName(Metric metric) {
+  for (const auto& [m, name] : kMetrics)
+    if (m == metric) return name;
+  return "unknown";
+}
+
+Result<Metric> ParseMetric(const std::string& name) {
+  for (const auto& [m, n] : kMetrics)
+    if (name == n) return m;
+  return Fail(fmt::format("unknown metric '{}' (coco, voc07, voc, dota, fscore, grasp, prediction, latency)", name));
+}
+
+Result<IouType> ParseIouType(const std::string& name) {
+  for (IouType t : {IouType::kBbox, IouType::kSegm, IouType::kRbox, IouType::kPolygon})
+    if (name == IouTypeName(t)) return t;
+  return Fail(fmt::format("unknown IoU type '{}' (bbox, segm, rbox, polygon)", name));
+}
+
+Status EvalOptions::Validate() const {
+  if (iou) GRASPKIT_RETURN_IF_ERROR(InUnitRange("iou", *iou));
+  GRASPKIT_RETURN_IF_ERROR(InUnitRange("confidence", confidence));
+  if (!(beta > 0)) return Fail(fmt::format("EvalOptions.beta = {} must be > 0", beta));
+  if (!(max_angle_deg >= 0 && max_angle_deg <= 90))
+    return Fail(fmt::format("EvalOptions.max_angle_deg = {} is outside [0, 90]", max_angle_deg));
+  if (threads < 0) return Fail(fmt::format("EvalOptions.threads = {} must be >= 0", threads));
+  if (!(cm_per_px >= 0)) return Fail(fmt::format("EvalOptions.cm_per_px = {} must be >= 0", cm_per_px));
+  if (metric == Metric::kCoco && iou)
+    return Fail("EvalOptions.iou is set for metric coco, which always uses 0.50:0.05:0.95");
+  if (metric != Metric::kLatency && truth.empty()) return Fail("EvalOptions.truth is empty (--gt is required)");
+  if (detections.empty()) return Fail("EvalOptions.detections is empty (--det is required)");
+  if (!plots.empty() && (metric == Metric::kGrasp || metric == Metric::kPrediction || metric == Metric::kLatency))
+    return Fail(fmt::format("EvalOptions.plots is set for metric {}, which has no plots (coco, voc07, voc, dota, fscore)",
+                            MetricName(metric)));
+  if (metric == Metric::kFScore && iou_type == IouType::kSegm)
+    return Fail("EvalOptions.iou_type = segm is not supported for fscore (bbox, rbox, polygon)");
+  return {};
+}
+
+Status Evaluate(const EvalOptions& options, Report& report) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  std::optional<tbb::global_control> thread_limit;
+  if (options.threads > 0) thread_limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(options.threads));
+  if (options.metric == Metric::kLatency) {
+    GRASPKIT_TRY(LatencyEvaluation e, EvaluateLatency(options.detections));
+    ReportLatency(e, report);
+    return {};
+  }
+  if (options.metric == Metric::kPrediction) {
+    GRASPKIT_TRY(auto truth, ReadGraspPointSequences(options.truth));
+    GRASPKIT_TRY(auto predicted, ReadGraspPointSequences(options.detections));
+    GRASPKIT_TRY(PredictionEvaluation e,
+                 EvaluatePredictions(truth, predicted, options.detections.string(),
+                                     PredictionOptions{options.cm_per_px, options.lenient}, report));
+    ReportPredictions(e, options.cm_per_px, report);
+    return {};
+  }
+  Inputs inputs;
+  GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, inputs, report));
+  std::vector<std::pair<std::string, PlotCanvas>> plots;
+  switch (options.metric) {
+    case Metric::kCoco: {
+      GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type));
+      CocoEvaluation e = EvaluateCoco(set, *model);
+      ReportCoco(e, report);
+      const auto recall = CocoRecallPoints();
+      for (const CocoClassFigures& c : e.classes) {
+        if (c.ap50 < 0) continue;  // no truths
+        PrCurve curve{c.name, std::vector<double>(recall.begin(), recall.end()),
+                      std::vector<double>(c.precision50.begin(), c.precision50.end()),
+                      fmt::format("AP50 {:.4f}  AP {:.4f}", c.ap50, c.ap)};
+        plots.emplace_back("pr_" + SafeStem(c.name), PrPlot(curve, c.name + ": IoU 0.50, 101-point (coco)"));
+      }
+      break;
+    }
+    case Metric::kVoc07:
+    case Metric::kVoc:
+    case Metric::kDota: {
+      VocOptions voc;
+      voc.iou_threshold = options.iou.value_or(0.5);
+      voc.test = options.iou_test.value_or(IouTest::kGreater);
+      voc.mode = options.metric == Metric::kVoc ? ApMode::kAllPoint : ApMode::kElevenPoint;
+      voc.overlap = options.metric == Metric::kDota ? Overlap::kDotaPolygon : Overlap::kBox;
+      VocEvaluation e = EvaluateVoc(set, voc);
+      ReportVoc(e, MetricName(options.metric), report);
+      for (const VocClassResult& c : e.classes)
+        plots.emplace_back("pr_" + SafeStem(c.name),
+                           PrPlot(PrCurve{c.name, c.recall, c.precision, fmt::format("AP {:.4f}", c.ap)},
+                                  fmt::format("{}: IoU {} ({})", c.name, voc.iou_threshold, MetricName(options.metric))));
+      break;
+    }
+    case Metric::kFScore: {
+      FScoreOptions f{options.iou_type, options.iou.value_or(0.5), options.confidence, options.beta};
+      FScoreEvaluation e = EvaluateFScore(set, f);
+      ReportFScore(e, set.classes, report);
+      std::vector<std::string> labels = set.classes;
+      labels.push_back("background");
+      plots.emplace_back("confusion", ConfusionPlot(labels, e.confusion));
+      break;
+    }
+    case Metric::kGrasp:
+      ReportGrasps(EvaluateGrasps(set, GraspOptions{options.max_angle_deg, options.iou.value_or(0.25)}), report);
+      return {};
+    default: return Fail("unreachable metric");
+  }
+  if (options.plots.empty()) return {};
+  GRASPKIT_RETURN_IF_ERROR(WritePlots(options.plots, options.overwrite, plots));
+  report.Count("plots written to " + options.plots.string() + " (SVG and PNG each)", int64_t(plots.size()));
+  return {};
+}
+
+}  // namespace graspkit::infer

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+// `graspkit eval` end to end on small VOC folders written here.
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/kit/test_kit.h"
+
+namespace graspkit {
+namespace {
+
+using testing::RunGraspkit;
+using testing::TempDir;
+using testing::WriteText;
+namespace fs = std::filesystem;
+
+std::string VocObject(const std::string& name, bool difficult, const std::string& score, int x0, int y0, int x1, int y1) {
+  std::string s = "<object><name>" + name + "</name><difficult>" + (difficult ? "1" : "0") + "</difficult>";
+  if (!score.empty()) s += "<score>" + score + "</score>";
+  return s + "<bndbox><xmin>" + std::to_string(x0) + "</xmin><ymin>" + std::to_string(y0) + "</ymin><xmax>" +
+         std::to_string(x1) + "</xmax><ymax>" + std::to_string(y1) + "</ymax></bndbox></object>\n";
+}
+
+void WriteVoc(const std::filesystem::path& dir, const std::string& objects) {
+  WriteText(dir / "Annotations" / "a.xml",
+            "<annotation><filename>a.jpg</filename><size><width>400</width><height>300</height><depth>3</depth>"
+            "</size>\n" + objects + "</annotation>\n");
+}
+
+// Two cups and a box, one more cup difficult; detections hit both cups (one twice), the
+// difficult cup and the box.
+class EvalCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    WriteVoc(dir_ / "gt", VocObject("cup", false, "", 1, 1, 100, 100) + VocObject("cup", false, "", 201, 1, 300, 100) +
+                              VocObject("cup", true, "", 1, 151, 50, 200) + VocObject("box", false, "", 301, 151, 350, 200));
+    WriteVoc(dir_ / "det", VocObject("cup", false, "0.9", 1, 1, 100, 100) + VocObject("cup", false, "0.8", 2, 1, 100, 100) +
+                               VocObject("cup", false, "0.7", 201, 1, 300, 100) +
+                               VocObject("cup", false, "0.95", 1, 151, 50, 200) +
+                               VocObject("box", false, "0.6", 301, 151, 350, 200));
+  }
+  std::vector<std::string> Args(const std::string& metric) {
+    return {"eval", "--gt", (dir_ / "gt").string(), "--det", (dir_ / "det").string(), "--metric", metric};
+  }
+  TempDir dir_;
+};
+
+TEST_F(EvalCli, Voc07CountsTheDuplicateAndIgnoresTheDifficultCup) {
+  auto r = RunGraspkit(Args("voc07"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // cup: TP, FP, TP over 2 -> (6 + 5 * 2/3) / 11; box: 1.
+  EXPECT_NE(r.out.find("mAP: 0.9242424242"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, VocAllPointArea) {
+  auto r = RunGraspkit(Args("voc"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // cup: 0.5 + 0.5 * 2/3; box: 1.
+  EXPECT_NE(r.out.find("mAP: 0.9166666667"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, JsonNamesEveryFigure) {
+  std::vector<std::string> args = Args("fscore");
+  args.push_back("--json");
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"macro_f\": 0.9"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"best_confidence\": 0.7"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, PlotsArePerClassCurvesOrTheConfusionMatrix) {
+  std::vector<std::string> args = Args("voc07");
+  args.insert(args.end(), {"--plots", (dir_ / "plots").string()});
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "pr_cup.svg"));
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "pr_box.png"));
+  args = Args("fscore");
+  args.insert(args.end(), {"--plots", (dir_ / "plots").string(), "--overwrite"});
+  r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "plots" / "confusion.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "plots" / "pr_cup.svg"));
+}
+
+TEST_F(EvalCli, ThreadCountDoesNotChangeTheResult) {
+  std::vector<std::string> one = Args("coco"), many = Args("coco");
+  one.insert(one.end(), {"--threads", "1", "--json"});
+  many.insert(many.end(), {"--threads", "2", "--json"});
+  auto a = RunGraspkit(one), b = RunGraspkit(many);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST_F(EvalCli, CocoPrintsTheSummaryAndStats) {
+  auto r = RunGraspkit(Args("coco"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(" Average Precision  (AP) @[ IoU=0.50      | area=   all | maxDets=100 ] ="), std::string::npos);
+  EXPECT_NE(r.out.find("stats: "), std::string::npos);
+}
+
+TEST_F(EvalCli, BadOptionsAndInputsFailWithMessages) {
+  std::vector<std::string> args = Args("voc07");
+  args.insert(args.end(), {"--iou", "1.5"});
+  auto r = RunGraspkit(args);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "graspkit: error: EvalOptions.iou = 1.5 is outside [0, 1]\n");
+  r = RunGraspkit({"eval", "--gt", (dir_ / "gt").string(), "--det", "x", "--metric", "nope"});
+  EXPECT_EQ(r.err, "graspkit: error: unknown metric 'nope' (coco, voc07, voc, dota, fscore, grasp, prediction, latency)\n");
+  WriteVoc(dir_ / "det", "");
+  r = RunGraspkit(Args("voc07"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "graspkit: error: " + (dir_ / "det").string() + ": no detections\n");
+}
+
+// DOTA: two square planes; one detection on the first, and the diamond inscribed in the
+// second (polygon IoU 0.5: a miss for DOTA_devkit's strict > 0.5, a hit at 0.45).
+TEST(EvalCliDota, Task1FilesAgainstLabelTxt) {
+  TempDir dir;
+  WriteText(dir / "gt" / "labelTxt" / "P1.txt",
+            "imagesource:test\ngsd:0.5\n0 0 20 0 20 20 0 20 plane 0\n100 0 120 0 120 20 100 20 plane 0\n");
+  WriteText(dir / "det" / "Task1_plane.txt", "P1 0.9 0 0 20 0 20 20 0 20\nP1 0.8 110 0 120 10 110 20 100 10\n");
+  std::vector<std::string> args = {"eval", "--gt", (dir / "gt").string(), "--det", (dir / "det").string(),
+                                   "--metric", "dota"};
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("mAP: 0.5454545455"), std::string::npos) << r.out;  // recall 0.5 at precision 1
+  args.insert(args.end(), {"--iou", "0.45"});
+  r = RunGraspkit(args);
+  EXPECT_NE(r.out.find("mAP: 1.0000000000"), std::string::npos) << r.out;
+}
+
+// YOLO detections with a confidence column against YOLO truth (100 x 100 images).
+TEST(EvalCliYolo, ConfidenceColumnIsTheScore) {
+  TempDir dir;
+  for (const char* side : {"gt", "det"}) {
+    std::filesystem::create_directories(dir / side / "images");
+    cv::imwrite((dir / side / "images" / "a.png").string(), cv::Mat(100, 100, CV_8UC3, cv::Scalar(0, 0, 0)));
+  }
+  // Truth: a cup [10, 30] x [10, 30]; detections: the cup (0.9) and a box on nothing (0.8).
+  WriteText(dir / "gt" / "labels" / "a.txt", "0 0.2 0.2 0.2 0.2\n");
+  WriteText(dir / "det" / "labels" / "a.txt", "0 0.2 0.2 0.2 0.2 0.9\n1 0.7 0.7 0.2 0.2 0.8\n");
+  auto r = RunGraspkit({"eval", "--gt", (dir / "gt").string(), "--det", (dir / "det").string(), "--metric", "fscore",
+                        "--classes", "cup", "box", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"overall\": {\n      \"name\": \"all\",\n      \"tp\": 1,\n      \"fp\": 1,"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(EvalCliPrediction, ErrorsFromSequenceFiles) {
+  TempDir dir;
+  WriteText(dir / "truth.csv", "sample,step,x,y,angle_deg\ns1,1,10,20,5\ns1,2,12,22,175\n");
+  WriteText(dir / "pred.json", R"({"samples": [{"id": "s1", "steps": [{"x": 11, "y": 18, "angle_deg": 7},
+                                                                      {"x": 16, "y": 22, "angle_deg": -3}]}]})");
+  auto r = RunGraspkit({"eval", "--metric", "prediction", "--gt", (dir / "truth.csv").string(), "--det",
+                        (dir / "pred.json").string(), "--cm-per-px", "0.1", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"mean_dx_px\": 2.5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"mean_dx_cm\": 0.25"), std::string::npos) << r.out;
+}
+
+TEST(EvalCliLatency, PrintsStagesAndTotal) {
+  TempDir dir;
+  WriteText(dir / "t.csv", "image,stage,milliseconds\na,detect,10\nb,detect,20\na,grasp,3\nb,grasp,5\n");
+  auto r = RunGraspkit({"eval", "--metric", "latency", "--det", (dir / "t.csv").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("all              total                 2    13.000    25.000    19.000    19.000    24.400"),
+            std::string::npos)
+      << r.out;
+}
+
+}  // namespace
+}  // namespace graspkit
