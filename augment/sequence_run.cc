@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <numbers>
 #include <mutex>
 #include <optional>
 
@@ -21,17 +22,24 @@ namespace graspkit::augment {
 
 namespace {
 
-constexpr const char* kSchema = "graspkit-prediction/1";
+// `v` to `digits` decimals; dividing by the power of ten (not multiplying by its inverse)
+// gives the double that prints shortest.
+double Rounded(double v, int digits) {
+  const double scale = std::pow(10.0, digits);
+  return std::round(v * scale) / scale;
+}
 
-double Rounded(double v, double step) { return std::round(v / step) * step; }
-
-nlohmann::ordered_json GraspJson(const Grasp& g) {
+// A grasp as the evaluator's `prediction` metric reads it (x, y, angle_deg: clockwise,
+// [-90, 90)), with the (sin 2a, cos 2a) encoding and the time beside.
+nlohmann::ordered_json GraspJson(const Grasp& g, double t_s) {
   const auto [sin2, cos2] = EncodeGraspAngle(g.angle_rad);
   nlohmann::ordered_json j;
-  j["x"] = Rounded(g.cx, 1e-4);
-  j["y"] = Rounded(g.cy, 1e-4);
-  j["sin2"] = Rounded(sin2, 1e-6);
-  j["cos2"] = Rounded(cos2, 1e-6);
+  j["x"] = Rounded(g.cx, 4);
+  j["y"] = Rounded(g.cy, 4);
+  j["angle_deg"] = Rounded(g.angle_rad * 180 / std::numbers::pi, 4);
+  j["sin2"] = Rounded(sin2, 6);
+  j["cos2"] = Rounded(cos2, 6);
+  j["t_s"] = Rounded(t_s, 9);
   return j;
 }
 
@@ -113,7 +121,6 @@ Status WriteShard(const SequenceConfig& config, const Shard& shard, int64_t coun
 nlohmann::ordered_json ShardLabels(const SequenceConfig& config, const std::vector<SequenceSample>& samples, int64_t first,
                                    int64_t count, const std::string& masks) {
   nlohmann::ordered_json j;
-  j["schema"] = kSchema;
   j["masks"] = masks;
   j["frames"] = config.frames;
   j["horizon"] = config.horizon;
@@ -125,31 +132,26 @@ nlohmann::ordered_json ShardLabels(const SequenceConfig& config, const std::vect
   j["px_per_cm"] = config.platform.px_per_cm;
   j["platform"] = PlatformName(config.platform.kind);
   j["samples"] = nlohmann::ordered_json::array();
+  const bool several = config.objects.hi > 1;
   for (size_t i = 0; i < samples.size(); ++i) {
-    nlohmann::ordered_json sample;
-    sample["sample"] = PaddedIndex(first + static_cast<int64_t>(i), count);
-    sample["index"] = i;
-    sample["objects"] = nlohmann::ordered_json::array();
+    const std::string name = PaddedIndex(first + static_cast<int64_t>(i), count);
     for (const SequenceObject& object : samples[i].objects) {
+      // The evaluator's keys first (id, class, steps); the rest it ignores.
       nlohmann::ordered_json o;
-      o["id"] = object.id;
+      o["id"] = several ? fmt::format("{}#{}", name, object.id) : name;
       o["class"] = object.class_name;
+      o["steps"] = nlohmann::ordered_json::array();
+      for (int k = 1; k <= static_cast<int>(object.future.size()); ++k)
+        o["steps"].push_back(GraspJson(object.future[k - 1], config.StepTime(k)));
+      o["sample"] = name;
+      o["index"] = i;
+      o["object"] = object.id;
       o["source"] = object.source;
       o["frames"] = nlohmann::ordered_json::array();
-      for (int t = 0; t < static_cast<int>(object.frames.size()); ++t) {
-        nlohmann::ordered_json g = {{"t_s", Rounded(config.FrameTime(t), 1e-9)}};
-        g.update(GraspJson(object.frames[t]));
-        o["frames"].push_back(std::move(g));
-      }
-      o["future"] = nlohmann::ordered_json::array();
-      for (int k = 1; k <= static_cast<int>(object.future.size()); ++k) {
-        nlohmann::ordered_json g = {{"step", k}, {"t_s", Rounded(config.StepTime(k), 1e-9)}};
-        g.update(GraspJson(object.future[k - 1]));
-        o["future"].push_back(std::move(g));
-      }
-      sample["objects"].push_back(std::move(o));
+      for (int t = 0; t < static_cast<int>(object.frames.size()); ++t)
+        o["frames"].push_back(GraspJson(object.frames[t], config.FrameTime(t)));
+      j["samples"].push_back(std::move(o));
     }
-    j["samples"].push_back(std::move(sample));
   }
   return j;
 }

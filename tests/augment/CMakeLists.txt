@@ -38,6 +38,7 @@ graspkit_add_test(augment_synth
     sequence_config_test.cc
     sequence_run_test.cc
     sequence_test.cc
+    synth_docs_test.cc
   LINK_LIBS graspkit_augment
 )
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "augment/sequence_run.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "augment/npy.h"
@@ -44,19 +46,23 @@ TEST(WriteSequences, WritesShardsOfMasksAndLabels) {
     ASSERT_TRUE(masks) << masks.error().ToString();
     EXPECT_EQ(masks->shape, (std::vector<int64_t>{n, 3, 40, 48}));
     const auto labels = nlohmann::json::parse(ReadText(dir / "seq" / (shard + ".json")));
-    EXPECT_EQ(labels["schema"], "graspkit-prediction/1");
     EXPECT_EQ(labels["masks"], shard + ".npy");
-    EXPECT_EQ(labels["samples"].size(), static_cast<size_t>(n));
-    EXPECT_FALSE(labels["samples"][0].contains("future"));  // futures belong to objects
-    const auto& object = labels["samples"][0]["objects"][0];
-    EXPECT_EQ(object["id"], 1);
-    EXPECT_EQ(object["future"].size(), 5u);
-    EXPECT_EQ(object["future"][4]["step"], 5);
-    EXPECT_DOUBLE_EQ(object["future"][0]["t_s"], 1.5);  // frame 2 at 1 s, then 20 frames at 40 fps
+    EXPECT_EQ(labels["px_per_cm"], 4);
+    // The evaluator's `prediction` schema: one entry per object, id, class, steps.
+    ASSERT_GE(labels["samples"].size(), static_cast<size_t>(n));
+    const auto& entry = labels["samples"][0];
+    EXPECT_EQ(entry["object"], 1);
+    EXPECT_EQ(entry["id"], entry["sample"].get<std::string>() + "#1");  // objects [1, 2]: ids name the object
+    EXPECT_EQ(entry["steps"].size(), 5u);
+    EXPECT_DOUBLE_EQ(entry["steps"][0]["t_s"], 1.5);  // frame 2 at 1 s, then 20 frames at 40 fps
+    const double angle = entry["steps"][0]["angle_deg"], sin2 = entry["steps"][0]["sin2"], cos2 = entry["steps"][0]["cos2"];
+    EXPECT_NEAR(std::sin(2 * angle * M_PI / 180), sin2, 1e-5);
+    EXPECT_NEAR(std::cos(2 * angle * M_PI / 180), cos2, 1e-5);
+    EXPECT_EQ(entry["frames"].size(), 3u);
   }
   const auto last = nlohmann::json::parse(ReadText(dir / "seq" / "shard_00002.json"));
-  EXPECT_EQ(last["samples"][4]["sample"], "000024");
-  EXPECT_EQ(last["samples"][4]["index"], 4);
+  EXPECT_EQ(last["samples"].back()["sample"], "000024");
+  EXPECT_EQ(last["samples"].back()["index"], 4);
   EXPECT_TRUE(fs::exists(dir / "seq" / "png" / "000024_f2.png"));
   EXPECT_EQ(report.figures()["shards"], 3);
 }

@@ -108,8 +108,8 @@ TEST(SequencesCommand, WritesShardsWithLabelsAndTheEffectiveConfiguration) {
   EXPECT_EQ(masks->shape, (std::vector<int64_t>{5, 4, 64, 64}));
   const auto labels = nlohmann::json::parse(ReadText(dir / "seq" / "shard_00002.json"));
   EXPECT_EQ(labels["platform"], "conveyor");
-  EXPECT_EQ(labels["samples"][0]["sample"], "000020");
-  EXPECT_EQ(labels["samples"][0]["objects"][0]["future"].size(), 3u);
+  EXPECT_EQ(labels["samples"][0]["id"], "000020");  // one object per sample: the id is the sample's
+  EXPECT_EQ(labels["samples"][0]["steps"].size(), 3u);
   const auto effective = nlohmann::json::parse(ReadText(dir / "seq.graspkit.json"));
   EXPECT_EQ(effective["sequences"]["frames"], 4);
   EXPECT_EQ(effective["sequences"]["seed"], 3);
