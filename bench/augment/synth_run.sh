@@ -2,14 +2,15 @@
 # Benchmarks of `graspkit composite` and `graspkit sequences` (issue 4) against hand-written
 # Python OpenCV baselines, on the project's own samples (samples/tabletop/labelme: 10
 # photos; samples/synthesis/backgrounds: a conveyor and a turntable), 2 threads.
-# usage: bench/augment/synth_run.sh [WORK_DIR] [ROUNDS]   (results: bench/augment/RESULTS_synth.md)
+# usage: bench/augment/synth_run.sh [WORK_DIR] [ROUNDS] [PYTHON yes|no]   (results: bench/augment/RESULTS_synth.md)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 work=${1:-/tmp/graspkit-bench-synth}
 rounds=${2:-2}
+python=${3:-yes}  # "no" skips the (slow) Python baselines
 threads=2
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build --target graspkit -j2 >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGRASPKIT_BENCH=ON >/dev/null
+cmake --build build --target graspkit augment_codec_floor -j2 >/dev/null
 graspkit=build/cli/graspkit
 objects=samples/tabletop/labelme
 backgrounds=samples/synthesis/backgrounds
@@ -28,13 +29,19 @@ for round in $(seq "$rounds"); do
   measure "  graspkit composite, 5,000 images, COCO ($threads threads)" \
     $graspkit composite --objects $objects --backgrounds $backgrounds --count 5000 --out "$work/scenes" --to coco \
     --config bench/augment/synth_composite.yaml --threads $threads --quiet
-  measure "  python3-opencv composite baseline, 5,000 images ($threads processes)" \
+  rm -rf "$work/floor"
+  measure "  floor: OpenCV decode + encode (q95) of those 5,000 images ($threads threads)" \
+    build/bench/augment/augment_codec_floor "$work/scenes/images/default" "$work/floor" $threads
+  [ "$python" = no ] || measure "  python3-opencv composite baseline, 5,000 images ($threads processes)" \
     /usr/bin/python3 bench/augment/synth_composite_baseline.py $objects $backgrounds 5000 "$work/py_scenes" $threads
   rm -rf "$work/seq" "$work/seq.graspkit.json" "$work/py_seq"
   measure "  graspkit sequences, 200,000 samples 3x128x128, 5 steps ($threads threads)" \
     $graspkit sequences --objects $objects --platform conveyor --count 200000 --out "$work/seq" --threads $threads --quiet
   rm -rf "$work/seq"
-  measure "  python3-opencv sequences baseline, 20,000 samples ($threads processes)" \
+  measure "  floor: writing the same 9.8 GB in 48 MB blocks (dd, page cache, no sync)" \
+    dd if=/dev/zero of="$work/floor.bin" bs=48M count=195
+  rm -f "$work/floor.bin"
+  [ "$python" = no ] || measure "  python3-opencv sequences baseline, 20,000 samples ($threads processes)" \
     /usr/bin/python3 bench/augment/synth_sequences_baseline.py $objects 20000 "$work/py_seq" $threads
   rm -rf "$work/py_seq"
 done
