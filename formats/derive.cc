@@ -31,12 +31,14 @@ const char* Plural(GeometryKind kind) {
 // One way to represent an object in another kind, tried in order of precision. `make`
 // returns nullopt when it does not apply (no image size to rasterise into).
 struct Candidate {
+  GeometryKind kind;  // of what `make` returns: candidates the format cannot hold are not made
   std::function<std::optional<Geometry>()> make;
   std::string how;  // follows "<n> <source kind plural>": "written as boxes (enclosing)"
 };
 
 bool SizeKnown(const Sample& sample) { return sample.width > 0 && sample.height > 0; }
 
+// The candidates refer to `object`'s geometry: use them while it lives.
 std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample) {
   const Geometry& g = object.geometry;
   const bool sized = SizeKnown(sample);
@@ -52,11 +54,12 @@ std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample)
   switch (KindOf(g)) {
     case GeometryKind::kBox: {
       const Box& b = std::get<Box>(g);
-      out.push_back({[b] { return Geometry(Canonical(RotatedBox{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2,
+      out.push_back({GeometryKind::kRotatedBox,
+                     [&b] { return Geometry(Canonical(RotatedBox{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2,
                                                                  b.Width(), b.Height(), 0})); },
                      "written as rotated boxes (exact)"});
-      out.push_back({[b] { return Geometry(PolygonOf(b)); }, "written as polygons (exact)"});
-      out.push_back({[b, sized, h, w]() -> std::optional<Geometry> {
+      out.push_back({GeometryKind::kPolygon, [&b] { return Geometry(PolygonOf(b)); }, "written as polygons (exact)"});
+      out.push_back({GeometryKind::kMask, [&b, sized, h, w]() -> std::optional<Geometry> {
                        if (!sized) return std::nullopt;
                        return rle::FromBox(b, h, w);
                      },
@@ -65,70 +68,74 @@ std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample)
     }
     case GeometryKind::kRotatedBox: {
       const RotatedBox& r = std::get<RotatedBox>(g);
-      out.push_back({[r] { return Geometry(PolygonOf(r)); }, "written as polygons (exact)"});
-      out.push_back({[r, sized, h, w]() -> std::optional<Geometry> {
+      out.push_back({GeometryKind::kPolygon, [&r] { return Geometry(PolygonOf(r)); }, "written as polygons (exact)"});
+      out.push_back({GeometryKind::kMask, [&r, sized, h, w]() -> std::optional<Geometry> {
                        if (!sized) return std::nullopt;
                        return rle::FromPolygon(PolygonOf(r), h, w);
                      },
                      "rasterised to masks"});
-      out.push_back({enclosing_box, box_how});
-      out.push_back({box_polygon, "written as quadrilaterals (enclosing box)"});
+      out.push_back({GeometryKind::kBox, enclosing_box, box_how});
+      out.push_back({GeometryKind::kPolygon, box_polygon, "written as quadrilaterals (enclosing box)"});
       break;
     }
     case GeometryKind::kPolygon: {
       const Polygon& p = std::get<Polygon>(g);
-      out.push_back({[p] { return Geometry(Polygon{{BridgeRings(p)}}); },
+      out.push_back({GeometryKind::kPolygon, [&p] { return Geometry(Polygon{{BridgeRings(p)}}); },
                      "joined into one ring (zero-width bridges)"});
-      out.push_back({[p, sized, h, w]() -> std::optional<Geometry> {
+      out.push_back({GeometryKind::kMask, [&p, sized, h, w]() -> std::optional<Geometry> {
                        if (!sized) return std::nullopt;
                        return rle::FromPolygon(p, h, w);
                      },
                      "rasterised to masks"});
-      out.push_back({[p] { return Geometry(MinAreaRect(p)); }, "written as rotated boxes (minimum-area)"});
-      out.push_back({[p] { return Geometry(PolygonOf(MinAreaRect(p))); },
+      out.push_back({GeometryKind::kRotatedBox, [&p] { return Geometry(MinAreaRect(p)); },
+                     "written as rotated boxes (minimum-area)"});
+      out.push_back({GeometryKind::kPolygon, [&p] { return Geometry(PolygonOf(MinAreaRect(p))); },
                      "written as quadrilaterals (minimum-area rectangle)"});
-      out.push_back({enclosing_box, box_how});
-      out.push_back({box_polygon, "written as quadrilaterals (enclosing box)"});
+      out.push_back({GeometryKind::kBox, enclosing_box, box_how});
+      out.push_back({GeometryKind::kPolygon, box_polygon, "written as quadrilaterals (enclosing box)"});
       break;
     }
     case GeometryKind::kMask: {
       const Mask& m = std::get<Mask>(g);
-      out.push_back({[m] { return Geometry(rle::ToPolygon(m)); }, "traced to polygons"});
-      out.push_back({[m] { return Geometry(Polygon{{BridgeRings(rle::ToPolygon(m))}}); },
+      out.push_back({GeometryKind::kPolygon, [&m] { return Geometry(rle::ToPolygon(m)); }, "traced to polygons"});
+      out.push_back({GeometryKind::kPolygon, [&m] { return Geometry(Polygon{{BridgeRings(rle::ToPolygon(m))}}); },
                      "traced to one-ring polygons (zero-width bridges)"});
-      out.push_back({[m] { return Geometry(MinAreaRect(m)); }, "written as rotated boxes (minimum-area)"});
-      out.push_back({[m] { return Geometry(PolygonOf(MinAreaRect(m))); },
+      out.push_back({GeometryKind::kRotatedBox, [&m] { return Geometry(MinAreaRect(m)); },
+                     "written as rotated boxes (minimum-area)"});
+      out.push_back({GeometryKind::kPolygon, [&m] { return Geometry(PolygonOf(MinAreaRect(m))); },
                      "written as quadrilaterals (minimum-area rectangle)"});
-      out.push_back({enclosing_box, box_how});
-      out.push_back({box_polygon, "written as quadrilaterals (enclosing box)"});
+      out.push_back({GeometryKind::kBox, enclosing_box, box_how});
+      out.push_back({GeometryKind::kPolygon, box_polygon, "written as quadrilaterals (enclosing box)"});
       break;
     }
     case GeometryKind::kCircle: {
       const Circle& c = std::get<Circle>(g);
       const std::string gon = std::to_string(kCirclePolygonVertices) + "-gon";
-      out.push_back({[c] { return Geometry(PolygonOf(c, kCirclePolygonVertices)); },
+      out.push_back({GeometryKind::kPolygon, [&c] { return Geometry(PolygonOf(c, kCirclePolygonVertices)); },
                      "approximated by " + gon + " polygons"});
-      out.push_back({[c, sized, h, w]() -> std::optional<Geometry> {
+      out.push_back({GeometryKind::kMask, [&c, sized, h, w]() -> std::optional<Geometry> {
                        if (!sized) return std::nullopt;
                        return rle::FromPolygon(PolygonOf(c, kCirclePolygonVertices), h, w);
                      },
                      "rasterised to masks (as " + gon + "s)"});
       const RotatedBox square{c.centre.x, c.centre.y, 2 * c.radius, 2 * c.radius, 0};
-      out.push_back({[square] { return Geometry(square); }, "written as rotated boxes (enclosing square)"});
-      out.push_back({enclosing_box, box_how});
-      out.push_back({box_polygon, "written as quadrilaterals (enclosing square)"});
+      out.push_back({GeometryKind::kRotatedBox, [square] { return Geometry(square); },
+                     "written as rotated boxes (enclosing square)"});
+      out.push_back({GeometryKind::kBox, enclosing_box, box_how});
+      out.push_back({GeometryKind::kPolygon, box_polygon, "written as quadrilaterals (enclosing square)"});
       break;
     }
     case GeometryKind::kGrasp: {
       const Grasp& gr = std::get<Grasp>(g);
-      out.push_back({[gr] { return Geometry(Canonical(RotatedBox{gr.cx, gr.cy, gr.opening, gr.jaw, gr.angle_rad})); },
+      out.push_back({GeometryKind::kRotatedBox,
+                     [&gr] { return Geometry(Canonical(RotatedBox{gr.cx, gr.cy, gr.opening, gr.jaw, gr.angle_rad})); },
                      "written as rotated boxes (their rectangle)"});
-      out.push_back({[gr] {
+      out.push_back({GeometryKind::kPolygon, [&gr] {
                        const auto c = Corners(gr);
                        return Geometry(Polygon{{std::vector<Point>(c.begin(), c.end())}});
                      },
                      "written as polygons (their rectangle)"});
-      out.push_back({enclosing_box, box_how});
+      out.push_back({GeometryKind::kBox, enclosing_box, box_how});
       break;
     }
     case GeometryKind::kPolyline:
@@ -194,6 +201,7 @@ std::optional<Geometry> DeriveGeometry(const Object& object, const Sample& sampl
   if (caps.Holds(object.geometry)) return object.geometry;
   const GeometryKind kind = KindOf(object.geometry);
   for (const Candidate& candidate : CandidatesFor(object, sample)) {
+    if (!caps.Holds(candidate.kind)) continue;
     std::optional<Geometry> g = candidate.make();
     if (!g || !caps.Holds(*g)) continue;
     report.Count(std::string(Plural(kind)) + " " + candidate.how);
