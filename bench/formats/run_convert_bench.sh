@@ -15,35 +15,37 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$bench/make_label_sets" "$work/in" "$n"
 
-# Median wall seconds and the largest peak RSS (kB) of RUNS runs of a command.
+# Median wall seconds, median CPU seconds (user + system) and the largest peak RSS (kB)
+# of RUNS runs of a command.
 measure() {
-  local times=() peak=0
+  local walls=() cpus=() peak=0
   for _ in $(seq "$runs"); do
     rm -rf "$work/out" "$work/out.graspkit.json"
-    /usr/bin/time -f "%e %M" -o "$work/time" "$@" >/dev/null 2>&1
-    local line
-    line=$(tail -1 "$work/time")
-    times+=("${line% *}")
-    local rss=${line#* }
+    /usr/bin/time -f "%e %U %S %M" -o "$work/time" "$@" >/dev/null 2>&1
+    local wall user sys rss
+    read -r wall user sys rss < <(tail -1 "$work/time")
+    walls+=("$wall")
+    cpus+=("$(echo "$user + $sys" | bc -l)")
     (( rss > peak )) && peak=$rss
   done
-  local median
-  median=$(printf '%s\n' "${times[@]}" | sort -n | sed -n "$(( (runs + 1) / 2 ))p")
-  echo "$median $peak"
+  local middle=$(( (runs + 1) / 2 ))
+  echo "$(printf '%s\n' "${walls[@]}" | sort -n | sed -n "${middle}p")" \
+       "$(printf '%s\n' "${cpus[@]}" | sort -n | sed -n "${middle}p")" "$peak"
 }
 
-echo "files: $n per set; $(nproc) cores; runs: $runs (median)"
-printf '%-18s %10s %10s %8s %14s\n' conversion floor_s convert_s ratio peak_rss_MB
+echo "files: $n per set; $(nproc) cores; runs: $runs (median); load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+printf '%-16s %8s %8s %6s %10s %10s %6s %8s\n' conversion floor_s conv_s ratio floor_cpu conv_cpu ratio peak_MB
 for case in "voc:coco:Annotations:xml" "labelme:yolo:.:json" "labelme:coco:.:json"; do
   IFS=: read -r from to sub ext <<<"$case"
   if ! "$gk" convert --help >/dev/null || ! "$gk" convert "$work/in/$from" "$work/probe" --to "$to" --images none \
       >/dev/null 2>&1; then
-    printf '%-18s %s\n' "$from -> $to" "(not available in this build)"
+    printf '%-16s %s\n' "$from -> $to" "(not available in this build)"
     continue
   fi
   rm -rf "$work/probe" "$work/probe.graspkit.json"
-  read -r floor _ < <(measure "$bench/parse_floor" "$work/in/$from/$sub" "$ext")
-  read -r convert peak < <(measure "$gk" convert "$work/in/$from" "$work/out" --to "$to" --images none)
-  printf '%-18s %10s %10s %8.2f %14.1f\n' "$from -> $to" "$floor" "$convert" \
-    "$(echo "$convert / $floor" | bc -l)" "$(echo "$peak / 1024" | bc -l)"
+  read -r floor floor_cpu _ < <(measure "$bench/parse_floor" "$work/in/$from/$sub" "$ext")
+  read -r convert convert_cpu peak < <(measure "$gk" convert "$work/in/$from" "$work/out" --to "$to" --images none)
+  printf '%-16s %8.2f %8.2f %6.2f %10.2f %10.2f %6.2f %8.1f\n' "$from -> $to" "$floor" "$convert" \
+    "$(echo "$convert / $floor" | bc -l)" "$floor_cpu" "$convert_cpu" "$(echo "$convert_cpu / $floor_cpu" | bc -l)" \
+    "$(echo "$peak / 1024" | bc -l)"
 done
