@@ -81,20 +81,9 @@ Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Re
     report.Merge(reports[i]);
     for (const Error& e : parsed[i]->skipped) NoteSkipped(e, report);
     Sample sample = std::move(parsed[i]->sample);
-    for (ParsedLabelMeObject& o : parsed[i]->objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].string(), [&] { return o.where; });
-      if (!id) {
-        if (!options.lenient) return tl::unexpected(id.error());
-        NoteSkipped(id.error(), report);
-        continue;
-      }
-      if (!*id) {
-        ++ignored;
-        continue;
-      }
-      o.object.category_id = **id;
-      sample.objects.push_back(std::move(o.object));
-    }
+    GRASPKIT_RETURN_IF_ERROR(AssignCategories(
+        sample, parsed[i]->class_names, classes, files[i].string(), [&](size_t k) { return parsed[i]->wheres[k]; },
+        options.lenient, report, ignored));
     dataset.samples.push_back(std::move(sample));
   }
   report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);

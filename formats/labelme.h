@@ -34,16 +34,11 @@
 
 namespace graspkit::formats {
 
-struct ParsedLabelMeObject {
-  Object object;  // category_id not yet set
-  std::string class_name;
-  std::string where;  // JSON path of its (first) shape
-};
-
 struct ParsedLabelMe {
-  Sample sample;  // image_path relative to the JSON file's folder
-  std::vector<ParsedLabelMeObject> objects;
-  std::vector<Error> skipped;  // lenient: bad shapes left out
+  Sample sample;  // image_path relative to the JSON file's folder; category_id not yet set
+  std::vector<std::string> class_names;  // the label of each object
+  std::vector<std::string> wheres;       // the JSON path of each object's (first) shape
+  std::vector<Error> skipped;            // lenient: bad shapes left out
 };
 
 // Parses one LabelMe file; `path` names it in errors. Checks the image size against the

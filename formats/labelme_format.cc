@@ -12,6 +12,7 @@
 #include "core/rle.h"
 #include "formats/base64.h"
 #include "formats/derive.h"
+#include "formats/labelme_keys.h"
 
 namespace graspkit::formats {
 namespace {
@@ -21,24 +22,10 @@ using nlohmann::ordered_json;
 
 constexpr const char* kDefaultVersion = "5.5.0";
 
-struct FlagField {
-  const char* name;
-  bool Object::*field;
-};
-constexpr FlagField kFlagFields[] = {{"difficult", &Object::difficult},
-                                     {"truncated", &Object::truncated},
-                                     {"occluded", &Object::occluded},
-                                     {"iscrowd", &Object::iscrowd}};
-
-const char* const kShapeKeys[] = {"label", "points", "group_id", "description", "shape_type",
-                                  "flags", "mask", "score", "track_id"};
-const char* const kTopKeys[] = {"version", "flags", "shapes", "imagePath", "imageData",
-                                "imageHeight", "imageWidth", "split"};
-
-template <size_t N>
-bool IsOneOf(const std::string& key, const char* const (&keys)[N]) {
-  return std::any_of(std::begin(keys), std::end(keys), [&](const char* k) { return key == k; });
-}
+using labelme::IsOneOf;
+using labelme::kFlagFields;
+using labelme::kShapeKeys;
+using labelme::kTopKeys;
 
 bool IsArea(const Geometry& g) {
   const GeometryKind k = KindOf(g);
@@ -87,7 +74,7 @@ class ShapeWriter {
                                : json("");
     shape["shape_type"] = type;
     json flags = attributes.count("flags") ? BoolFlags(attributes.at("flags"), report_) : json::object();
-    for (const FlagField& f : kFlagFields) {
+    for (const labelme::FlagField& f : kFlagFields) {
       if (object_.*f.field) {
         flags[f.name] = true;
       } else {

@@ -17,33 +17,15 @@
 #include "formats/image_size.h"
 #include "formats/json_support.h"
 #include "formats/labelme.h"
+#include "formats/labelme_keys.h"
 
 namespace graspkit::formats {
 namespace {
 
 using nlohmann::json;
 
-// The model flags LabelMe carries as shape flags.
-struct FlagField {
-  const char* name;
-  bool Object::*field;
-};
-constexpr FlagField kFlagFields[] = {{"difficult", &Object::difficult},
-                                     {"truncated", &Object::truncated},
-                                     {"occluded", &Object::occluded},
-                                     {"iscrowd", &Object::iscrowd}};
-
-const char* const kReservedShapeKeys[] = {"label", "points", "group_id", "shape_type", "flags",
-                                          "description", "mask", "score", "track_id"};
-const char* const kReservedTopKeys[] = {"version", "flags", "shapes", "imagePath", "imageData",
-                                        "imageHeight", "imageWidth", "split"};
-
-template <size_t N>
-bool IsOneOf(const std::string& key, const char* const (&keys)[N]) {
-  for (const char* k : keys)
-    if (key == k) return true;
-  return false;
-}
+using labelme::IsOneOf;
+using labelme::kFlagFields;
 
 struct Shape {
   std::string label;
@@ -84,7 +66,7 @@ class FileParser {
         return tl::unexpected(shape.error());
       }
     }
-    GRASPKIT_RETURN_IF_ERROR(MergeGroups(std::move(parsed_shapes), sample, parsed.objects, report));
+    GRASPKIT_RETURN_IF_ERROR(MergeGroups(std::move(parsed_shapes), parsed, report));
     return parsed;
   }
 
@@ -158,7 +140,7 @@ class FileParser {
       } else if (key == "split") {
         GRASPKIT_RETURN_IF_ERROR(ExpectType(value, json::value_t::string, path_, "$.split"));
         sample.split = value.get<std::string>();
-      } else if (!IsOneOf(key, kReservedTopKeys)) {
+      } else if (!IsOneOf(key, labelme::kTopKeys)) {
         sample.attributes[key] = value;
       }
     }
@@ -324,7 +306,7 @@ class FileParser {
         json rest = json::object();
         for (const auto& [name, flag] : value.items()) {
           bool model = false;
-          for (const FlagField& f : kFlagFields)
+          for (const labelme::FlagField& f : kFlagFields)
             if (name == f.name) o.*f.field = flag.get<bool>(), model = true;
           if (!model) rest[name] = flag;
         }
@@ -338,7 +320,7 @@ class FileParser {
         GRASPKIT_TRY(o.score, ExpectFinite(value, path_, where + ".score"));
       } else if (key == "track_id" && value.is_number_integer()) {
         o.track_id = value.get<int>();
-      } else if (!IsOneOf(key, kReservedShapeKeys)) {
+      } else if (!IsOneOf(key, labelme::kShapeKeys)) {
         o.attributes[key] = value;
       }
     }
@@ -346,8 +328,8 @@ class FileParser {
   }
 
   // One object per shape, except area shapes sharing (label, group_id): one per group.
-  Status MergeGroups(std::vector<Shape> shapes, const Sample& sample, std::vector<ParsedLabelMeObject>& out,
-                     Report& report) {
+  Status MergeGroups(std::vector<Shape> shapes, ParsedLabelMe& out, Report& report) {
+    const Sample& sample = out.sample;
     std::map<std::pair<std::string, int>, size_t> group_of;  // -> index into `groups`
     std::vector<std::vector<Shape>> groups;
     for (Shape& shape : shapes) {
@@ -362,13 +344,12 @@ class FileParser {
       groups.back().push_back(std::move(shape));
     }
     for (std::vector<Shape>& group : groups) {
-      ParsedLabelMeObject parsed;
-      parsed.class_name = group.front().label;
-      parsed.where = group.front().where;
-      parsed.object = std::move(group.front().object);
-      parsed.object.group_id = group.front().group_id;
-      if (group.size() > 1) GRASPKIT_RETURN_IF_ERROR(MergeInto(parsed.object, group, sample, report));
-      out.push_back(std::move(parsed));
+      Object object = std::move(group.front().object);
+      object.group_id = group.front().group_id;
+      if (group.size() > 1) GRASPKIT_RETURN_IF_ERROR(MergeInto(object, group, sample, report));
+      out.sample.objects.push_back(std::move(object));
+      out.class_names.push_back(group.front().label);
+      out.wheres.push_back(group.front().where);
     }
     return {};
   }

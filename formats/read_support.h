@@ -16,6 +16,9 @@
 
 namespace graspkit::formats {
 
+// --lenient: a bad record is skipped; the report counts it and keeps the first reasons.
+void NoteSkipped(const Error& error, Report& report);
+
 // Reads a class list: one name per line, blank lines and surrounding spaces ignored.
 // Fails on a duplicate name (naming its line) or an unreadable file.
 Result<std::vector<std::string>> ReadClassNames(const std::filesystem::path& path);
@@ -52,11 +55,36 @@ class ClassResolver {
   std::unordered_map<std::string, int> ids_;
 };
 
+// Gives each object of `sample` its category from `class_names` (one per object). An
+// unknown class fails with the place `where(k)` of object k (lenient: the object is left
+// out and noted); objects labelled kIgnoreLabel in a class list are left out and counted
+// in `ignored`.
+template <typename Where>
+Status AssignCategories(Sample& sample, const std::vector<std::string>& class_names, ClassResolver& classes,
+                        const std::string& path, Where&& where, bool lenient, Report& report, int64_t& ignored) {
+  size_t kept = 0;
+  for (size_t k = 0; k < sample.objects.size(); ++k) {
+    Result<std::optional<int>> id = classes.Resolve(class_names[k], path, [&] { return where(k); });
+    if (!id) {
+      if (!lenient) return tl::unexpected(id.error());
+      NoteSkipped(id.error(), report);
+      continue;
+    }
+    if (!*id) {
+      ++ignored;
+      continue;
+    }
+    sample.objects[k].category_id = **id;
+    if (kept != k) sample.objects[kept] = std::move(sample.objects[k]);
+    ++kept;
+  }
+  sample.objects.resize(kept);
+  return {};
+}
+
 // Up to `n` regular files in `dir` whose lower-case extension is `extension` (".xml"), in
 // directory order: what a detector sniffs, without listing a large folder.
 std::vector<std::filesystem::path> SomeFiles(const std::filesystem::path& dir, const std::string& extension, size_t n);
 
-// --lenient: a bad record is skipped; the report counts it and keeps the first reasons.
-void NoteSkipped(const Error& error, Report& report);
 
 }  // namespace graspkit::formats

@@ -318,24 +318,9 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
     for (const Error& e : file.skipped) NoteSkipped(e, report);
     Sample sample = std::move(file.sample);
     const std::string stem = layout.files[i].stem().string();
-    size_t kept = 0;
-    for (size_t k = 0; k < sample.objects.size(); ++k) {
-      Result<std::optional<int>> id = classes.Resolve(file.class_names[k], layout.files[i].string(),
-                                                              [&] { return file.ObjectWhere(k); });
-      if (!id) {
-        if (!options.lenient) return tl::unexpected(id.error());
-        NoteSkipped(id.error(), report);
-        continue;
-      }
-      if (!*id) {
-        ++ignored;
-        continue;
-      }
-      sample.objects[k].category_id = **id;
-      if (kept != k) sample.objects[kept] = std::move(sample.objects[k]);
-      ++kept;
-    }
-    sample.objects.resize(kept);
+    GRASPKIT_RETURN_IF_ERROR(AssignCategories(
+        sample, file.class_names, classes, layout.files[i].string(), [&](size_t k) { return file.ObjectWhere(k); },
+        options.lenient, report, ignored));
     ids.push_back(stem);
     dataset.samples.push_back(std::move(sample));
   }

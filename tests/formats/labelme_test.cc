@@ -70,24 +70,24 @@ TEST(LabelMe, ReadsEveryShapeType) {
   Report report;
   const Result<ParsedLabelMe> parsed = Parse(file, report);
   ASSERT_TRUE(parsed) << parsed.error().ToString();
-  const auto& o = parsed->objects;
+  const auto& o = parsed->sample.objects;
   ASSERT_EQ(o.size(), 11u);
-  EXPECT_TRUE(SameGeometry(o[0].object.geometry, Box{2, 3, 20, 30}, 0));  // corners in any order
-  EXPECT_TRUE(SameGeometry(o[1].object.geometry, Polygon{{{{0, 0}, {4, 0}, {4, 4}}}}, 0));
-  EXPECT_TRUE(SameGeometry(o[2].object.geometry, RotatedBox{15, 12, 10, 4, 0}, 1e-12));
-  EXPECT_EQ(KindOf(o[3].object.geometry), GeometryKind::kPolygon) << "not a rectangle: kept as drawn";
-  EXPECT_EQ(o[3].object.attributes.at("labelme:shape_type"), "oriented_rectangle");
-  EXPECT_TRUE(SameGeometry(o[4].object.geometry, Circle{{30, 20}, 5}, 1e-12));
-  EXPECT_TRUE(SameGeometry(o[5].object.geometry, Polyline{{{1, 1}, {5, 5}}}, 0));
-  EXPECT_EQ(o[6].object.attributes.at("labelme:shape_type"), "linestrip");
-  EXPECT_TRUE(SameGeometry(o[7].object.geometry, PointSet{{{7, 8}}, {}}, 0));
-  EXPECT_TRUE(SameGeometry(o[8].object.geometry, PointSet{{{7, 8}, {9, 10}}, {}}, 0));
-  const Mask& m = std::get<Mask>(o[9].object.geometry);
+  EXPECT_TRUE(SameGeometry(o[0].geometry, Box{2, 3, 20, 30}, 0));  // corners in any order
+  EXPECT_TRUE(SameGeometry(o[1].geometry, Polygon{{{{0, 0}, {4, 0}, {4, 4}}}}, 0));
+  EXPECT_TRUE(SameGeometry(o[2].geometry, RotatedBox{15, 12, 10, 4, 0}, 1e-12));
+  EXPECT_EQ(KindOf(o[3].geometry), GeometryKind::kPolygon) << "not a rectangle: kept as drawn";
+  EXPECT_EQ(o[3].attributes.at("labelme:shape_type"), "oriented_rectangle");
+  EXPECT_TRUE(SameGeometry(o[4].geometry, Circle{{30, 20}, 5}, 1e-12));
+  EXPECT_TRUE(SameGeometry(o[5].geometry, Polyline{{{1, 1}, {5, 5}}}, 0));
+  EXPECT_EQ(o[6].attributes.at("labelme:shape_type"), "linestrip");
+  EXPECT_TRUE(SameGeometry(o[7].geometry, PointSet{{{7, 8}}, {}}, 0));
+  EXPECT_TRUE(SameGeometry(o[8].geometry, PointSet{{{7, 8}, {9, 10}}, {}}, 0));
+  const Mask& m = std::get<Mask>(o[9].geometry);
   EXPECT_EQ(rle::Area(m), 2);
   const cv::Mat dense = rle::Decode(m);
   EXPECT_EQ(dense.at<uint8_t>(20, 10), 1);
   EXPECT_EQ(dense.at<uint8_t>(22, 13), 1);
-  EXPECT_EQ(KindOf(o[10].object.geometry), GeometryKind::kPolygon);
+  EXPECT_EQ(KindOf(o[10].geometry), GeometryKind::kPolygon);
   EXPECT_EQ(parsed->sample.attributes.at("labelme:version"), "5.4.1");
 }
 
@@ -100,25 +100,23 @@ TEST(LabelMe, MergesShapesSharingLabelAndGroupId) {
   Report report;
   const Result<ParsedLabelMe> parsed = Parse(file, report);
   ASSERT_TRUE(parsed) << parsed.error().ToString();
-  const auto& o = parsed->objects;
+  const auto& o = parsed->sample.objects;
   ASSERT_EQ(o.size(), 4u);
-  EXPECT_EQ(o[0].class_name, "person");
-  EXPECT_EQ(o[0].object.group_id, 1);
-  EXPECT_TRUE(SameGeometry(o[0].object.geometry,
+  EXPECT_EQ(parsed->class_names[0], "person");
+  EXPECT_EQ(o[0].group_id, 1);
+  EXPECT_TRUE(SameGeometry(o[0].geometry,
                            Polygon{{{{0, 0}, {4, 0}, {4, 4}}, {{20, 20}, {30, 20}, {30, 30}, {20, 30}}}}, 0));
-  EXPECT_EQ(o[1].object.group_id, std::nullopt);
-  EXPECT_EQ(o[2].class_name, "dog");
-  EXPECT_EQ(KindOf(o[3].object.geometry), GeometryKind::kPolyline);
-  EXPECT_EQ(o[3].object.group_id, 1);
+  EXPECT_EQ(o[1].group_id, std::nullopt);
+  EXPECT_EQ(parsed->class_names[2], "dog");
+  EXPECT_EQ(KindOf(o[3].geometry), GeometryKind::kPolyline);
+  EXPECT_EQ(o[3].group_id, 1);
   EXPECT_EQ(report.CountOf("LabelMe shapes merged into instances by group_id"), 2);
 
   // Written back: one shape per ring, the rectangle a rectangle again, one group_id.
   Dataset dataset;
   Sample sample = parsed->sample;
-  for (const ParsedLabelMeObject& p : parsed->objects) {
-    sample.objects.push_back(p.object);
-    sample.objects.back().category_id = dataset.AddCategory(p.class_name);
-  }
+  for (size_t k = 0; k < sample.objects.size(); ++k)
+    sample.objects[k].category_id = dataset.AddCategory(parsed->class_names[k]);
   const nlohmann::ordered_json out = FormatLabelMe(sample, dataset, {"x.png", std::nullopt}, report);
   ASSERT_EQ(out["shapes"].size(), 5u);
   EXPECT_EQ(out["shapes"][1]["shape_type"], "rectangle");
@@ -135,8 +133,8 @@ TEST(LabelMe, MergesMasksWithPolygonsAsOneMask) {
   Report report;
   const Result<ParsedLabelMe> parsed = Parse(file, report);
   ASSERT_TRUE(parsed) << parsed.error().ToString();
-  ASSERT_EQ(parsed->objects.size(), 1u);
-  const Mask& m = std::get<Mask>(parsed->objects[0].object.geometry);
+  ASSERT_EQ(parsed->sample.objects.size(), 1u);
+  const Mask& m = std::get<Mask>(parsed->sample.objects[0].geometry);
   EXPECT_EQ(rle::Area(m), 4 + 4);
   EXPECT_EQ(report.CountOf("LabelMe shapes rasterised to merge with masks in their group"), 1);
 }
@@ -152,7 +150,7 @@ TEST(LabelMe, KeepsFlagsDescriptionAndUnknownKeys) {
   Report report;
   const Result<ParsedLabelMe> parsed = Parse(file, report);
   ASSERT_TRUE(parsed) << parsed.error().ToString();
-  const Object& o = parsed->objects[0].object;
+  const Object& o = parsed->sample.objects[0];
   EXPECT_TRUE(o.difficult);
   EXPECT_FALSE(o.occluded);
   EXPECT_EQ(o.attributes.at("flags"), json({{"handle_visible", true}}));
