@@ -101,3 +101,58 @@ TEST(RoundTrip, VocIntegersComeBackTheSame) {
 
 }  // namespace
 }  // namespace graspkit::formats
+
+namespace graspkit::formats {
+namespace {
+
+// X -> Y -> X keeps everything Y can hold: the result equals the dataset brought down to
+// Y and then to X, and the first write's report names what Y could not hold.
+class CrossFormat : public ::testing::TestWithParam<std::pair<Format, Format>> {};
+
+TEST_P(CrossFormat, KeepsWhatTheMiddleFormatHolds) {
+  const auto [outer, middle] = GetParam();
+  testing::TempDir tmp;
+  Dataset dataset = testing::MakeEveryKindDataset(tmp.path());
+  WriteOptions to_outer;
+  to_outer.format = outer;
+  Report report;
+  ASSERT_TRUE(Write(dataset, tmp / "x", to_outer, report));
+  ReadOptions read;
+  read.format = outer;
+  Result<Dataset> x = Read(tmp / "x", read, report);
+  ASSERT_TRUE(x) << x.error().ToString();
+
+  WriteOptions to_middle;
+  to_middle.format = middle;
+  Report lost;
+  ASSERT_TRUE(Write(*x, tmp / "y", to_middle, lost));
+  read.format = middle;
+  Result<Dataset> y = Read(tmp / "y", read, report);
+  ASSERT_TRUE(y) << y.error().ToString();
+  WriteOptions back = to_outer;
+  ASSERT_TRUE(Write(*y, tmp / "x2", back, report));
+  read.format = outer;
+  Result<Dataset> x2 = Read(tmp / "x2", read, report);
+  ASSERT_TRUE(x2) << x2.error().ToString();
+
+  Report ignored;
+  const Dataset expected = PrepareForWrite(
+      PrepareForWrite(*x, FindFormat(middle)->capabilities(), middle, ignored), FindFormat(outer)->capabilities(),
+      outer, ignored);
+  testing::ExpectSameDataset(expected, *x2);
+  if (!FitsAlready(*x, FindFormat(middle)->capabilities(), middle))
+    EXPECT_FALSE(lost.counts().empty()) << "what the middle format could not hold is named";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Pairs, CrossFormat,
+    ::testing::Values(std::pair{Format::kLabelMe, Format::kVoc}, std::pair{Format::kLabelMe, Format::kRoLabelImg},
+                      std::pair{Format::kVoc, Format::kLabelMe}, std::pair{Format::kRoLabelImg, Format::kLabelMe},
+                      std::pair{Format::kRoLabelImg, Format::kVoc}, std::pair{Format::kVoc, Format::kRoLabelImg}),
+    [](const ::testing::TestParamInfo<std::pair<Format, Format>>& info) {
+      std::string name = std::string(FormatName(info.param.first)) + "Via" + FormatName(info.param.second);
+      return name;
+    });
+
+}  // namespace
+}  // namespace graspkit::formats
