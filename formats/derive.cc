@@ -33,6 +33,9 @@ const char* Plural(GeometryKind kind) {
 struct Candidate {
   std::function<std::optional<Geometry>()> make;
   std::string how;  // follows "<n> <source kind plural>": "written as boxes (enclosing)"
+  // The kind `make` returns, when it is costly to make for nothing (rasterising): skipped
+  // unless the target holds it.
+  std::optional<GeometryKind> kind = std::nullopt;
 };
 
 bool SizeKnown(const Sample& sample) { return sample.width > 0 && sample.height > 0; }
@@ -60,7 +63,7 @@ std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample)
                        if (!sized) return std::nullopt;
                        return rle::FromBox(b, h, w);
                      },
-                     "rasterised to masks"});
+                     "rasterised to masks", GeometryKind::kMask});
       break;
     }
     case GeometryKind::kRotatedBox: {
@@ -70,7 +73,7 @@ std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample)
                        if (!sized) return std::nullopt;
                        return rle::FromPolygon(PolygonOf(r), h, w);
                      },
-                     "rasterised to masks"});
+                     "rasterised to masks", GeometryKind::kMask});
       out.push_back({enclosing_box, box_how});
       out.push_back({box_polygon, "written as quadrilaterals (enclosing box)"});
       break;
@@ -83,7 +86,7 @@ std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample)
                        if (!sized) return std::nullopt;
                        return rle::FromPolygon(p, h, w);
                      },
-                     "rasterised to masks"});
+                     "rasterised to masks", GeometryKind::kMask});
       out.push_back({[p] { return Geometry(MinAreaRect(p)); }, "written as rotated boxes (minimum-area)"});
       out.push_back({[p] { return Geometry(PolygonOf(MinAreaRect(p))); },
                      "written as quadrilaterals (minimum-area rectangle)"});
@@ -112,7 +115,7 @@ std::vector<Candidate> CandidatesFor(const Object& object, const Sample& sample)
                        if (!sized) return std::nullopt;
                        return rle::FromPolygon(PolygonOf(c, kCirclePolygonVertices), h, w);
                      },
-                     "rasterised to masks (as " + gon + "s)"});
+                     "rasterised to masks (as " + gon + "s)", GeometryKind::kMask});
       const RotatedBox square{c.centre.x, c.centre.y, 2 * c.radius, 2 * c.radius, 0};
       out.push_back({[square] { return Geometry(square); }, "written as rotated boxes (enclosing square)"});
       out.push_back({enclosing_box, box_how});
@@ -194,6 +197,7 @@ std::optional<Geometry> DeriveGeometry(const Object& object, const Sample& sampl
   if (caps.Holds(object.geometry)) return object.geometry;
   const GeometryKind kind = KindOf(object.geometry);
   for (const Candidate& candidate : CandidatesFor(object, sample)) {
+    if (candidate.kind && !caps.Holds(*candidate.kind)) continue;
     std::optional<Geometry> g = candidate.make();
     if (!g || !caps.Holds(*g)) continue;
     report.Count(std::string(Plural(kind)) + " " + candidate.how);

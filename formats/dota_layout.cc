@@ -170,7 +170,7 @@ Result<Dataset> ReadDota(const fs::path& path, const ReadOptions& options, Repor
     report.Merge(file.report);
     for (const Error& e : file.label->skipped) NoteSkipped(e, report);
     for (ParsedDotaObject& o : file.label->objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].second->string(), LinePlace(o.line));
+      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].second->string(), [&] { return LinePlace(o.line); });
       if (!id) {
         if (!options.lenient) return tl::unexpected(id.error());
         NoteSkipped(id.error(), report);

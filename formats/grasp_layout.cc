@@ -146,7 +146,7 @@ Result<Dataset> ReadCornell(const fs::path& path, const ReadOptions& options, Re
         GRASPKIT_TRY(const std::string text, ReadFile(file));
         GRASPKIT_TRY(const std::vector<Grasp> grasps, ParseCornellRectangles(text, file.string(), nan_blocks));
         const char* category = std::string(kind) == "cpos.txt" ? "positive" : "negative";
-        GRASPKIT_TRY(const std::optional<int> id, classes.Resolve(category, file.string(), ""));
+        GRASPKIT_TRY(const std::optional<int> id, classes.Resolve(category, file.string(), [] { return std::string(); }));
         if (id) AddGrasps(grasps, *id, sample);
       }
       return {};
@@ -210,7 +210,7 @@ Result<Dataset> ReadJacquard(const fs::path& path, const ReadOptions& options, R
       GRASPKIT_RETURN_IF_ERROR(FillImageSize(sample, image, report));
       GRASPKIT_TRY(const std::string text, ReadFile(file));
       GRASPKIT_TRY(const std::vector<Grasp> grasps, ParseJacquardGrasps(text, file.string()));
-      GRASPKIT_TRY(const std::optional<int> id, classes.Resolve("grasp", file.string(), ""));
+      GRASPKIT_TRY(const std::optional<int> id, classes.Resolve("grasp", file.string(), [] { return std::string(); }));
       if (id) AddGrasps(grasps, *id, sample);
       return {};
     };
@@ -309,7 +309,7 @@ Result<Dataset> ReadBoxList(const fs::path& path, const ReadOptions& options, Re
       auto read_sample = [&]() -> Status {
         GRASPKIT_RETURN_IF_ERROR(FillImageSize(sample, dataset.root / entry.image, report));
         for (const auto& [name, box] : entry.boxes) {
-          GRASPKIT_TRY(const std::optional<int> id, classes.Resolve(name, file.string(), LinePlace(entry.line)));
+          GRASPKIT_TRY(const std::optional<int> id, classes.Resolve(name, file.string(), [&] { return LinePlace(entry.line); }));
           if (!id) continue;
           Object object;
           object.category_id = *id;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <simdjson.h>
+#include <sys/resource.h>
 
 #include "core/files.h"
 #include "formats/format.h"
@@ -23,7 +24,16 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-double ParseFloor(const std::string& path) {
+// CPU seconds (user + system, all threads) of the process so far: on a shared machine the
+// wall clock also measures the other processes.
+double CpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+double ParseFloor(const std::string& path, double& cpu) {
+  const double cpu_start = CpuSeconds();
   const auto start = Clock::now();
   simdjson::padded_string text;
   simdjson::dom::parser parser;
@@ -32,6 +42,7 @@ double ParseFloor(const std::string& path) {
     std::fprintf(stderr, "cannot parse %s\n", path.c_str());
     std::exit(1);
   }
+  cpu = std::min(cpu, CpuSeconds() - cpu_start);
   return Seconds(start);
 }
 
@@ -48,9 +59,11 @@ int main(int argc, char** argv) {
   fs::remove_all(work);
   fs::create_directories(work);
   double floor_parse = 1e9, read = 1e9, write = 1e9, convert = 1e9, floor_write = 1e9;
+  double cpu_floor = 1e9, cpu_read = 1e9, cpu_write = 1e9, cpu_floor_write = 1e9;
   size_t samples = 0, objects = 0;
   for (int r = 0; r < runs; ++r) {
-    floor_parse = std::min(floor_parse, ParseFloor(input));
+    floor_parse = std::min(floor_parse, ParseFloor(input, cpu_floor));
+    double cpu = CpuSeconds();
 
     graspkit::Report report;
     graspkit::formats::ReadOptions read_options;
@@ -58,6 +71,8 @@ int main(int argc, char** argv) {
     const auto start = Clock::now();
     auto dataset = graspkit::formats::Read(input, read_options, report);
     const double t_read = Seconds(start);
+    cpu_read = std::min(cpu_read, CpuSeconds() - cpu);
+    cpu = CpuSeconds();
     if (!dataset) {
       std::fprintf(stderr, "%s\n", dataset.error().ToString().c_str());
       return 1;
@@ -69,6 +84,7 @@ int main(int argc, char** argv) {
     const auto write_start = Clock::now();
     auto written = graspkit::formats::Write(*dataset, out, write_options, report);
     const double t_write = Seconds(write_start);
+    cpu_write = std::min(cpu_write, CpuSeconds() - cpu);
     if (!written) {
       std::fprintf(stderr, "%s\n", written.error().ToString().c_str());
       return 1;
@@ -84,20 +100,24 @@ int main(int argc, char** argv) {
     const auto listed = graspkit::ListFiles(out / "labelTxt", {".txt"});
     for (const fs::path& f : *listed) files.emplace_back(f.filename().string(), *graspkit::ReadFile(f));
     const fs::path plain = work / ("plain" + std::to_string(r));
+    cpu = CpuSeconds();
     const auto plain_start = Clock::now();
     fs::create_directories(plain);
     for (const auto& [name, bytes] : files) std::ofstream(plain / name, std::ios::binary) << bytes;
     floor_write = std::min(floor_write, Seconds(plain_start));
+    cpu_floor_write = std::min(cpu_floor_write, CpuSeconds() - cpu);
     if (r == 0) std::printf("%s\n", report.ToText().c_str());
   }
-  std::printf("COCO -> DOTA, %zu images, %zu objects (best of %d)\n", samples, objects, runs);
-  std::printf("  floor 1: load + simdjson parse             %.3f s\n", floor_parse);
-  std::printf("  floor 2: floor 1 + write the label bytes   %.3f s (writing alone %.3f s)\n", floor_parse + floor_write,
-              floor_write);
-  std::printf("  read COCO into a Dataset                   %.3f s\n", read);
-  std::printf("  write DOTA (derive quadrilaterals, files)  %.3f s\n", write);
-  std::printf("  convert = read + write                     %.3f s: %.2fx floor 1, %.2fx floor 2\n", convert,
-              convert / floor_parse, convert / (floor_parse + floor_write));
+  std::printf("COCO -> DOTA, %zu images, %zu objects (best of %d; wall s, CPU s)\n", samples, objects, runs);
+  std::printf("  floor 1: load + simdjson parse             %6.3f  %6.3f\n", floor_parse, cpu_floor);
+  std::printf("  floor 2: floor 1 + write the label bytes   %6.3f  %6.3f\n", floor_parse + floor_write,
+              cpu_floor + cpu_floor_write);
+  std::printf("  read COCO into a Dataset                   %6.3f  %6.3f\n", read, cpu_read);
+  std::printf("  write DOTA (derive quadrilaterals, files)  %6.3f  %6.3f\n", write, cpu_write);
+  std::printf("  convert = read + write                     %6.3f  %6.3f\n", convert, cpu_read + cpu_write);
+  std::printf("  ratio to floor 1: wall %.2f, CPU %.2f; to floor 2: wall %.2f, CPU %.2f\n", convert / floor_parse,
+              (cpu_read + cpu_write) / cpu_floor, convert / (floor_parse + floor_write),
+              (cpu_read + cpu_write) / (cpu_floor + cpu_floor_write));
   fs::remove_all(work);
   return 0;
 }
