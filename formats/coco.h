@@ -41,9 +41,9 @@
 namespace graspkit::formats {
 
 // Reads a COCO instances JSON file. Dataset::root is the folder the images are in: for
-// .../annotations/instances_<split>.json the first that exists of ../<split>,
-// ../images/<split>, ../images; otherwise the JSON file's folder. Sample::split is <split>
-// for such file names, empty otherwise. Fails on the first malformed value with the file
+// <d>/annotations/instances_<split>.json the first that exists of <d>/images/<split>,
+// <d>/<split>, <d>/images, else <d>; for <d>/<name>.json, <d>/images or <d>.
+// Sample::split is <split> for instances_<split> file names ("default" = none). Fails on the first malformed value with the file
 // and its JSON path unless options.lenient (then the bad annotation is skipped and
 // counted in `report`).
 Result<Dataset> ReadCoco(const std::filesystem::path& json_file, const ReadOptions& options, Report& report);
@@ -107,8 +107,8 @@ Result<DetectionTable> ParseCocoDetections(std::string_view json_text, const std
 
 // Writes the detections of `detections` (objects with a score; its samples and categories
 // give image_id and category_id as for the instances writer) as a COCO results list: bbox
-// for every detection, plus a compressed-RLE segmentation for mask and polygon geometry and
-// keypoints when present. Objects without a score are counted and left out.
+// for every detection, plus the segmentation of mask (compressed RLE) and polygon geometry
+// and keypoints when present. Objects without a score are counted and left out.
 Status WriteCocoResults(const Dataset& detections, const std::filesystem::path& json_file, Report& report);
 Result<std::string> FormatCocoResults(const Dataset& detections, Report& report);
 
