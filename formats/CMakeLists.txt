@@ -25,6 +25,7 @@ graspkit_add_library(formats
     labelme.cc
     labelme_format.cc
     labelme_parse.cc
+    layout_support.cc
     read_support.cc
     registry.cc
     rolabelimg.cc

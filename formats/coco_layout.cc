@@ -8,23 +8,16 @@
 
 #include "core/files.h"
 #include "formats/coco.h"
+#include "formats/layout_support.h"
 #include "formats/write_support.h"
 
 namespace graspkit::formats {
 
 namespace {
 
-bool IsDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(p, ec);
-}
-
 // Whether the first bytes of a JSON file look like a COCO instances object.
 bool LooksLikeCoco(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string head(64 * 1024, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
+  const std::string head = ReadHead(file, 64 * 1024);
   const size_t first = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");
   if (first == std::string::npos || head[first] != '{') return false;
   if (head.find("\"shapes\"") != std::string::npos) return false;  // LabelMe

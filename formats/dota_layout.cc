@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/files.h"
+#include "formats/layout_support.h"
 #include "formats/dota.h"
 #include "formats/image_folder.h"
 #include "formats/read_support.h"
@@ -16,11 +17,6 @@
 namespace graspkit::formats {
 
 namespace {
-
-bool IsDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(p, ec);
-}
 
 // One folder of label files and the folder of their images.
 struct DotaPart {
@@ -34,11 +30,7 @@ struct DotaPart {
 // first 8 fields are numbers and 9th is not); an empty file is kEmpty.
 enum class Sniffed { kDota, kOther, kEmpty };
 Sniffed SniffDota(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string head(4096, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
-  if (const size_t last = head.rfind('\n'); last != std::string::npos && in.gcount() == 4096) head.resize(last);
+  const std::string head = ReadHead(file);
   bool any = false, bad = false;
   std::vector<std::string_view> tokens;
   (void)ForEachLine(head, [&](std::string_view line, int) -> Status {
@@ -208,11 +200,7 @@ Result<std::vector<ImagePlacement>> WriteDota(const Dataset& dataset, const Writ
     if (HasImage(sample)) placements.push_back({i, dir / "images" / (names[i] + ImageExtension(sample))});
   }
   report.Count("samples' attributes dropped (not representable in DOTA)", unwritten_attributes);
-  if (n == 0) {
-    std::error_code ec;
-    fs::create_directories(target.staging / "labelTxt", ec);
-    if (ec) return Fail("cannot create folder: " + ec.message(), target.staging);
-  }
+  if (n == 0) GRASPKIT_RETURN_IF_ERROR(MakeFolder(target.staging / "labelTxt"));
   return placements;
 }
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/files.h"
+#include "formats/layout_support.h"
 #include "formats/grasp_lists.h"
 #include "formats/image_folder.h"
 #include "formats/image_size.h"
@@ -19,11 +20,6 @@
 namespace graspkit::formats {
 
 namespace {
-
-bool IsDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(p, ec);
-}
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -61,12 +57,6 @@ class ImagesBeside {
   std::map<fs::path, ImageFolder> folders_;
 };
 
-Status MakeFolder(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) return Fail("cannot create folder: " + ec.message(), dir);
-  return {};
-}
 
 // The grasps to write for a sample: objects with Grasp geometry, and objects' grasps.
 struct SampleGrasps {
@@ -151,12 +141,8 @@ Result<Dataset> ReadCornell(const fs::path& path, const ReadOptions& options, Re
       }
       return {};
     };
-    if (Status status = read_sample(); !status) {
-      if (!options.lenient) return tl::unexpected(status.error());
-      NoteSkipped(status.error(), report);
-      continue;
-    }
-    dataset.samples.push_back(std::move(sample));
+    GRASPKIT_TRY(const bool kept, KeepOrSkip(read_sample(), options.lenient, report));
+    if (kept) dataset.samples.push_back(std::move(sample));
   }
   report.Count("Cornell rectangles with a NaN corner skipped (whole 4-line blocks)", nan_blocks);
   return dataset;
@@ -214,12 +200,8 @@ Result<Dataset> ReadJacquard(const fs::path& path, const ReadOptions& options, R
       if (id) AddGrasps(grasps, *id, sample);
       return {};
     };
-    if (Status status = read_sample(); !status) {
-      if (!options.lenient) return tl::unexpected(status.error());
-      NoteSkipped(status.error(), report);
-      continue;
-    }
-    dataset.samples.push_back(std::move(sample));
+    GRASPKIT_TRY(const bool kept, KeepOrSkip(read_sample(), options.lenient, report));
+    if (kept) dataset.samples.push_back(std::move(sample));
   }
   return dataset;
 }
@@ -252,11 +234,7 @@ namespace {
 
 // Whether a text file's first lines read as a box list.
 bool LooksLikeBoxList(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string head(4096, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(in.gcount()));
-  if (const size_t last = head.rfind('\n'); last != std::string::npos && in.gcount() == 4096) head.resize(last);
+  const std::string head = ReadHead(file);
   bool any = false, bad = false;
   std::vector<std::string_view> tokens;
   (void)ForEachLine(head, [&](std::string_view line, int) -> Status {
@@ -318,12 +296,8 @@ Result<Dataset> ReadBoxList(const fs::path& path, const ReadOptions& options, Re
         }
         return {};
       };
-      if (Status status = read_sample(); !status) {
-        if (!options.lenient) return tl::unexpected(status.error());
-        NoteSkipped(status.error(), report);
-        continue;
-      }
-      dataset.samples.push_back(std::move(sample));
+      GRASPKIT_TRY(const bool kept, KeepOrSkip(read_sample(), options.lenient, report));
+      if (kept) dataset.samples.push_back(std::move(sample));
     }
   }
   return dataset;

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/files.h"
+#include "formats/layout_support.h"
 #include "formats/image_size.h"
 #include "formats/read_support.h"
 #include "formats/text_lines.h"
@@ -18,11 +19,6 @@
 namespace graspkit::formats {
 
 namespace {
-
-bool IsDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(p, ec);
-}
 
 bool IsYaml(const fs::path& p) {
   const std::string ext = LowerExtension(p);

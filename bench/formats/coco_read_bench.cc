@@ -9,25 +9,17 @@
 
 #include <simdjson.h>
 
+#include "bench/formats/coco_bench_clock.h"
 #include "formats/coco.h"
 #include "formats/json_input.h"
 
 namespace {
 
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+using graspkit::bench::Seconds;
 
 double ParseOnly(const std::string& path) {
-  const auto start = std::chrono::steady_clock::now();
-  simdjson::padded_string text;
-  simdjson::dom::parser parser;
-  simdjson::dom::element root;
-  if (simdjson::padded_string::load(path).get(text) || parser.parse(text).get(root)) {
-    std::fprintf(stderr, "cannot parse %s\n", path.c_str());
-    std::exit(1);
-  }
-  return Seconds(start);
+  double cpu = 1e9;
+  return graspkit::bench::ParseFloor(path, cpu);
 }
 
 // The windowed reader's own floor: the same file through the same windows and parser,

@@ -11,42 +11,15 @@
 #include <string>
 #include <vector>
 
-#include <simdjson.h>
-#include <sys/resource.h>
-
+#include "bench/formats/coco_bench_clock.h"
 #include "core/files.h"
 #include "formats/format.h"
 
-namespace {
-
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double Seconds(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// CPU seconds (user + system, all threads) of the process so far: on a shared machine the
-// wall clock also measures the other processes.
-double CpuSeconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-double ParseFloor(const std::string& path, double& cpu) {
-  const double cpu_start = CpuSeconds();
-  const auto start = Clock::now();
-  simdjson::padded_string text;
-  simdjson::dom::parser parser;
-  simdjson::dom::element root;
-  if (simdjson::padded_string::load(path).get(text) || parser.parse(text).get(root)) {
-    std::fprintf(stderr, "cannot parse %s\n", path.c_str());
-    std::exit(1);
-  }
-  cpu = std::min(cpu, CpuSeconds() - cpu_start);
-  return Seconds(start);
-}
-
-}  // namespace
+using graspkit::bench::Clock;
+using graspkit::bench::CpuSeconds;
+using graspkit::bench::ParseFloor;
+using graspkit::bench::Seconds;
 
 int main(int argc, char** argv) {
   if (argc < 3) {
