@@ -264,6 +264,8 @@ int DetectVariant(const fs::path& path, Format format) {
   if (FindYaml(path)) score = 95;
   else if (IsDir(path) && IsDir(path / "images") && IsDir(path / "labels")) score = 80;
   if (score == 0) return 0;
+  Report ignored;
+  if (!FindLayout(path, ignored)) return format == Format::kYolo ? score : 0;  // the reader says what is wrong
   const std::optional<Format> variant = SniffVariant(path);
   return variant && *variant == format ? score : 0;
 }
@@ -349,9 +351,18 @@ Result<std::vector<ImagePlacement>> WriteYolo(const Dataset& dataset, const Writ
     if (splits.count(key)) yaml_splits.emplace_back(key, std::string("images/") + key);
   for (const std::string& split : splits)
     if (split != "train" && split != "val" && split != "test") yaml_splits.emplace_back(split, "images/" + split);
-  if (!splits.count("val") && splits.count("train")) {
-    yaml_splits.emplace_back("val", "images/train");
-    report.Warn("no val split: data.yaml's val names the train images (Ultralytics requires val)");
+  // Ultralytics requires train and val; the real splits come first so that reading the
+  // output back gives every image its own split.
+  if (!splits.count("train") && !yaml_splits.empty()) {
+    yaml_splits.emplace_back("train", yaml_splits.front().second);
+    report.Warn("no train split: data.yaml's train names the " + yaml_splits.front().first +
+                " images (Ultralytics requires train)");
+  }
+  if (!splits.count("val") && !yaml_splits.empty()) {
+    const std::string train = splits.count("train") ? "images/train" : yaml_splits.front().second;
+    yaml_splits.emplace_back("val", train);
+    report.Warn("no val split: data.yaml's val names the " + fs::path(train).filename().string() +
+                " images (Ultralytics requires val)");
   }
   Attributes extras;
   for (const auto& [key, value] : dataset.attributes)

@@ -55,7 +55,12 @@ void Emit(YAML::Emitter& out, const nlohmann::json& value) {
     for (const nlohmann::json& item : value) Emit(out, item);
     out << YAML::EndSeq;
   } else if (value.is_string()) {
-    out << value.get<std::string>();
+    // Quoted when it would read back as something else ("1.0", "true", "null").
+    const std::string text = value.get<std::string>();
+    const bool ambiguous = ParseDouble(text) || text == "true" || text == "false" || text == "True" ||
+                           text == "False" || text == "null" || text == "~" || text.empty();
+    if (ambiguous) out << YAML::DoubleQuoted;
+    out << text;
   } else if (value.is_null()) {
     out << YAML::Null;
   } else {

@@ -94,6 +94,7 @@ TEST_P(YoloRoundTrip, EveryGeometryKindComesBackAsTheVariantHoldsIt) {
   Dataset dataset = testing::FormatsTestDataset();
   testing::WriteTestImages(dataset, dir / "source");
   dataset.attributes["download"] = "https://example.com/data.zip";
+  dataset.attributes["info"] = {{"version", "1.0"}, {"year", 2014}, {"flag", "true"}};  // strings stay strings
   WriteOptions write;
   write.format = format;
   Report report;
