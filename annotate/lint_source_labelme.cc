@@ -44,12 +44,10 @@ Result<LintSource> ReadLabelMeForLint(const fs::path& path) {
     }
     for (const Error& e : parsed[i]->skipped) source.findings.push_back(RejectedByReader(e, dataset.root));
     Sample sample = std::move(parsed[i]->sample);
-    std::vector<std::string> places;
-    for (formats::ParsedLabelMeObject& o : parsed[i]->objects) {
-      o.object.category_id = dataset.AddCategory(o.class_name);  // ids in first-seen order, as the reader
-      sample.objects.push_back(std::move(o.object));
-      places.push_back(std::move(o.where));
-    }
+    // Category ids in first-seen order, as the reader gives them.
+    for (size_t k = 0; k < sample.objects.size(); ++k)
+      sample.objects[k].category_id = dataset.AddCategory(parsed[i]->class_names[k]);
+    std::vector<std::string> places = std::move(parsed[i]->wheres);
     source.label_file.push_back(ReportedPath(files[i], dataset.root));
     source.image_where.push_back("$.imagePath");
     source.object_where.push_back(std::move(places));

@@ -9,6 +9,7 @@
 #include "core/files.h"
 #include "formats/coco.h"
 #include "formats/layout_support.h"
+#include "formats/read_support.h"
 #include "formats/write_support.h"
 
 namespace graspkit::formats {
@@ -25,10 +26,14 @@ bool LooksLikeCoco(const fs::path& file) {
          head.find("\"categories\"") != std::string::npos;
 }
 
-// The instances files of a folder: annotations/*.json, else *.json directly in it.
+// The instances files of a folder: annotations/*.json, else *.json directly in it when
+// there are only a few (a folder of thousands of JSON files is a per-image format such as
+// LabelMe, not worth sniffing file by file).
+constexpr size_t kMaxLooseCocoFiles = 8;
 std::vector<fs::path> InstanceFiles(const fs::path& folder) {
   for (const fs::path& dir : {folder / "annotations", folder}) {
     if (!IsDir(dir)) continue;
+    if (dir == folder && SomeFiles(dir, ".json", kMaxLooseCocoFiles + 1).size() > kMaxLooseCocoFiles) return {};
     auto files = ListFiles(dir, {".json"});
     if (!files) continue;
     std::vector<fs::path> coco;
@@ -127,36 +132,32 @@ Result<std::vector<ImagePlacement>> WriteCocoLayout(const Dataset& dataset, cons
   }
   Result<std::vector<std::string>> names = OutputNames(dataset, /*six_digit=*/options.six_digit_names, target);
   if (!names) return Fail(names.error());
-  std::map<std::string, Dataset> splits;
-  std::map<std::string, std::vector<size_t>> members;
+  struct Part {
+    std::vector<const Sample*> samples;
+    std::vector<std::string> file_names;
+  };
+  std::map<std::string, Part> splits;
   std::vector<ImagePlacement> placements;
   int64_t renamed = 0;
   for (size_t i = 0; i < dataset.samples.size(); ++i) {
     const Sample& sample = dataset.samples[i];
     const std::string split = sample.split.empty() ? kCocoDefaultSplit : sample.split;
-    Dataset& part = splits[split];
-    if (part.categories.empty()) {
-      part.categories = dataset.categories;
-      part.attributes = dataset.attributes;
-    }
-    Sample copy = sample;
-    copy.split.clear();
     std::string file_name = FileNameInSplit(sample.image_path, sample.split);
     if (options.six_digit_names || !IsPlainRelative(file_name)) {
       file_name = (*names)[i] + ImageExtension(sample);
       renamed += !options.six_digit_names;
     }
-    copy.image_path = file_name;
     if (HasImage(sample)) placements.push_back({i, fs::path("images") / split / file_name});
-    part.samples.push_back(std::move(copy));
+    Part& part = splits[split];
+    part.samples.push_back(&sample);
+    part.file_names.push_back(std::move(file_name));
   }
   report.Count("image file names that were not plain relative paths replaced by the image's name", renamed);
-  for (const auto& [split, part] : splits)
+  if (splits.empty()) splits[kCocoDefaultSplit];
+  for (auto& [split, part] : splits)
     GRASPKIT_RETURN_IF_ERROR(WriteFile(target.staging / "annotations" / ("instances_" + split + ".json"),
-                                       FormatPreparedCoco(part, coco_options, report)));
-  if (splits.empty()) GRASPKIT_RETURN_IF_ERROR(WriteFile(
-      target.staging / "annotations" / (std::string("instances_") + kCocoDefaultSplit + ".json"),
-      FormatPreparedCoco(Dataset{{}, dataset.categories, {}, dataset.attributes}, coco_options, report)));
+                                       FormatPreparedCocoPart(dataset, std::move(part.samples),
+                                                              std::move(part.file_names), coco_options, report)));
   return placements;
 }
 
@@ -167,6 +168,7 @@ Capabilities CocoCapabilities() {
   caps.group_id = caps.track_id = caps.score = caps.keypoints = true;
   caps.object_attributes = caps.sample_attributes = caps.dataset_attributes = caps.category_attributes = true;
   caps.unused_categories = true;
+  caps.bbox = true;
   caps.splits = true;
   return caps;
 }

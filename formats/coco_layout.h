@@ -5,6 +5,10 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
+
+#include "core/dataset.h"
+#include "core/report.h"
 
 namespace graspkit::formats {
 
@@ -21,5 +25,12 @@ struct CocoFileLayout {
 // <d>/<name>.json: <d>/images if it exists, else <d>. The split is taken from an
 // "instances_<split>" file stem wherever the file is.
 CocoFileLayout CocoLayoutOf(const std::filesystem::path& json_file);
+
+struct CocoWriteOptions;
+// FormatPreparedCoco (formats/coco.h) of some samples of `dataset` (its categories and
+// attributes), without copying them; `file_names`, when not empty, are their file names.
+std::string FormatPreparedCocoPart(const Dataset& dataset, std::vector<const Sample*> samples,
+                                   std::vector<std::string> file_names, const CocoWriteOptions& options,
+                                   Report& report);
 
 }  // namespace graspkit::formats

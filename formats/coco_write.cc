@@ -9,6 +9,7 @@
 #include "core/geometry_ops.h"
 #include "formats/coco.h"
 #include "formats/coco_json.h"
+#include "formats/coco_layout.h"
 #include "formats/derive.h"
 
 namespace graspkit::formats {
@@ -19,14 +20,13 @@ using ojson = nlohmann::ordered_json;
 
 // The annotation id of every object in sample order: the carried ids when all are unique
 // integers, 1..N otherwise.
-std::vector<int64_t> AnnotationIds(const Dataset& dataset, Report& report) {
+std::vector<int64_t> AnnotationIds(const std::vector<const Sample*>& samples, Report& report) {
   std::vector<int64_t> ids;
-  ids.reserve(dataset.ObjectCount());
   std::unordered_set<int64_t> seen;
   bool carried = true;
   size_t with_id = 0;
-  for (const Sample& sample : dataset.samples) {
-    for (const Object& object : sample.objects) {
+  for (const Sample* sample : samples) {
+    for (const Object& object : sample->objects) {
       const auto it = object.attributes.find(kCocoIdHint);
       if (it != object.attributes.end() && it->second.is_number_integer()) {
         const int64_t id = it->second.get<int64_t>();
@@ -46,14 +46,44 @@ std::vector<int64_t> AnnotationIds(const Dataset& dataset, Report& report) {
   return ids;
 }
 
+// The image ids of `samples` (CocoImageIds).
+std::vector<int64_t> ImageIds(const std::vector<const Sample*>& samples) {
+  std::vector<int64_t> ids;
+  ids.reserve(samples.size());
+  std::unordered_set<int64_t> seen;
+  for (const Sample* sample : samples) {
+    if (!sample->source_id || !seen.insert(*sample->source_id).second) {
+      ids.clear();
+      for (size_t i = 0; i < samples.size(); ++i) ids.push_back(static_cast<int64_t>(i) + 1);
+      return ids;
+    }
+    ids.push_back(*sample->source_id);
+  }
+  return ids;
+}
+
+std::vector<const Sample*> AllSamples(const Dataset& dataset) {
+  std::vector<const Sample*> samples;
+  samples.reserve(dataset.samples.size());
+  for (const Sample& sample : dataset.samples) samples.push_back(&sample);
+  return samples;
+}
+
 class CocoWriter {
  public:
-  CocoWriter(const Dataset& dataset, const CocoWriteOptions& options, Report& report)
-      : dataset_(dataset), options_(options), report_(report) {}
+  // Writes `samples` of `dataset` (with its categories and attributes); `file_names`, when
+  // not empty, replaces their image paths.
+  CocoWriter(const Dataset& dataset, std::vector<const Sample*> samples, std::vector<std::string> file_names,
+             const CocoWriteOptions& options, Report& report)
+      : dataset_(dataset),
+        samples_(std::move(samples)),
+        file_names_(std::move(file_names)),
+        options_(options),
+        report_(report) {}
 
   std::string Write() {
-    const std::vector<int64_t> image_ids = CocoImageIds(dataset_);
-    const std::vector<int64_t> annotation_ids = AnnotationIds(dataset_, report_);
+    const std::vector<int64_t> image_ids = ImageIds(samples_);
+    const std::vector<int64_t> annotation_ids = AnnotationIds(samples_, report_);
     out_ = "{";
     bool first_key = true;
     auto key = [&](const std::string& name) {
@@ -69,16 +99,17 @@ class CocoWriter {
     }
     key("images");
     out_ += "[";
-    for (size_t s = 0; s < dataset_.samples.size(); ++s) {
+    for (size_t s = 0; s < samples_.size(); ++s) {
       if (s) out_ += ",";
-      out_ += ImageJson(dataset_.samples[s], image_ids[s]).dump();
+      out_ += ImageJson(*samples_[s], file_names_.empty() ? samples_[s]->image_path : file_names_[s], image_ids[s])
+                  .dump();
     }
     out_ += "]";
     key("annotations");
     out_ += "[";
     size_t n = 0;
-    for (size_t s = 0; s < dataset_.samples.size(); ++s) {
-      for (const Object& object : dataset_.samples[s].objects) {
+    for (size_t s = 0; s < samples_.size(); ++s) {
+      for (const Object& object : samples_[s]->objects) {
         const int64_t id = annotation_ids[n++];
         if (out_.back() != '[') out_ += ",";
         out_ += AnnotationJson(object, id, image_ids[s]).dump();
@@ -109,10 +140,10 @@ class CocoWriter {
       if (!IsPrivateHintKey(name) && !item.contains(name)) item[name] = value;
   }
 
-  ojson ImageJson(const Sample& sample, int64_t id) const {
+  ojson ImageJson(const Sample& sample, const std::string& file_name, int64_t id) const {
     ojson image;
     image["id"] = id;
-    image["file_name"] = sample.image_path;
+    image["file_name"] = file_name;
     image["width"] = sample.width;
     image["height"] = sample.height;
     AddAttributes(image, sample.attributes);
@@ -181,6 +212,8 @@ class CocoWriter {
   }
 
   const Dataset& dataset_;
+  const std::vector<const Sample*> samples_;
+  const std::vector<std::string> file_names_;
   const CocoWriteOptions& options_;
   Report& report_;
   std::string out_;
@@ -188,23 +221,16 @@ class CocoWriter {
 
 }  // namespace
 
-std::vector<int64_t> CocoImageIds(const Dataset& dataset) {
-  std::vector<int64_t> ids;
-  ids.reserve(dataset.samples.size());
-  std::unordered_set<int64_t> seen;
-  for (const Sample& sample : dataset.samples) {
-    if (!sample.source_id || !seen.insert(*sample.source_id).second) {
-      ids.clear();
-      for (size_t i = 0; i < dataset.samples.size(); ++i) ids.push_back(static_cast<int64_t>(i) + 1);
-      return ids;
-    }
-    ids.push_back(*sample.source_id);
-  }
-  return ids;
+std::vector<int64_t> CocoImageIds(const Dataset& dataset) { return ImageIds(AllSamples(dataset)); }
+
+std::string FormatPreparedCocoPart(const Dataset& dataset, std::vector<const Sample*> samples,
+                                   std::vector<std::string> file_names, const CocoWriteOptions& options,
+                                   Report& report) {
+  return CocoWriter(dataset, std::move(samples), std::move(file_names), options, report).Write();
 }
 
 std::string FormatPreparedCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {
-  return CocoWriter(dataset, options, report).Write();
+  return CocoWriter(dataset, AllSamples(dataset), {}, options, report).Write();
 }
 
 Result<std::string> FormatCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {

@@ -109,7 +109,7 @@ TEST(AugmentCommand, BadConfigurationFailsNamingFileLineAndKey) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "graspkit: error: " + (dir / "p.yaml").string() +
                        ":line 2, transforms[0].degree: unknown key 'degree' (known: p, degrees, random_sign, expand, "
-                       "center, interpolation, border, fill)\n");
+                       "center, interpolation, border, fill, type)\n");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 

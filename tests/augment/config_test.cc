@@ -77,7 +77,7 @@ TEST(Config, EveryKeyOfEveryTransformIsDocumented) {
 TEST(Config, ErrorsNameTheLineTheKeyPathTheValueAndTheRule) {
   EXPECT_EQ(ErrorOf("transforms:\n  - {type: rotate, degree: 5}\n"),
             "p.yaml:line 2, transforms[0].degree: unknown key 'degree' (known: p, degrees, random_sign, expand, "
-            "center, interpolation, border, fill)");
+            "center, interpolation, border, fill, type)");
   EXPECT_EQ(ErrorOf("copies: two\ntransforms: []\n"), "p.yaml:line 1, copies: must be a whole number, got 'two'");
   EXPECT_EQ(ErrorOf("transforms:\n  - type: hflip\n  - type: rotate\n    degrees: [-400, 10]\n"),
             "p.yaml:line 4, transforms[1].degrees: both ends must be within [-360, 360], got [-400, 10]");
@@ -96,7 +96,7 @@ TEST(Config, ErrorsNameTheLineTheKeyPathTheValueAndTheRule) {
   EXPECT_EQ(ErrorOf("transforms: [{type: some_of, n: [1, 3], transforms: [{type: hflip}]}]\n"),
             "p.yaml:line 1, transforms[0].n: must not exceed the number of transforms (1), got [1, 3]");
   EXPECT_EQ(ErrorOf("transforms: [{type: hflip, weight: 2}]\n"),
-            "p.yaml:line 1, transforms[0].weight: unknown key 'weight' (known: p)");
+            "p.yaml:line 1, transforms[0].weight: unknown key 'weight' (known: p, type)");
   EXPECT_EQ(ErrorOf("copies: 0\ntransforms: []\n"),
             "p.yaml:line 1, copies: must be at least 1 unless keep_original is true, got 0");
   EXPECT_EQ(ErrorOf("seed: 1\n"), "p.yaml:line 1, transforms: the configuration needs a 'transforms' list");
