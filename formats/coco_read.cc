@@ -90,6 +90,7 @@ class CocoReader {
         category.name = name;
         has_name = true;
       } else if (field.key == "supercategory") {
+        if (field.value.is_null()) continue;  // labelme2coco writes null: read as none
         GRASPKIT_TRY(const std::string_view super, doc_.String(field.value, path.Key("supercategory")));
         category.supercategory = super;
       } else {

@@ -65,6 +65,18 @@ TEST(CocoRead, ImagesCategoriesAndExtraKeys) {
   EXPECT_EQ(dataset.attributes.at("licenses").size(), 1u);
 }
 
+TEST(CocoRead, NullSupercategoryIsNone) {
+  // labelme2coco writes "supercategory": null; a number is still an error.
+  Report report;
+  const Dataset dataset = MustParse(
+      R"({"images": [], "categories": [{"id": 1, "name": "cup", "supercategory": null}], "annotations": []})", report);
+  ASSERT_EQ(dataset.categories.size(), 1u);
+  EXPECT_EQ(dataset.categories[0].supercategory, "");
+  EXPECT_TRUE(dataset.categories[0].attributes.empty());
+  EXPECT_EQ(ParseError(R"({"images": [], "categories": [{"id": 1, "name": "cup", "supercategory": 3}]})"),
+            "in.json:$.categories[0].supercategory: expected a string, got a number");
+}
+
 TEST(CocoRead, AnnotationGeometryAreaAndFlags) {
   Report report;
   const Dataset dataset = MustParse(kInstances, report);
