@@ -4,13 +4,14 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "formats/io.h"
 #include "infer/evaluate.h"
 
 namespace graspkit::cli {
 namespace {
 
 struct EvalFlags {
-  std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format;
+  std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format, voc_offset = "one";
   std::optional<double> iou;
   bool overwrite = false;
   infer::EvalOptions options;
@@ -29,6 +30,7 @@ void RunEval(EvalFlags& flags) {
   }
   if (!flags.truth_format.empty()) o.truth_format = OrDie(formats::ParseFormat(flags.truth_format));
   if (!flags.detections_format.empty()) o.detections_format = OrDie(formats::ParseFormat(flags.detections_format));
+  o.voc_offset = OrDie(formats::ParseVocOffset(flags.voc_offset));
   Report report;
   OrDie(infer::Evaluate(o, report));
   PrintReport(report, flags.output);
@@ -47,8 +49,9 @@ void RegisterInferCommands(CLI::App& app) {
                    "Ground truth: a dataset in any format graspkit reads (prediction: a grasp-point "
                    "sequence file, .json or .csv)");
   eval->add_option("--det", flags->options.detections,
-                   "Detections: a dataset carrying scores, e.g. COCO results JSON, DOTA Task1 files, YOLO txt "
-                   "with a confidence column (prediction: sequences; latency: the timing CSV image,stage,milliseconds[,class])")
+                   "Detections: a dataset carrying scores, e.g. COCO results JSON, DOTA Task1 files, VOC per-class "
+                   "files (<class>.txt or comp4_det_test_<class>.txt: image score xmin ymin xmax ymax, 1-based like "
+                   "VOC XML), YOLO txt with a confidence column (prediction: sequences; latency: the timing CSV image,stage,milliseconds[,class])")
       ->required();
   eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency")
       ->capture_default_str();
@@ -71,6 +74,9 @@ void RegisterInferCommands(CLI::App& app) {
       ->capture_default_str();
   eval->add_option("--gt-format", flags->truth_format, "Format of --gt when detection is ambiguous");
   eval->add_option("--det-format", flags->detections_format, "Format of --det when detection is ambiguous");
+  eval->add_option("--voc-offset", flags->voc_offset,
+                   "VOC integers (XML and per-class detection files): one (1-based, default) or zero")
+      ->capture_default_str();
   eval->add_option("--classes", flags->options.class_names, "Class names in index order (YOLO)");
   eval->add_option("--plots", flags->options.plots,
                    "Folder for plots, SVG and PNG: per-class precision-recall curves (coco, voc07, voc, dota), "

@@ -3,6 +3,16 @@
 
 namespace graspkit::formats {
 
+std::unordered_map<std::string, int64_t> SampleIndexByStem(const Dataset& truth) {
+  std::unordered_map<std::string, int64_t> by_stem;
+  by_stem.reserve(truth.samples.size());
+  for (size_t i = 0; i < truth.samples.size(); ++i) {
+    auto [it, fresh] = by_stem.emplace(truth.samples[i].Stem(), static_cast<int64_t>(i));
+    if (!fresh) it->second = -1;
+  }
+  return by_stem;
+}
+
 void DetectionTable::Reserve(size_t n) {
   sample.reserve(n);
   category_id.reserve(n);

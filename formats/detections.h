@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -42,5 +44,9 @@ struct DetectionTable {
   // box, keypoints = a PointSet shape, area and other extras from `extras`.
   Dataset ToDataset(const Dataset& truth) const;
 };
+
+// Sample indices of `truth` by image id (the stem of the image's file name), as the
+// per-class detection files name images; -1 for a stem two samples share.
+std::unordered_map<std::string, int64_t> SampleIndexByStem(const Dataset& truth);
 
 }  // namespace graspkit::formats

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // DOTA Task1 detection files (formats/dota.h): Task1_<class>.txt, one line per detection.
 #include <map>
-#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -31,16 +30,6 @@ Result<std::vector<fs::path>> Task1Files(const fs::path& path) {
     if (f.filename().string().rfind(kTask1Prefix, 0) == 0) files.push_back(f);
   if (files.empty()) return Fail("no Task1_<class>.txt files", path);
   return files;
-}
-
-// Image ids (sample stems) of the truth; a stem two samples share is ambiguous (-1).
-std::unordered_map<std::string, int64_t> SamplesByStem(const Dataset& truth) {
-  std::unordered_map<std::string, int64_t> by_stem;
-  for (size_t i = 0; i < truth.samples.size(); ++i) {
-    auto [it, fresh] = by_stem.emplace(truth.samples[i].Stem(), static_cast<int64_t>(i));
-    if (!fresh) it->second = -1;
-  }
-  return by_stem;
 }
 
 Status ReadTask1File(const fs::path& file, const Dataset& truth,
@@ -89,7 +78,7 @@ Status ReadTask1File(const fs::path& file, const Dataset& truth,
 Result<DetectionTable> ReadDotaTask1(const fs::path& path, const Dataset& truth, const ReadOptions& options,
                                      Report& report) {
   GRASPKIT_TRY(const std::vector<fs::path> files, Task1Files(path));
-  const std::unordered_map<std::string, int64_t> by_stem = SamplesByStem(truth);
+  const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
   DetectionTable table;
   for (const fs::path& file : files) {
     Status status = ReadTask1File(file, truth, by_stem, options, table, report);

@@ -222,7 +222,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
                                                           : "which the ground truth does not have";
         return Fail(fmt::format("detections for image '{}', {}", key, why), options.detections_path, where());
       }
-      Result<int> category = detection_class(o.category_id);
+      Result<int> category = options.class_agnostic ? Result<int>(0) : detection_class(o.category_id);
       if (!category) {
         if (options.lenient) {
           ++skipped.category;
@@ -231,12 +231,13 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
         return Fail(category.error().message, options.detections_path, where());
       }
       bool score_bad = false;
-      if (std::string problem = DetectionProblem(o.score, o.geometry, score_bad); !problem.empty()) {
+      const std::optional<double> score = o.score ? o.score : options.unscored;
+      if (std::string problem = DetectionProblem(score, o.geometry, score_bad); !problem.empty()) {
         if (!options.lenient) return Fail(problem, options.detections_path, where());
         ++(score_bad ? skipped.score : skipped.geometry);
         continue;
       }
-      set.detections.push_back(Entry(o, image, *category, next_index[image]++, *o.score));
+      set.detections.push_back(Entry(o, image, *category, next_index[image]++, *score));
     }
   }
   SortByImage(set.detections);

@@ -5,6 +5,7 @@
 // list, as COCO results do).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ inline const Geometry& GeometryOf(const EvalObject& o, Geometry& scratch) {
 struct EvalSetOptions {
   std::string detections_path;  // named in messages
   bool lenient = false;         // skip bad detections (counted) instead of failing
+  // Grasp metric: detections of any class count (as class 0), and a detection without a
+  // score gets this one (predicted-grasp files such as Jacquard's carry none).
+  bool class_agnostic = false;
+  std::optional<double> unscored;
 };
 
 // Image order: by COCO image id when every ground-truth sample has one (COCOeval's

@@ -11,6 +11,7 @@
 #include "core/files.h"
 #include "formats/coco.h"
 #include "formats/dota.h"
+#include "formats/voc_detections.h"
 #include "infer/eval_plots.h"
 #include "infer/eval_report.h"
 
@@ -56,22 +57,34 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& repo
   formats::ReadOptions read;
   read.class_names = options.class_names;
   read.lenient = options.lenient;
+  read.voc_offset = options.voc_offset;
   read.format = options.truth_format;
   GRASPKIT_TRY(in.truth, formats::Read(options.truth, read, report));
-  const EvalSetOptions set_options{options.detections.string(), options.lenient};
+  EvalSetOptions set_options{options.detections.string(), options.lenient};
+  if (options.metric == Metric::kGrasp) {
+    // The rectangle metric is class-agnostic, and predicted-grasp files carry no scores
+    // (an image's first grasp is then its top-1).
+    set_options.class_agnostic = true;
+    set_options.unscored = 1.0;
+  }
   // Detection files that name images and classes by the truth's ids or stems are read
   // against the truth, into the compact table (no Object per detection): a COCO results
-  // list beside COCO truth, DOTA Task1_<class>.txt files.
+  // list beside COCO truth, DOTA Task1_<class>.txt files, VOC per-class files.
   Result<formats::Format> truth_format =
       options.truth_format ? Result<formats::Format>(*options.truth_format) : formats::Detect(options.truth);
   const bool coco_truth = truth_format && *truth_format == formats::Format::kCoco;
+  bool per_class_files = false;
   if (!options.detections_format && coco_truth && LowerExtension(options.detections) == ".json") {
     GRASPKIT_TRY(in.table, formats::ReadCocoDetections(options.detections, in.truth, read, report));
   } else if (!options.detections_format && IsTask1(options.detections)) {
     GRASPKIT_TRY(in.table, formats::ReadDotaTask1(options.detections, in.truth, read, report));
+    per_class_files = true;
+  } else if (!options.detections_format && formats::LooksLikeVocDetections(options.detections, in.truth)) {
+    GRASPKIT_TRY(in.table, formats::ReadVocDetections(options.detections, in.truth, read, report));
+    per_class_files = true;
   }
   if (in.table.size() > 0) return BuildEvalSet(in.truth, in.table, set_options, report);
-  if (coco_truth || IsTask1(options.detections)) return Fail("no detections", options.detections);
+  if (coco_truth || per_class_files) return Fail("no detections", options.detections);
   read.format = options.detections_format;
   // Detections name their classes like the truth does (YOLO class indices).
   if (read.class_names.empty())

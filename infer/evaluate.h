@@ -29,6 +29,7 @@ struct EvalOptions {
   std::filesystem::path detections;  // detections (latency: the timing log)
   std::optional<formats::Format> truth_format, detections_format;  // detected when empty
   std::vector<std::string> class_names;  // for formats with class indices (YOLO)
+  formats::VocOffset voc_offset = formats::VocOffset::kOneBased;  // VOC XML and per-class files, both sides
   IouType iou_type = IouType::kBbox;     // coco and fscore; voc/dota fix their own
   std::optional<double> iou;             // in [0, 1]; default 0.5 (grasp: 0.25); not coco
   std::optional<IouTest> iou_test;       // voc, voc07, dota: default > (their references)

@@ -10,6 +10,9 @@
 namespace graspkit::infer {
 namespace {
 
+// Cornell's cneg rectangles (formats/grasp_lists.h): grasps that fail, never a target.
+constexpr const char* kNegativeGraspClass = "negative";
+
 void CollectGrasps(const EvalObject& o, std::vector<Grasp>& out) {
   if (const Grasp* g = o.geometry ? std::get_if<Grasp>(o.geometry) : nullptr) out.push_back(*g);
   if (o.object) out.insert(out.end(), o.object->grasps.begin(), o.object->grasps.end());
@@ -26,7 +29,8 @@ double GraspAngleGap(double a_rad, double b_rad) {
 
 GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options) {
   std::vector<std::vector<Grasp>> truths(set.images.size());
-  for (const EvalObject& t : set.truths) CollectGrasps(t, truths[t.image]);
+  for (const EvalObject& t : set.truths)
+    if (set.classes.empty() || set.classes[t.category] != kNegativeGraspClass) CollectGrasps(t, truths[t.image]);
   // Top-1: the highest score, the first in file order on ties.
   std::vector<std::optional<Grasp>> top(set.images.size());
   std::vector<double> top_score(set.images.size(), -1);

@@ -36,7 +36,9 @@ struct GraspEvaluation {
   std::vector<GraspImageResult> per_image;
 };
 
-// Grasps are objects whose geometry is a Grasp, and the `grasps` of any object.
+// Grasps are objects whose geometry is a Grasp, and the `grasps` of any object; ground
+// truth of class "negative" (Cornell's cneg rectangles) is left out. Detections are
+// class-agnostic (the evaluator builds the set so).
 GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options);
 
 // |((a - b + pi/2) mod pi) - pi/2| in radians, mod with a non-negative result.

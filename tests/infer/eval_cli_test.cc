@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `graspkit eval` end to end on small VOC folders written here.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "tests/kit/test_kit.h"
@@ -56,6 +57,30 @@ TEST_F(EvalCli, VocAllPointArea) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // cup: 0.5 + 0.5 * 2/3; box: 1.
   EXPECT_NE(r.out.find("mAP: 0.9166666667"), std::string::npos) << r.out;
+}
+
+TEST_F(EvalCli, VocPerClassDetectionFilesGiveTheSameAps) {
+  // The detections of SetUp as py-faster-rcnn writes them (comp4_det_test_<class>.txt).
+  WriteText(dir_ / "comp4" / "comp4_det_test_cup.txt",
+            "a 0.9 1 1 100 100\na 0.8 2 1 100 100\na 0.7 201 1 300 100\na 0.95 1 151 50 200\n");
+  WriteText(dir_ / "comp4" / "comp4_det_test_box.txt", "a 0.6 301 151 350 200\n");
+  std::vector<std::string> args = {"eval", "--gt", (dir_ / "gt").string(), "--det", (dir_ / "comp4").string(),
+                                   "--metric", "voc07"};
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("mAP: 0.9242424242"), std::string::npos) << r.out;
+  args.back() = "voc";
+  r = RunGraspkit(args);
+  EXPECT_NE(r.out.find("mAP: 0.9166666667"), std::string::npos) << r.out;
+  // One class file alone: the other class has no detections (AP 0).
+  args[4] = (dir_ / "comp4" / "comp4_det_test_box.txt").string();
+  r = RunGraspkit(args);
+  EXPECT_NE(r.out.find("mAP: 0.5000000000"), std::string::npos) << r.out;
+  WriteText(dir_ / "comp4" / "comp4_det_test_box.txt", "b 0.6 301 151 350 200\n");
+  r = RunGraspkit(args);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "graspkit: error: " + (dir_ / "comp4" / "comp4_det_test_box.txt").string() +
+                       ":line 1: image id 'b' is not in the ground truth\n");
 }
 
 TEST_F(EvalCli, JsonNamesEveryFigure) {
@@ -127,6 +152,35 @@ TEST(EvalCliDota, Task1FilesAgainstLabelTxt) {
   args.insert(args.end(), {"--iou", "0.45"});
   r = RunGraspkit(args);
   EXPECT_NE(r.out.find("mAP: 1.0000000000"), std::string::npos) << r.out;
+}
+
+// Cornell rectangles: truth positives and negatives, predictions as Cornell files without
+// scores (an image's first rectangle is its top-1). Image 0's prediction is the positive
+// rectangle shifted by 4 px; image 1's is turned 90 degrees, onto a negative rectangle.
+TEST(EvalCliGrasp, TopOneCornellPredictionsAgainstPositiveRectangles) {
+  TempDir dir;
+  for (const char* id : {"pcd0100", "pcd0101"}) {
+    cv::imwrite((dir / "gt" / (std::string(id) + "r.png")).string(), cv::Mat(100, 100, CV_8UC3, cv::Scalar(0, 0, 0)));
+    WriteText(dir / "gt" / (std::string(id) + "cpos.txt"), "30 40\n70 40\n70 60\n30 60\n");
+    WriteText(dir / "gt" / (std::string(id) + "cneg.txt"), "40 30\n40 70\n60 70\n60 30\n");
+  }
+  WriteText(dir / "pred" / "pcd0100cpos.txt", "34 40\n74 40\n74 60\n34 60\n40 30\n40 70\n60 70\n60 30\n");
+  WriteText(dir / "pred" / "pcd0101cpos.txt", "40 30\n40 70\n60 70\n60 30\n");
+  std::vector<std::string> args = {"eval", "--gt", (dir / "gt").string(), "--det", (dir / "pred").string(),
+                                   "--metric", "grasp", "--json"};
+  auto r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json figures = nlohmann::json::parse(r.out).at("result");
+  EXPECT_EQ(figures.at("images"), 2);
+  EXPECT_EQ(figures.at("successes"), 1);
+  EXPECT_DOUBLE_EQ(figures.at("accuracy").get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(figures.at("per_image")[0].at("best_iou").get<double>(), 36.0 / 44.0);  // 36x20 of 44x20
+  EXPECT_FALSE(figures.at("per_image")[1].at("success").get<bool>());
+  // A 90-degree gap passes when any angle is allowed; the IoU of crossed rectangles is 400 / 1200.
+  args.insert(args.end(), {"--max-angle", "90"});
+  r = RunGraspkit(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("result").at("successes"), 2);
 }
 
 // YOLO detections with a confidence column against YOLO truth (100 x 100 images).

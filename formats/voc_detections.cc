@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+#include "formats/voc_detections.h"
+
+#include <fmt/format.h>
+
+#include "core/files.h"
+#include "formats/read_support.h"
+#include "formats/text_lines.h"
+#include "formats/text_numbers.h"
+
+namespace graspkit::formats {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool IsTextFile(const fs::path& p) { return LowerExtension(p) == ".txt"; }
+
+Result<std::vector<fs::path>> DetectionFiles(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) {
+    if (!fs::exists(path, ec)) return Fail("no such file or folder", path);
+    return std::vector<fs::path>{path};
+  }
+  GRASPKIT_TRY(std::vector<fs::path> files, ListFiles(path, {".txt"}));
+  if (files.empty()) return Fail("no per-class detection files (<class>.txt)", path);
+  return files;
+}
+
+Status ReadFileLines(const fs::path& file, const Dataset& truth,
+                     const std::unordered_map<std::string, int64_t>& by_stem, const ReadOptions& options,
+                     DetectionTable& table, Report& report) {
+  const Category* category = VocDetectionClass(file, truth);
+  if (!category)
+    return Fail("the file name names no class of the ground truth (expected <class>.txt or ..._<class>.txt)", file);
+  const std::string path = file.string();
+  const double shift = options.voc_offset == VocOffset::kOneBased ? 1 : 0;
+  GRASPKIT_TRY(const std::string text, ReadFile(file));
+  std::vector<std::string_view> tokens;
+  return ForEachLine(text, [&](std::string_view line, int number) -> Status {
+    auto parse = [&]() -> Status {
+      const std::string where = LinePlace(number);
+      SplitTokens(line, tokens);
+      if (tokens.size() != 6)
+        return Fail(fmt::format("expected an image id, a score and xmin ymin xmax ymax, got {} field{}",
+                                tokens.size(), tokens.size() == 1 ? "" : "s"),
+                    path, where);
+      const auto it = by_stem.find(std::string(tokens[0]));
+      if (it == by_stem.end())
+        return Fail("image id '" + std::string(tokens[0]) + "' is not in the ground truth", path, where);
+      if (it->second < 0)
+        return Fail("image id '" + std::string(tokens[0]) + "' names two ground-truth samples", path, where);
+      GRASPKIT_TRY(const double score, ParseFinite(tokens[1], path, where));
+      double v[4];
+      for (int i = 0; i < 4; ++i) {
+        GRASPKIT_TRY(v[i], ParseFinite(tokens[2 + i], path, where));
+      }
+      // A one-pixel box (xmin == xmax) is sound in the devkit's +1 convention.
+      if (v[2] < v[0] - shift || v[3] < v[1] - shift)
+        return Fail(fmt::format("box has a negative size (xmin {}, ymin {}, xmax {}, ymax {})", tokens[2], tokens[3],
+                                tokens[4], tokens[5]),
+                    path, where);
+      table.Add(static_cast<uint32_t>(it->second), category->id, score, Box{v[0] - shift, v[1] - shift, v[2], v[3]});
+      return {};
+    };
+    Status status = parse();
+    if (status || !options.lenient) return status;
+    NoteSkipped(status.error(), report);
+    return {};
+  });
+}
+
+}  // namespace
+
+const Category* VocDetectionClass(const fs::path& file, const Dataset& truth) {
+  const std::string stem = file.stem().string();
+  const Category* best = nullptr;
+  for (const Category& c : truth.categories) {
+    const size_t n = c.name.size();
+    if (n == 0 || n > stem.size() || stem.compare(stem.size() - n, n, c.name) != 0) continue;
+    if (n < stem.size() && stem[stem.size() - n - 1] != '_') continue;
+    if (!best || n > best->name.size()) best = &c;
+  }
+  return best;
+}
+
+bool LooksLikeVocDetections(const fs::path& path, const Dataset& truth) {
+  std::error_code ec;
+  if (!fs::is_directory(path, ec)) return IsTextFile(path) && VocDetectionClass(path, truth) != nullptr;
+  const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
+  bool any = false;
+  for (const auto& entry : fs::directory_iterator(path, ec)) {
+    if (!IsTextFile(entry.path())) continue;
+    if (!VocDetectionClass(entry.path(), truth) || by_stem.count(entry.path().stem().string())) return false;
+    any = true;
+  }
+  return any;
+}
+
+Result<DetectionTable> ReadVocDetections(const fs::path& path, const Dataset& truth, const ReadOptions& options,
+                                         Report& report) {
+  GRASPKIT_TRY(const std::vector<fs::path> files, DetectionFiles(path));
+  const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
+  DetectionTable table;
+  for (const fs::path& file : files) {
+    Status status = ReadFileLines(file, truth, by_stem, options, table, report);
+    if (!status) {
+      if (!options.lenient) return tl::unexpected(status.error());
+      NoteSkipped(status.error(), report);
+    }
+  }
+  return table;
+}
+
+}  // namespace graspkit::formats
