@@ -12,11 +12,13 @@ graspkit_add_library(formats
     dota_layout.cc
     dota_task1.cc
     detections.cc
+    voc_detections.cc
     format.cc
     grasp_layout.cc
     grasp_lists.cc
     image_folder.cc
     image_size.cc
+    indexed_png.cc
     info.cc
     io.cc
     json_input.cc
@@ -33,6 +35,7 @@ graspkit_add_library(formats
     text_numbers.cc
     voc.cc
     voc_layout.cc
+    voc_segmentation.cc
     write_support.cc
     xml_tree.cc
     yolo.cc
@@ -41,6 +44,7 @@ graspkit_add_library(formats
   PUBLIC_LINK_LIBS
     graspkit_core
   PRIVATE_LINK_LIBS
+    PkgConfig::PNG
     PkgConfig::TINYXML2
     TBB::tbb
     fmt::fmt

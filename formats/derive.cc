@@ -7,6 +7,8 @@
 #include <limits>
 #include <set>
 
+#include <opencv2/core.hpp>
+
 #include "core/angle_conventions.h"
 #include "core/geometry_ops.h"
 #include "core/rle.h"
@@ -200,8 +202,11 @@ std::optional<Geometry> DeriveGeometry(const Object& object, const Sample& sampl
                                        const std::string& format, Report& report) {
   if (caps.Holds(object.geometry)) return object.geometry;
   const GeometryKind kind = KindOf(object.geometry);
+  const bool may_rasterise = caps.mask_sources.empty() ||
+                             std::find(caps.mask_sources.begin(), caps.mask_sources.end(), kind) != caps.mask_sources.end();
   for (const Candidate& candidate : CandidatesFor(object, sample)) {
     if (!caps.Holds(candidate.kind)) continue;
+    if (candidate.kind == GeometryKind::kMask && !may_rasterise) continue;
     std::optional<Geometry> g = candidate.make();
     if (!g || !caps.Holds(*g)) continue;
     report.Count(std::string(Plural(kind)) + " " + candidate.how);
@@ -250,10 +255,56 @@ bool AttributesFit(const Attributes& attributes, bool held, const std::string& o
 }
 
 bool ObjectFits(const Object& o, const Capabilities& caps, const std::string& own_prefix) {
-  return caps.Holds(o.geometry) && (caps.difficult || !o.difficult) && (caps.truncated || !o.truncated) &&
+  return caps.Holds(o.geometry) && (caps.bbox || !o.bbox) && (caps.difficult || !o.difficult) && (caps.truncated || !o.truncated) &&
          (caps.occluded || !o.occluded) && (caps.iscrowd || !o.iscrowd) && (caps.group_id || !o.group_id) &&
          (caps.track_id || !o.track_id) && (caps.score || !o.score) && (caps.keypoints || !o.keypoints) &&
          (caps.grasps || o.grasps.empty()) && AttributesFit(o.attributes, caps.object_attributes, own_prefix);
+}
+
+size_t MaskCount(const Sample& s) {
+  return std::count_if(s.objects.begin(), s.objects.end(),
+                       [](const Object& o) { return std::holds_alternative<Mask>(o.geometry); });
+}
+
+bool MasksOverlap(const Sample& s) {
+  if (MaskCount(s) < 2) return false;
+  cv::Mat covered(s.height, s.width, CV_8UC1, cv::Scalar(0));
+  for (const Object& o : s.objects) {
+    const Mask* mask = std::get_if<Mask>(&o.geometry);
+    if (!mask || mask->height != s.height || mask->width != s.width) continue;
+    const cv::Mat pixels = rle::Decode(*mask);
+    if (cv::countNonZero(pixels & covered)) return true;
+    covered |= pixels;
+  }
+  return false;
+}
+
+// Takes from each mask the pixels of the masks after it, as painting them in order into
+// one label image does; a mask left without pixels becomes its box.
+void MakeMasksExclusive(Sample& s, const std::string& format, Report& report) {
+  if (MaskCount(s) < 2) return;
+  cv::Mat covered(s.height, s.width, CV_8UC1, cv::Scalar(0));
+  int64_t pixels = 0, emptied = 0;
+  for (size_t k = s.objects.size(); k-- > 0;) {
+    Object& o = s.objects[k];
+    const Mask* mask = std::get_if<Mask>(&o.geometry);
+    if (!mask || mask->height != s.height || mask->width != s.width) continue;
+    cv::Mat pixels_of = rle::Decode(*mask);
+    const cv::Mat hidden = pixels_of & covered;
+    covered |= pixels_of;
+    const int n = cv::countNonZero(hidden);
+    if (n == 0) continue;
+    pixels += n;
+    pixels_of.setTo(0, hidden);
+    if (cv::countNonZero(pixels_of) == 0) {
+      o.geometry = o.bbox ? Geometry(*o.bbox) : Geometry(rle::BoundingBox(*mask));
+      ++emptied;
+    } else {
+      o.geometry = rle::Encode(pixels_of);
+    }
+  }
+  report.Count("mask pixels covered by a later object (one label image in " + format + ")", pixels);
+  report.Count("masks covered whole by later objects, written as their boxes", emptied);
 }
 
 std::string OwnPrefix(Format target) { return std::string(FormatName(target)) + ":"; }
@@ -266,6 +317,7 @@ bool FitsAlready(const Dataset& dataset, const Capabilities& caps, Format target
   std::set<int> used;
   for (const Sample& s : dataset.samples) {
     if (!caps.splits && !s.split.empty()) return false;
+    if (caps.masks_exclusive && MasksOverlap(s)) return false;
     if (!AttributesFit(s.attributes, caps.sample_attributes, own_prefix)) return false;
     for (const Object& o : s.objects) {
       if (!ObjectFits(o, caps, own_prefix)) return false;
@@ -318,7 +370,9 @@ Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format
       Object o;
       o.category_id = object.category_id;
       o.geometry = std::move(*g);
-      o.bbox = object.bbox;
+      if (caps.bbox) o.bbox = object.bbox;
+      if (caps.mask_keeps_box && !o.bbox && std::holds_alternative<Mask>(o.geometry))
+        o.bbox = BoundingBox(object.geometry);
       o.area = object.area;
       o.difficult = object.difficult;
       o.truncated = object.truncated;
@@ -343,6 +397,7 @@ Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format
                                     format, report);
       s.objects.push_back(std::move(o));
     }
+    if (caps.masks_exclusive) MakeMasksExclusive(s, format, report);
     out.samples.push_back(std::move(s));
   }
   if (!caps.unused_categories) {

@@ -43,6 +43,15 @@ struct Capabilities {
   bool unused_categories = false;    // categories no object uses (COCO lists them)
   bool splits = false;               // Sample::split
   bool image_data = false;           // Sample::embedded_image can be written inside labels
+  bool bbox = false;                 // Object::bbox is stored beside the geometry (COCO's bbox)
+  // Kinds that may be rasterised into masks (when masks are held); empty: every kind.
+  std::vector<GeometryKind> mask_sources;
+  // A rasterised object keeps its exact enclosing box as Object::bbox (VOC writes the box
+  // into the XML and the mask into SegmentationObject).
+  bool mask_keeps_box = false;
+  // Masks share one label image (VOC's SegmentationObject): a pixel belongs to one object,
+  // a later object's mask covers an earlier one's.
+  bool masks_exclusive = false;
 
   bool Holds(GeometryKind kind) const;
   // Whether `geometry` can be stored as it is (kind and polygon limits).

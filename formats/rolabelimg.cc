@@ -64,6 +64,9 @@ Result<std::vector<ImagePlacement>> WriteRoLabelImg(const Dataset& dataset, cons
 Capabilities RoLabelImgCapabilities() {
   Capabilities caps = VocCapabilities();
   caps.geometry = {GeometryKind::kBox, GeometryKind::kRotatedBox};
+  // No segmentation images: VOC's masks beside boxes stay VOC's.
+  caps.bbox = caps.mask_keeps_box = caps.masks_exclusive = false;
+  caps.mask_sources.clear();
   return caps;
 }
 

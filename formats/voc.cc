@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include "formats/voc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
 #include <fmt/format.h>
 
+#include "core/rle.h"
 #include "formats/rolabelimg.h"
 #include "formats/text_numbers.h"
 #include "formats/voc_layout.h"
+#include "formats/voc_segmentation.h"
 #include "formats/xml_tree.h"
 
 namespace graspkit::formats {
@@ -239,7 +242,13 @@ std::string FormatVocXml(const Sample& sample, const Dataset& dataset, const std
     if (sample.channels > 0) AppendText(size, "depth", std::to_string(sample.channels));
     AppendExtraChildren(size, sample.attributes, "size");
   }
-  AppendAttributes(root, sample.attributes, {"folder", "path", "source", "owner", "size", "verified"}, report);
+  const bool has_masks = std::any_of(sample.objects.begin(), sample.objects.end(),
+                                     [](const Object& o) { return std::holds_alternative<Mask>(o.geometry); });
+  if (has_masks) AppendText(root, "segmented", "1");
+  else if (auto it = sample.attributes.find("segmented"); it != sample.attributes.end())
+    AppendJson(root, "segmented", it->second);
+  AppendAttributes(root, sample.attributes, {"folder", "path", "source", "owner", "size", "segmented", "verified"},
+                   report);
 
   const double shift = offset == VocOffset::kOneBased ? 1 : 0;
   int64_t fractional_boxes = 0;
@@ -261,7 +270,9 @@ std::string FormatVocXml(const Sample& sample, const Dataset& dataset, const std
       XMLElement* r = AppendRoBndBox(e, *rotated);
       AppendExtraChildren(r, object.attributes, "robndbox");
     } else {
-      const Box& box = std::get<Box>(object.geometry);
+      // A mask's box is its stored bbox (the outline's exact extent), else its pixels' extent.
+      const Mask* mask = std::get_if<Mask>(&object.geometry);
+      const Box box = !mask ? std::get<Box>(object.geometry) : object.bbox ? *object.bbox : rle::BoundingBox(*mask);
       XMLElement* b = e->InsertNewChildElement("bndbox");
       bool fractional = false;
       AppendCoordinate(b, "xmin", box.x0 + shift, fractional);
@@ -281,6 +292,7 @@ std::string FormatVocXml(const Sample& sample, const Dataset& dataset, const std
 int DetectVoc(const fs::path& path) { return DetectXmlDataset(path, XmlDialect::kVoc); }
 
 Result<Dataset> ReadVoc(const fs::path& path, const ReadOptions& options, Report& report) {
+  if (IsSegmentationOnlyFolder(path)) return ReadSegmentationFolder(path, options, report);
   return ReadXmlDataset(path, options, report);
 }
 
@@ -291,7 +303,12 @@ Result<std::vector<ImagePlacement>> WriteVoc(const Dataset& dataset, const Write
 
 Capabilities VocCapabilities() {
   Capabilities caps;
-  caps.geometry = {GeometryKind::kBox};
+  // Boxes in the XML; outlines also as masks in SegmentationObject (formats/voc_segmentation.h).
+  caps.geometry = {GeometryKind::kBox, GeometryKind::kMask};
+  caps.mask_sources = {GeometryKind::kPolygon, GeometryKind::kCircle, GeometryKind::kMask};
+  caps.mask_keeps_box = true;
+  caps.bbox = true;
+  caps.masks_exclusive = true;
   caps.difficult = caps.truncated = caps.occluded = caps.iscrowd = true;
   caps.group_id = caps.track_id = caps.score = true;
   caps.object_attributes = caps.sample_attributes = true;

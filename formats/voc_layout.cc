@@ -15,6 +15,7 @@
 #include "formats/image_size.h"
 #include "formats/read_support.h"
 #include "formats/text_numbers.h"
+#include "formats/voc_segmentation.h"
 #include "formats/write_support.h"
 
 namespace graspkit::formats {
@@ -261,6 +262,7 @@ Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& pa
 int DetectXmlDataset(const fs::path& path, XmlDialect dialect) {
   std::vector<fs::path> candidates;
   int base = 0;
+  if (dialect == XmlDialect::kVoc && IsSegmentationOnlyFolder(path)) return 85;
   if (!IsDir(path)) {
     if (LowerExtension(path) != ".xml") return 0;
     candidates = {path};
@@ -297,9 +299,16 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
     const ImageFolder::Found image = images.Resolve(parsed[i]->filename, layout.files[i].stem().string());
     sample.image_path =
         (image_prefix.empty() || image_prefix == ".") ? image.name : (image_prefix / image.name).generic_string();
-    if (!image.exists) return;
-    Status size = CheckSize(*parsed[i], layout.root / sample.image_path, file, options.lenient, reports[i]);
-    if (!size) parsed[i] = tl::unexpected(size.error());
+    if (image.exists) {
+      Status size = CheckSize(*parsed[i], layout.root / sample.image_path, file, options.lenient, reports[i]);
+      if (!size) {
+        parsed[i] = tl::unexpected(size.error());
+        return;
+      }
+    }
+    if (!layout.voc_tree) return;
+    Status masks = AttachSegmentationMasks(layout.root, layout.files[i].stem().string(), *parsed[i], reports[i]);
+    if (!masks) parsed[i] = tl::unexpected(masks.error());
   });
 
   Dataset dataset;
@@ -363,6 +372,8 @@ Result<std::vector<ImagePlacement>> WriteXmlDataset(const Dataset& dataset, cons
   }
   if (options.six_digit_names) report.Count("images renamed to six-digit names", static_cast<int64_t>(n));
   GRASPKIT_RETURN_IF_ERROR(WriteSplits(target.staging, dataset, names, report));
+  if (dialect == XmlDialect::kVoc)
+    GRASPKIT_RETURN_IF_ERROR(WriteSegmentationImages(dataset, names, target.staging, report));
   return placements;
 }
 

@@ -15,6 +15,8 @@ graspkit_add_test(formats
     rolabelimg_test.cc
     roundtrip_test.cc
     samples_test.cc
+    voc_detections_test.cc
+    voc_segmentation_test.cc
     voc_test.cc
     yolo_test.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs

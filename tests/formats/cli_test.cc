@@ -34,8 +34,10 @@ TEST(ConvertCommand, ConvertsAndSaysWhatItDerived) {
   EXPECT_NE(r.out.find("converted 3 samples (10 objects) from labelme to voc: " + (tmp / "voc").string()),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("\n2 polygons written as boxes (enclosing)\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("\n1 circles written as boxes (enclosing)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n2 polygons rasterised to masks\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n1 circles rasterised to masks (as 32-gons)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n2 rotated boxes written as boxes (enclosing)\n"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(tmp / "voc/SegmentationObject/a.png"));
   EXPECT_NE(r.out.find("\n1 polylines not representable in VOC: dropped\n"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(tmp / "voc/Annotations/a.xml"));
   EXPECT_TRUE(fs::exists(tmp / "voc/JPEGImages/c.jpg"));

@@ -23,26 +23,35 @@ Sample OneObject(Geometry g) {
   return s;
 }
 
-TEST(Derive, VocGetsBoxesOfEverythingAndSaysSo) {
+TEST(Derive, VocGetsBoxesAndMasksOfOutlinesAndSaysSo) {
   testing::TempDir tmp;
   const Dataset d = testing::MakeEveryKindDataset(tmp.path());
   Report report;
   const Dataset voc = PrepareForWrite(d, FindFormat(Format::kVoc)->capabilities(), Format::kVoc, report);
+  std::map<std::string, int64_t> counts = report.counts();
+  // The circle, painted after the cup polygon, covers part of it (one label image).
+  EXPECT_GT(counts["mask pixels covered by a later object (one label image in VOC)"], 0);
+  counts.erase("mask pixels covered by a later object (one label image in VOC)");
   const std::map<std::string, int64_t> expected = {
       {"rotated boxes written as boxes (enclosing)", 1},
-      {"polygons written as boxes (enclosing)", 2},
-      {"masks written as boxes (enclosing)", 1},
-      {"circles written as boxes (enclosing)", 1},
+      {"polygons rasterised to masks", 2},
+      {"circles rasterised to masks (as 32-gons)", 1},
       {"grasps written as boxes (enclosing)", 1},
       {"polylines not representable in VOC: dropped", 1},
       {"point sets not representable in VOC: dropped", 1},
       {"keypoint sets dropped (not representable in VOC)", 1},
       {"grasps on objects dropped (not representable in VOC)", 1},
   };
-  EXPECT_EQ(report.counts(), expected);
+  EXPECT_EQ(counts, expected);
   ASSERT_EQ(voc.samples[0].objects.size(), 7u);
-  for (const Object& o : voc.samples[0].objects) EXPECT_EQ(KindOf(o.geometry), GeometryKind::kBox);
-  EXPECT_EQ(std::get<Box>(voc.samples[0].objects[5].geometry), (Box{44, 5.75, 57, 18.75}));  // the circle's box
+  std::vector<GeometryKind> kinds;
+  for (const Object& o : voc.samples[0].objects) kinds.push_back(KindOf(o.geometry));
+  EXPECT_EQ(kinds, (std::vector<GeometryKind>{GeometryKind::kBox, GeometryKind::kBox, GeometryKind::kMask,
+                                              GeometryKind::kMask, GeometryKind::kMask, GeometryKind::kMask,
+                                              GeometryKind::kBox}));
+  // Masks keep their outline's exact box for the XML.
+  EXPECT_EQ(*voc.samples[0].objects[5].bbox, (Box{44, 5.75, 57, 18.75}));  // the circle's box
+  EXPECT_EQ(*voc.samples[0].objects[2].bbox, (Box{40, 5, 55, 20.5}));
 }
 
 TEST(Derive, PreparedDatasetsFitAndAreLeftAsTheyAre) {

@@ -12,6 +12,7 @@
 #include "core/geometry_ops.h"
 #include "core/rle.h"
 #include "formats/format.h"
+#include "formats/indexed_png.h"
 #include "formats/read_support.h"
 #include "formats/voc.h"
 #include "tests/kit/test_kit.h"
@@ -144,6 +145,71 @@ TEST(LabelMeInterop, InstancesToCocoAgreeWithLabelme2coco) {
     }
   }
   EXPECT_EQ(compared, 12u);
+}
+
+// labelme's examples/instance_segmentation: labelme2voc.py wrote SegmentationObject and
+// SegmentationClass PNGs (no Annotations). graspkit converts the same LabelMe files to VOC
+// and reads labelme's folder back. Instances are numbered alike (first-seen (label,
+// group_id) order; labelme also numbers its __ignore__ shapes, then blanks them, so its
+// numbers have gaps) and carry the same classes. Documented difference: labelme
+// rasterises with PIL, outline pixels included, graspkit by pixel centres (COCO's rule), so
+// masks differ along their edges: each instance's IoU stays above 0.8 and the pixels that
+// differ are fewer than the instance's perimeter in pixels... per image, well under 2 %.
+TEST(LabelMeInterop, InstancesToVocSegmentationAgreeWithLabelme2voc) {
+  GRASPKIT_REQUIRE_SHARED_DATA(data);
+  const fs::path root = data / "labelme/instance_segmentation";
+  ReadOptions options;
+  options.class_names = *ReadClassNames(root / "labels.txt");
+  Report report;
+  const Result<Dataset> labelme = Read(root / "data_annotated", options, report);
+  ASSERT_TRUE(labelme) << labelme.error().ToString();
+  TempDir tmp;
+  WriteOptions write;
+  write.format = Format::kVoc;
+  write.images = ImageMode::kNone;
+  ASSERT_TRUE(Write(*labelme, tmp / "voc", write, report));
+  const std::vector<std::string> their_names = *ReadClassNames(root / "data_dataset_voc/class_names.txt");
+  const std::vector<std::string> our_names = *ReadClassNames(tmp / "voc/class_names.txt");
+  // Unused classes are not written (labels.txt's "potted plant", "tv/monitor"), so graspkit
+  // numbers with VOC's own 20; the classes present have the same indices and names.
+
+  // labelme's folder read back by graspkit: the same instances, classes and order.
+  const Result<Dataset> theirs_read = Read(root / "data_dataset_voc", ReadOptions{}, report);
+  ASSERT_TRUE(theirs_read) << theirs_read.error().ToString();
+  ASSERT_EQ(theirs_read->samples.size(), labelme->samples.size());
+
+  size_t instances = 0;
+  for (const Sample& sample : labelme->samples) {
+    SCOPED_TRACE(sample.Stem());
+    const cv::Mat ours = *ReadIndexedPng(tmp / "voc/SegmentationObject" / (sample.Stem() + ".png"));
+    const cv::Mat theirs = *ReadIndexedPng(root / "data_dataset_voc/SegmentationObject" / (sample.Stem() + ".png"));
+    const cv::Mat our_classes = *ReadIndexedPng(tmp / "voc/SegmentationClass" / (sample.Stem() + ".png"));
+    const cv::Mat their_classes = *ReadIndexedPng(root / "data_dataset_voc/SegmentationClass" / (sample.Stem() + ".png"));
+    ASSERT_EQ(ours.size(), theirs.size());
+    std::vector<int> values;
+    for (int v = 1; v < 255; ++v)
+      if (cv::countNonZero(theirs == v)) values.push_back(v);
+    ASSERT_EQ(values.size(), sample.objects.size());
+    const Sample* read_back = nullptr;
+    for (const Sample& s : theirs_read->samples)
+      if (s.Stem() == sample.Stem()) read_back = &s;
+    ASSERT_NE(read_back, nullptr);
+    ASSERT_EQ(read_back->objects.size(), sample.objects.size());
+    for (size_t k = 0; k < values.size(); ++k) {
+      const cv::Mat a = ours == int(k + 1), b = theirs == values[k];
+      const double inter = cv::countNonZero(a & b), uni = cv::countNonZero(a | b);
+      EXPECT_GT(inter / uni, 0.8) << "instance " << k + 1;
+      EXPECT_EQ(theirs_read->CategoryName(read_back->objects[k].category_id),
+                labelme->CategoryName(sample.objects[k].category_id));
+      ++instances;
+    }
+    for (int c = 1; c < 255; ++c)
+      if (cv::countNonZero(their_classes == c)) EXPECT_EQ(our_names.at(c), their_names.at(c));
+    const cv::Mat labelled = (theirs != 255) & (their_classes != 255);
+    const double differ = cv::countNonZero((our_classes != their_classes) & labelled);
+    EXPECT_LT(differ / cv::countNonZero(labelled), 0.02);
+  }
+  EXPECT_EQ(instances, 12u);
 }
 
 // cgvict/roLabelImg's demo files. Each <robndbox> (cx, cy, w, h, angle in radians,
