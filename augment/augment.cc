@@ -90,7 +90,7 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   GRASPKIT_TRY(output.samples, AugmentSamples(pipeline, std::move(input.samples), io, stream, augment_report));
   formats::WriteOptions write = options.write;
   write.format = options.to.value_or(*read.format);
-  write.images = formats::ImageMode::kCopy;
+  write.images = formats::ImageMode::kMove;  // the scratch folder's own files
   nlohmann::ordered_json effective;
   effective["command"] = "augment";
   effective["source"] = source.string();

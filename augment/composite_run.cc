@@ -135,7 +135,7 @@ Status Composite(const fs::path& destination, const CompositeOptions& options, R
 
   formats::WriteOptions write = options.write;
   write.format = options.to.value_or(*read.format);
-  write.images = formats::ImageMode::kCopy;
+  write.images = formats::ImageMode::kMove;  // the scratch folder's own files
   nlohmann::ordered_json effective;
   effective["command"] = "composite";
   effective["objects"] = options.objects.string();

@@ -49,7 +49,10 @@ struct ReadOptions {
   bool lenient = false;  // skip bad records (counted in the report) instead of failing
 };
 
-enum class ImageMode { kCopy, kLink, kNone };
+// kMove renames the source images into the output (copying across file systems): for
+// callers whose sources are their own temporary files (augment, composite); not a
+// --images choice.
+enum class ImageMode { kCopy, kLink, kNone, kMove };
 
 struct WriteOptions {
   Format format = Format::kCoco;

@@ -47,6 +47,11 @@ Status PlaceImage(const Dataset& dataset, const Sample& sample, const fs::path& 
     if (ec) return Fail("cannot link image: " + ec.message(), dest);
     return {};
   }
+  if (mode == ImageMode::kMove) {
+    fs::rename(source, dest, ec);
+    if (!ec) return {};
+    ec.clear();  // another file system: copy
+  }
   fs::copy_file(source, dest, fs::copy_options::overwrite_existing, ec);
   if (ec) return Fail("cannot copy image: " + ec.message(), source);
   return {};
@@ -55,13 +60,7 @@ Status PlaceImage(const Dataset& dataset, const Sample& sample, const fs::path& 
 Status PlaceImages(const Dataset& dataset, const std::vector<ImagePlacement>& placements,
                    const fs::path& staging, ImageMode mode, Report& report) {
   if (mode == ImageMode::kNone) return {};
-  std::vector<Status> results(placements.size());
-  tbb::parallel_for(size_t{0}, placements.size(), [&](size_t i) {
-    const Sample& sample = dataset.samples[placements[i].sample];
-    results[i] = PlaceImage(dataset, sample, staging / placements[i].dest, mode);
-  });
-  for (const Status& status : results)
-    if (!status) return status;
+  // Counted before placing: a moved image is no longer at its source.
   int64_t embedded = 0, absent = 0;
   for (const ImagePlacement& p : placements) {
     const Sample& sample = dataset.samples[p.sample];
@@ -70,8 +69,15 @@ Status PlaceImages(const Dataset& dataset, const std::vector<ImagePlacement>& pl
     if (source.empty() || !fs::is_regular_file(source, ec)) ++embedded;
     if (sample.image_path.empty() && sample.embedded_image.empty()) ++absent;
   }
+  std::vector<Status> results(placements.size());
+  tbb::parallel_for(size_t{0}, placements.size(), [&](size_t i) {
+    const Sample& sample = dataset.samples[placements[i].sample];
+    results[i] = PlaceImage(dataset, sample, staging / placements[i].dest, mode);
+  });
+  for (const Status& status : results)
+    if (!status) return status;
   report.Count("images written from the data embedded in their labels", embedded - absent);
-  report.Count(mode == ImageMode::kLink ? "images linked" : "images copied",
+  report.Count(mode == ImageMode::kLink ? "images linked" : mode == ImageMode::kMove ? "images written" : "images copied",
                static_cast<int64_t>(placements.size()) - embedded);
   return {};
 }
@@ -83,6 +89,7 @@ const char* ImageModeName(ImageMode mode) {
     case ImageMode::kCopy: return "copy";
     case ImageMode::kLink: return "link";
     case ImageMode::kNone: return "none";
+    case ImageMode::kMove: return "move";
   }
   return "unknown";
 }

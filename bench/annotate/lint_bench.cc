@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
       auto text = graspkit::ReadFile(file);
       if (!header || !text) return;
       auto parsed = graspkit::formats::ParseVocXml(*text, file.string(), graspkit::formats::VocOffset::kOneBased, true);
-      objects += parsed ? static_cast<int64_t>(parsed->objects.size()) : 0;
+      objects += parsed ? static_cast<int64_t>(parsed->sample.objects.size()) : 0;
     });
     return objects.load();
   };
