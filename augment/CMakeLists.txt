@@ -5,6 +5,7 @@ graspkit_add_library(augment
     compose.cc
     config.cc
     fuse.cc
+    jpeg_codec.cc
     geometric_transforms.cc
     mask_warp.cc
     params.cc
@@ -47,5 +48,6 @@ graspkit_add_library(augment
     fmt::fmt
     yaml-cpp
     opencv_photo
+    JPEG::JPEG
     TBB::tbb
 )

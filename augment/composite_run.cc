@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "augment/composite_config.h"
+#include "augment/jpeg_codec.h"
 #include "augment/param_yaml.h"
 #include "augment/scratch_folder.h"
 #include "augment/synth_run.h"
@@ -52,10 +53,14 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
       errors[i] = scene.error();
       return;
     }
-    std::vector<uint8_t> bytes;
-    if (!cv::imencode(jpeg ? ".jpg" : ".png", scene->image, bytes, encode_params)) {
-      errors[i] = Error{"cannot encode image", (image_dir / file).string(), ""};
-      return;
+    std::optional<std::string> bytes = jpeg ? EncodeJpeg(scene->image, config.jpeg_quality) : std::nullopt;
+    if (!bytes) {
+      std::vector<uint8_t> encoded;
+      if (!cv::imencode(jpeg ? ".jpg" : ".png", scene->image, encoded, encode_params)) {
+        errors[i] = Error{"cannot encode image", (image_dir / file).string(), ""};
+        return;
+      }
+      bytes.emplace(encoded.begin(), encoded.end());
     }
     nlohmann::ordered_json graph;
     graph["image"] = file;
@@ -63,7 +68,7 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
     graph["edge"] = EdgeModeName(config.edge);
     const nlohmann::ordered_json body = scene->graph.ToJson();
     for (const auto& [key, value] : body.items()) graph[key] = value;
-    Status written = WriteFile(image_dir / file, std::string(bytes.begin(), bytes.end()));
+    Status written = WriteFile(image_dir / file, *bytes);
     if (written) written = WriteFile(graph_dir / (name + ".json"), graph.dump(1) + "\n");
     if (!written) {
       errors[i] = written.error();

@@ -13,6 +13,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_pipeline.h>
 
+#include "augment/jpeg_codec.h"
 #include "core/files.h"
 
 namespace graspkit::augment {
@@ -30,7 +31,10 @@ Result<std::string> Encode(const cv::Mat& image, const std::string& path, int jp
   std::string ext = LowerExtension(path);
   if (ext.empty()) ext = ".png";
   std::vector<int> params;
-  if (ext == ".jpg" || ext == ".jpeg") params = {cv::IMWRITE_JPEG_QUALITY, jpeg_quality};
+  if (ext == ".jpg" || ext == ".jpeg") {
+    if (std::optional<std::string> jpeg = EncodeJpeg(image, jpeg_quality)) return std::move(*jpeg);
+    params = {cv::IMWRITE_JPEG_QUALITY, jpeg_quality};
+  }
   std::vector<uint8_t> bytes;
   try {
     if (!cv::imencode(ext, image, bytes, params)) return Fail("cannot encode the augmented image as " + ext, path);
@@ -49,8 +53,11 @@ Status Process(const Pipeline& pipeline, const Sample& sample, const std::vector
     result.outputs.push_back(sample);
   }
   if (config.copies == 0) return {};
-  const cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
-                                     cv::IMREAD_UNCHANGED);
+  std::optional<cv::Mat> jpeg = DecodeJpeg(bytes);
+  const cv::Mat image =
+      jpeg ? std::move(*jpeg)
+           : cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+                          cv::IMREAD_UNCHANGED);
   if (image.empty()) return Fail("cannot decode the image", sample.image_path);
   if (image.depth() != CV_8U) return Fail("augment works on 8-bit images; this one has more bits per channel", sample.image_path);
   if ((sample.width && sample.width != image.cols) || (sample.height && sample.height != image.rows))

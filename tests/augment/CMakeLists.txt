@@ -8,6 +8,7 @@ graspkit_add_test(augment
     config_test.cc
     photometric_test.cc
     pipeline_test.cc
+    jpeg_codec_test.cc
     stream_test.cc
     warp_object_test.cc
     warp_pixels_test.cc
