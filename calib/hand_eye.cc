@@ -236,6 +236,14 @@ Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEy
     }
     noise.robot_rot_rad = std::max(1e-6, Median(rot) / 1.538 * dof);
     noise.robot_trans_m = std::max(1e-6, Median(trans) / 1.538 * dof);
+    if (options.robot_noise == RobotNoise::kEstimate) {
+      // The chain's disagreement is the robot's pose error and the camera's (beyond the
+      // pixels) together; they are taken to be of one size, each sqrt(1/2) of the whole.
+      noise.robot_rot_rad /= std::sqrt(2.0);
+      noise.robot_trans_m /= std::sqrt(2.0);
+      noise.camera_rot_rad = noise.robot_rot_rad;
+      noise.camera_trans_m = noise.robot_trans_m;
+    }
   };
   if (model_robot && options.robot_noise == RobotNoise::kGiven) {
     noise.robot_rot_rad = options.robot_rot_deg * M_PI / 180.0;
@@ -288,20 +296,16 @@ Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEy
       }
     }
     if (model_robot && options.robot_noise == RobotNoise::kEstimate) {
-      std::vector<Rigid> implied;
-      k = 0;
-      for (size_t i = 0; i < views.size(); ++i) {
-        if (!used[i]) {
-          implied.push_back(views[i].base_from_gripper);
-          continue;
-        }
-        const std::array<double, 6>& c = r.corrections[k++];
-        const Eigen::Vector3d w(c[0], c[1], c[2]);
-        implied.push_back(MakeRigid((w.norm() > 0 ? AxisAngle(w, w.norm()) : Eigen::Matrix3d::Identity()) *
-                                        views[i].base_from_gripper.rotation(),
-                                    views[i].base_from_gripper.translation() + Eigen::Vector3d(c[3], c[4], c[5])));
+      // Both corrections of each view, as one disagreement split evenly again.
+      std::vector<double> rot, trans;
+      for (size_t v = 0; v < r.corrections.size(); ++v) {
+        const std::array<double, 6>& c = r.corrections[v];
+        const std::array<double, 6>& u = r.camera_corrections[v];
+        rot.push_back(std::hypot(Eigen::Vector3d(c[0], c[1], c[2]).norm(), Eigen::Vector3d(u[0], u[1], u[2]).norm()));
+        trans.push_back(std::hypot(Eigen::Vector3d(c[3], c[4], c[5]).norm(), Eigen::Vector3d(u[3], u[4], u[5]).norm()));
       }
-      estimate_robot(implied);
+      noise.robot_rot_rad = noise.camera_rot_rad = std::max(1e-6, Median(rot) / 1.538 * dof / std::sqrt(2.0));
+      noise.robot_trans_m = noise.camera_trans_m = std::max(1e-6, Median(trans) / 1.538 * dof / std::sqrt(2.0));
     }
   };
 
@@ -333,6 +337,8 @@ Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEy
   s.pixel_noise_px = corners ? noise.pixel_px : 0;
   s.robot_rot_deg = noise.ModelsRobot() ? noise.robot_rot_rad * 180 / M_PI : 0;
   s.robot_trans_mm = noise.ModelsRobot() ? noise.robot_trans_m * 1000 : 0;
+  s.camera_rot_deg = noise.ModelsCamera() ? noise.camera_rot_rad * 180 / M_PI : 0;
+  s.camera_trans_mm = noise.ModelsCamera() ? noise.camera_trans_m * 1000 : 0;
   if (options.refine_intrinsics && corners) {
     s.fixed_camera_rms_px = s.rms_px;
     s.fixed_camera_pnp_mean_mm = s.pnp_mean_mm;

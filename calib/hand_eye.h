@@ -126,6 +126,7 @@ struct HandEyeSolution {
   double loss_scale = 0;        // the corner loss scale the final solve used, px (sigmas for poses)
   double pixel_noise_px = 0;    // pixel noise used (estimated or implied)
   double robot_rot_deg = 0, robot_trans_mm = 0;  // robot noise used; 0 when not modelled
+  double camera_rot_deg = 0, camera_trans_mm = 0;  // camera pose noise used (auto); 0 when not modelled
   std::vector<HandEyeStart> starts;
   std::string start_method;
   double start_median_error = 0;

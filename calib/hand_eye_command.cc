@@ -174,7 +174,9 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
   f["noise"] = {{"model", s.robot_rot_deg > 0 ? "robot-noise" : "reprojection"},
                 {"pixel_px", s.pixel_noise_px},
                 {"robot_rot_deg", s.robot_rot_deg},
-                {"robot_trans_mm", s.robot_trans_mm}};
+                {"robot_trans_mm", s.robot_trans_mm},
+                {"camera_rot_deg", s.camera_rot_deg},
+                {"camera_trans_mm", s.camera_trans_mm}};
   f["start"] = {{"method", s.start_method}, {"median_error", s.start_median_error}};
   f["closed_form_starts"] = nlohmann::ordered_json::array();
   for (const HandEyeStart& start : s.starts) {

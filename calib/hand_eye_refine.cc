@@ -30,6 +30,15 @@ void CorrectedRobot(Setup setup, const Rigid& reported, const T* correction, Eig
   }
 }
 
+// camera_from_target corrected by (u, e): [Exp(u) R, t + e].
+template <typename T>
+void CorrectCamera(const T* correction, Eigen::Quaternion<T>& q, Vec3<T>& t) {
+  T w_quaternion[4];  // Ceres order w, x, y, z
+  ceres::AngleAxisToQuaternion(correction, w_quaternion);
+  q = Eigen::Quaternion<T>(w_quaternion[0], w_quaternion[1], w_quaternion[2], w_quaternion[3]) * q;
+  t += Vec3<T>(correction[3], correction[4], correction[5]);
+}
+
 // Predicted camera_from_target = X^-1 P B.
 template <typename T>
 void Chain(const Eigen::Quaternion<T>& qp, const Vec3<T>& tp, const T* xq, const T* xt, const T* bq, const T* bt,
@@ -52,12 +61,14 @@ struct ViewCorners {
   CameraModel model;
 
   template <typename T>
+  // `correction`: the robot's (w, d), then the camera's (u, e).
   bool Residuals(const T* xq, const T* xt, const T* bq, const T* bt, const T* intrinsics, const T* correction,
                  T* residual) const {
     Eigen::Quaternion<T> qp, q;
     Vec3<T> tp, t;
     CorrectedRobot(setup, reported, correction, qp, tp);
     Chain(qp, tp, xq, xt, bq, bt, q, t);
+    CorrectCamera(correction + 6, q, t);
     const Eigen::Matrix<T, 3, 3> r = q.toRotationMatrix();
     for (size_t k = 0; k < pixels.size(); ++k) {
       const Vec3<T> p_in_camera = r * p_in_board[k].cast<T>() + t;
@@ -91,13 +102,15 @@ struct FixedCameraResidual {
   }
 };
 
+// The Gaussian prior of one half of a view's correction block (offset 0: robot, 6: camera).
 struct PriorResidual {
+  int offset;
   double inv_sigma_rad, inv_sigma_m;
   template <typename T>
   bool operator()(const T* correction, T* residual) const {
     for (int k = 0; k < 3; ++k) {
-      residual[k] = correction[k] * inv_sigma_rad;
-      residual[3 + k] = correction[3 + k] * inv_sigma_m;
+      residual[k] = correction[offset + k] * inv_sigma_rad;
+      residual[3 + k] = correction[offset + 3 + k] * inv_sigma_m;
     }
     return true;
   }
@@ -136,7 +149,7 @@ struct Blocks {
   Eigen::Quaterniond xq, bq;
   Eigen::Vector3d xt, bt;
   std::vector<double> intrinsics;
-  std::vector<std::array<double, 6>> corrections;
+  std::vector<std::array<double, 12>> corrections;  // per view: robot (w, d), camera (u, e)
 };
 
 ViewCorners MakeView(Setup setup, const ChainView& view, const std::vector<Eigen::Vector3d>& board, CameraModel model,
@@ -159,24 +172,34 @@ void AddCorners(ceres::Problem& problem, Setup setup, const std::vector<ChainVie
     ViewCorners corners = MakeView(setup, views[v], board, model, noise, weights ? &(*weights)[v] : nullptr);
     const int residuals = 2 * static_cast<int>(corners.pixels.size());
     if (free_camera) {
-      auto* cost = new ceres::AutoDiffCostFunction<FreeCameraResidual<N>, ceres::DYNAMIC, 4, 3, 4, 3, N, 6>(
+      auto* cost = new ceres::AutoDiffCostFunction<FreeCameraResidual<N>, ceres::DYNAMIC, 4, 3, 4, 3, N, 12>(
           new FreeCameraResidual<N>{std::move(corners)}, residuals);
       problem.AddResidualBlock(cost, nullptr, blocks.xq.coeffs().data(), blocks.xt.data(), blocks.bq.coeffs().data(),
                                blocks.bt.data(), blocks.intrinsics.data(), correction);
     } else {
-      auto* cost = new ceres::AutoDiffCostFunction<FixedCameraResidual, ceres::DYNAMIC, 4, 3, 4, 3, 6>(
+      auto* cost = new ceres::AutoDiffCostFunction<FixedCameraResidual, ceres::DYNAMIC, 4, 3, 4, 3, 12>(
           new FixedCameraResidual{std::move(corners), blocks.intrinsics}, residuals);
       problem.AddResidualBlock(cost, nullptr, blocks.xq.coeffs().data(), blocks.xt.data(), blocks.bq.coeffs().data(),
                                blocks.bt.data(), correction);
     }
-    if (noise.ModelsRobot()) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 6, 6>(
-                                   new PriorResidual{1.0 / noise.robot_rot_rad, 1.0 / noise.robot_trans_m}),
+    // One 12-D block per view, so that Schur eliminates the corrections view by view.
+    if (noise.ModelsRobot())
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 6, 12>(
+                                   new PriorResidual{0, 1.0 / noise.robot_rot_rad, 1.0 / noise.robot_trans_m}),
                                MakeLoss(loss, prior_scale), correction);
-      ordering.AddElementToGroup(correction, 0);
-    } else {
+    if (noise.ModelsCamera())
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 6, 12>(
+                                   new PriorResidual{6, 1.0 / noise.camera_rot_rad, 1.0 / noise.camera_trans_m}),
+                               MakeLoss(loss, prior_scale), correction);
+    if (!noise.ModelsRobot() && !noise.ModelsCamera()) {
       problem.SetParameterBlockConstant(correction);
+    } else if (!noise.ModelsRobot() || !noise.ModelsCamera()) {
+      const int first_fixed = noise.ModelsRobot() ? 6 : 0;
+      std::vector<int> fixed;
+      for (int k = 0; k < 6; ++k) fixed.push_back(first_fixed + k);
+      problem.SetManifold(correction, new ceres::SubsetManifold(12, fixed));
     }
+    ordering.AddElementToGroup(correction, 0);
   }
 }
 
@@ -188,7 +211,7 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
                             double pose_scale, double prior_scale, const HandEyeSolveOptions& options,
                             bool want_covariance) {
   Blocks blocks{Eigen::Quaterniond(x.rotation()), Eigen::Quaterniond(b.rotation()), x.translation(), b.translation(),
-                CameraParameters(camera), std::vector<std::array<double, 6>>(views.size(), std::array<double, 6>{})};
+                CameraParameters(camera), std::vector<std::array<double, 12>>(views.size(), std::array<double, 12>{})};
   ceres::Problem problem;
   auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
   const bool corners = views.front().corners != nullptr;
@@ -220,18 +243,21 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
     ordering->AddElementToGroup(block, 1);
   problem.SetManifold(blocks.xq.coeffs().data(), new ceres::EigenQuaternionManifold);
   problem.SetManifold(blocks.bq.coeffs().data(), new ceres::EigenQuaternionManifold);
-  const bool schur = corners && noise.ModelsRobot();
+  const bool schur = corners && (noise.ModelsRobot() || noise.ModelsCamera());
   const ceres::Solver::Summary summary =
       Solve(problem, schur ? ceres::DENSE_SCHUR : ceres::DENSE_QR, 100, schur ? ordering : nullptr);
 
   ChainRefinement out;
   out.converged = summary.IsSolutionUsable();
-  out.message = summary.BriefReport();
+  out.message = summary.BriefReport() + (summary.IsSolutionUsable() ? "" : " (" + summary.message + ")");
   out.x = MakeRigid(blocks.xq, blocks.xt);
   out.b = MakeRigid(blocks.bq, blocks.bt);
   out.camera = camera;
   SetCameraParameters(blocks.intrinsics, out.camera);
-  out.corrections = blocks.corrections;
+  for (const std::array<double, 12>& c : blocks.corrections) {
+    out.corrections.push_back({c[0], c[1], c[2], c[3], c[4], c[5]});
+    out.camera_corrections.push_back({c[6], c[7], c[8], c[9], c[10], c[11]});
+  }
   if (!out.converged) return out;
   if (corners && !want_covariance) {
     // Corner errors through the corrected chain (what the pixel noise estimate needs).
@@ -240,6 +266,7 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
       Eigen::Vector3d tp, t;
       CorrectedRobot(setup, views[v].base_from_gripper, blocks.corrections[v].data(), qp, tp);
       Chain(qp, tp, blocks.xq.coeffs().data(), blocks.xt.data(), blocks.bq.coeffs().data(), blocks.bt.data(), q, t);
+      CorrectCamera(blocks.corrections[v].data() + 6, q, t);
       const Rigid camera_from_target = MakeRigid(q, t);
       std::vector<Eigen::Vector3d> p;
       for (int id : views[v].corners->ids) p.push_back(camera_from_target * board[id]);
@@ -252,7 +279,8 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
   if (!want_covariance) return out;
   // Whitened residuals: unit variance when the noise levels are right. Without a robot
   // model the pixel noise is not estimated separately, so scale by the fit itself.
-  int free_parameters = 12 + (schur ? 6 * static_cast<int>(views.size()) : 0);
+  int free_parameters = 12 + (noise.ModelsRobot() && corners ? 6 * static_cast<int>(views.size()) : 0) +
+                        (noise.ModelsCamera() && corners ? 6 * static_cast<int>(views.size()) : 0);
   if (corners && free_camera)
     free_parameters += static_cast<int>(blocks.intrinsics.size() - FixedIntrinsics(camera.model, options.freedom).size());
   const double variance = schur ? 1.0 : ResidualVariance(summary.final_cost, problem.NumResiduals(), free_parameters);

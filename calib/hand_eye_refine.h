@@ -33,7 +33,13 @@ struct ChainNoise {
   double pixel_px = 1.0;
   double robot_rot_rad = 0;    // 0 with robot_trans_m 0: robot poses taken as exact
   double robot_trans_m = 0;
+  // The camera's pose error beyond the pixel noise (a board or mount that moved, a photo
+  // not taken where the robot reported), as a correction of camera_from_target_i =
+  // [Exp(u_i) R, t + e_i] in camera axes; 0: none.
+  double camera_rot_rad = 0;
+  double camera_trans_m = 0;
   bool ModelsRobot() const { return robot_rot_rad > 0 && robot_trans_m > 0; }
+  bool ModelsCamera() const { return camera_rot_rad > 0 && camera_trans_m > 0; }
 };
 
 struct ChainRefinement {
@@ -42,6 +48,7 @@ struct ChainRefinement {
   bool converged = false;
   std::optional<Eigen::Matrix<double, 6, 6>> x_covariance;  // [rotation rad (parent axes), translation m]
   std::vector<std::array<double, 6>> corrections;           // per view (w, d); zeros without robot noise
+  std::vector<std::array<double, 6>> camera_corrections;    // per view (u, e); zeros without camera noise
   std::vector<std::vector<double>> corner_errors_px;        // per view and corner, corrected chain, px
   std::string message;                                      // Ceres' summary
 };

@@ -152,8 +152,9 @@ void AddHandEye(CLI::App& calib) {
       ->capture_default_str();
   cmd->add_option("--robot-noise", flags->robot_noise,
                   "Robot pose error model: none (robot poses exact; minimises the chain's pixel RMS), auto "
-                  "(estimate it: maximum likelihood when robot error dominates; the chain's pixel RMS rises), or "
-                  "DEG,MM (given per-axis standard deviations)")
+                  "(estimate the robot's and the camera's pose errors, taken to be of one size: maximum likelihood "
+                  "when pose errors dominate the pixel noise; the chain's pixel RMS rises), or DEG,MM (given "
+                  "per-axis standard deviations of the robot poses)")
       ->capture_default_str();
   cmd->add_option("--outlier-factor", flags->options.solve.outlier_factor,
                   "A pose is an outlier when its reprojection RMS, or the mm or degrees between its chain pose and "

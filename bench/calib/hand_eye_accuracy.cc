@@ -8,6 +8,7 @@
 // usage: bench_calib_hand_eye [--trials N] [--setup eye-in-hand|eye-to-hand] [--threads N]
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -82,7 +83,11 @@ Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed) {
     const double start = ThreadCpuMs();
     const auto s = SolveHandEye(sim.problem, options);
     (m == 0 ? t.solve_ms : t.solve_robot_ms) = ThreadCpuMs() - start;
-    if (!s) continue;
+    if (!s) {
+      static std::atomic<int> shown{0};
+      if (shown++ < 3) fmt::print(stderr, "{}: {}\n", kNames[m], s.error().ToString());
+      continue;
+    }
     t.rot_deg[m] = RotationErrorDeg(s->x, sim.true_x);
     t.trans_mm[m] = TranslationErrorMm(s->x, sim.true_x);
   }

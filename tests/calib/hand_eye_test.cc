@@ -111,6 +111,35 @@ TEST(HandEye, ModellingRobotNoiseBeatsPlainReprojectionWhenPoseNoiseDominates) {
   EXPECT_LT(modelled[2], 0.7 * plain[2]);
 }
 
+// auto models the robot's and the camera's pose errors as one size (the simulation's
+// case): the estimated levels come out near the simulated ones, and only auto sets them.
+TEST(HandEye, AutoNoiseEstimatesRobotAndCameraPoseNoise) {
+  std::vector<double> robot_deg, camera_deg, camera_mm;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SimulationOptions o;
+    o.seed = seed;
+    o.poses = 15;
+    o.rot_noise_deg = 0.3;
+    o.trans_noise_mm = 2.0;
+    const Simulation sim = *Simulate(o);
+    HandEyeSolveOptions options;
+    options.robot_noise = RobotNoise::kEstimate;
+    const HandEyeSolution s = *SolveHandEye(sim.problem, options);
+    robot_deg.push_back(s.robot_rot_deg);
+    camera_deg.push_back(s.camera_rot_deg);
+    camera_mm.push_back(s.camera_trans_mm);
+    options.robot_noise = RobotNoise::kGiven;
+    EXPECT_EQ(SolveHandEye(sim.problem, options)->camera_rot_deg, 0);
+  }
+  EXPECT_EQ(robot_deg, camera_deg);  // one size for both, by design
+  std::sort(camera_deg.begin(), camera_deg.end());
+  std::sort(camera_mm.begin(), camera_mm.end());
+  EXPECT_GT(camera_deg[2], 0.3 / 3);
+  EXPECT_LT(camera_deg[2], 0.3 * 3);
+  EXPECT_GT(camera_mm[2], 2.0 / 4);
+  EXPECT_LT(camera_mm[2], 2.0 * 4);
+}
+
 TEST(HandEye, StandardDeviationsMatchTheErrorsWhenTheNoiseModelIsRight) {
   // Pixel noise only: the reprojection model is exact, so |error| / std should be O(1).
   std::vector<double> ratios;
