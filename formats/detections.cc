@@ -13,6 +13,14 @@ std::unordered_map<std::string, int64_t> SampleIndexByStem(const Dataset& truth)
   return by_stem;
 }
 
+Result<uint32_t> DetectionImage(std::string_view id, const std::unordered_map<std::string, int64_t>& by_stem,
+                                const std::string& path, const std::string& where) {
+  const auto it = by_stem.find(std::string(id));
+  if (it == by_stem.end()) return Fail("image id '" + std::string(id) + "' is not in the ground truth", path, where);
+  if (it->second < 0) return Fail("image id '" + std::string(id) + "' names two ground-truth samples", path, where);
+  return static_cast<uint32_t>(it->second);
+}
+
 void DetectionTable::Reserve(size_t n) {
   sample.reserve(n);
   category_id.reserve(n);

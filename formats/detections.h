@@ -8,11 +8,13 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/dataset.h"
+#include "core/error.h"
 #include "core/geometry.h"
 
 namespace graspkit::formats {
@@ -48,5 +50,10 @@ struct DetectionTable {
 // Sample indices of `truth` by image id (the stem of the image's file name), as the
 // per-class detection files name images; -1 for a stem two samples share.
 std::unordered_map<std::string, int64_t> SampleIndexByStem(const Dataset& truth);
+
+// The truth sample of image id `id` in a per-class detection file (`path`, line `where`):
+// an error when no sample or two samples have that stem.
+Result<uint32_t> DetectionImage(std::string_view id, const std::unordered_map<std::string, int64_t>& by_stem,
+                                const std::string& path, const std::string& where);
 
 }  // namespace graspkit::formats

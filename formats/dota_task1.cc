@@ -8,6 +8,7 @@
 #include "core/geometry_ops.h"
 #include "formats/derive.h"
 #include "formats/dota.h"
+#include "formats/layout_support.h"
 #include "formats/read_support.h"
 #include "formats/text_lines.h"
 #include "formats/text_numbers.h"
@@ -51,11 +52,7 @@ Status ReadTask1File(const fs::path& file, const Dataset& truth,
         return Fail(fmt::format("expected an image id, a score and 8 coordinates, got {} field{}", tokens.size(),
                                 tokens.size() == 1 ? "" : "s"),
                     path, where);
-      const auto it = by_stem.find(std::string(tokens[0]));
-      if (it == by_stem.end())
-        return Fail("image id '" + std::string(tokens[0]) + "' is not in the ground truth", path, where);
-      if (it->second < 0)
-        return Fail("image id '" + std::string(tokens[0]) + "' names two ground-truth samples", path, where);
+      GRASPKIT_TRY(const uint32_t image, DetectionImage(tokens[0], by_stem, path, where));
       GRASPKIT_TRY(const double score, ParseFinite(tokens[1], path, where));
       std::vector<Point> quad(4);
       for (int i = 0; i < 4; ++i) {
@@ -63,12 +60,10 @@ Status ReadTask1File(const fs::path& file, const Dataset& truth,
         GRASPKIT_TRY(quad[i].y, ParseFinite(tokens[3 + 2 * i], path, where));
       }
       const Box box = BoundingBox(quad);
-      table.Add(static_cast<uint32_t>(it->second), category->id, score, box, Polygon{{std::move(quad)}});
+      table.Add(image, category->id, score, box, Polygon{{std::move(quad)}});
       return {};
     };
-    Status status = parse();
-    if (status || !options.lenient) return status;
-    NoteSkipped(status.error(), report);
+    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(parse(), options.lenient, report));  // lenient: skipped, noted
     return {};
   });
 }
@@ -81,11 +76,8 @@ Result<DetectionTable> ReadDotaTask1(const fs::path& path, const Dataset& truth,
   const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
   DetectionTable table;
   for (const fs::path& file : files) {
-    Status status = ReadTask1File(file, truth, by_stem, options, table, report);
-    if (!status) {
-      if (!options.lenient) return tl::unexpected(status.error());
-      NoteSkipped(status.error(), report);
-    }
+    const Status read = ReadTask1File(file, truth, by_stem, options, table, report);
+    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(read, options.lenient, report));
   }
   return table;
 }

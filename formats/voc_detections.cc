@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "core/files.h"
+#include "formats/layout_support.h"
 #include "formats/read_support.h"
 #include "formats/text_lines.h"
 #include "formats/text_numbers.h"
@@ -45,11 +46,7 @@ Status ReadFileLines(const fs::path& file, const Dataset& truth,
         return Fail(fmt::format("expected an image id, a score and xmin ymin xmax ymax, got {} field{}",
                                 tokens.size(), tokens.size() == 1 ? "" : "s"),
                     path, where);
-      const auto it = by_stem.find(std::string(tokens[0]));
-      if (it == by_stem.end())
-        return Fail("image id '" + std::string(tokens[0]) + "' is not in the ground truth", path, where);
-      if (it->second < 0)
-        return Fail("image id '" + std::string(tokens[0]) + "' names two ground-truth samples", path, where);
+      GRASPKIT_TRY(const uint32_t image, DetectionImage(tokens[0], by_stem, path, where));
       GRASPKIT_TRY(const double score, ParseFinite(tokens[1], path, where));
       double v[4];
       for (int i = 0; i < 4; ++i) {
@@ -60,12 +57,10 @@ Status ReadFileLines(const fs::path& file, const Dataset& truth,
         return Fail(fmt::format("box has a negative size (xmin {}, ymin {}, xmax {}, ymax {})", tokens[2], tokens[3],
                                 tokens[4], tokens[5]),
                     path, where);
-      table.Add(static_cast<uint32_t>(it->second), category->id, score, Box{v[0] - shift, v[1] - shift, v[2], v[3]});
+      table.Add(image, category->id, score, Box{v[0] - shift, v[1] - shift, v[2], v[3]});
       return {};
     };
-    Status status = parse();
-    if (status || !options.lenient) return status;
-    NoteSkipped(status.error(), report);
+    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(parse(), options.lenient, report));  // lenient: skipped, noted
     return {};
   });
 }
@@ -103,11 +98,8 @@ Result<DetectionTable> ReadVocDetections(const fs::path& path, const Dataset& tr
   const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
   DetectionTable table;
   for (const fs::path& file : files) {
-    Status status = ReadFileLines(file, truth, by_stem, options, table, report);
-    if (!status) {
-      if (!options.lenient) return tl::unexpected(status.error());
-      NoteSkipped(status.error(), report);
-    }
+    const Status read = ReadFileLines(file, truth, by_stem, options, table, report);
+    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(read, options.lenient, report));
   }
   return table;
 }
