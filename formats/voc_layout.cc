@@ -116,8 +116,10 @@ struct ClassFlagFile {
   fs::path path;
 };
 
+// Splits from ImageSets/Main, else (a segmentation-only release) ImageSets/Segmentation.
 Status ReadSplits(const fs::path& root, const std::vector<std::string>& ids, Dataset& dataset, Report& report) {
-  const fs::path dir = root / "ImageSets" / "Main";
+  fs::path dir = root / "ImageSets" / "Main";
+  if (!IsDir(dir)) dir = root / "ImageSets" / "Segmentation";
   if (!IsDir(dir)) return {};
   GRASPKIT_TRY(const std::vector<fs::path> files, ListFiles(dir, {".txt"}));
   std::unordered_map<std::string, size_t> index;
@@ -160,7 +162,7 @@ Status ReadSplits(const fs::path& root, const std::vector<std::string>& ids, Dat
       }
     }
   }
-  report.Count("split list entries without an annotation file (ImageSets/Main)", unknown);
+  report.Count("split list entries without an annotation file (ImageSets/" + dir.filename().string() + ")", unknown);
   report.Count("samples listed in more than one split (the first of train, val, test kept)", twice);
 
   // Per-class flags are derived from the annotations; say when a file disagrees.

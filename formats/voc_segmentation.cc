@@ -325,8 +325,15 @@ Result<std::vector<bool>> WriteSegmentationImages(const Dataset& dataset, const 
   for (const std::string& name : class_names) list += name + "\n";
   GRASPKIT_RETURN_IF_ERROR(WriteFile(staging / kClassNamesFile, list));
   std::map<std::string, std::string> splits;
-  for (size_t i = 0; i < n; ++i)
-    if (segmented[i] && !dataset.samples[i].split.empty()) splits[dataset.samples[i].split] += names[i] + "\n";
+  // trainval = train + val, as the devkit has it, unless the dataset has its own.
+  const bool own_trainval = std::any_of(dataset.samples.begin(), dataset.samples.end(),
+                                        [](const Sample& s) { return s.split == "trainval"; });
+  for (size_t i = 0; i < n; ++i) {
+    const std::string& split = dataset.samples[i].split;
+    if (!segmented[i] || split.empty()) continue;
+    splits[split] += names[i] + "\n";
+    if (!own_trainval && (split == "train" || split == "val")) splits["trainval"] += names[i] + "\n";
+  }
   for (const auto& [split, ids] : splits)
     if (split.find('/') == std::string::npos)
       GRASPKIT_RETURN_IF_ERROR(WriteFile(staging / "ImageSets" / "Segmentation" / (split + ".txt"), ids));

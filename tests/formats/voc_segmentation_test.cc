@@ -100,6 +100,7 @@ TEST(VocSegmentation, PolygonsBecomeMasksBesideTheirBoxesAndReadBack) {
   EXPECT_NE(xml.find("<xmin>3.5</xmin>"), std::string::npos) << xml;
   EXPECT_EQ(ReadText(dir / "voc/class_names.txt"), "_background_\ncup\nbowl\n");
   EXPECT_EQ(ReadText(dir / "voc/ImageSets/Segmentation/train.txt"), "a\n");
+  EXPECT_EQ(ReadText(dir / "voc/ImageSets/Segmentation/trainval.txt"), "a\n");
   Result<cv::Mat> objects = ReadIndexedPng(dir / "voc/SegmentationObject/a.png");
   Result<cv::Mat> classes = ReadIndexedPng(dir / "voc/SegmentationClass/a.png");
   ASSERT_TRUE(objects && classes);
@@ -123,6 +124,11 @@ TEST(VocSegmentation, PolygonsBecomeMasksBesideTheirBoxesAndReadBack) {
   // Masks read from VOC write back to the same images.
   ASSERT_TRUE(Write(*back, dir / "again", write, report));
   EXPECT_EQ(ReadText(dir / "again/SegmentationObject/a.png"), ReadText(dir / "voc/SegmentationObject/a.png"));
+  // Without ImageSets/Main (a segmentation release), the splits come from ImageSets/Segmentation.
+  fs::remove_all(dir / "voc/ImageSets/Main");
+  back = Read(dir / "voc", ReadOptions{}, report);
+  ASSERT_TRUE(back) << back.error().ToString();
+  EXPECT_EQ(back->samples.at(0).split, "train");
 }
 
 TEST(VocSegmentation, VocClassNamesKeepVocIndices) {
