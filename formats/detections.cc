@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "formats/detections.h"
 
+#include "formats/layout_support.h"
+
 namespace graspkit::formats {
 
 std::unordered_map<std::string, int64_t> SampleIndexByStem(const Dataset& truth) {
@@ -11,6 +13,17 @@ std::unordered_map<std::string, int64_t> SampleIndexByStem(const Dataset& truth)
     if (!fresh) it->second = -1;
   }
   return by_stem;
+}
+
+Result<DetectionTable> ReadDetectionFiles(const std::vector<std::filesystem::path>& files, const Dataset& truth,
+                                          const ReadOptions& options, Report& report, DetectionFileReader read_file) {
+  const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
+  DetectionTable table;
+  for (const std::filesystem::path& file : files) {
+    const Status read = read_file(file, truth, by_stem, options, table, report);
+    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(read, options.lenient, report));
+  }
+  return table;
 }
 
 Result<uint32_t> DetectionImage(std::string_view id, const std::unordered_map<std::string, int64_t>& by_stem,

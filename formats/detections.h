@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -16,6 +17,8 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/geometry.h"
+#include "core/report.h"
+#include "formats/format.h"
 
 namespace graspkit::formats {
 
@@ -50,6 +53,15 @@ struct DetectionTable {
 // Sample indices of `truth` by image id (the stem of the image's file name), as the
 // per-class detection files name images; -1 for a stem two samples share.
 std::unordered_map<std::string, int64_t> SampleIndexByStem(const Dataset& truth);
+
+// Reads per-class detection files (DOTA Task1, VOC) into one table, in the given order:
+// `read_file` reads one file's lines; a failing file stops the read unless
+// options.lenient, which skips and notes it.
+using DetectionFileReader = Status (*)(const std::filesystem::path& file, const Dataset& truth,
+                                       const std::unordered_map<std::string, int64_t>& by_stem,
+                                       const ReadOptions& options, DetectionTable& table, Report& report);
+Result<DetectionTable> ReadDetectionFiles(const std::vector<std::filesystem::path>& files, const Dataset& truth,
+                                          const ReadOptions& options, Report& report, DetectionFileReader read_file);
 
 // The truth sample of image id `id` in a per-class detection file (`path`, line `where`):
 // an error when no sample or two samples have that stem.

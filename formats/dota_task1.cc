@@ -73,13 +73,7 @@ Status ReadTask1File(const fs::path& file, const Dataset& truth,
 Result<DetectionTable> ReadDotaTask1(const fs::path& path, const Dataset& truth, const ReadOptions& options,
                                      Report& report) {
   GRASPKIT_TRY(const std::vector<fs::path> files, Task1Files(path));
-  const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
-  DetectionTable table;
-  for (const fs::path& file : files) {
-    const Status read = ReadTask1File(file, truth, by_stem, options, table, report);
-    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(read, options.lenient, report));
-  }
-  return table;
+  return ReadDetectionFiles(files, truth, options, report, ReadTask1File);
 }
 
 Result<Dataset> ReadDotaTask1Dataset(const fs::path& path, const Dataset& truth, const ReadOptions& options,

@@ -95,13 +95,7 @@ bool LooksLikeVocDetections(const fs::path& path, const Dataset& truth) {
 Result<DetectionTable> ReadVocDetections(const fs::path& path, const Dataset& truth, const ReadOptions& options,
                                          Report& report) {
   GRASPKIT_TRY(const std::vector<fs::path> files, DetectionFiles(path));
-  const std::unordered_map<std::string, int64_t> by_stem = SampleIndexByStem(truth);
-  DetectionTable table;
-  for (const fs::path& file : files) {
-    const Status read = ReadFileLines(file, truth, by_stem, options, table, report);
-    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(read, options.lenient, report));
-  }
-  return table;
+  return ReadDetectionFiles(files, truth, options, report, ReadFileLines);
 }
 
 }  // namespace graspkit::formats
