@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "formats/detections.h"
 
+#include <fmt/format.h>
+
+#include "core/files.h"
 #include "formats/layout_support.h"
+#include "formats/text_lines.h"
+#include "formats/text_numbers.h"
 
 namespace graspkit::formats {
 
@@ -26,12 +31,40 @@ Result<DetectionTable> ReadDetectionFiles(const std::vector<std::filesystem::pat
   return table;
 }
 
+namespace {
+
+// The truth sample of image id `id`: an error when no sample or two have that stem.
 Result<uint32_t> DetectionImage(std::string_view id, const std::unordered_map<std::string, int64_t>& by_stem,
                                 const std::string& path, const std::string& where) {
   const auto it = by_stem.find(std::string(id));
   if (it == by_stem.end()) return Fail("image id '" + std::string(id) + "' is not in the ground truth", path, where);
   if (it->second < 0) return Fail("image id '" + std::string(id) + "' names two ground-truth samples", path, where);
   return static_cast<uint32_t>(it->second);
+}
+
+}  // namespace
+
+Status ForEachDetectionLine(const std::filesystem::path& file, size_t fields, const std::string& what,
+                            const std::unordered_map<std::string, int64_t>& by_stem, const ReadOptions& options,
+                            Report& report, const DetectionLineVisitor& visit) {
+  const std::string path = file.string();
+  GRASPKIT_TRY(const std::string text, ReadFile(file));
+  std::vector<std::string_view> tokens;
+  return ForEachLine(text, [&](std::string_view line, int number) -> Status {
+    auto parse = [&]() -> Status {
+      const std::string where = LinePlace(number);
+      SplitTokens(line, tokens);
+      if (tokens.size() != fields)
+        return Fail(fmt::format("expected an image id, a score and {}, got {} field{}", what, tokens.size(),
+                                tokens.size() == 1 ? "" : "s"),
+                    path, where);
+      GRASPKIT_TRY(const uint32_t image, DetectionImage(tokens[0], by_stem, path, where));
+      GRASPKIT_TRY(const double score, ParseFinite(tokens[1], path, where));
+      return visit(tokens, image, score, where);
+    };
+    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(parse(), options.lenient, report));  // lenient: skipped, noted
+    return {};
+  });
 }
 
 void DetectionTable::Reserve(size_t n) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -63,9 +64,14 @@ using DetectionFileReader = Status (*)(const std::filesystem::path& file, const 
 Result<DetectionTable> ReadDetectionFiles(const std::vector<std::filesystem::path>& files, const Dataset& truth,
                                           const ReadOptions& options, Report& report, DetectionFileReader read_file);
 
-// The truth sample of image id `id` in a per-class detection file (`path`, line `where`):
-// an error when no sample or two samples have that stem.
-Result<uint32_t> DetectionImage(std::string_view id, const std::unordered_map<std::string, int64_t>& by_stem,
-                                const std::string& path, const std::string& where);
+// Calls `visit(tokens, image, score, where)` for every line of a per-class detection file:
+// `fields` blank-separated fields, an image id (a truth stem), a finite score, then the
+// geometry the caller parses (`what` names it in the field-count error). A bad line fails
+// with the file and line; with options.lenient it is skipped and noted.
+using DetectionLineVisitor = std::function<Status(const std::vector<std::string_view>& tokens, uint32_t image,
+                                                  double score, const std::string& where)>;
+Status ForEachDetectionLine(const std::filesystem::path& file, size_t fields, const std::string& what,
+                            const std::unordered_map<std::string, int64_t>& by_stem, const ReadOptions& options,
+                            Report& report, const DetectionLineVisitor& visit);
 
 }  // namespace graspkit::formats

@@ -2,15 +2,11 @@
 // DOTA Task1 detection files (formats/dota.h): Task1_<class>.txt, one line per detection.
 #include <map>
 
-#include <fmt/format.h>
-
 #include "core/files.h"
 #include "core/geometry_ops.h"
 #include "formats/derive.h"
 #include "formats/dota.h"
-#include "formats/layout_support.h"
 #include "formats/read_support.h"
-#include "formats/text_lines.h"
 #include "formats/text_numbers.h"
 
 namespace graspkit::formats {
@@ -42,30 +38,18 @@ Status ReadTask1File(const fs::path& file, const Dataset& truth,
   class_name = class_name.substr(std::string(kTask1Prefix).size());
   const Category* category = truth.FindCategory(class_name);
   if (!category) return Fail("class '" + class_name + "' (from the file name) is not in the ground truth", file);
-  GRASPKIT_TRY(const std::string text, ReadFile(file));
-  std::vector<std::string_view> tokens;
-  return ForEachLine(text, [&](std::string_view line, int number) -> Status {
-    auto parse = [&]() -> Status {
-      const std::string where = LinePlace(number);
-      SplitTokens(line, tokens);
-      if (tokens.size() != 10)
-        return Fail(fmt::format("expected an image id, a score and 8 coordinates, got {} field{}", tokens.size(),
-                                tokens.size() == 1 ? "" : "s"),
-                    path, where);
-      GRASPKIT_TRY(const uint32_t image, DetectionImage(tokens[0], by_stem, path, where));
-      GRASPKIT_TRY(const double score, ParseFinite(tokens[1], path, where));
-      std::vector<Point> quad(4);
-      for (int i = 0; i < 4; ++i) {
-        GRASPKIT_TRY(quad[i].x, ParseFinite(tokens[2 + 2 * i], path, where));
-        GRASPKIT_TRY(quad[i].y, ParseFinite(tokens[3 + 2 * i], path, where));
-      }
-      const Box box = BoundingBox(quad);
-      table.Add(image, category->id, score, box, Polygon{{std::move(quad)}});
-      return {};
-    };
-    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(parse(), options.lenient, report));  // lenient: skipped, noted
-    return {};
-  });
+  return ForEachDetectionLine(
+      file, 10, "8 coordinates", by_stem, options, report,
+      [&](const std::vector<std::string_view>& tokens, uint32_t image, double score, const std::string& where) -> Status {
+        std::vector<Point> quad(4);
+        for (int i = 0; i < 4; ++i) {
+          GRASPKIT_TRY(quad[i].x, ParseFinite(tokens[2 + 2 * i], path, where));
+          GRASPKIT_TRY(quad[i].y, ParseFinite(tokens[3 + 2 * i], path, where));
+        }
+        const Box box = BoundingBox(quad);
+        table.Add(image, category->id, score, box, Polygon{{std::move(quad)}});
+        return {};
+      });
 }
 
 }  // namespace

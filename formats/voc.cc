@@ -242,9 +242,7 @@ std::string FormatVocXml(const Sample& sample, const Dataset& dataset, const std
     if (sample.channels > 0) AppendText(size, "depth", std::to_string(sample.channels));
     AppendExtraChildren(size, sample.attributes, "size");
   }
-  const bool has_masks = std::any_of(sample.objects.begin(), sample.objects.end(),
-                                     [](const Object& o) { return std::holds_alternative<Mask>(o.geometry); });
-  if (has_masks) AppendText(root, "segmented", "1");
+  if (HasMask(sample)) AppendText(root, "segmented", "1");
   else if (auto it = sample.attributes.find("segmented"); it != sample.attributes.end())
     AppendJson(root, "segmented", it->second);
   AppendAttributes(root, sample.attributes, {"folder", "path", "source", "owner", "size", "segmented", "verified"},

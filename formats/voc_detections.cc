@@ -4,9 +4,7 @@
 #include <fmt/format.h>
 
 #include "core/files.h"
-#include "formats/layout_support.h"
 #include "formats/read_support.h"
-#include "formats/text_lines.h"
 #include "formats/text_numbers.h"
 
 namespace graspkit::formats {
@@ -34,35 +32,23 @@ Status ReadFileLines(const fs::path& file, const Dataset& truth,
   const Category* category = VocDetectionClass(file, truth);
   if (!category)
     return Fail("the file name names no class of the ground truth (expected <class>.txt or ..._<class>.txt)", file);
-  const std::string path = file.string();
   const double shift = options.voc_offset == VocOffset::kOneBased ? 1 : 0;
-  GRASPKIT_TRY(const std::string text, ReadFile(file));
-  std::vector<std::string_view> tokens;
-  return ForEachLine(text, [&](std::string_view line, int number) -> Status {
-    auto parse = [&]() -> Status {
-      const std::string where = LinePlace(number);
-      SplitTokens(line, tokens);
-      if (tokens.size() != 6)
-        return Fail(fmt::format("expected an image id, a score and xmin ymin xmax ymax, got {} field{}",
-                                tokens.size(), tokens.size() == 1 ? "" : "s"),
-                    path, where);
-      GRASPKIT_TRY(const uint32_t image, DetectionImage(tokens[0], by_stem, path, where));
-      GRASPKIT_TRY(const double score, ParseFinite(tokens[1], path, where));
-      double v[4];
-      for (int i = 0; i < 4; ++i) {
-        GRASPKIT_TRY(v[i], ParseFinite(tokens[2 + i], path, where));
-      }
-      // A one-pixel box (xmin == xmax) is sound in the devkit's +1 convention.
-      if (v[2] < v[0] - shift || v[3] < v[1] - shift)
-        return Fail(fmt::format("box has a negative size (xmin {}, ymin {}, xmax {}, ymax {})", tokens[2], tokens[3],
-                                tokens[4], tokens[5]),
-                    path, where);
-      table.Add(image, category->id, score, Box{v[0] - shift, v[1] - shift, v[2], v[3]});
-      return {};
-    };
-    GRASPKIT_RETURN_IF_ERROR(KeepOrSkip(parse(), options.lenient, report));  // lenient: skipped, noted
-    return {};
-  });
+  return ForEachDetectionLine(
+      file, 6, "xmin ymin xmax ymax", by_stem, options, report,
+      [&](const std::vector<std::string_view>& tokens, uint32_t image, double score, const std::string& where) -> Status {
+        const std::string path = file.string();
+        double v[4];
+        for (int i = 0; i < 4; ++i) {
+          GRASPKIT_TRY(v[i], ParseFinite(tokens[2 + i], path, where));
+        }
+        // A one-pixel box (xmin == xmax) is sound in the devkit's +1 convention.
+        if (v[2] < v[0] - shift || v[3] < v[1] - shift)
+          return Fail(fmt::format("box has a negative size (xmin {}, ymin {}, xmax {}, ymax {})", tokens[2], tokens[3],
+                                  tokens[4], tokens[5]),
+                      path, where);
+        table.Add(image, category->id, score, Box{v[0] - shift, v[1] - shift, v[2], v[3]});
+        return {};
+      });
 }
 
 }  // namespace

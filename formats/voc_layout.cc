@@ -116,8 +116,75 @@ struct ClassFlagFile {
   fs::path path;
 };
 
-// Splits from ImageSets/Main, else (a segmentation-only release) ImageSets/Segmentation.
-Status ReadSplits(const fs::path& root, const std::vector<std::string>& ids, Dataset& dataset, Report& report) {
+bool UsableAsFileName(const std::string& name) {
+  return !name.empty() && name.find('/') == std::string::npos && name.find('\\') == std::string::npos &&
+         name != "." && name != "..";
+}
+
+Status WriteSplits(const fs::path& staging, const Dataset& dataset, const std::vector<std::string>& names,
+                   Report& report) {
+  std::map<std::string, std::vector<size_t>> members;
+  for (size_t i = 0; i < dataset.samples.size(); ++i)
+    if (!dataset.samples[i].split.empty()) members[dataset.samples[i].split].push_back(i);
+  if (members.empty()) return {};
+  if (!members.count("trainval") && (members.count("train") || members.count("val"))) {
+    std::vector<size_t>& both = members["trainval"];
+    for (size_t i = 0; i < dataset.samples.size(); ++i)
+      if (dataset.samples[i].split == "train" || dataset.samples[i].split == "val") both.push_back(i);
+  }
+  const fs::path dir = staging / "ImageSets" / "Main";
+  int64_t unusable = 0;
+  for (const auto& [split, samples] : members) {
+    if (!UsableAsFileName(split)) {
+      ++unusable;
+      continue;
+    }
+    std::string list;
+    for (size_t i : samples) list += names[i] + "\n";
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (split + ".txt"), list));
+    for (const Category& category : dataset.categories) {
+      if (!UsableAsFileName(category.name)) {
+        ++unusable;
+        continue;
+      }
+      std::string flags;
+      for (size_t i : samples) {
+        int flag = -1;
+        for (const Object& o : dataset.samples[i].objects)
+          if (o.category_id == category.id) flag = std::max(flag, o.difficult ? 0 : 1);
+        flags += fmt::format("{} {:2d}\n", names[i], flag);
+      }
+      GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (category.name + "_" + split + ".txt"), flags));
+    }
+  }
+  report.Count("ImageSets/Main files not written (the class or split name is not a file name)", unusable);
+  return {};
+}
+
+// The image's own size against <size>: fills an absent size, fails on a mismatch (with
+// lenient: keeps the label's size and counts it).
+Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& path, bool lenient, Report& report) {
+  GRASPKIT_TRY(const ImageSize actual, ReadImageSize(image));
+  Sample& sample = parsed.sample;
+  if (sample.width == 0 && sample.height == 0) {
+    sample.width = actual.width;
+    sample.height = actual.height;
+    if (sample.channels == 0) sample.channels = actual.channels;
+    report.Count("image sizes read from the image files (no <size> in the annotation)");
+    return {};
+  }
+  if (sample.width == actual.width && sample.height == actual.height) return {};
+  if (!lenient)
+    return Fail(fmt::format("<size> {}x{} does not match the image file {} ({}x{} pixels)", sample.width,
+                            sample.height, image.filename().string(), actual.width, actual.height),
+                path, "annotation/size (line " + std::to_string(parsed.size_line) + ")");
+  report.Count("annotation sizes that disagree with their image files (the annotation's kept)");
+  return {};
+}
+
+}  // namespace
+
+Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, Dataset& dataset, Report& report) {
   fs::path dir = root / "ImageSets" / "Main";
   if (!IsDir(dir)) dir = root / "ImageSets" / "Segmentation";
   if (!IsDir(dir)) return {};
@@ -192,74 +259,6 @@ Status ReadSplits(const fs::path& root, const std::vector<std::string>& ids, Dat
   report.Count("per-class split flags that disagree with the annotations (ImageSets/Main)", disagree);
   return {};
 }
-
-bool UsableAsFileName(const std::string& name) {
-  return !name.empty() && name.find('/') == std::string::npos && name.find('\\') == std::string::npos &&
-         name != "." && name != "..";
-}
-
-Status WriteSplits(const fs::path& staging, const Dataset& dataset, const std::vector<std::string>& names,
-                   Report& report) {
-  std::map<std::string, std::vector<size_t>> members;
-  for (size_t i = 0; i < dataset.samples.size(); ++i)
-    if (!dataset.samples[i].split.empty()) members[dataset.samples[i].split].push_back(i);
-  if (members.empty()) return {};
-  if (!members.count("trainval") && (members.count("train") || members.count("val"))) {
-    std::vector<size_t>& both = members["trainval"];
-    for (size_t i = 0; i < dataset.samples.size(); ++i)
-      if (dataset.samples[i].split == "train" || dataset.samples[i].split == "val") both.push_back(i);
-  }
-  const fs::path dir = staging / "ImageSets" / "Main";
-  int64_t unusable = 0;
-  for (const auto& [split, samples] : members) {
-    if (!UsableAsFileName(split)) {
-      ++unusable;
-      continue;
-    }
-    std::string list;
-    for (size_t i : samples) list += names[i] + "\n";
-    GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (split + ".txt"), list));
-    for (const Category& category : dataset.categories) {
-      if (!UsableAsFileName(category.name)) {
-        ++unusable;
-        continue;
-      }
-      std::string flags;
-      for (size_t i : samples) {
-        int flag = -1;
-        for (const Object& o : dataset.samples[i].objects)
-          if (o.category_id == category.id) flag = std::max(flag, o.difficult ? 0 : 1);
-        flags += fmt::format("{} {:2d}\n", names[i], flag);
-      }
-      GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (category.name + "_" + split + ".txt"), flags));
-    }
-  }
-  report.Count("ImageSets/Main files not written (the class or split name is not a file name)", unusable);
-  return {};
-}
-
-// The image's own size against <size>: fills an absent size, fails on a mismatch (with
-// lenient: keeps the label's size and counts it).
-Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& path, bool lenient, Report& report) {
-  GRASPKIT_TRY(const ImageSize actual, ReadImageSize(image));
-  Sample& sample = parsed.sample;
-  if (sample.width == 0 && sample.height == 0) {
-    sample.width = actual.width;
-    sample.height = actual.height;
-    if (sample.channels == 0) sample.channels = actual.channels;
-    report.Count("image sizes read from the image files (no <size> in the annotation)");
-    return {};
-  }
-  if (sample.width == actual.width && sample.height == actual.height) return {};
-  if (!lenient)
-    return Fail(fmt::format("<size> {}x{} does not match the image file {} ({}x{} pixels)", sample.width,
-                            sample.height, image.filename().string(), actual.width, actual.height),
-                path, "annotation/size (line " + std::to_string(parsed.size_line) + ")");
-  report.Count("annotation sizes that disagree with their image files (the annotation's kept)");
-  return {};
-}
-
-}  // namespace
 
 int DetectXmlDataset(const fs::path& path, XmlDialect dialect) {
   std::vector<fs::path> candidates;
@@ -336,7 +335,7 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
     dataset.samples.push_back(std::move(sample));
   }
   report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);
-  if (layout.voc_tree) GRASPKIT_RETURN_IF_ERROR(ReadSplits(layout.root, ids, dataset, report));
+  if (layout.voc_tree) GRASPKIT_RETURN_IF_ERROR(ReadVocSplits(layout.root, ids, dataset, report));
   return dataset;
 }
 

@@ -21,6 +21,12 @@ int DetectXmlDataset(const std::filesystem::path& path, XmlDialect dialect);
 // the order of the sorted file list.
 Result<Dataset> ReadXmlDataset(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 
+// Assigns the samples (annotation stems `ids`) their splits from ImageSets/Main, else (a
+// segmentation release) ImageSets/Segmentation: train, val, test before other lists,
+// trainval last; per-class flag files are checked against the objects (counted).
+Status ReadVocSplits(const std::filesystem::path& root, const std::vector<std::string>& ids, Dataset& dataset,
+                     Report& report);
+
 // Writes Annotations/<name>.xml, JPEGImages/<name><ext> (placements), and
 // ImageSets/Main lists when samples have splits. <name> is the image stem, or 000001...
 // with WriteOptions::six_digit_names; two samples with one name are an error.

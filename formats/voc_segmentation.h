@@ -17,10 +17,10 @@
 // pixels; with only SegmentationClass, one object per class present.
 //
 // Writing, masks (VOC holds polygons, circles and masks as masks beside their boxes) are
-// painted in object order (a later object covers an earlier one where they overlap,
-// counted); class indices are VOC's own when every class is one of its 20, else the
-// dataset's category order (a category named _background_ is index 0); class_names.txt
-// says which.
+// painted in object order into one label image (derive makes them exclusive: a later
+// object covers an earlier one, counted); class indices are VOC's own when every class
+// is one of its 20, else the dataset's category order (a category named _background_ is
+// index 0); class_names.txt says which.
 #pragma once
 
 #include <filesystem>
@@ -34,6 +34,9 @@ namespace graspkit::formats {
 
 // VOC's 20 classes, in index order from 1.
 const std::vector<std::string>& VocClassNames();
+
+// Whether some object of `sample` is a Mask (what SegmentationObject holds).
+bool HasMask(const Sample& sample);
 
 // Whether `root` holds segmentation images but no Annotations folder.
 bool IsSegmentationOnlyFolder(const std::filesystem::path& root);
