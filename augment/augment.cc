@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "augment/augment.h"
 
+#include <atomic>
+
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -9,6 +11,8 @@
 #include "augment/scratch_folder.h"
 #include "core/files.h"
 #include "formats/io.h"
+#include "formats/sample_source.h"
+#include "formats/stream_writer.h"
 
 namespace graspkit::augment {
 
@@ -51,9 +55,7 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
     GRASPKIT_TRY(read.format, formats::Detect(source));
   }
   Report read_report;
-  GRASPKIT_TRY(Dataset input, formats::Read(source, read, read_report));
-  const size_t images_read = input.samples.size();
-  const size_t objects_read = input.ObjectCount();
+  GRASPKIT_TRY(std::unique_ptr<formats::SampleSource> input, formats::SampleSource::Open(source, read, read_report));
   report.Merge(read_report);
 
   const ScratchFolder scratch(ScratchPathFor(destination, "augment"));
@@ -66,28 +68,6 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
     previews.emplace(std::move(out));
   }
 
-  const fs::path input_root = input.root;
-  StreamIo io;
-  io.read = [&](const Sample& sample) -> Result<std::string> {
-    const fs::path path = input_root / sample.image_path;
-    if (!fs::is_regular_file(path, ec) && !sample.embedded_image.empty()) return sample.embedded_image;
-    return ReadFile(path);
-  };
-  io.write = [&](const Sample& output, const std::string& bytes) { return WriteFile(scratch.path() / output.image_path, bytes); };
-  io.preview = [&](const cv::Mat& before, const Sample& in, const cv::Mat& after, const Sample& out) -> Status {
-    const fs::path path = previews->staging() / (fs::path(out.image_path).stem().string() + ".jpg");
-    std::vector<uint8_t> bytes;
-    cv::imencode(".jpg", DrawPreview(before, in, after, out), bytes, {cv::IMWRITE_JPEG_QUALITY, 90});
-    return WriteFile(path, std::string(bytes.begin(), bytes.end()));
-  };
-  io.progress = options.progress;
-  StreamOptions stream{options.threads, read.lenient, options.preview};
-  Report augment_report;
-  Dataset output;
-  output.categories = input.categories;
-  output.attributes = input.attributes;
-  output.root = scratch.path();
-  GRASPKIT_TRY(output.samples, AugmentSamples(pipeline, std::move(input.samples), io, stream, augment_report));
   formats::WriteOptions write = options.write;
   write.format = options.to.value_or(*read.format);
   write.images = formats::ImageMode::kMove;  // the scratch folder's own files
@@ -98,22 +78,62 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   effective["write"] = formats::ToJson(write);
   effective["threads"] = options.threads;
   effective["pipeline"] = ConfigJson(pipeline.config());
+  Dataset header = input->header();
+  header.root = scratch.path();
+  // Labels go to the output as each image is done (formats/stream_writer.h).
+  GRASPKIT_TRY(std::unique_ptr<formats::StreamWriter> output,
+               formats::StreamWriter::Open(header, OutputImagePaths(input->image_paths(), pipeline.config()),
+                                           destination, write, effective));
+
+  const fs::path input_root = input->header().root;
+  StreamIo io;
+  io.read = [&](const Sample& sample) -> Result<std::string> {
+    const fs::path path = input_root / sample.image_path;
+    std::error_code missing;
+    if (!fs::is_regular_file(path, missing) && !sample.embedded_image.empty()) return sample.embedded_image;
+    return ReadFile(path);
+  };
+  io.write = [&](const Sample& out, const std::string& bytes) { return WriteFile(scratch.path() / out.image_path, bytes); };
+  io.preview = [&](const cv::Mat& before, const Sample& in, const cv::Mat& after, const Sample& out) -> Status {
+    const fs::path path = previews->staging() / (fs::path(out.image_path).stem().string() + ".jpg");
+    std::vector<uint8_t> bytes;
+    cv::imencode(".jpg", DrawPreview(before, in, after, out), bytes, {cv::IMWRITE_JPEG_QUALITY, 90});
+    return WriteFile(path, std::string(bytes.begin(), bytes.end()));
+  };
+  io.progress = options.progress;
+  std::atomic<int64_t> objects_read{0}, samples_out{0}, objects_out{0};
+  SampleFlow flow;
+  flow.image_paths = input->image_paths();
+  flow.take = [&](size_t i) -> Result<Sample> {
+    GRASPKIT_TRY(Sample sample, input->Take(i));
+    objects_read += static_cast<int64_t>(sample.objects.size());
+    return sample;
+  };
+  flow.put = [&](size_t o, Sample sample) -> Status {
+    samples_out += 1;
+    objects_out += static_cast<int64_t>(sample.objects.size());
+    return output->Add(o, std::move(sample));
+  };
+  const StreamOptions stream{options.threads, read.lenient, options.preview};
+  Report augment_report;
+  GRASPKIT_RETURN_IF_ERROR(AugmentStream(pipeline, flow, io, stream, augment_report));
   Report write_report;
-  GRASPKIT_RETURN_IF_ERROR(formats::WriteWithConfig(output, destination, write, effective, write_report));
+  GRASPKIT_RETURN_IF_ERROR(output->Finish(write_report));
   if (previews) GRASPKIT_RETURN_IF_ERROR(previews->Commit());
 
   const PipelineConfig& used = pipeline.config();
   report.figures()["source"] = source.string();
   report.figures()["from"] = formats::FormatName(*read.format);
-  report.figures()["images_read"] = images_read;
-  report.figures()["objects_read"] = objects_read;
+  report.figures()["images_read"] = input->size();
+  report.figures()["objects_read"] = objects_read.load();
+  report.figures()["labels_streamed"] = output->streams() && input->streams();
   report.figures()["seed"] = used.seed;
   report.figures()["copies"] = used.copies;
   report.figures()["keep_original"] = used.keep_original;
   report.Merge(augment_report);
   report.Merge(write_report);
-  report.text() += fmt::format("augmented {} images into {} ({} objects) with seed {}: {} ({})\n", images_read,
-                               output.samples.size(), output.ObjectCount(), used.seed, destination.string(),
+  report.text() += fmt::format("augmented {} images into {} ({} objects) with seed {}: {} ({})\n", input->size(),
+                               samples_out.load(), objects_out.load(), used.seed, destination.string(),
                                formats::FormatName(write.format));
   if (previews) report.text() += fmt::format("previews: {}\n", PreviewPathFor(destination).string());
   return {};

@@ -91,15 +91,19 @@ Status StreamOptions::Validate() const {
   return {};
 }
 
-std::vector<std::vector<std::string>> CopyPaths(const std::vector<Sample>& samples, int copies) {
+size_t OutputsPerInput(const PipelineConfig& config) {
+  return (config.keep_original ? 1 : 0) + static_cast<size_t>(config.copies);
+}
+
+std::vector<std::vector<std::string>> CopyPaths(const std::vector<std::string>& image_paths, int copies) {
   std::set<std::string> taken;
-  for (const Sample& s : samples) taken.insert(std::filesystem::path(s.image_path).stem().string());
-  std::vector<size_t> order(samples.size());
+  for (const std::string& p : image_paths) taken.insert(std::filesystem::path(p).stem().string());
+  std::vector<size_t> order(image_paths.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return samples[a].image_path < samples[b].image_path; });
-  std::vector<std::vector<std::string>> paths(samples.size());
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return image_paths[a] < image_paths[b]; });
+  std::vector<std::vector<std::string>> paths(image_paths.size());
   for (size_t i : order) {
-    const std::filesystem::path path(samples[i].image_path);
+    const std::filesystem::path path(image_paths[i]);
     for (int copy = 1; copy <= copies; ++copy) {
       std::string stem = path.stem().string() + "_aug" + std::to_string(copy);
       for (int n = 2; taken.count(stem); ++n) stem = path.stem().string() + "_aug" + std::to_string(copy) + "_" + std::to_string(n);
@@ -111,24 +115,45 @@ std::vector<std::vector<std::string>> CopyPaths(const std::vector<Sample>& sampl
   return paths;
 }
 
-Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector<Sample> samples, const StreamIo& io,
-                                           const StreamOptions& options, Report& report) {
+std::vector<std::string> OutputImagePaths(const std::vector<std::string>& image_paths, const PipelineConfig& config) {
+  const std::vector<std::vector<std::string>> copies = CopyPaths(image_paths, config.copies);
+  std::vector<std::string> paths;
+  paths.reserve(image_paths.size() * OutputsPerInput(config));
+  for (size_t i = 0; i < image_paths.size(); ++i) {
+    if (config.keep_original) paths.push_back(image_paths[i]);
+    paths.insert(paths.end(), copies[i].begin(), copies[i].end());
+  }
+  return paths;
+}
+
+Status AugmentStream(const Pipeline& pipeline, const SampleFlow& flow, const StreamIo& io, const StreamOptions& options,
+                     Report& report) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
 
-  const std::vector<std::vector<std::string>> copy_paths = CopyPaths(samples, pipeline.config().copies);
-  std::vector<Sample> outputs;
+  const size_t count = flow.image_paths.size();
+  const size_t per_input = OutputsPerInput(pipeline.config());
+  const std::vector<std::vector<std::string>> copy_paths = CopyPaths(flow.image_paths, pipeline.config().copies);
   std::optional<Error> first_error;
   std::atomic<bool> stop{false};
   size_t next = 0, done = 0;
   int64_t skipped = 0;
+  auto run = [&](size_t i, ItemResult& result) -> Status {
+    GRASPKIT_TRY(const Sample sample, flow.take(i));
+    const bool preview = i < static_cast<size_t>(options.preview);
+    GRASPKIT_RETURN_IF_ERROR(Process(pipeline, sample, copy_paths[i], io, preview, result));
+    for (size_t k = 0; k < result.outputs.size(); ++k)
+      GRASPKIT_RETURN_IF_ERROR(flow.put(i * per_input + k, std::move(result.outputs[k])));
+    result.outputs.clear();
+    return {};
+  };
   tbb::parallel_pipeline(
       static_cast<size_t>(2 * threads),
       tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order,
-                                     [&](tbb::flow_control& flow) -> size_t {
-                                       if (next >= samples.size() || stop) {
-                                         flow.stop();
+                                     [&](tbb::flow_control& flow_control) -> size_t {
+                                       if (next >= count || stop) {
+                                         flow_control.stop();
                                          return 0;
                                        }
                                        return next++;
@@ -139,10 +164,7 @@ Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector
                 auto result = std::make_shared<ItemResult>();
                 result->index = i;
                 if (stop) return result;
-                const bool preview = i < static_cast<size_t>(options.preview);
-                if (Status status = Process(pipeline, samples[i], copy_paths[i], io, preview, *result); !status) {
-                  result->error = status.error();
-                }
+                if (Status status = run(i, *result); !status) result->error = status.error();
                 return result;
               }) &
           tbb::make_filter<std::shared_ptr<ItemResult>, void>(
@@ -158,14 +180,29 @@ Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector
                   ++skipped;
                 } else {
                   report.Merge(result->report);
-                  for (Sample& s : result->outputs) outputs.push_back(std::move(s));
                 }
-                samples[result->index] = Sample{};  // done with: its labels live on in the outputs
-                if (io.progress) io.progress(++done, samples.size());
+                if (io.progress) io.progress(++done, count);
               }));
   if (first_error) return Fail(*first_error);
   if (skipped) report.Count("images skipped (could not be augmented)", skipped);
-  return outputs;
+  return {};
+}
+
+Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector<Sample> samples, const StreamIo& io,
+                                           const StreamOptions& options, Report& report) {
+  SampleFlow flow;
+  for (const Sample& s : samples) flow.image_paths.push_back(s.image_path);
+  std::vector<std::optional<Sample>> outputs(samples.size() * OutputsPerInput(pipeline.config()));
+  flow.take = [&](size_t i) -> Result<Sample> { return std::exchange(samples[i], Sample{}); };
+  flow.put = [&](size_t o, Sample sample) -> Status {
+    outputs[o] = std::move(sample);
+    return {};
+  };
+  GRASPKIT_RETURN_IF_ERROR(AugmentStream(pipeline, flow, io, options, report));
+  std::vector<Sample> kept;
+  for (std::optional<Sample>& s : outputs)
+    if (s) kept.push_back(std::move(*s));
+  return kept;
 }
 
 }  // namespace graspkit::augment

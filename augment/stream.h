@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Runs a pipeline over many samples in a bounded parallel pipeline (oneTBB): read ->
-// decode -> augment each copy -> encode -> write, with at most 2 x threads images in
-// flight, so memory does not grow with the number of images. The I/O is the caller's
-// (files, or memory in tests).
+// Runs a pipeline over many samples in a bounded parallel pipeline (oneTBB): take a
+// sample -> read -> decode -> augment each copy -> encode -> write -> put the outputs,
+// with at most 2 x threads images in flight, so memory does not grow with the number of
+// images. Where samples come from and go, and the I/O, are the caller's (files, or
+// memory in tests).
 //
 // Deterministic: copy k of an image draws from RandomStream(seed, image_path, k), so the
 // output does not depend on the thread count or on the order of the samples.
@@ -42,17 +43,36 @@ struct StreamOptions {
   Status Validate() const;
 };
 
-// The image paths of copies 1..copies of every sample: "dir/stem_aug<k>.ext" beside the
+// Where AugmentStream takes its inputs and puts its outputs, by index: both called from
+// worker threads, each index once. Output o of input i has index i x OutputsPerInput + o
+// (the original first when kept, then copies 1..copies).
+struct SampleFlow {
+  std::vector<std::string> image_paths;  // of every input, in order (the copies are named from them)
+  std::function<Result<Sample>(size_t input)> take;
+  std::function<Status(size_t output, Sample sample)> put;
+};
+
+// The outputs each input gives: its original when kept, and its copies.
+size_t OutputsPerInput(const PipelineConfig& config);
+
+// The image paths of copies 1..copies of every input: "dir/stem_aug<k>.ext" beside the
 // original, or "dir/stem_aug<k>_<n>.ext" with the smallest n >= 2 that keeps every file
 // stem in the output distinct (writers name label files by stem), given that the
 // originals' stems are taken. Depends on the set of paths only, not on their order.
-// paths[i][k - 1] is copy k of samples[i].
-std::vector<std::vector<std::string>> CopyPaths(const std::vector<Sample>& samples, int copies);
+// paths[i][k - 1] is copy k of input i.
+std::vector<std::vector<std::string>> CopyPaths(const std::vector<std::string>& image_paths, int copies);
 
-// The output samples, in input order (each input's original first when kept, then its
-// copies 1..copies). Images are decoded as stored (EXIF orientation not applied); a
-// sample whose recorded size differs from its image fails. The input samples are
-// consumed as they are done, so labels are held about once, not twice.
+// The image path of every output, by output index.
+std::vector<std::string> OutputImagePaths(const std::vector<std::string>& image_paths, const PipelineConfig& config);
+
+// Augments every input of `flow`, at most 2 x threads images in flight. Images are
+// decoded as stored (EXIF orientation not applied); a sample whose recorded size differs
+// from its image fails (with options.lenient: it is skipped, counted, and none of its
+// outputs is put).
+Status AugmentStream(const Pipeline& pipeline, const SampleFlow& flow, const StreamIo& io, const StreamOptions& options,
+                     Report& report);
+
+// AugmentStream over samples in memory: the outputs, in output order.
 Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector<Sample> samples, const StreamIo& io,
                                            const StreamOptions& options, Report& report);
 

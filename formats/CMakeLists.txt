@@ -31,6 +31,9 @@ graspkit_add_library(formats
     read_support.cc
     registry.cc
     rolabelimg.cc
+    sample_sink.cc
+    sample_source.cc
+    stream_writer.cc
     text_lines.cc
     text_numbers.cc
     voc.cc

@@ -331,12 +331,11 @@ bool FitsAlready(const Dataset& dataset, const Capabilities& caps, Format target
   return true;
 }
 
-Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format target, Report& report) {
+Dataset PrepareHeader(const Dataset& dataset, const Capabilities& caps, Format target, Report& report) {
   const std::string format = DisplayName(target);
-  const std::string own_prefix = OwnPrefix(target);
   Dataset out;
   out.root = dataset.root;
-  out.attributes = KeptAttributes(dataset.attributes, caps.dataset_attributes, own_prefix, "datasets' attributes",
+  out.attributes = KeptAttributes(dataset.attributes, caps.dataset_attributes, OwnPrefix(target), "datasets' attributes",
                                   format, report);
   out.categories = dataset.categories;
   for (Category& c : out.categories) {
@@ -347,59 +346,69 @@ Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format
       report.Count("categories' supercategory and attributes dropped (not representable in " + format + ")");
     }
   }
-  out.samples.reserve(dataset.samples.size());
-  for (const Sample& in : dataset.samples) {
-    Sample s;
-    s.image_path = in.image_path;
-    s.width = in.width;
-    s.height = in.height;
-    s.channels = in.channels;
-    s.source_id = in.source_id;
-    s.embedded_image = in.embedded_image;
-    if (caps.splits) {
-      s.split = in.split;
-    } else if (!in.split.empty()) {
-      report.Count("sample splits dropped (not representable in " + format + ")");
-    }
-    s.attributes = KeptAttributes(in.attributes, caps.sample_attributes, own_prefix, "samples' attributes", format,
-                                  report);
-    s.objects.reserve(in.objects.size());
-    for (const Object& object : in.objects) {
-      std::optional<Geometry> g = DeriveGeometry(object, in, caps, format, report);
-      if (!g) continue;
-      Object o;
-      o.category_id = object.category_id;
-      o.geometry = std::move(*g);
-      if (caps.bbox) o.bbox = object.bbox;
-      if (caps.mask_keeps_box && !o.bbox && std::holds_alternative<Mask>(o.geometry))
-        o.bbox = BoundingBox(object.geometry);
-      o.area = object.area;
-      o.difficult = object.difficult;
-      o.truncated = object.truncated;
-      o.occluded = object.occluded;
-      o.iscrowd = object.iscrowd;
-      DropFlag(caps.difficult, o.difficult, "difficult flags", format, report);
-      DropFlag(caps.truncated, o.truncated, "truncated flags", format, report);
-      DropFlag(caps.occluded, o.occluded, "occluded flags", format, report);
-      DropFlag(caps.iscrowd, o.iscrowd, "crowd flags", format, report);
-      if (caps.group_id) o.group_id = object.group_id;
-      else if (object.group_id) report.Count("group ids dropped (not representable in " + format + ")");
-      if (caps.track_id) o.track_id = object.track_id;
-      else if (object.track_id) report.Count("track ids dropped (not representable in " + format + ")");
-      if (caps.score) o.score = object.score;
-      else if (object.score) report.Count("scores dropped (not representable in " + format + ")");
-      if (caps.keypoints) o.keypoints = object.keypoints;
-      else if (object.keypoints) report.Count("keypoint sets dropped (not representable in " + format + ")");
-      if (caps.grasps) o.grasps = object.grasps;
-      else report.Count("grasps on objects dropped (not representable in " + format + ")",
-                        static_cast<int64_t>(object.grasps.size()));
-      o.attributes = KeptAttributes(object.attributes, caps.object_attributes, own_prefix, "objects' attributes",
-                                    format, report);
-      s.objects.push_back(std::move(o));
-    }
-    if (caps.masks_exclusive) MakeMasksExclusive(s, format, report);
-    out.samples.push_back(std::move(s));
+  return out;
+}
+
+Sample PrepareSample(const Sample& in, const Capabilities& caps, Format target, Report& report) {
+  const std::string format = DisplayName(target);
+  const std::string own_prefix = OwnPrefix(target);
+  Sample s;
+  s.image_path = in.image_path;
+  s.width = in.width;
+  s.height = in.height;
+  s.channels = in.channels;
+  s.source_id = in.source_id;
+  s.embedded_image = in.embedded_image;
+  if (caps.splits) {
+    s.split = in.split;
+  } else if (!in.split.empty()) {
+    report.Count("sample splits dropped (not representable in " + format + ")");
   }
+  s.attributes = KeptAttributes(in.attributes, caps.sample_attributes, own_prefix, "samples' attributes", format,
+                                report);
+  s.objects.reserve(in.objects.size());
+  for (const Object& object : in.objects) {
+    std::optional<Geometry> g = DeriveGeometry(object, in, caps, format, report);
+    if (!g) continue;
+    Object o;
+    o.category_id = object.category_id;
+    o.geometry = std::move(*g);
+    if (caps.bbox) o.bbox = object.bbox;
+    if (caps.mask_keeps_box && !o.bbox && std::holds_alternative<Mask>(o.geometry))
+      o.bbox = BoundingBox(object.geometry);
+    o.area = object.area;
+    o.difficult = object.difficult;
+    o.truncated = object.truncated;
+    o.occluded = object.occluded;
+    o.iscrowd = object.iscrowd;
+    DropFlag(caps.difficult, o.difficult, "difficult flags", format, report);
+    DropFlag(caps.truncated, o.truncated, "truncated flags", format, report);
+    DropFlag(caps.occluded, o.occluded, "occluded flags", format, report);
+    DropFlag(caps.iscrowd, o.iscrowd, "crowd flags", format, report);
+    if (caps.group_id) o.group_id = object.group_id;
+    else if (object.group_id) report.Count("group ids dropped (not representable in " + format + ")");
+    if (caps.track_id) o.track_id = object.track_id;
+    else if (object.track_id) report.Count("track ids dropped (not representable in " + format + ")");
+    if (caps.score) o.score = object.score;
+    else if (object.score) report.Count("scores dropped (not representable in " + format + ")");
+    if (caps.keypoints) o.keypoints = object.keypoints;
+    else if (object.keypoints) report.Count("keypoint sets dropped (not representable in " + format + ")");
+    if (caps.grasps) o.grasps = object.grasps;
+    else report.Count("grasps on objects dropped (not representable in " + format + ")",
+                      static_cast<int64_t>(object.grasps.size()));
+    o.attributes = KeptAttributes(object.attributes, caps.object_attributes, own_prefix, "objects' attributes",
+                                  format, report);
+    s.objects.push_back(std::move(o));
+  }
+  if (caps.masks_exclusive) MakeMasksExclusive(s, format, report);
+  return s;
+}
+
+Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format target, Report& report) {
+  Dataset out = PrepareHeader(dataset, caps, target, report);
+  const std::string format = DisplayName(target);
+  out.samples.reserve(dataset.samples.size());
+  for (const Sample& in : dataset.samples) out.samples.push_back(PrepareSample(in, caps, target, report));
   if (!caps.unused_categories) {
     std::set<int> used;
     for (const Sample& s : out.samples)

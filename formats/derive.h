@@ -76,6 +76,11 @@ bool FitsAlready(const Dataset& dataset, const Capabilities& caps, Format format
 // counted; other formats' private hints are removed.
 Dataset PrepareForWrite(const Dataset& dataset, const Capabilities& caps, Format format, Report& report);
 
+// PrepareForWrite in parts, for a writer given one sample at a time: the dataset without
+// its samples (categories all kept: which go unused is not known yet), and one sample.
+Dataset PrepareHeader(const Dataset& dataset, const Capabilities& caps, Format format, Report& report);
+Sample PrepareSample(const Sample& sample, const Capabilities& caps, Format format, Report& report);
+
 // Joins the rings of a multi-part polygon into one ring with zero-width bridges between
 // the closest vertices of consecutive rings (Ultralytics' merge of COCO segments). The
 // area covered is unchanged.

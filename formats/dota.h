@@ -24,6 +24,7 @@
 
 #include "formats/detections.h"
 #include "formats/registry.h"
+#include "formats/sample_sink.h"
 
 namespace graspkit::formats {
 
@@ -58,6 +59,8 @@ int DetectDota(const std::filesystem::path& path);
 Result<Dataset> ReadDota(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 Result<std::vector<ImagePlacement>> WriteDota(const Dataset& dataset, const WriteTarget& target,
                                               const WriteOptions& options, Report& report);
+Result<std::unique_ptr<SampleSink>> OpenDotaSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                 const WriteOptions& options);
 Capabilities DotaCapabilities();
 
 // Reads Task1 detections: `path` is a folder of Task1_<class>.txt files or one such file.

@@ -10,6 +10,7 @@
 #include "formats/dota.h"
 #include "formats/image_folder.h"
 #include "formats/read_support.h"
+#include "formats/sample_sink.h"
 #include "formats/text_lines.h"
 #include "formats/text_numbers.h"
 #include "formats/write_support.h"
@@ -177,31 +178,47 @@ Result<Dataset> ReadDota(const fs::path& path, const ReadOptions& options, Repor
   return dataset;
 }
 
-Result<std::vector<ImagePlacement>> WriteDota(const Dataset& dataset, const WriteTarget& target,
-                                              const WriteOptions& options, Report& report) {
-  GRASPKIT_TRY(const std::vector<std::string> names, OutputNames(dataset, options.six_digit_names, target));
-  const size_t n = dataset.samples.size();
-  std::vector<Report> reports(n);
-  std::vector<Status> written(n);
-  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-    const Sample& sample = dataset.samples[i];
-    const fs::path dir = sample.split.empty() ? target.staging : target.staging / sample.split;
-    written[i] = WriteFile(dir / "labelTxt" / (names[i] + ".txt"), FormatDotaLabel(sample, dataset, reports[i]));
-  });
-  std::vector<ImagePlacement> placements;
-  int64_t unwritten_attributes = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (!written[i]) return tl::unexpected(written[i].error());
-    report.Merge(reports[i]);
-    const Sample& sample = dataset.samples[i];
+namespace {
+
+// One label file per sample under <split>/labelTxt/; nothing about the whole dataset.
+class DotaSink : public SampleSink {
+ public:
+  DotaSink(const Dataset& header, const WriteTarget& target) : header_(HeaderOf(header)), target_(target) {}
+
+  Result<std::optional<fs::path>> Add(size_t, const Sample& sample, const std::string& name, Report& report) override {
+    const fs::path dir = sample.split.empty() ? fs::path() : fs::path(sample.split);
+    GRASPKIT_RETURN_IF_ERROR(
+        WriteFile(target_.staging / dir / "labelTxt" / (name + ".txt"), FormatDotaLabel(sample, header_, report)));
+    int64_t unwritten_attributes = 0;
     for (const auto& [key, value] : sample.attributes)
       unwritten_attributes += key != "imagesource" && key != "gsd" && !IsPrivateHintKey(key);
-    const fs::path dir = sample.split.empty() ? fs::path() : fs::path(sample.split);
-    if (HasImage(sample)) placements.push_back({i, dir / "images" / (names[i] + ImageExtension(sample))});
+    report.Count("samples' attributes dropped (not representable in DOTA)", unwritten_attributes);
+    if (!HasImage(sample)) return std::nullopt;
+    return dir / "images" / (name + ImageExtension(sample));
   }
-  report.Count("samples' attributes dropped (not representable in DOTA)", unwritten_attributes);
-  if (n == 0) GRASPKIT_RETURN_IF_ERROR(MakeFolder(target.staging / "labelTxt"));
-  return placements;
+
+  // An empty dataset is still a DOTA folder.
+  Status Finish(Report&) override {
+    std::error_code ec;
+    if (fs::exists(target_.staging, ec)) return {};
+    return MakeFolder(target_.staging / "labelTxt");
+  }
+
+ private:
+  const Dataset header_;
+  const WriteTarget target_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<SampleSink>> OpenDotaSink(const Dataset& header, size_t, const WriteTarget& target,
+                                                 const WriteOptions&) {
+  return std::make_unique<DotaSink>(header, target);
+}
+
+Result<std::vector<ImagePlacement>> WriteDota(const Dataset& dataset, const WriteTarget& target,
+                                              const WriteOptions& options, Report& report) {
+  return WriteThroughSink(OpenDotaSink, dataset, target, options, report);
 }
 
 Capabilities DotaCapabilities() {

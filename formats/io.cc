@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "formats/registry.h"
+#include "formats/write_support.h"
 
 namespace graspkit::formats {
 namespace {
@@ -18,42 +19,9 @@ Result<const FormatEntry*> EntryFor(Format format, const char* action) {
   return Fail(std::string("this build cannot ") + action + " format '" + FormatName(format) + "'");
 }
 
-// The image of `sample` on disk, or empty when it has none.
-fs::path ImageSource(const Dataset& dataset, const Sample& sample) {
-  if (sample.image_path.empty()) return {};
-  return dataset.root / sample.image_path;
-}
-
 // Fails on the first sample whose image is needed but is neither on disk nor embedded.
 Status CheckImagesExist(const Dataset& dataset) {
-  for (const Sample& sample : dataset.samples) {
-    if (!sample.embedded_image.empty() || sample.image_path.empty()) continue;
-    std::error_code ec;
-    const fs::path source = ImageSource(dataset, sample);
-    if (!fs::is_regular_file(source, ec))
-      return Fail("image not found (use --images none to convert the labels only)", source);
-  }
-  return {};
-}
-
-Status PlaceImage(const Dataset& dataset, const Sample& sample, const fs::path& dest, ImageMode mode) {
-  std::error_code ec;
-  fs::create_directories(dest.parent_path(), ec);
-  const fs::path source = ImageSource(dataset, sample);
-  const bool on_disk = !source.empty() && fs::is_regular_file(source, ec);
-  if (!on_disk) return WriteFile(dest, sample.embedded_image);
-  if (mode == ImageMode::kLink) {
-    fs::create_symlink(fs::absolute(source).lexically_normal(), dest, ec);
-    if (ec) return Fail("cannot link image: " + ec.message(), dest);
-    return {};
-  }
-  if (mode == ImageMode::kMove) {
-    fs::rename(source, dest, ec);
-    if (!ec) return {};
-    ec.clear();  // another file system: copy
-  }
-  fs::copy_file(source, dest, fs::copy_options::overwrite_existing, ec);
-  if (ec) return Fail("cannot copy image: " + ec.message(), source);
+  for (const Sample& sample : dataset.samples) GRASPKIT_RETURN_IF_ERROR(CheckImageExists(dataset.root, sample));
   return {};
 }
 
@@ -65,14 +33,14 @@ Status PlaceImages(const Dataset& dataset, const std::vector<ImagePlacement>& pl
   for (const ImagePlacement& p : placements) {
     const Sample& sample = dataset.samples[p.sample];
     std::error_code ec;
-    const fs::path source = ImageSource(dataset, sample);
+    const fs::path source = ImageSource(dataset.root, sample);
     if (source.empty() || !fs::is_regular_file(source, ec)) ++embedded;
     if (sample.image_path.empty() && sample.embedded_image.empty()) ++absent;
   }
   std::vector<Status> results(placements.size());
   tbb::parallel_for(size_t{0}, placements.size(), [&](size_t i) {
     const Sample& sample = dataset.samples[placements[i].sample];
-    results[i] = PlaceImage(dataset, sample, staging / placements[i].dest, mode);
+    results[i] = PlaceImage(dataset.root, sample, staging / placements[i].dest, mode);
   });
   for (const Status& status : results)
     if (!status) return status;

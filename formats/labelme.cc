@@ -3,13 +3,17 @@
 #include "formats/labelme.h"
 
 #include <fstream>
+#include <mutex>
+#include <optional>
 
 #include <tbb/parallel_for.h>
 
 #include "core/files.h"
 #include "formats/base64.h"
 #include "formats/labelme_format.h"
+#include "formats/layout_support.h"
 #include "formats/read_support.h"
+#include "formats/sample_sink.h"
 #include "formats/write_support.h"
 
 namespace graspkit::formats {
@@ -55,84 +59,162 @@ int DetectLabelMe(const fs::path& path) {
   return LooksLikeLabelMe(files.front()) ? 80 : 0;
 }
 
-Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Report& report) {
-  GRASPKIT_TRY(const std::vector<fs::path> files, LabelFiles(path));
-  std::error_code ec;
-  const bool folder = fs::is_directory(path, ec);
-  Dataset dataset;
-  dataset.root = folder ? path : (path.parent_path().empty() ? fs::path(".") : path.parent_path());
+namespace {
 
-  std::vector<Result<ParsedLabelMe>> parsed(files.size(), Fail("not read"));
-  std::vector<Report> reports(files.size());
-  tbb::parallel_for(size_t{0}, files.size(), [&](size_t i) {
-    Result<std::string> bytes = ReadFile(files[i]);
-    parsed[i] = bytes ? ParseLabelMe(*bytes, files[i].string(), files[i].parent_path(), options.lenient, reports[i])
-                      : Result<ParsedLabelMe>(tl::unexpected(bytes.error()));
-  });
-
-  ClassResolver classes(options.class_names, dataset);
+// Reads `files` in order as Read() does: parsed in parallel a chunk at a time (so that
+// parse trees of the whole folder are never alive at once), then settled in order (bad
+// files skipped or failing, categories assigned). `keep(file_index, sample)` takes each
+// sample read.
+template <typename Keep>
+Status SettleLabelMeFiles(const std::vector<fs::path>& files, const ReadOptions& options, ClassResolver& classes,
+                          Report& report, Keep&& keep) {
+  constexpr size_t kChunk = 256;
   int64_t ignored = 0;
-  for (size_t i = 0; i < files.size(); ++i) {
-    if (!parsed[i]) {
-      if (!options.lenient) return tl::unexpected(parsed[i].error());
-      NoteSkipped(parsed[i].error(), report);
-      continue;
+  for (size_t begin = 0; begin < files.size(); begin += kChunk) {
+    const size_t end = std::min(files.size(), begin + kChunk);
+    std::vector<Result<ParsedLabelMe>> parsed(end - begin, Fail("not read"));
+    std::vector<Report> reports(end - begin);
+    tbb::parallel_for(begin, end, [&](size_t i) {
+      Result<std::string> bytes = ReadFile(files[i]);
+      parsed[i - begin] = bytes ? ParseLabelMe(*bytes, files[i].string(), files[i].parent_path(), options.lenient,
+                                               reports[i - begin])
+                                : Result<ParsedLabelMe>(tl::unexpected(bytes.error()));
+    });
+    for (size_t i = begin; i < end; ++i) {
+      Result<ParsedLabelMe>& file = parsed[i - begin];
+      if (!file) {
+        if (!options.lenient) return tl::unexpected(file.error());
+        NoteSkipped(file.error(), report);
+        continue;
+      }
+      report.Merge(reports[i - begin]);
+      for (const Error& e : file->skipped) NoteSkipped(e, report);
+      GRASPKIT_RETURN_IF_ERROR(AssignCategories(
+          file->sample, file->class_names, classes, files[i].string(), [&](size_t k) { return file->wheres[k]; },
+          options.lenient, report, ignored));
+      keep(i, std::move(file->sample));
     }
-    report.Merge(reports[i]);
-    for (const Error& e : parsed[i]->skipped) NoteSkipped(e, report);
-    Sample sample = std::move(parsed[i]->sample);
-    GRASPKIT_RETURN_IF_ERROR(AssignCategories(
-        sample, parsed[i]->class_names, classes, files[i].string(), [&](size_t k) { return parsed[i]->wheres[k]; },
-        options.lenient, report, ignored));
-    dataset.samples.push_back(std::move(sample));
   }
   report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);
+  return {};
+}
+
+fs::path RootOf(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return path;
+  return path.parent_path().empty() ? fs::path(".") : path.parent_path();
+}
+
+// A LabelMe folder read a file at a time (formats/sample_source.h).
+class LabelMeSource : public SampleSource {
+ public:
+  LabelMeSource(const fs::path& path, const ReadOptions& options) : options_(options) {
+    format_ = Format::kLabelMe;
+    header_.root = RootOf(path);
+    classes_.emplace(options.class_names, header_);
+  }
+
+  Status Scan(const std::vector<fs::path>& files, Report& report) {
+    return SettleLabelMeFiles(files, options_, *classes_, report, [&](size_t i, Sample&& sample) {
+      files_.push_back(files[i]);
+      image_paths_.push_back(std::move(sample.image_path));
+    });
+  }
+
+  // The file again, as the scan read it (its counts were taken then).
+  Result<Sample> Take(size_t index) override {
+    if (index >= files_.size()) return Fail("no sample " + std::to_string(index));
+    const fs::path& file = files_[index];
+    GRASPKIT_TRY(const std::string bytes, ReadFile(file));
+    Report again;
+    GRASPKIT_TRY(ParsedLabelMe parsed, ParseLabelMe(bytes, file.string(), file.parent_path(), options_.lenient, again));
+    int64_t ignored = 0;
+    {
+      const std::lock_guard<std::mutex> lock(classes_mutex_);
+      GRASPKIT_RETURN_IF_ERROR(AssignCategories(
+          parsed.sample, parsed.class_names, *classes_, file.string(), [&](size_t k) { return parsed.wheres[k]; },
+          options_.lenient, again, ignored));
+    }
+    if (parsed.sample.image_path != image_paths_[index])
+      return Fail("the file changed while it was being read (its image path is not the one first read)", file);
+    return std::move(parsed.sample);
+  }
+
+  bool streams() const override { return true; }
+
+ private:
+  const ReadOptions options_;
+  std::optional<ClassResolver> classes_;  // over header_, complete after the scan
+  std::mutex classes_mutex_;
+  std::vector<fs::path> files_;  // of the samples kept, in order
+};
+
+}  // namespace
+
+Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Report& report) {
+  GRASPKIT_TRY(const std::vector<fs::path> files, LabelFiles(path));
+  Dataset dataset;
+  dataset.root = RootOf(path);
+  ClassResolver classes(options.class_names, dataset);
+  GRASPKIT_RETURN_IF_ERROR(SettleLabelMeFiles(files, options, classes, report, [&](size_t, Sample&& sample) {
+    dataset.samples.push_back(std::move(sample));
+  }));
   return dataset;
+}
+
+Result<std::unique_ptr<SampleSource>> OpenLabelMeSource(const fs::path& path, const ReadOptions& options,
+                                                        Report& report) {
+  GRASPKIT_TRY(const std::vector<fs::path> files, LabelFiles(path));
+  auto source = std::make_unique<LabelMeSource>(path, options);
+  GRASPKIT_RETURN_IF_ERROR(source->Scan(files, report));
+  return source;
+}
+
+namespace {
+
+// One JSON per sample; nothing about the whole dataset.
+class LabelMeSink : public SampleSink {
+ public:
+  LabelMeSink(const Dataset& header, const WriteTarget& target, const WriteOptions& options)
+      : header_(HeaderOf(header)), target_(target), options_(options) {}
+
+  Result<std::optional<fs::path>> Add(size_t, const Sample& s, const std::string& name, Report& report) override {
+    std::optional<fs::path> placed;
+    if (options_.images != ImageMode::kNone && HasImage(s)) placed = name + ImageExtension(s);
+    LabelMeImage image{ImagePathFor(header_, s, placed ? placed->string() : std::string(), target_), std::nullopt};
+    if (options_.embed_image_data) {
+      std::string bytes = s.embedded_image;
+      if (bytes.empty()) {
+        GRASPKIT_TRY(bytes, ReadFile(header_.root / s.image_path));
+      }
+      image.image_data = EncodeBase64(bytes);
+    } else if (options_.images == ImageMode::kNone && !s.embedded_image.empty()) {
+      report.Count("embedded images not written (--images none without --embed-image-data)");
+    }
+    GRASPKIT_RETURN_IF_ERROR(
+        WriteFile(target_.staging / (name + ".json"), FormatLabelMe(s, header_, image, report).dump(2) + "\n"));
+    return placed;
+  }
+
+  Status Finish(Report&) override { return MakeFolder(target_.staging); }
+
+ private:
+  const Dataset header_;  // no samples
+  const WriteTarget target_;
+  const WriteOptions options_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<SampleSink>> OpenLabelMeSink(const Dataset& header, size_t, const WriteTarget& target,
+                                                    const WriteOptions& options) {
+  GRASPKIT_RETURN_IF_ERROR(MakeFolder(target.staging));
+  return std::make_unique<LabelMeSink>(header, target, options);
 }
 
 Result<std::vector<ImagePlacement>> WriteLabelMe(const Dataset& dataset, const WriteTarget& target,
                                                  const WriteOptions& options, Report& report) {
-  GRASPKIT_TRY(const std::vector<std::string> names, OutputNames(dataset, options.six_digit_names, target));
-  std::error_code ec;
-  fs::create_directories(target.staging, ec);
-  if (ec) return Fail("cannot create folder: " + ec.message(), target.staging);
-
-  const size_t n = dataset.samples.size();
-  std::vector<ImagePlacement> placements;
-  std::vector<std::string> placed(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Sample& s = dataset.samples[i];
-    if (options.images == ImageMode::kNone || !HasImage(s)) continue;
-    placed[i] = names[i] + ImageExtension(s);
-    placements.push_back({i, placed[i]});
-  }
-  std::vector<Report> reports(n);
-  std::vector<Status> written(n);
-  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-    const Sample& s = dataset.samples[i];
-    LabelMeImage image{ImagePathFor(dataset, s, placed[i], target), std::nullopt};
-    if (options.embed_image_data) {
-      std::string bytes = s.embedded_image;
-      if (bytes.empty()) {
-        Result<std::string> file = ReadFile(dataset.root / s.image_path);
-        if (!file) {
-          written[i] = tl::unexpected(file.error());
-          return;
-        }
-        bytes = std::move(*file);
-      }
-      image.image_data = EncodeBase64(bytes);
-    } else if (options.images == ImageMode::kNone && !s.embedded_image.empty()) {
-      reports[i].Count("embedded images not written (--images none without --embed-image-data)");
-    }
-    written[i] = WriteFile(target.staging / (names[i] + ".json"),
-                           FormatLabelMe(s, dataset, image, reports[i]).dump(2) + "\n");
-  });
-  for (size_t i = 0; i < n; ++i) {
-    if (!written[i]) return tl::unexpected(written[i].error());
-    report.Merge(reports[i]);
-  }
-  return placements;
+  return WriteThroughSink(OpenLabelMeSink, dataset, target, options, report);
 }
 
 Capabilities LabelMeCapabilities() {

@@ -31,6 +31,8 @@
 #include <vector>
 
 #include "formats/registry.h"
+#include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 
 namespace graspkit::formats {
 
@@ -51,6 +53,10 @@ int DetectLabelMe(const std::filesystem::path& path);
 Result<Dataset> ReadLabelMe(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 Result<std::vector<ImagePlacement>> WriteLabelMe(const Dataset& dataset, const WriteTarget& target,
                                                  const WriteOptions& options, Report& report);
+Result<std::unique_ptr<SampleSource>> OpenLabelMeSource(const std::filesystem::path& path, const ReadOptions& options,
+                                                        Report& report);
+Result<std::unique_ptr<SampleSink>> OpenLabelMeSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                    const WriteOptions& options);
 Capabilities LabelMeCapabilities();
 
 }  // namespace graspkit::formats

@@ -13,14 +13,14 @@ namespace graspkit::formats {
 
 const std::vector<FormatEntry>& RegisteredFormats() {
   static const std::vector<FormatEntry> kFormats = {
-      {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities},
-      {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities},
-      {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities},
-      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities},
+      {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities, OpenVocSink},
+      {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities, OpenRoLabelImgSink},
+      {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities, OpenLabelMeSink, OpenLabelMeSource},
+      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities, OpenDotaSink},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
-      {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities},
-      {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities},
-      {Format::kYoloObb, DetectYoloObb, ReadYoloObb, WriteYolo, YoloObbCapabilities},
+      {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities, OpenYoloSink},
+      {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities, OpenYoloSink},
+      {Format::kYoloObb, DetectYoloObb, ReadYoloObb, WriteYolo, YoloObbCapabilities, OpenYoloSink},
       {Format::kCornell, DetectCornell, ReadCornell, WriteCornell, CornellCapabilities},
       {Format::kJacquard, DetectJacquard, ReadJacquard, WriteJacquard, JacquardCapabilities},
       {Format::kBoxList, DetectBoxList, ReadBoxList, WriteBoxList, BoxListCapabilities},

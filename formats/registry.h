@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "core/dataset.h"
@@ -40,12 +41,26 @@ using ReadFn = Result<Dataset> (*)(const std::filesystem::path& path, const Read
 using WriteFn = Result<std::vector<ImagePlacement>> (*)(const Dataset& dataset, const WriteTarget& target,
                                                          const WriteOptions& options, Report& report);
 
+// The format's writer one sample at a time (formats/sample_sink.h), for the formats with
+// one label file per image; `header` is the dataset (its samples, when present, are all
+// that will be added).
+class SampleSink;
+using OpenSinkFn = Result<std::unique_ptr<SampleSink>> (*)(const Dataset& header, size_t count,
+                                                           const WriteTarget& target, const WriteOptions& options);
+
+// The format's reader one sample at a time (formats/sample_source.h).
+class SampleSource;
+using OpenSourceFn = Result<std::unique_ptr<SampleSource>> (*)(const std::filesystem::path& path,
+                                                               const ReadOptions& options, Report& report);
+
 struct FormatEntry {
   Format format;
   DetectFn detect;
   ReadFn read;
   WriteFn write;
   Capabilities (*capabilities)();
+  OpenSinkFn open_sink = nullptr;  // nullptr: the format is written whole (one file, or names that need all samples)
+  OpenSourceFn open_source = nullptr;  // nullptr: the format is read whole
 };
 
 // The entry of `format`, or nullptr when this build has no reader/writer for it.

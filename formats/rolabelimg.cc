@@ -56,9 +56,14 @@ Result<Dataset> ReadRoLabelImg(const fs::path& path, const ReadOptions& options,
   return ReadXmlDataset(path, options, report);
 }
 
+Result<std::unique_ptr<SampleSink>> OpenRoLabelImgSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                       const WriteOptions& options) {
+  return OpenXmlSink(header, count, target, options, XmlDialect::kRoLabelImg);
+}
+
 Result<std::vector<ImagePlacement>> WriteRoLabelImg(const Dataset& dataset, const WriteTarget& target,
                                                     const WriteOptions& options, Report& report) {
-  return WriteXmlDataset(dataset, target, options, XmlDialect::kRoLabelImg, report);
+  return WriteThroughSink(OpenRoLabelImgSink, dataset, target, options, report);
 }
 
 Capabilities RoLabelImgCapabilities() {

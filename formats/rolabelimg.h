@@ -19,6 +19,7 @@
 #include <tinyxml2.h>
 
 #include "formats/registry.h"
+#include "formats/sample_sink.h"
 
 namespace graspkit::formats {
 
@@ -31,6 +32,8 @@ tinyxml2::XMLElement* AppendRoBndBox(tinyxml2::XMLElement* object, const Rotated
 // Registry entry (formats/registry.h).
 int DetectRoLabelImg(const std::filesystem::path& path);
 Result<Dataset> ReadRoLabelImg(const std::filesystem::path& path, const ReadOptions& options, Report& report);
+Result<std::unique_ptr<SampleSink>> OpenRoLabelImgSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                       const WriteOptions& options);
 Result<std::vector<ImagePlacement>> WriteRoLabelImg(const Dataset& dataset, const WriteTarget& target,
                                                     const WriteOptions& options, Report& report);
 Capabilities RoLabelImgCapabilities();

@@ -294,9 +294,14 @@ Result<Dataset> ReadVoc(const fs::path& path, const ReadOptions& options, Report
   return ReadXmlDataset(path, options, report);
 }
 
+Result<std::unique_ptr<SampleSink>> OpenVocSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                const WriteOptions& options) {
+  return OpenXmlSink(header, count, target, options, XmlDialect::kVoc);
+}
+
 Result<std::vector<ImagePlacement>> WriteVoc(const Dataset& dataset, const WriteTarget& target,
                                              const WriteOptions& options, Report& report) {
-  return WriteXmlDataset(dataset, target, options, XmlDialect::kVoc, report);
+  return WriteThroughSink(OpenVocSink, dataset, target, options, report);
 }
 
 Capabilities VocCapabilities() {

@@ -14,6 +14,7 @@
 #include "core/files.h"
 #include "formats/image_size.h"
 #include "formats/read_support.h"
+#include "formats/sample_sink.h"
 #include "formats/text_numbers.h"
 #include "formats/voc_segmentation.h"
 #include "formats/write_support.h"
@@ -121,16 +122,28 @@ bool UsableAsFileName(const std::string& name) {
          name != "." && name != "..";
 }
 
-Status WriteSplits(const fs::path& staging, const Dataset& dataset, const std::vector<std::string>& names,
+// What the split lists need of a written sample: its name, split, and each class's flag
+// (1 present, 0 only difficult).
+struct XmlRecord {
+  std::string name;
+  std::string split;
+  std::map<int, int> flags;  // category id -> flag
+};
+
+// ImageSets/Main/<split>.txt and <class>_<split>.txt, for the classes some sample has.
+Status WriteSplits(const fs::path& staging, const Dataset& header, const std::vector<const XmlRecord*>& records,
                    Report& report) {
-  std::map<std::string, std::vector<size_t>> members;
-  for (size_t i = 0; i < dataset.samples.size(); ++i)
-    if (!dataset.samples[i].split.empty()) members[dataset.samples[i].split].push_back(i);
+  std::map<std::string, std::vector<const XmlRecord*>> members;
+  std::set<int> used;
+  for (const XmlRecord* r : records) {
+    if (!r->split.empty()) members[r->split].push_back(r);
+    for (const auto& [id, flag] : r->flags) used.insert(id);
+  }
   if (members.empty()) return {};
   if (!members.count("trainval") && (members.count("train") || members.count("val"))) {
-    std::vector<size_t>& both = members["trainval"];
-    for (size_t i = 0; i < dataset.samples.size(); ++i)
-      if (dataset.samples[i].split == "train" || dataset.samples[i].split == "val") both.push_back(i);
+    std::vector<const XmlRecord*>& both = members["trainval"];
+    for (const XmlRecord* r : records)
+      if (r->split == "train" || r->split == "val") both.push_back(r);
   }
   const fs::path dir = staging / "ImageSets" / "Main";
   int64_t unusable = 0;
@@ -140,19 +153,18 @@ Status WriteSplits(const fs::path& staging, const Dataset& dataset, const std::v
       continue;
     }
     std::string list;
-    for (size_t i : samples) list += names[i] + "\n";
+    for (const XmlRecord* r : samples) list += r->name + "\n";
     GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (split + ".txt"), list));
-    for (const Category& category : dataset.categories) {
+    for (const Category& category : header.categories) {
+      if (!used.count(category.id)) continue;
       if (!UsableAsFileName(category.name)) {
         ++unusable;
         continue;
       }
       std::string flags;
-      for (size_t i : samples) {
-        int flag = -1;
-        for (const Object& o : dataset.samples[i].objects)
-          if (o.category_id == category.id) flag = std::max(flag, o.difficult ? 0 : 1);
-        flags += fmt::format("{} {:2d}\n", names[i], flag);
+      for (const XmlRecord* r : samples) {
+        auto it = r->flags.find(category.id);
+        flags += fmt::format("{} {:2d}\n", r->name, it == r->flags.end() ? -1 : it->second);
       }
       GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (category.name + "_" + split + ".txt"), flags));
     }
@@ -339,43 +351,67 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
   return dataset;
 }
 
-Result<std::vector<ImagePlacement>> WriteXmlDataset(const Dataset& dataset, const WriteTarget& target,
-                                                    const WriteOptions& options, XmlDialect dialect,
-                                                    Report& report) {
-  const size_t n = dataset.samples.size();
-  Result<std::vector<std::string>> named = OutputNames(dataset, options.six_digit_names, target);
-  if (!named) {
-    Error error = named.error();
-    error.message += " (use --six-digit-names)";
-    return Fail(error);
-  }
-  const std::vector<std::string>& names = *named;
-  const fs::path annotations = target.staging / "Annotations";
-  std::error_code ec;
-  fs::create_directories(annotations, ec);
-  if (ec) return Fail("cannot create folder: " + ec.message(), annotations);
+namespace {
 
-  std::vector<Report> reports(n);
-  std::vector<Status> written(n);
-  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-    const Sample& s = dataset.samples[i];
-    const std::string xml = FormatVocXml(s, dataset, names[i] + ImageExtension(s), dialect, options.voc_offset,
-                                         reports[i]);
-    written[i] = WriteFile(annotations / (names[i] + ".xml"), xml);
-  });
-  std::vector<ImagePlacement> placements;
-  for (size_t i = 0; i < n; ++i) {
-    if (!written[i]) return tl::unexpected(written[i].error());
-    report.Merge(reports[i]);
-    const Sample& s = dataset.samples[i];
-    if (HasImage(s))
-      placements.push_back({i, fs::path("JPEGImages") / (names[i] + ImageExtension(s))});
+// Annotations/<name>.xml (and for VOC the segmentation images) as each sample comes; the
+// split and segmentation lists at the end.
+class XmlSink : public SampleSink {
+ public:
+  XmlSink(const Dataset& header, size_t count, const WriteTarget& target, const WriteOptions& options,
+          XmlDialect dialect)
+      : header_(HeaderOf(header)), target_(target), options_(options), dialect_(dialect), records_(count),
+        segmented_(count, false) {
+    class_index_ = SegmentationClassIndices(header_, class_names_);
   }
-  if (options.six_digit_names) report.Count("images renamed to six-digit names", static_cast<int64_t>(n));
-  GRASPKIT_RETURN_IF_ERROR(WriteSplits(target.staging, dataset, names, report));
-  if (dialect == XmlDialect::kVoc)
-    GRASPKIT_RETURN_IF_ERROR(WriteSegmentationImages(dataset, names, target.staging, report));
-  return placements;
+
+  Result<std::optional<fs::path>> Add(size_t index, const Sample& s, const std::string& name, Report& report) override {
+    const std::string xml = FormatVocXml(s, header_, name + ImageExtension(s), dialect_, options_.voc_offset, report);
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(target_.staging / "Annotations" / (name + ".xml"), xml));
+    if (dialect_ == XmlDialect::kVoc) {
+      GRASPKIT_TRY(segmented_[index], WriteSegmentationImagesOf(s, class_index_, name, target_.staging, report));
+    }
+    XmlRecord record{name, s.split, {}};
+    for (const Object& o : s.objects) {
+      auto [it, fresh] = record.flags.emplace(o.category_id, o.difficult ? 0 : 1);
+      if (!fresh) it->second = std::max(it->second, o.difficult ? 0 : 1);
+    }
+    records_[index] = std::move(record);
+    if (options_.six_digit_names) report.Count("images renamed to six-digit names");
+    if (!HasImage(s)) return std::nullopt;
+    return fs::path("JPEGImages") / (name + ImageExtension(s));
+  }
+
+  Status Finish(Report& report) override {
+    std::vector<const XmlRecord*> added;
+    std::vector<SegmentedSample> segmented;
+    for (size_t i = 0; i < records_.size(); ++i) {
+      if (!records_[i]) continue;
+      added.push_back(&*records_[i]);
+      if (segmented_[i]) segmented.push_back({records_[i]->name, records_[i]->split});
+    }
+    GRASPKIT_RETURN_IF_ERROR(WriteSplits(target_.staging, header_, added, report));
+    return WriteSegmentationLists(segmented, class_names_, target_.staging);
+  }
+
+ private:
+  const Dataset header_;
+  const WriteTarget target_;
+  const WriteOptions options_;
+  const XmlDialect dialect_;
+  std::map<int, int> class_index_;
+  std::vector<std::string> class_names_;
+  std::vector<std::optional<XmlRecord>> records_;  // of each sample added
+  std::vector<bool> segmented_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<SampleSink>> OpenXmlSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                const WriteOptions& options, XmlDialect dialect) {
+  std::error_code ec;
+  fs::create_directories(target.staging / "Annotations", ec);
+  if (ec) return Fail("cannot create folder: " + ec.message(), target.staging / "Annotations");
+  return std::make_unique<XmlSink>(header, count, target, options, dialect);
 }
 
 }  // namespace graspkit::formats

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "formats/registry.h"
+#include "formats/sample_sink.h"
 #include "formats/voc.h"
 
 namespace graspkit::formats {
@@ -27,11 +28,10 @@ Result<Dataset> ReadXmlDataset(const std::filesystem::path& path, const ReadOpti
 Status ReadVocSplits(const std::filesystem::path& root, const std::vector<std::string>& ids, Dataset& dataset,
                      Report& report);
 
-// Writes Annotations/<name>.xml, JPEGImages/<name><ext> (placements), and
-// ImageSets/Main lists when samples have splits. <name> is the image stem, or 000001...
-// with WriteOptions::six_digit_names; two samples with one name are an error.
-Result<std::vector<ImagePlacement>> WriteXmlDataset(const Dataset& dataset, const WriteTarget& target,
-                                                    const WriteOptions& options, XmlDialect dialect,
-                                                    Report& report);
+// A sink (formats/sample_sink.h) writing Annotations/<name>.xml, JPEGImages/<name><ext>
+// (placements), ImageSets/Main lists when samples have splits, and for VOC the
+// segmentation images (formats/voc_segmentation.h).
+Result<std::unique_ptr<SampleSink>> OpenXmlSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                const WriteOptions& options, XmlDialect dialect);
 
 }  // namespace graspkit::formats

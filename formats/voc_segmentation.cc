@@ -128,32 +128,6 @@ Status ReadSegmentedSample(const fs::path& root, const std::string& id, const st
   return {};
 }
 
-// Class index of each category: VOC's when every class is one of its 20, else the
-// category order (from 1; a _background_ category is 0).
-std::map<int, int> ClassIndices(const Dataset& dataset, std::vector<std::string>& names) {
-  std::map<int, int> index;
-  const std::vector<std::string>& voc = VocClassNames();
-  bool all_voc = !dataset.categories.empty();
-  for (const Category& c : dataset.categories)
-    all_voc = all_voc && (c.name == kBackground || std::find(voc.begin(), voc.end(), c.name) != voc.end());
-  names = {kBackground};
-  if (all_voc) {
-    names.insert(names.end(), voc.begin(), voc.end());
-    for (const Category& c : dataset.categories)
-      index[c.id] = c.name == kBackground ? 0 : int(std::find(voc.begin(), voc.end(), c.name) - voc.begin()) + 1;
-    return index;
-  }
-  for (const Category& c : dataset.categories) {
-    if (c.name == kBackground) {
-      index[c.id] = 0;
-      continue;
-    }
-    index[c.id] = int(names.size());
-    names.push_back(c.name);
-  }
-  return index;
-}
-
 }  // namespace
 
 const std::vector<std::string>& VocClassNames() {
@@ -248,65 +222,76 @@ Result<Dataset> ReadSegmentationFolder(const fs::path& root, const ReadOptions& 
   return dataset;
 }
 
-Result<std::vector<bool>> WriteSegmentationImages(const Dataset& dataset, const std::vector<std::string>& names,
-                                                  const fs::path& staging, Report& report) {
-  const size_t n = dataset.samples.size();
-  std::vector<bool> segmented(n, false);
-  for (size_t i = 0; i < n; ++i) segmented[i] = HasMask(dataset.samples[i]);
-  if (std::find(segmented.begin(), segmented.end(), true) == segmented.end()) return segmented;
-  std::vector<std::string> class_names;
-  const std::map<int, int> class_index = ClassIndices(dataset, class_names);
-  for (const char* dir : {kObjectDir, kClassDir}) GRASPKIT_RETURN_IF_ERROR(MakeFolder(staging / dir));
-  std::vector<Status> written(n);
-  // Masks arrive exclusive (PrepareForWrite, or FitsAlready's overlap check).
-  std::vector<int64_t> too_many(n, 0);
-  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-    if (!segmented[i]) return;
-    const Sample& s = dataset.samples[i];
-    cv::Mat objects(s.height, s.width, CV_8UC1, cv::Scalar(0)), classes(s.height, s.width, CV_8UC1, cv::Scalar(0));
-    for (size_t k = 0; k < s.objects.size(); ++k) {
-      const Mask* mask = std::get_if<Mask>(&s.objects[k].geometry);
-      if (!mask) continue;
-      if (k + 1 >= size_t(kVoid)) {
-        ++too_many[i];
-        continue;
-      }
-      const cv::Mat binary = rle::Decode(*mask);
-      objects.setTo(static_cast<int>(k + 1), binary);
-      classes.setTo(class_index.at(s.objects[k].category_id), binary);
-    }
-    Result<std::string> object_png = EncodeIndexedPng(objects, VocPalette());
-    Result<std::string> class_png = EncodeIndexedPng(classes, VocPalette());
-    if (!object_png || !class_png) {
-      written[i] = tl::unexpected(object_png ? class_png.error() : object_png.error());
-      return;
-    }
-    written[i] = WriteFile(staging / kObjectDir / (names[i] + ".png"), *object_png);
-    if (written[i]) written[i] = WriteFile(staging / kClassDir / (names[i] + ".png"), *class_png);
-  });
-  int64_t over = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (!written[i]) return tl::unexpected(written[i].error());
-    over += too_many[i];
+// VOC's indices when every class is one of its 20, else the category order (from 1; a
+// _background_ category is 0).
+std::map<int, int> SegmentationClassIndices(const Dataset& dataset, std::vector<std::string>& names) {
+  std::map<int, int> index;
+  const std::vector<std::string>& voc = VocClassNames();
+  bool all_voc = !dataset.categories.empty();
+  for (const Category& c : dataset.categories)
+    all_voc = all_voc && (c.name == kBackground || std::find(voc.begin(), voc.end(), c.name) != voc.end());
+  names = {kBackground};
+  if (all_voc) {
+    names.insert(names.end(), voc.begin(), voc.end());
+    for (const Category& c : dataset.categories)
+      index[c.id] = c.name == kBackground ? 0 : int(std::find(voc.begin(), voc.end(), c.name) - voc.begin()) + 1;
+    return index;
   }
-  report.Count("masks of objects numbered 255 or more left out of SegmentationObject (VOC's limit)", over);
+  for (const Category& c : dataset.categories) {
+    if (c.name == kBackground) {
+      index[c.id] = 0;
+      continue;
+    }
+    index[c.id] = int(names.size());
+    names.push_back(c.name);
+  }
+  return index;
+}
+
+Result<bool> WriteSegmentationImagesOf(const Sample& s, const std::map<int, int>& class_index, const std::string& name,
+                                       const fs::path& staging, Report& report) {
+  if (!HasMask(s)) return false;
+  // Masks arrive exclusive (PrepareForWrite, or FitsAlready's overlap check).
+  cv::Mat objects(s.height, s.width, CV_8UC1, cv::Scalar(0)), classes(s.height, s.width, CV_8UC1, cv::Scalar(0));
+  int64_t too_many = 0;
+  for (size_t k = 0; k < s.objects.size(); ++k) {
+    const Mask* mask = std::get_if<Mask>(&s.objects[k].geometry);
+    if (!mask) continue;
+    if (k + 1 >= size_t(kVoid)) {
+      ++too_many;
+      continue;
+    }
+    const cv::Mat binary = rle::Decode(*mask);
+    objects.setTo(static_cast<int>(k + 1), binary);
+    classes.setTo(class_index.at(s.objects[k].category_id), binary);
+  }
+  report.Count("masks of objects numbered 255 or more left out of SegmentationObject (VOC's limit)", too_many);
+  GRASPKIT_TRY(const std::string object_png, EncodeIndexedPng(objects, VocPalette()));
+  GRASPKIT_TRY(const std::string class_png, EncodeIndexedPng(classes, VocPalette()));
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(staging / kObjectDir / (name + ".png"), object_png));
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(staging / kClassDir / (name + ".png"), class_png));
+  return true;
+}
+
+Status WriteSegmentationLists(const std::vector<SegmentedSample>& segmented, const std::vector<std::string>& class_names,
+                              const fs::path& staging) {
+  if (segmented.empty()) return {};
   std::string list;
   for (const std::string& name : class_names) list += name + "\n";
   GRASPKIT_RETURN_IF_ERROR(WriteFile(staging / kClassNamesFile, list));
   std::map<std::string, std::string> splits;
   // trainval = train + val, as the devkit has it, unless the dataset has its own.
-  const bool own_trainval = std::any_of(dataset.samples.begin(), dataset.samples.end(),
-                                        [](const Sample& s) { return s.split == "trainval"; });
-  for (size_t i = 0; i < n; ++i) {
-    const std::string& split = dataset.samples[i].split;
-    if (!segmented[i] || split.empty()) continue;
-    splits[split] += names[i] + "\n";
-    if (!own_trainval && (split == "train" || split == "val")) splits["trainval"] += names[i] + "\n";
+  const bool own_trainval = std::any_of(segmented.begin(), segmented.end(),
+                                        [](const SegmentedSample& s) { return s.split == "trainval"; });
+  for (const SegmentedSample& s : segmented) {
+    if (s.split.empty()) continue;
+    splits[s.split] += s.name + "\n";
+    if (!own_trainval && (s.split == "train" || s.split == "val")) splits["trainval"] += s.name + "\n";
   }
   for (const auto& [split, ids] : splits)
     if (split.find('/') == std::string::npos)
       GRASPKIT_RETURN_IF_ERROR(WriteFile(staging / "ImageSets" / "Segmentation" / (split + ".txt"), ids));
-  return segmented;
+  return {};
 }
 
 }  // namespace graspkit::formats

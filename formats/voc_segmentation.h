@@ -24,6 +24,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,10 +51,26 @@ Status AttachSegmentationMasks(const std::filesystem::path& root, const std::str
 // Reads a segmentation-only folder (IsSegmentationOnlyFolder).
 Result<Dataset> ReadSegmentationFolder(const std::filesystem::path& root, const ReadOptions& options, Report& report);
 
-// Writes SegmentationObject, SegmentationClass, class_names.txt and ImageSets/Segmentation
-// for the samples of `dataset` that hold masks (`names` are their output stems). Returns
-// which samples were segmented.
-Result<std::vector<bool>> WriteSegmentationImages(const Dataset& dataset, const std::vector<std::string>& names,
-                                                  const std::filesystem::path& staging, Report& report);
+// Class index (the pixel value in SegmentationClass) of each category id of `dataset`,
+// and the names of the indices from 0 (class_names.txt).
+std::map<int, int> SegmentationClassIndices(const Dataset& dataset, std::vector<std::string>& names);
+
+// Paints the masks of `sample` into SegmentationObject/<name>.png and
+// SegmentationClass/<name>.png under `staging`. Returns whether it had masks (and so
+// images); a sample without is not written.
+Result<bool> WriteSegmentationImagesOf(const Sample& sample, const std::map<int, int>& class_index,
+                                       const std::string& name, const std::filesystem::path& staging,
+                                       Report& report);
+
+// A sample with segmentation images: its output name and split.
+struct SegmentedSample {
+  std::string name;
+  std::string split;
+};
+
+// class_names.txt and ImageSets/Segmentation/<split>.txt (with trainval) for the
+// segmented samples, in order; nothing when there are none.
+Status WriteSegmentationLists(const std::vector<SegmentedSample>& segmented, const std::vector<std::string>& class_names,
+                              const std::filesystem::path& staging);
 
 }  // namespace graspkit::formats

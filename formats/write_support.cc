@@ -5,23 +5,32 @@
 
 #include <fmt/format.h>
 
+#include "core/files.h"
 #include "formats/image_size.h"
 
 namespace graspkit::formats {
 
-Result<std::vector<std::string>> OutputNames(const Dataset& dataset, bool six_digit, const WriteTarget& target) {
-  std::vector<std::string> names(dataset.samples.size());
+Result<std::vector<std::string>> OutputNames(const std::vector<std::string>& image_paths, bool six_digit,
+                                             const std::filesystem::path& out) {
+  std::vector<std::string> names(image_paths.size());
   std::unordered_map<std::string, size_t> taken;
-  for (size_t i = 0; i < dataset.samples.size(); ++i) {
-    const Sample& s = dataset.samples[i];
-    names[i] = six_digit || s.image_path.empty() ? fmt::format("{:06d}", i + 1) : s.Stem();
+  for (size_t i = 0; i < image_paths.size(); ++i) {
+    names[i] = six_digit || image_paths[i].empty() ? fmt::format("{:06d}", i + 1)
+                                                   : std::filesystem::path(image_paths[i]).stem().string();
     auto [it, fresh] = taken.emplace(names[i], i);
     if (!fresh)
-      return Fail("samples '" + dataset.samples[it->second].image_path + "' and '" + s.image_path +
-                      "' would both be written as '" + names[i] + "'",
-                  target.target);
+      return Fail("samples '" + image_paths[it->second] + "' and '" + image_paths[i] + "' would both be written as '" +
+                      names[i] + "' (use --six-digit-names)",
+                  out);
   }
   return names;
+}
+
+Result<std::vector<std::string>> OutputNames(const Dataset& dataset, bool six_digit, const WriteTarget& target) {
+  std::vector<std::string> paths;
+  paths.reserve(dataset.samples.size());
+  for (const Sample& s : dataset.samples) paths.push_back(s.image_path);
+  return OutputNames(paths, six_digit, target.target);
 }
 
 std::string ImageExtension(const Sample& sample) {
@@ -31,5 +40,40 @@ std::string ImageExtension(const Sample& sample) {
 }
 
 bool HasImage(const Sample& sample) { return !sample.image_path.empty() || !sample.embedded_image.empty(); }
+
+fs::path ImageSource(const fs::path& root, const Sample& sample) {
+  if (sample.image_path.empty()) return {};
+  return root / sample.image_path;
+}
+
+Status CheckImageExists(const fs::path& root, const Sample& sample) {
+  if (!sample.embedded_image.empty() || sample.image_path.empty()) return {};
+  std::error_code ec;
+  const fs::path source = ImageSource(root, sample);
+  if (!fs::is_regular_file(source, ec))
+    return Fail("image not found (use --images none to convert the labels only)", source);
+  return {};
+}
+
+Status PlaceImage(const fs::path& root, const Sample& sample, const fs::path& dest, ImageMode mode) {
+  std::error_code ec;
+  fs::create_directories(dest.parent_path(), ec);
+  const fs::path source = ImageSource(root, sample);
+  const bool on_disk = !source.empty() && fs::is_regular_file(source, ec);
+  if (!on_disk) return WriteFile(dest, sample.embedded_image);
+  if (mode == ImageMode::kLink) {
+    fs::create_symlink(fs::absolute(source).lexically_normal(), dest, ec);
+    if (ec) return Fail("cannot link image: " + ec.message(), dest);
+    return {};
+  }
+  if (mode == ImageMode::kMove) {
+    fs::rename(source, dest, ec);
+    if (!ec) return {};
+    ec.clear();  // another file system: copy
+  }
+  fs::copy_file(source, dest, fs::copy_options::overwrite_existing, ec);
+  if (ec) return Fail("cannot copy image: " + ec.message(), source);
+  return {};
+}
 
 }  // namespace graspkit::formats

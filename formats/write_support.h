@@ -3,6 +3,7 @@
 // its image.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,9 @@ namespace graspkit::formats {
 
 // One output name (no extension) per sample: the image stem, or 000001, 000002, ... when
 // `six_digit` or when the sample has no image path. Fails when two samples would share
-// a name, naming both.
+// a name, naming both (`out`: the output, for the message).
+Result<std::vector<std::string>> OutputNames(const std::vector<std::string>& image_paths, bool six_digit,
+                                             const std::filesystem::path& out);
 Result<std::vector<std::string>> OutputNames(const Dataset& dataset, bool six_digit, const WriteTarget& target);
 
 // The extension of a sample's image: from its path, else sniffed from its embedded
@@ -22,5 +25,16 @@ std::string ImageExtension(const Sample& sample);
 
 // Whether the sample has an image to place (a path or embedded bytes).
 bool HasImage(const Sample& sample);
+
+// The image of `sample` on disk (below `root`), or empty when it has no path.
+std::filesystem::path ImageSource(const std::filesystem::path& root, const Sample& sample);
+
+// Fails when the sample's image is needed but is neither on disk nor embedded.
+Status CheckImageExists(const std::filesystem::path& root, const Sample& sample);
+
+// Puts the sample's image at `dest`: its embedded bytes, else its file copied, linked or
+// moved (ImageMode; a move across file systems copies).
+Status PlaceImage(const std::filesystem::path& root, const Sample& sample, const std::filesystem::path& dest,
+                  ImageMode mode);
 
 }  // namespace graspkit::formats

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "formats/registry.h"
+#include "formats/sample_sink.h"
 
 namespace graspkit::formats {
 
@@ -69,6 +70,8 @@ Result<Dataset> ReadYolo(const std::filesystem::path& path, const ReadOptions& o
 Result<Dataset> ReadYoloSeg(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 Result<Dataset> ReadYoloObb(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 // Writes the variant WriteOptions::format names.
+Result<std::unique_ptr<SampleSink>> OpenYoloSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                 const WriteOptions& options);
 Result<std::vector<ImagePlacement>> WriteYolo(const Dataset& dataset, const WriteTarget& target,
                                               const WriteOptions& options, Report& report);
 Capabilities YoloCapabilities();

@@ -10,6 +10,7 @@
 #include "formats/layout_support.h"
 #include "formats/image_size.h"
 #include "formats/read_support.h"
+#include "formats/sample_sink.h"
 #include "formats/text_lines.h"
 #include "formats/text_numbers.h"
 #include "formats/write_support.h"
@@ -286,89 +287,108 @@ Result<Dataset> ReadYoloObb(const fs::path& path, const ReadOptions& options, Re
   return ReadVariant(path, Format::kYoloObb, options, report);
 }
 
-Result<std::vector<ImagePlacement>> WriteYolo(const Dataset& dataset, const WriteTarget& target,
-                                              const WriteOptions& options, Report& report) {
-  GRASPKIT_TRY(const std::vector<std::string> names, OutputNames(dataset, options.six_digit_names, target));
-  std::vector<Category> categories = dataset.categories;
-  std::sort(categories.begin(), categories.end(), [](const Category& a, const Category& b) { return a.id < b.id; });
-  std::map<int, int> class_index;
-  std::vector<std::string> class_names;
-  for (const Category& c : categories) {
-    class_index[c.id] = static_cast<int>(class_names.size());
-    class_names.push_back(c.name);
-  }
-  for (const Sample& sample : dataset.samples)
-    for (const Object& object : sample.objects)
-      if (!class_index.count(object.category_id)) {
-        class_index[object.category_id] = static_cast<int>(class_names.size());
-        class_names.push_back(dataset.CategoryName(object.category_id));
-      }
+namespace {
 
-  const size_t n = dataset.samples.size();
-  std::vector<Report> reports(n);
-  std::vector<Status> written(n);
-  tbb::parallel_for(size_t{0}, n, [&](size_t i) {
-    const Sample& sample = dataset.samples[i];
+// One label file per sample under labels/<split>/; data.yaml at the end, from the splits
+// seen. Class indices are fixed at opening: the categories in id order, then (a whole
+// dataset) the ids objects use that no category has.
+class YoloSink : public SampleSink {
+ public:
+  YoloSink(const Dataset& header, size_t count, const WriteTarget& target, const WriteOptions& options)
+      : header_(HeaderOf(header)), target_(target), options_(options), splits_(count) {
+    std::vector<Category> categories = header.categories;
+    std::sort(categories.begin(), categories.end(), [](const Category& a, const Category& b) { return a.id < b.id; });
+    for (const Category& c : categories) {
+      class_index_[c.id] = static_cast<int>(class_names_.size());
+      class_names_.push_back(c.name);
+    }
+    for (const Sample& sample : header.samples)
+      for (const Object& object : sample.objects)
+        if (!class_index_.count(object.category_id)) {
+          class_index_[object.category_id] = static_cast<int>(class_names_.size());
+          class_names_.push_back(header.CategoryName(object.category_id));
+        }
+  }
+
+  Result<std::optional<fs::path>> Add(size_t index, const Sample& sample, const std::string& name,
+                                      Report& report) override {
     Sample s;
     s.width = sample.width;
     s.height = sample.height;
     if (s.width <= 0 || s.height <= 0) {
       std::error_code ec;
-      const fs::path image = dataset.root / sample.image_path;
+      const fs::path image = header_.root / sample.image_path;
       Result<ImageSize> size = !sample.embedded_image.empty() ? ImageSizeOf(sample.embedded_image, sample.image_path)
                                : (!sample.image_path.empty() && fs::is_regular_file(image, ec))
                                    ? ReadImageSize(image)
                                    : Result<ImageSize>(Fail("image size unknown: YOLO coordinates are normalised "
                                                             "by it, and the image is not there to measure",
                                                             image));
-      if (!size) {
-        written[i] = tl::unexpected(size.error());
-        return;
-      }
+      if (!size) return tl::unexpected(size.error());
       s.width = size->width;
       s.height = size->height;
     }
+    for (const Object& object : sample.objects)
+      if (!class_index_.count(object.category_id))
+        return Fail("an object's category id " + std::to_string(object.category_id) + " has no category",
+                    sample.image_path);
     s.objects = sample.objects;
     const std::string split = sample.split.empty() ? "train" : sample.split;
-    written[i] = WriteFile(target.staging / "labels" / split / (names[i] + ".txt"),
-                           FormatYoloLabel(s, class_index, options.format, reports[i]));
-  });
-  std::vector<ImagePlacement> placements;
-  std::set<std::string> splits;
-  int64_t unsplit = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (!written[i]) return tl::unexpected(written[i].error());
-    report.Merge(reports[i]);
-    const Sample& sample = dataset.samples[i];
-    unsplit += sample.split.empty();
-    const std::string split = sample.split.empty() ? "train" : sample.split;
-    splits.insert(split);
-    if (HasImage(sample)) placements.push_back({i, fs::path("images") / split / (names[i] + ImageExtension(sample))});
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(target_.staging / "labels" / split / (name + ".txt"),
+                                       FormatYoloLabel(s, class_index_, options_.format, report)));
+    report.Count("samples without a split written to the train split", sample.split.empty());
+    splits_[index] = split;
+    if (!HasImage(sample)) return std::nullopt;
+    return fs::path("images") / split / (name + ImageExtension(sample));
   }
-  report.Count("samples without a split written to the train split", unsplit);
-  std::vector<std::pair<std::string, std::string>> yaml_splits;
-  for (const char* key : {"train", "val", "test"})
-    if (splits.count(key)) yaml_splits.emplace_back(key, std::string("images/") + key);
-  for (const std::string& split : splits)
-    if (split != "train" && split != "val" && split != "test") yaml_splits.emplace_back(split, "images/" + split);
-  // Ultralytics requires train and val; the real splits come first so that reading the
-  // output back gives every image its own split.
-  if (!splits.count("train") && !yaml_splits.empty()) {
-    yaml_splits.emplace_back("train", yaml_splits.front().second);
-    report.Warn("no train split: data.yaml's train names the " + yaml_splits.front().first +
-                " images (Ultralytics requires train)");
+
+  Status Finish(Report& report) override {
+    std::set<std::string> splits;
+    for (const std::optional<std::string>& split : splits_)
+      if (split) splits.insert(*split);
+    std::vector<std::pair<std::string, std::string>> yaml_splits;
+    for (const char* key : {"train", "val", "test"})
+      if (splits.count(key)) yaml_splits.emplace_back(key, std::string("images/") + key);
+    for (const std::string& split : splits)
+      if (split != "train" && split != "val" && split != "test") yaml_splits.emplace_back(split, "images/" + split);
+    // Ultralytics requires train and val; the real splits come first so that reading the
+    // output back gives every image its own split.
+    if (!splits.count("train") && !yaml_splits.empty()) {
+      yaml_splits.emplace_back("train", yaml_splits.front().second);
+      report.Warn("no train split: data.yaml's train names the " + yaml_splits.front().first +
+                  " images (Ultralytics requires train)");
+    }
+    if (!splits.count("val") && !yaml_splits.empty()) {
+      const std::string train = splits.count("train") ? "images/train" : yaml_splits.front().second;
+      yaml_splits.emplace_back("val", train);
+      report.Warn("no val split: data.yaml's val names the " + fs::path(train).filename().string() +
+                  " images (Ultralytics requires val)");
+    }
+    Attributes extras;
+    for (const auto& [key, value] : header_.attributes)
+      if (!IsPrivateHintKey(key)) extras[key] = value;
+    return WriteFile(target_.staging / "data.yaml", FormatDataYaml(yaml_splits, class_names_, extras));
   }
-  if (!splits.count("val") && !yaml_splits.empty()) {
-    const std::string train = splits.count("train") ? "images/train" : yaml_splits.front().second;
-    yaml_splits.emplace_back("val", train);
-    report.Warn("no val split: data.yaml's val names the " + fs::path(train).filename().string() +
-                " images (Ultralytics requires val)");
-  }
-  Attributes extras;
-  for (const auto& [key, value] : dataset.attributes)
-    if (!IsPrivateHintKey(key)) extras[key] = value;
-  GRASPKIT_RETURN_IF_ERROR(WriteFile(target.staging / "data.yaml", FormatDataYaml(yaml_splits, class_names, extras)));
-  return placements;
+
+ private:
+  const Dataset header_;
+  const WriteTarget target_;
+  const WriteOptions options_;
+  std::map<int, int> class_index_;
+  std::vector<std::string> class_names_;
+  std::vector<std::optional<std::string>> splits_;  // of each sample added
+};
+
+}  // namespace
+
+Result<std::unique_ptr<SampleSink>> OpenYoloSink(const Dataset& header, size_t count, const WriteTarget& target,
+                                                 const WriteOptions& options) {
+  return std::make_unique<YoloSink>(header, count, target, options);
+}
+
+Result<std::vector<ImagePlacement>> WriteYolo(const Dataset& dataset, const WriteTarget& target,
+                                              const WriteOptions& options, Report& report) {
+  return WriteThroughSink(OpenYoloSink, dataset, target, options, report);
 }
 
 Capabilities YoloCapabilities() {

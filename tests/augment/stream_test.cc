@@ -119,18 +119,19 @@ TEST(AugmentSamples, ImageOfTheWrongSizeStopsTheRunOrIsSkippedWhenLenient) {
 }
 
 TEST(CopyPaths, NameCopiesBesideTheOriginalWithDistinctStems) {
-  std::vector<Sample> samples(4);
-  samples[0].image_path = "a/b/x.jpg";
-  samples[1].image_path = "c/x_aug1.png";  // already an augmented copy: its stem is taken
-  samples[2].image_path = "y.png";
-  samples[3].image_path = "d/x.png";       // same stem as a/b/x.jpg
+  const std::vector<std::string> samples = {
+      "a/b/x.jpg",
+      "c/x_aug1.png",  // already an augmented copy: its stem is taken
+      "y.png",
+      "d/x.png",  // same stem as a/b/x.jpg
+  };
   const auto paths = CopyPaths(samples, 2);
   EXPECT_EQ(paths[0], (std::vector<std::string>{"a/b/x_aug1_2.jpg", "a/b/x_aug2.jpg"}));
   EXPECT_EQ(paths[1], (std::vector<std::string>{"c/x_aug1_aug1.png", "c/x_aug1_aug2.png"}));
   EXPECT_EQ(paths[2], (std::vector<std::string>{"y_aug1.png", "y_aug2.png"}));
   EXPECT_EQ(paths[3], (std::vector<std::string>{"d/x_aug1_3.png", "d/x_aug2_2.png"}));
   // The same names whatever the order of the samples.
-  const std::vector<Sample> reversed(samples.rbegin(), samples.rend());
+  const std::vector<std::string> reversed(samples.rbegin(), samples.rend());
   EXPECT_EQ(CopyPaths(reversed, 2)[0], paths[3]);
 }
 

@@ -15,6 +15,7 @@ graspkit_add_test(formats
     rolabelimg_test.cc
     roundtrip_test.cc
     samples_test.cc
+    stream_io_test.cc
     voc_detections_test.cc
     voc_segmentation_test.cc
     voc_test.cc

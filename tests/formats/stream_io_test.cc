@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: MIT
+// Writing sample by sample (formats/stream_writer.h) gives Write()'s output, byte for
+// byte, whatever order and threads the samples come in; reading sample by sample
+// (formats/sample_source.h) gives Read()'s samples.
+#include <fstream>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
+
+#include "core/files.h"
+#include "formats/format.h"
+#include "formats/io.h"
+#include "formats/sample_source.h"
+#include "formats/stream_writer.h"
+#include "tests/formats/fixtures.h"
+#include "tests/formats/generated_datasets.h"
+#include "tests/kit/test_kit.h"
+
+namespace graspkit::formats {
+namespace {
+
+using testing::TempDir;
+
+// Every file below `root` (and the file itself when it is one) by relative path.
+std::map<std::string, std::string> FilesOf(const fs::path& root) {
+  std::map<std::string, std::string> files;
+  std::error_code ec;
+  if (fs::is_regular_file(root, ec)) {
+    files[root.filename().string()] = *ReadFile(root);
+    return files;
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(root))
+    if (entry.is_regular_file()) files[entry.path().lexically_relative(root).generic_string()] = *ReadFile(entry.path());
+  return files;
+}
+
+std::vector<std::string> ImagePaths(const Dataset& dataset) {
+  std::vector<std::string> paths;
+  for (const Sample& s : dataset.samples) paths.push_back(s.image_path);
+  return paths;
+}
+
+class StreamWriterTest : public ::testing::TestWithParam<Format> {};
+
+TEST_P(StreamWriterTest, SamplesAddedInAnyOrderGiveWhatWriteGives) {
+  TempDir tmp;
+  const Dataset dataset = testing::MakeEveryKindDataset(tmp.path());
+  WriteOptions options;
+  options.format = GetParam();
+  Report whole_report;
+  const fs::path whole = tmp / "whole", streamed = tmp / "streamed";
+  ASSERT_TRUE(Write(dataset, whole, options, whole_report));
+
+  Dataset header = dataset;
+  header.samples.clear();
+  Result<std::unique_ptr<StreamWriter>> writer =
+      StreamWriter::Open(header, ImagePaths(dataset), streamed, options, ToJson(options));
+  ASSERT_TRUE(writer) << writer.error().ToString();
+  const size_t n = dataset.samples.size();
+  std::vector<Status> added(n);
+  tbb::parallel_for(size_t{0}, n, [&](size_t k) { added[n - 1 - k] = (*writer)->Add(n - 1 - k, dataset.samples[n - 1 - k]); });
+  for (const Status& status : added) ASSERT_TRUE(status) << status.error().ToString();
+  EXPECT_FALSE(fs::exists(streamed)) << "nothing appears before Finish";
+  Report streamed_report;
+  const Status finished = (*writer)->Finish(streamed_report);
+  ASSERT_TRUE(finished) << finished.error().ToString();
+
+  ASSERT_GE(FilesOf(whole).size(), 3u);
+  EXPECT_EQ(FilesOf(streamed), FilesOf(whole));
+  EXPECT_EQ(*ReadFile(ConfigPathFor(streamed)), *ReadFile(ConfigPathFor(whole)));
+  EXPECT_EQ(streamed_report.counts(), whole_report.counts());
+  EXPECT_EQ(streamed_report.figures()["samples_written"], whole_report.figures()["samples_written"]);
+  EXPECT_EQ(streamed_report.figures()["objects_written"], whole_report.figures()["objects_written"]);
+  const bool per_image_files = FindFormat(GetParam())->open_sink != nullptr;
+  EXPECT_EQ((*writer)->streams(), per_image_files);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryFormat, StreamWriterTest, ::testing::ValuesIn(AllFormats()),
+                         [](const auto& info) {
+                           std::string name = FormatName(info.param);
+                           std::erase(name, '-');
+                           return name;
+                         });
+
+TEST(StreamWriter, StreamsTheFormatsWithOneLabelFilePerImage) {
+  for (Format f : {Format::kVoc, Format::kRoLabelImg, Format::kLabelMe, Format::kDota, Format::kYolo,
+                   Format::kYoloSeg, Format::kYoloObb})
+    EXPECT_NE(FindFormat(f)->open_sink, nullptr) << FormatName(f);
+}
+
+TEST(StreamWriter, LeavesNothingWhenNotFinished) {
+  TempDir tmp;
+  const Dataset dataset = testing::MakeEveryKindDataset(tmp.path());
+  WriteOptions options;
+  options.format = Format::kLabelMe;
+  {
+    Dataset header = dataset;
+    header.samples.clear();
+    Result<std::unique_ptr<StreamWriter>> writer =
+        StreamWriter::Open(header, ImagePaths(dataset), tmp / "out", options, ToJson(options));
+    ASSERT_TRUE(writer);
+    ASSERT_TRUE((*writer)->Add(0, dataset.samples[0]));
+  }
+  EXPECT_FALSE(fs::exists(tmp / "out"));
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(tmp.path())) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"images"}) << "the staging folder is removed";
+}
+
+TEST(StreamWriter, FailsOnAnExistingOutputAndOnTwoImagesOfOneName) {
+  TempDir tmp;
+  const Dataset dataset = testing::MakeEveryKindDataset(tmp.path());
+  WriteOptions options;
+  options.format = Format::kDota;
+  fs::create_directories(tmp / "out");
+  Result<std::unique_ptr<StreamWriter>> exists = StreamWriter::Open(dataset, ImagePaths(dataset), tmp / "out", options, {});
+  ASSERT_FALSE(exists);
+  EXPECT_NE(exists.error().ToString().find("the output exists"), std::string::npos);
+  Result<std::unique_ptr<StreamWriter>> clash =
+      StreamWriter::Open(dataset, {"images/a.png", "other/a.jpg"}, tmp / "out2", options, {});
+  ASSERT_FALSE(clash);
+  EXPECT_NE(clash.error().ToString().find("would both be written as 'a'"), std::string::npos);
+  EXPECT_FALSE(fs::exists(tmp / "out2"));
+}
+
+// A LabelMe folder of the generated dataset (every geometry kind), one file made bad.
+fs::path WriteLabelMeFolder(const TempDir& tmp, bool with_bad_file) {
+  Dataset dataset = testing::FormatsTestDataset();
+  testing::WriteTestImages(dataset, tmp / "images");
+  WriteOptions options;
+  options.format = Format::kLabelMe;
+  Report report;
+  EXPECT_TRUE(Write(dataset, tmp / "labelme", options, report));
+  if (with_bad_file) {
+    std::ofstream(tmp / "labelme" / "broken.json") << "{\"shapes\": [ {\"label\": 3";
+  }
+  return tmp / "labelme";
+}
+
+Dataset TakeAll(SampleSource& source) {
+  Dataset taken = source.header();
+  taken.samples.resize(source.size());
+  std::vector<Status> results(source.size());
+  tbb::parallel_for(size_t{0}, source.size(), [&](size_t i) {
+    Result<Sample> sample = source.Take(i);
+    if (sample) taken.samples[i] = std::move(*sample);
+    else results[i] = tl::unexpected(sample.error());
+  });
+  for (const Status& s : results) EXPECT_TRUE(s) << s.error().ToString();
+  return taken;
+}
+
+TEST(SampleSource, LabelMeSamplesTakenInAnyOrderAreReadsSamples) {
+  TempDir tmp;
+  const fs::path folder = WriteLabelMeFolder(tmp, false);
+  Report read_report, source_report;
+  const Result<Dataset> read = Read(folder, {}, read_report);
+  ASSERT_TRUE(read) << read.error().ToString();
+  Result<std::unique_ptr<SampleSource>> source = SampleSource::Open(folder, {}, source_report);
+  ASSERT_TRUE(source) << source.error().ToString();
+  EXPECT_TRUE((*source)->streams());
+  EXPECT_EQ((*source)->format(), Format::kLabelMe);
+  EXPECT_EQ((*source)->image_paths(), ImagePaths(*read));
+  testing::ExpectIdenticalDatasets(TakeAll(**source), *read);
+  EXPECT_EQ(source_report.counts(), read_report.counts());
+}
+
+TEST(SampleSource, BadLabelMeFileFailsAtOpeningOrIsSkippedOnceWhenLenient) {
+  TempDir tmp;
+  const fs::path folder = WriteLabelMeFolder(tmp, true);
+  Report report;
+  Result<std::unique_ptr<SampleSource>> strict = SampleSource::Open(folder, {}, report);
+  ASSERT_FALSE(strict);
+  EXPECT_NE(strict.error().ToString().find("broken.json"), std::string::npos) << strict.error().ToString();
+
+  ReadOptions lenient;
+  lenient.lenient = true;
+  Report read_report, source_report;
+  const Result<Dataset> read = Read(folder, lenient, read_report);
+  ASSERT_TRUE(read);
+  Result<std::unique_ptr<SampleSource>> source = SampleSource::Open(folder, lenient, source_report);
+  ASSERT_TRUE(source) << source.error().ToString();
+  EXPECT_EQ((*source)->size(), read->samples.size());
+  testing::ExpectIdenticalDatasets(TakeAll(**source), *read);
+  EXPECT_EQ(source_report.counts(), read_report.counts());
+  EXPECT_EQ(source_report.warnings(), read_report.warnings());
+}
+
+TEST(SampleSource, OtherFormatsAreReadWholeAndHandedOut) {
+  TempDir tmp;
+  Dataset dataset = testing::FormatsTestDataset();
+  testing::WriteTestImages(dataset, tmp / "images");
+  WriteOptions options;
+  options.format = Format::kCoco;
+  Report report;
+  ASSERT_TRUE(Write(dataset, tmp / "coco", options, report));
+  const Result<Dataset> read = Read(tmp / "coco", {}, report);
+  ASSERT_TRUE(read);
+  Result<std::unique_ptr<SampleSource>> source = SampleSource::Open(tmp / "coco", {}, report);
+  ASSERT_TRUE(source);
+  EXPECT_FALSE((*source)->streams());
+  testing::ExpectIdenticalDatasets(TakeAll(**source), *read);
+}
+
+}  // namespace
+}  // namespace graspkit::formats
