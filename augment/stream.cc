@@ -95,7 +95,7 @@ size_t OutputsPerInput(const PipelineConfig& config) {
   return (config.keep_original ? 1 : 0) + static_cast<size_t>(config.copies);
 }
 
-std::vector<std::vector<std::string>> CopyPaths(const std::vector<std::string>& image_paths, int copies) {
+std::vector<std::vector<std::string>> CopyPaths(std::span<const std::string> image_paths, int copies) {
   std::set<std::string> taken;
   for (const std::string& p : image_paths) taken.insert(std::filesystem::path(p).stem().string());
   std::vector<size_t> order(image_paths.size());
@@ -115,7 +115,7 @@ std::vector<std::vector<std::string>> CopyPaths(const std::vector<std::string>& 
   return paths;
 }
 
-std::vector<std::string> OutputImagePaths(const std::vector<std::string>& image_paths, const PipelineConfig& config) {
+std::vector<std::string> OutputImagePaths(std::span<const std::string> image_paths, const PipelineConfig& config) {
   const std::vector<std::vector<std::string>> copies = CopyPaths(image_paths, config.copies);
   std::vector<std::string> paths;
   paths.reserve(image_paths.size() * OutputsPerInput(config));
@@ -190,8 +190,10 @@ Status AugmentStream(const Pipeline& pipeline, const SampleFlow& flow, const Str
 
 Result<std::vector<Sample>> AugmentSamples(const Pipeline& pipeline, std::vector<Sample> samples, const StreamIo& io,
                                            const StreamOptions& options, Report& report) {
+  std::vector<std::string> image_paths;
+  for (const Sample& s : samples) image_paths.push_back(s.image_path);
   SampleFlow flow;
-  for (const Sample& s : samples) flow.image_paths.push_back(s.image_path);
+  flow.image_paths = image_paths;
   std::vector<std::optional<Sample>> outputs(samples.size() * OutputsPerInput(pipeline.config()));
   flow.take = [&](size_t i) -> Result<Sample> { return std::exchange(samples[i], Sample{}); };
   flow.put = [&](size_t o, Sample sample) -> Status {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,7 @@ struct StreamOptions {
 // worker threads, each index once. Output o of input i has index i x OutputsPerInput + o
 // (the original first when kept, then copies 1..copies).
 struct SampleFlow {
-  std::vector<std::string> image_paths;  // of every input, in order (the copies are named from them)
+  std::span<const std::string> image_paths;  // of every input, in order (the copies are named from them)
   std::function<Result<Sample>(size_t input)> take;
   std::function<Status(size_t output, Sample sample)> put;
 };
@@ -60,10 +61,10 @@ size_t OutputsPerInput(const PipelineConfig& config);
 // stem in the output distinct (writers name label files by stem), given that the
 // originals' stems are taken. Depends on the set of paths only, not on their order.
 // paths[i][k - 1] is copy k of input i.
-std::vector<std::vector<std::string>> CopyPaths(const std::vector<std::string>& image_paths, int copies);
+std::vector<std::vector<std::string>> CopyPaths(std::span<const std::string> image_paths, int copies);
 
 // The image path of every output, by output index.
-std::vector<std::string> OutputImagePaths(const std::vector<std::string>& image_paths, const PipelineConfig& config);
+std::vector<std::string> OutputImagePaths(std::span<const std::string> image_paths, const PipelineConfig& config);
 
 // Augments every input of `flow`, at most 2 x threads images in flight. Images are
 // decoded as stored (EXIF orientation not applied); a sample whose recorded size differs
