@@ -7,36 +7,73 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace graspkit {
 
+// POSIX calls, not streams: one open, fstat and read for the thousands of small label
+// files a dataset has.
 Result<std::string> ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) return Fail("file not found", path);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT) return Fail("file not found", path);
     return Fail(std::string("cannot open file: ") + std::strerror(errno), path);
   }
-  std::string bytes;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) return Fail("cannot read file", path);
-  bytes.resize(static_cast<size_t>(size));
-  in.seekg(0, std::ios::beg);
-  in.read(bytes.data(), size);
-  if (!in) return Fail("cannot read file", path);
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    return Fail(S_ISDIR(info.st_mode) ? "cannot read file: it is a folder" : "cannot read file", path);
+  }
+  std::string bytes(static_cast<size_t>(info.st_size), '\0');
+  size_t got = 0;
+  while (got < bytes.size()) {
+    const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      return Fail(std::string("cannot read file: ") + std::strerror(error), path);
+    }
+    if (n == 0) break;  // shrank while being read
+    got += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  bytes.resize(got);
   return bytes;
 }
 
+namespace {
+
+// write(2) until every byte is out.
+bool WriteAll(int fd, const char* data, size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
+}  // namespace
+
+// POSIX calls, not streams: writers make thousands of small files, and the folders are
+// created only when the first open says they are missing.
 Status WriteFile(const fs::path& path, const std::string& bytes) {
-  std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) return Fail(std::string("cannot create file: ") + std::strerror(errno), path);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) return Fail("cannot write file", path);
+  constexpr int kFlags = O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC;
+  int fd = ::open(path.c_str(), kFlags, 0666);
+  if (fd < 0 && errno == ENOENT && path.has_parent_path()) {
+    std::error_code ec;
+    fs::create_directories(path.parent_path(), ec);
+    fd = ::open(path.c_str(), kFlags, 0666);
+  }
+  if (fd < 0) return Fail(std::string("cannot create file: ") + std::strerror(errno), path);
+  const bool written = WriteAll(fd, bytes.data(), bytes.size());
+  const int error = errno;
+  if (::close(fd) != 0 || !written) return Fail(std::string("cannot write file: ") + std::strerror(written ? errno : error), path);
   return {};
 }
 

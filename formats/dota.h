@@ -25,6 +25,7 @@
 #include "formats/detections.h"
 #include "formats/registry.h"
 #include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 
 namespace graspkit::formats {
 
@@ -59,6 +60,8 @@ int DetectDota(const std::filesystem::path& path);
 Result<Dataset> ReadDota(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 Result<std::vector<ImagePlacement>> WriteDota(const Dataset& dataset, const WriteTarget& target,
                                               const WriteOptions& options, Report& report);
+Result<std::unique_ptr<SampleSource>> OpenDotaSource(const std::filesystem::path& path, const ReadOptions& options,
+                                                     Report& report);
 Result<std::unique_ptr<SampleSink>> OpenDotaSink(const Dataset& header, size_t count, const WriteTarget& target,
                                                  const WriteOptions& options);
 Capabilities DotaCapabilities();

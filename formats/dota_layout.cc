@@ -2,6 +2,8 @@
 // DOTA folder layouts and registry entry (formats/dota.h).
 #include <fstream>
 #include <map>
+#include <mutex>
+#include <optional>
 
 #include <tbb/parallel_for.h>
 
@@ -64,7 +66,7 @@ Result<std::vector<DotaPart>> FindParts(const fs::path& path, fs::path& root) {
   std::error_code ec;
   std::vector<fs::path> subdirs;
   for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
-    if (IsDir(it->path() / "labelTxt")) subdirs.push_back(it->path());
+    if (it->is_directory(ec) && IsDir(it->path() / "labelTxt")) subdirs.push_back(it->path());
   std::sort(subdirs.begin(), subdirs.end());
   for (const fs::path& dir : subdirs) parts.push_back({dir / "labelTxt", dir / "images", dir.filename().string(), {}});
   if (parts.empty()) parts.push_back({path, path, "", {}});
@@ -83,6 +85,93 @@ struct ParsedFile {
   Report report;
 };
 
+// The label files of a DOTA dataset and where their images are.
+struct DotaFiles {
+  fs::path root;
+  std::vector<DotaPart> parts;
+  std::vector<std::pair<const DotaPart*, const fs::path*>> files;  // into parts
+  std::map<const DotaPart*, ImageFolder> images;
+};
+
+Result<std::unique_ptr<DotaFiles>> FindFiles(const fs::path& path) {
+  auto found = std::make_unique<DotaFiles>();
+  GRASPKIT_TRY(found->parts, FindParts(path, found->root));
+  for (const DotaPart& part : found->parts) {
+    for (const fs::path& file : part.files) found->files.emplace_back(&part, &file);
+    found->images.emplace(&part, ImageFolder(part.images));
+  }
+  return found;
+}
+
+ParsedFile ParseDotaFile(const DotaFiles& found, size_t i, bool lenient) {
+  const auto [part, file] = found.files[i];
+  ParsedFile out;
+  Result<std::string> text = ReadFile(*file);
+  if (!text) {
+    out.label = tl::unexpected(text.error());
+    return out;
+  }
+  out.label = ParseDotaLabel(*text, file->string(), lenient);
+  if (!out.label) return out;
+  const std::string stem = file->stem().string();
+  const std::string image = found.images.at(part).Find(stem).value_or(stem + ".png");
+  out.sample.image_path = (part->images / image).lexically_relative(found.root).generic_string();
+  out.sample.split = part->split;
+  out.sample.attributes = std::move(out.label->attributes);
+  if (Status size = FillImageSize(out.sample, found.root / out.sample.image_path, out.report); !size)
+    out.label = tl::unexpected(size.error());
+  return out;
+}
+
+// A parsed file as Read() keeps it: its sample with categories, or nullopt when lenient
+// skips it (noted).
+Result<std::optional<Sample>> SettleDotaFile(ParsedFile&& file, const fs::path& path, ClassResolver& classes,
+                                             bool lenient, Report& report) {
+  if (!file.label) {
+    if (!lenient) return tl::unexpected(file.label.error());
+    NoteSkipped(file.label.error(), report);
+    return std::nullopt;
+  }
+  report.Merge(file.report);
+  for (const Error& e : file.label->skipped) NoteSkipped(e, report);
+  for (ParsedDotaObject& o : file.label->objects) {
+    Result<std::optional<int>> id = classes.Resolve(o.class_name, path.string(), [&] { return LinePlace(o.line); });
+    if (!id) {
+      if (!lenient) return tl::unexpected(id.error());
+      NoteSkipped(id.error(), report);
+      continue;
+    }
+    if (!*id) continue;
+    o.object.category_id = **id;
+    file.sample.objects.push_back(std::move(o.object));
+  }
+  return std::move(file.sample);
+}
+
+// Settles every file in order, giving keep(file index, sample) each sample kept.
+template <typename Keep>
+Status ReadDotaFiles(const DotaFiles& found, const ReadOptions& options, ClassResolver& classes, Report& report,
+                     Keep&& keep) {
+  return ParseInChunks(
+      found.files.size(), [&](size_t i) { return ParseDotaFile(found, i, options.lenient); },
+      [&](size_t i, ParsedFile&& file) -> Status {
+        GRASPKIT_TRY(std::optional<Sample> sample,
+                     SettleDotaFile(std::move(file), *found.files[i].second, classes, options.lenient, report));
+        if (sample) keep(i, std::move(*sample));
+        return {};
+      });
+}
+
+// What a streaming DOTA source keeps: the files and the settled classes.
+struct DotaScan {
+  ReadOptions options;
+  std::unique_ptr<DotaFiles> found;
+  Dataset categories;  // the resolver's
+  std::optional<ClassResolver> classes;
+  std::mutex mutex;  // over classes
+  std::vector<size_t> kept;  // file index of each sample
+};
+
 }  // namespace
 
 int DetectDota(const fs::path& path) {
@@ -94,8 +183,9 @@ int DetectDota(const fs::path& path) {
     score = 90;
   } else {
     std::error_code ec;
+    // The entry's own type first: a folder of 10,000 label files is not probed 10,000 times.
     for (fs::directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec))
-      if (IsDir(it->path() / "labelTxt")) {
+      if (it->is_directory(ec) && IsDir(it->path() / "labelTxt")) {
         labels = it->path() / "labelTxt";
         score = 85;
         break;
@@ -122,60 +212,40 @@ int DetectDota(const fs::path& path) {
 }
 
 Result<Dataset> ReadDota(const fs::path& path, const ReadOptions& options, Report& report) {
-  fs::path root;
-  GRASPKIT_TRY(const std::vector<DotaPart> parts, FindParts(path, root));
-  std::vector<std::pair<const DotaPart*, const fs::path*>> files;
-  for (const DotaPart& part : parts)
-    for (const fs::path& file : part.files) files.emplace_back(&part, &file);
-  std::map<const DotaPart*, ImageFolder> images;
-  for (const DotaPart& part : parts) images.emplace(&part, ImageFolder(part.images));
-
-  std::vector<ParsedFile> parsed(files.size());
-  tbb::parallel_for(size_t{0}, files.size(), [&](size_t i) {
-    const auto [part, file] = files[i];
-    ParsedFile& out = parsed[i];
-    Result<std::string> text = ReadFile(*file);
-    if (!text) {
-      out.label = tl::unexpected(text.error());
-      return;
-    }
-    out.label = ParseDotaLabel(*text, file->string(), options.lenient);
-    if (!out.label) return;
-    const std::string stem = file->stem().string();
-    const std::string image = images.at(part).Find(stem).value_or(stem + ".png");
-    out.sample.image_path = (part->images / image).lexically_relative(root).generic_string();
-    out.sample.split = part->split;
-    out.sample.attributes = std::move(out.label->attributes);
-    if (Status size = FillImageSize(out.sample, root / out.sample.image_path, out.report); !size)
-      out.label = tl::unexpected(size.error());
-  });
-
+  GRASPKIT_TRY(const std::unique_ptr<DotaFiles> found, FindFiles(path));
   Dataset dataset;
-  dataset.root = root;
+  dataset.root = found->root;
   ClassResolver classes(options.class_names, dataset);
-  for (size_t i = 0; i < parsed.size(); ++i) {
-    ParsedFile& file = parsed[i];
-    if (!file.label) {
-      if (!options.lenient) return tl::unexpected(file.label.error());
-      NoteSkipped(file.label.error(), report);
-      continue;
-    }
-    report.Merge(file.report);
-    for (const Error& e : file.label->skipped) NoteSkipped(e, report);
-    for (ParsedDotaObject& o : file.label->objects) {
-      Result<std::optional<int>> id = classes.Resolve(o.class_name, files[i].second->string(), [&] { return LinePlace(o.line); });
-      if (!id) {
-        if (!options.lenient) return tl::unexpected(id.error());
-        NoteSkipped(id.error(), report);
-        continue;
-      }
-      if (!*id) continue;
-      o.object.category_id = **id;
-      file.sample.objects.push_back(std::move(o.object));
-    }
-    dataset.samples.push_back(std::move(file.sample));
-  }
+  GRASPKIT_RETURN_IF_ERROR(ReadDotaFiles(*found, options, classes, report, [&](size_t, Sample&& sample) {
+    dataset.samples.push_back(std::move(sample));
+  }));
   return dataset;
+}
+
+Result<std::unique_ptr<SampleSource>> OpenDotaSource(const fs::path& path, const ReadOptions& options,
+                                                     Report& report) {
+  auto scan = std::make_shared<DotaScan>();
+  scan->options = options;
+  GRASPKIT_TRY(scan->found, FindFiles(path));
+  scan->classes.emplace(options.class_names, scan->categories);
+  std::vector<std::string> image_paths;
+  GRASPKIT_RETURN_IF_ERROR(ReadDotaFiles(*scan->found, options, *scan->classes, report, [&](size_t i, Sample&& sample) {
+    scan->kept.push_back(i);
+    image_paths.push_back(std::move(sample.image_path));
+  }));
+  Dataset header = scan->categories;
+  header.root = scan->found->root;
+  // The scan took the counts; a file read again only needs its sample.
+  return MakeRereadSource(Format::kDota, std::move(header), std::move(image_paths), [scan](size_t index) -> Result<Sample> {
+    const size_t i = scan->kept[index];
+    Report again;
+    ParsedFile parsed = ParseDotaFile(*scan->found, i, scan->options.lenient);
+    const std::lock_guard<std::mutex> lock(scan->mutex);
+    GRASPKIT_TRY(std::optional<Sample> sample, SettleDotaFile(std::move(parsed), *scan->found->files[i].second,
+                                                              *scan->classes, scan->options.lenient, again));
+    if (!sample) return Fail("the file can no longer be read", *scan->found->files[i].second);
+    return std::move(*sample);
+  });
 }
 
 namespace {

@@ -61,92 +61,66 @@ int DetectLabelMe(const fs::path& path) {
 
 namespace {
 
-// Reads `files` in order as Read() does: parsed in parallel a chunk at a time (so that
-// parse trees of the whole folder are never alive at once), then settled in order (bad
-// files skipped or failing, categories assigned). `keep(file_index, sample)` takes each
-// sample read.
-template <typename Keep>
-Status SettleLabelMeFiles(const std::vector<fs::path>& files, const ReadOptions& options, ClassResolver& classes,
-                          Report& report, Keep&& keep) {
-  constexpr size_t kChunk = 256;
-  int64_t ignored = 0;
-  for (size_t begin = 0; begin < files.size(); begin += kChunk) {
-    const size_t end = std::min(files.size(), begin + kChunk);
-    std::vector<Result<ParsedLabelMe>> parsed(end - begin, Fail("not read"));
-    std::vector<Report> reports(end - begin);
-    tbb::parallel_for(begin, end, [&](size_t i) {
-      Result<std::string> bytes = ReadFile(files[i]);
-      parsed[i - begin] = bytes ? ParseLabelMe(*bytes, files[i].string(), files[i].parent_path(), options.lenient,
-                                               reports[i - begin])
-                                : Result<ParsedLabelMe>(tl::unexpected(bytes.error()));
-    });
-    for (size_t i = begin; i < end; ++i) {
-      Result<ParsedLabelMe>& file = parsed[i - begin];
-      if (!file) {
-        if (!options.lenient) return tl::unexpected(file.error());
-        NoteSkipped(file.error(), report);
-        continue;
-      }
-      report.Merge(reports[i - begin]);
-      for (const Error& e : file->skipped) NoteSkipped(e, report);
-      GRASPKIT_RETURN_IF_ERROR(AssignCategories(
-          file->sample, file->class_names, classes, files[i].string(), [&](size_t k) { return file->wheres[k]; },
-          options.lenient, report, ignored));
-      keep(i, std::move(file->sample));
-    }
-  }
-  report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);
-  return {};
-}
-
 fs::path RootOf(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) return path;
   return path.parent_path().empty() ? fs::path(".") : path.parent_path();
 }
 
-// A LabelMe folder read a file at a time (formats/sample_source.h).
-class LabelMeSource : public SampleSource {
- public:
-  LabelMeSource(const fs::path& path, const ReadOptions& options) : options_(options) {
-    format_ = Format::kLabelMe;
-    header_.root = RootOf(path);
-    classes_.emplace(options.class_names, header_);
+struct LabelMeFile {
+  Result<ParsedLabelMe> parsed = Fail("not read");
+  Report report;
+};
+
+LabelMeFile ParseLabelMeFile(const fs::path& file, bool lenient) {
+  LabelMeFile out;
+  Result<std::string> bytes = ReadFile(file);
+  out.parsed = bytes ? ParseLabelMe(*bytes, file.string(), file.parent_path(), lenient, out.report)
+                     : Result<ParsedLabelMe>(tl::unexpected(bytes.error()));
+  return out;
+}
+
+// A parsed file as Read() keeps it: its sample with categories, or nullopt when lenient
+// skips it (noted).
+Result<std::optional<Sample>> SettleLabelMeFile(LabelMeFile&& file, const fs::path& path, ClassResolver& classes,
+                                                bool lenient, Report& report, int64_t& ignored) {
+  if (!file.parsed) {
+    if (!lenient) return tl::unexpected(file.parsed.error());
+    NoteSkipped(file.parsed.error(), report);
+    return std::nullopt;
   }
+  report.Merge(file.report);
+  for (const Error& e : file.parsed->skipped) NoteSkipped(e, report);
+  GRASPKIT_RETURN_IF_ERROR(AssignCategories(
+      file.parsed->sample, file.parsed->class_names, classes, path.string(),
+      [&](size_t k) { return file.parsed->wheres[k]; }, lenient, report, ignored));
+  return std::move(file.parsed->sample);
+}
 
-  Status Scan(const std::vector<fs::path>& files, Report& report) {
-    return SettleLabelMeFiles(files, options_, *classes_, report, [&](size_t i, Sample&& sample) {
-      files_.push_back(files[i]);
-      image_paths_.push_back(std::move(sample.image_path));
-    });
-  }
+// Settles every file in order, giving keep(file index, sample) each sample kept.
+template <typename Keep>
+Status ReadLabelMeFiles(const std::vector<fs::path>& files, const ReadOptions& options, ClassResolver& classes,
+                        Report& report, Keep&& keep) {
+  int64_t ignored = 0;
+  GRASPKIT_RETURN_IF_ERROR(ParseInChunks(
+      files.size(), [&](size_t i) { return ParseLabelMeFile(files[i], options.lenient); },
+      [&](size_t i, LabelMeFile&& file) -> Status {
+        GRASPKIT_TRY(std::optional<Sample> sample,
+                     SettleLabelMeFile(std::move(file), files[i], classes, options.lenient, report, ignored));
+        if (sample) keep(i, std::move(*sample));
+        return {};
+      }));
+  report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);
+  return {};
+}
 
-  // The file again, as the scan read it (its counts were taken then).
-  Result<Sample> Take(size_t index) override {
-    if (index >= files_.size()) return Fail("no sample " + std::to_string(index));
-    const fs::path& file = files_[index];
-    GRASPKIT_TRY(const std::string bytes, ReadFile(file));
-    Report again;
-    GRASPKIT_TRY(ParsedLabelMe parsed, ParseLabelMe(bytes, file.string(), file.parent_path(), options_.lenient, again));
-    int64_t ignored = 0;
-    {
-      const std::lock_guard<std::mutex> lock(classes_mutex_);
-      GRASPKIT_RETURN_IF_ERROR(AssignCategories(
-          parsed.sample, parsed.class_names, *classes_, file.string(), [&](size_t k) { return parsed.wheres[k]; },
-          options_.lenient, again, ignored));
-    }
-    if (parsed.sample.image_path != image_paths_[index])
-      return Fail("the file changed while it was being read (its image path is not the one first read)", file);
-    return std::move(parsed.sample);
-  }
-
-  bool streams() const override { return true; }
-
- private:
-  const ReadOptions options_;
-  std::optional<ClassResolver> classes_;  // over header_, complete after the scan
-  std::mutex classes_mutex_;
-  std::vector<fs::path> files_;  // of the samples kept, in order
+// What a streaming LabelMe source keeps: the files kept and the settled classes.
+struct LabelMeScan {
+  ReadOptions options;
+  Dataset categories;  // the resolver's
+  std::optional<ClassResolver> classes;
+  std::mutex mutex;  // over classes
+  std::vector<fs::path> files;
 };
 
 }  // namespace
@@ -156,7 +130,7 @@ Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Re
   Dataset dataset;
   dataset.root = RootOf(path);
   ClassResolver classes(options.class_names, dataset);
-  GRASPKIT_RETURN_IF_ERROR(SettleLabelMeFiles(files, options, classes, report, [&](size_t, Sample&& sample) {
+  GRASPKIT_RETURN_IF_ERROR(ReadLabelMeFiles(files, options, classes, report, [&](size_t, Sample&& sample) {
     dataset.samples.push_back(std::move(sample));
   }));
   return dataset;
@@ -165,9 +139,30 @@ Result<Dataset> ReadLabelMe(const fs::path& path, const ReadOptions& options, Re
 Result<std::unique_ptr<SampleSource>> OpenLabelMeSource(const fs::path& path, const ReadOptions& options,
                                                         Report& report) {
   GRASPKIT_TRY(const std::vector<fs::path> files, LabelFiles(path));
-  auto source = std::make_unique<LabelMeSource>(path, options);
-  GRASPKIT_RETURN_IF_ERROR(source->Scan(files, report));
-  return source;
+  auto scan = std::make_shared<LabelMeScan>();
+  scan->options = options;
+  scan->classes.emplace(options.class_names, scan->categories);
+  std::vector<std::string> image_paths;
+  GRASPKIT_RETURN_IF_ERROR(ReadLabelMeFiles(files, options, *scan->classes, report, [&](size_t i, Sample&& sample) {
+    scan->files.push_back(files[i]);
+    image_paths.push_back(std::move(sample.image_path));
+  }));
+  Dataset header = scan->categories;
+  header.root = RootOf(path);
+  // The scan took the counts; a file read again only needs its sample.
+  return MakeRereadSource(Format::kLabelMe, std::move(header), std::move(image_paths),
+                          [scan](size_t index) -> Result<Sample> {
+                            const fs::path& file = scan->files[index];
+                            Report again;
+                            int64_t ignored = 0;
+                            LabelMeFile parsed = ParseLabelMeFile(file, scan->options.lenient);
+                            const std::lock_guard<std::mutex> lock(scan->mutex);
+                            GRASPKIT_TRY(std::optional<Sample> sample,
+                                         SettleLabelMeFile(std::move(parsed), file, *scan->classes,
+                                                           scan->options.lenient, again, ignored));
+                            if (!sample) return Fail("the file can no longer be read", file);
+                            return std::move(*sample);
+                          });
 }
 
 namespace {

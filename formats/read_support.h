@@ -3,6 +3,7 @@
 // user's class list), and --lenient bookkeeping.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -10,11 +11,30 @@
 #include <unordered_map>
 #include <vector>
 
+#include <tbb/parallel_for.h>
+
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/report.h"
 
 namespace graspkit::formats {
+
+// Reads `count` files a chunk at a time: parse(i) on worker threads, then settle(i,
+// parsed) in file order (categories are assigned and bad files skipped in order, so the
+// result does not depend on the threads), without the parses of a whole folder alive at
+// once. Stops at the first error settle returns.
+template <typename Parse, typename Settle>
+Status ParseInChunks(size_t count, Parse&& parse, Settle&& settle) {
+  constexpr size_t kChunk = 256;
+  using Parsed = std::invoke_result_t<Parse&, size_t>;
+  for (size_t begin = 0; begin < count; begin += kChunk) {
+    const size_t end = std::min(count, begin + kChunk);
+    std::vector<std::optional<Parsed>> parsed(end - begin);
+    tbb::parallel_for(begin, end, [&](size_t i) { parsed[i - begin].emplace(parse(i)); });
+    for (size_t i = begin; i < end; ++i) GRASPKIT_RETURN_IF_ERROR(settle(i, std::move(*parsed[i - begin])));
+  }
+  return {};
+}
 
 // --lenient: a bad record is skipped; the report counts it and keeps the first reasons.
 void NoteSkipped(const Error& error, Report& report);

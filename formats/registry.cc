@@ -16,7 +16,7 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities, OpenVocSink},
       {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities, OpenRoLabelImgSink},
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities, OpenLabelMeSink, OpenLabelMeSource},
-      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities, OpenDotaSink},
+      {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities, OpenDotaSink, OpenDotaSource},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},
       {Format::kYolo, DetectYolo, ReadYolo, WriteYolo, YoloCapabilities, OpenYoloSink},
       {Format::kYoloSeg, DetectYoloSeg, ReadYoloSeg, WriteYolo, YoloSegCapabilities, OpenYoloSink},

@@ -29,7 +29,38 @@ class WholeSource : public SampleSource {
   std::vector<Sample> samples_;
 };
 
+// Samples parsed again when taken.
+class RereadSource : public SampleSource {
+ public:
+  RereadSource(Format format, Dataset header, std::vector<std::string> image_paths,
+               std::function<Result<Sample>(size_t)> reread)
+      : reread_(std::move(reread)) {
+    format_ = format;
+    header_ = std::move(header);
+    image_paths_ = std::move(image_paths);
+  }
+
+  Result<Sample> Take(size_t index) override {
+    if (index >= image_paths_.size()) return Fail("no sample " + std::to_string(index));
+    GRASPKIT_TRY(Sample sample, reread_(index));
+    if (sample.image_path != image_paths_[index])
+      return Fail("a label file changed while it was being read (its image is not the one first read: '" +
+                  sample.image_path + "')");
+    return sample;
+  }
+
+  bool streams() const override { return true; }
+
+ private:
+  std::function<Result<Sample>(size_t)> reread_;
+};
+
 }  // namespace
+
+std::unique_ptr<SampleSource> MakeRereadSource(Format format, Dataset header, std::vector<std::string> image_paths,
+                                               std::function<Result<Sample>(size_t index)> reread) {
+  return std::make_unique<RereadSource>(format, std::move(header), std::move(image_paths), std::move(reread));
+}
 
 Result<std::unique_ptr<SampleSource>> SampleSource::Open(const std::filesystem::path& path, const ReadOptions& options,
                                                          Report& report) {

@@ -2,16 +2,17 @@
 // Reading a dataset sample by sample, for callers that handle each sample once in a
 // bounded pipeline (augment), so that memory does not hold every sample's labels:
 //
-// - LabelMe folders are scanned once when opened (each file parsed, its image path and
-//   classes kept: categories are settled in file order, as Read() settles them, and bad
-//   files are skipped or fail there), then each file is parsed again when its sample is
-//   taken;
+// - LabelMe and DOTA folders are scanned once when opened (each file parsed, its image
+//   path and classes kept: categories are settled in file order, as Read() settles them,
+//   and bad files are skipped or fail there), then each file is parsed again when its
+//   sample is taken;
 // - the other formats are read whole when opened and their samples handed out.
 //
 // Either way the samples are Read()'s, in Read()'s order.
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,5 +48,11 @@ class SampleSource {
   Dataset header_;
   std::vector<std::string> image_paths_;
 };
+
+// For readers: a source whose samples are parsed again when taken. `header` holds the
+// root and the categories the scan settled; `reread(i)` gives sample i as the scan read
+// it (from worker threads, each i once).
+std::unique_ptr<SampleSource> MakeRereadSource(Format format, Dataset header, std::vector<std::string> image_paths,
+                                               std::function<Result<Sample>(size_t index)> reread);
 
 }  // namespace graspkit::formats

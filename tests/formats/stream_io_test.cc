@@ -124,20 +124,6 @@ TEST(StreamWriter, FailsOnAnExistingOutputAndOnTwoImagesOfOneName) {
   EXPECT_FALSE(fs::exists(tmp / "out2"));
 }
 
-// A LabelMe folder of the generated dataset (every geometry kind), one file made bad.
-fs::path WriteLabelMeFolder(const TempDir& tmp, bool with_bad_file) {
-  Dataset dataset = testing::FormatsTestDataset();
-  testing::WriteTestImages(dataset, tmp / "images");
-  WriteOptions options;
-  options.format = Format::kLabelMe;
-  Report report;
-  EXPECT_TRUE(Write(dataset, tmp / "labelme", options, report));
-  if (with_bad_file) {
-    std::ofstream(tmp / "labelme" / "broken.json") << "{\"shapes\": [ {\"label\": 3";
-  }
-  return tmp / "labelme";
-}
-
 Dataset TakeAll(SampleSource& source) {
   Dataset taken = source.header();
   taken.samples.resize(source.size());
@@ -151,28 +137,50 @@ Dataset TakeAll(SampleSource& source) {
   return taken;
 }
 
-TEST(SampleSource, LabelMeSamplesTakenInAnyOrderAreReadsSamples) {
+// A folder of the generated dataset (every geometry kind) in `format`, optionally with a
+// bad label file beside the good ones; returns the folder and where a bad file goes.
+fs::path WriteFolder(const TempDir& tmp, Format format, bool with_bad_file) {
+  Dataset dataset = testing::FormatsTestDataset();
+  testing::WriteTestImages(dataset, tmp / "images");
+  WriteOptions options;
+  options.format = format;
+  Report report;
+  const fs::path out = tmp / FormatName(format);
+  EXPECT_TRUE(Write(dataset, out, options, report));
+  if (with_bad_file && format == Format::kLabelMe) std::ofstream(out / "broken.json") << "{\"shapes\": [ {\"label\": 3";
+  if (with_bad_file && format == Format::kDota) {
+    fs::path labels = out / "labelTxt";
+    if (!fs::exists(labels)) labels = out / "train" / "labelTxt";
+    std::ofstream(labels / "broken.txt") << "1 2 3 4 5 6 7 8 cup 0\n1 2 nan\n";
+  }
+  return out;
+}
+
+class StreamingSource : public ::testing::TestWithParam<Format> {};
+
+TEST_P(StreamingSource, SamplesTakenInAnyOrderAreReadsSamples) {
   TempDir tmp;
-  const fs::path folder = WriteLabelMeFolder(tmp, false);
+  const fs::path folder = WriteFolder(tmp, GetParam(), false);
   Report read_report, source_report;
   const Result<Dataset> read = Read(folder, {}, read_report);
   ASSERT_TRUE(read) << read.error().ToString();
+  ASSERT_GE(read->samples.size(), 3u);
   Result<std::unique_ptr<SampleSource>> source = SampleSource::Open(folder, {}, source_report);
   ASSERT_TRUE(source) << source.error().ToString();
   EXPECT_TRUE((*source)->streams());
-  EXPECT_EQ((*source)->format(), Format::kLabelMe);
+  EXPECT_EQ((*source)->format(), GetParam());
   EXPECT_EQ((*source)->image_paths(), ImagePaths(*read));
   testing::ExpectIdenticalDatasets(TakeAll(**source), *read);
   EXPECT_EQ(source_report.counts(), read_report.counts());
 }
 
-TEST(SampleSource, BadLabelMeFileFailsAtOpeningOrIsSkippedOnceWhenLenient) {
+TEST_P(StreamingSource, BadFileFailsAtOpeningOrIsSkippedOnceWhenLenient) {
   TempDir tmp;
-  const fs::path folder = WriteLabelMeFolder(tmp, true);
+  const fs::path folder = WriteFolder(tmp, GetParam(), true);
   Report report;
   Result<std::unique_ptr<SampleSource>> strict = SampleSource::Open(folder, {}, report);
   ASSERT_FALSE(strict);
-  EXPECT_NE(strict.error().ToString().find("broken.json"), std::string::npos) << strict.error().ToString();
+  EXPECT_NE(strict.error().ToString().find("broken."), std::string::npos) << strict.error().ToString();
 
   ReadOptions lenient;
   lenient.lenient = true;
@@ -185,7 +193,11 @@ TEST(SampleSource, BadLabelMeFileFailsAtOpeningOrIsSkippedOnceWhenLenient) {
   testing::ExpectIdenticalDatasets(TakeAll(**source), *read);
   EXPECT_EQ(source_report.counts(), read_report.counts());
   EXPECT_EQ(source_report.warnings(), read_report.warnings());
+  EXPECT_FALSE(source_report.counts().empty()) << "the skip is counted";
 }
+
+INSTANTIATE_TEST_SUITE_P(PerFileFormats, StreamingSource, ::testing::Values(Format::kLabelMe, Format::kDota),
+                         [](const auto& info) { return std::string(FormatName(info.param)); });
 
 TEST(SampleSource, OtherFormatsAreReadWholeAndHandedOut) {
   TempDir tmp;
