@@ -2,7 +2,7 @@
 // Reading a dataset sample by sample, for callers that handle each sample once in a
 // bounded pipeline (augment), so that memory does not hold every sample's labels:
 //
-// - LabelMe and DOTA folders are scanned once when opened (each file parsed, its image
+// - LabelMe, DOTA and YOLO folders are scanned once when opened (each file parsed, its image
 //   path and classes kept: categories are settled in file order, as Read() settles them,
 //   and bad files are skipped or fail there), then each file is parsed again when its
 //   sample is taken;

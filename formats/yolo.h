@@ -33,6 +33,7 @@
 
 #include "formats/registry.h"
 #include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 
 namespace graspkit::formats {
 
@@ -70,6 +71,12 @@ Result<Dataset> ReadYolo(const std::filesystem::path& path, const ReadOptions& o
 Result<Dataset> ReadYoloSeg(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 Result<Dataset> ReadYoloObb(const std::filesystem::path& path, const ReadOptions& options, Report& report);
 // Writes the variant WriteOptions::format names.
+Result<std::unique_ptr<SampleSource>> OpenYoloSource(const std::filesystem::path& path, const ReadOptions& options,
+                                                     Report& report);
+Result<std::unique_ptr<SampleSource>> OpenYoloSegSource(const std::filesystem::path& path, const ReadOptions& options,
+                                                        Report& report);
+Result<std::unique_ptr<SampleSource>> OpenYoloObbSource(const std::filesystem::path& path, const ReadOptions& options,
+                                                        Report& report);
 Result<std::unique_ptr<SampleSink>> OpenYoloSink(const Dataset& header, size_t count, const WriteTarget& target,
                                                  const WriteOptions& options);
 Result<std::vector<ImagePlacement>> WriteYolo(const Dataset& dataset, const WriteTarget& target,

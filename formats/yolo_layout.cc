@@ -11,6 +11,7 @@
 #include "formats/image_size.h"
 #include "formats/read_support.h"
 #include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 #include "formats/text_lines.h"
 #include "formats/text_numbers.h"
 #include "formats/write_support.h"
@@ -118,107 +119,165 @@ Result<std::vector<fs::path>> ImagesOf(const fs::path& source, Recurse recurse) 
   return images;
 }
 
-struct ImageTask {
-  fs::path image;
-  std::string split;
-  Result<ParsedYoloLabel> label = Fail("not read");
-  Sample sample;
+// The images of a YOLO dataset, by split, and what their labels are parsed with.
+struct YoloListing {
+  Layout layout;
+  Format format = Format::kYolo;
+  ReadOptions options;
+  std::vector<std::pair<fs::path, std::string>> images;  // image, split
+  std::set<fs::path> label_dirs;
+  int class_count = 0;  // 0: no names, any index
 };
 
-Result<Dataset> ReadVariant(const fs::path& path, Format format, const ReadOptions& options, Report& report) {
-  GRASPKIT_TRY(Layout layout, FindLayout(path, report));
+Result<std::unique_ptr<YoloListing>> ListYolo(const fs::path& path, Format format, const ReadOptions& options,
+                                              Report& report) {
+  auto listing = std::make_unique<YoloListing>();
+  listing->format = format;
+  listing->options = options;
+  GRASPKIT_TRY(listing->layout, FindLayout(path, report));
+  Layout& layout = listing->layout;
   if (!options.class_names.empty()) {
     layout.names = options.class_names;
     layout.has_names = true;
   }
-  std::vector<ImageTask> tasks;
   std::set<fs::path> seen;
   int64_t twice = 0;
-  std::set<fs::path> label_dirs;
   for (const auto& [split, sources] : layout.splits) {
     for (const fs::path& source : sources) {
       GRASPKIT_TRY(const std::vector<fs::path> images,
                    ImagesOf(source, layout.flat_sources.count(source) ? Recurse::kNo : Recurse::kYes));
-      if (IsDir(source)) label_dirs.insert(LabelPathOf(source / "x").parent_path());
+      if (IsDir(source)) listing->label_dirs.insert(LabelPathOf(source / "x").parent_path());
       for (const fs::path& image : images) {
         if (!seen.insert(image).second) {
           ++twice;
           continue;
         }
-        ImageTask task;
-        task.image = image;
-        task.split = split;
-        tasks.push_back(std::move(task));
+        listing->images.emplace_back(image, split);
       }
     }
   }
   report.Count("images listed in more than one split (the first kept)", twice);
-  const int class_count = layout.has_names ? static_cast<int>(layout.names.size()) : 0;
+  listing->class_count = layout.has_names ? static_cast<int>(layout.names.size()) : 0;
+  return listing;
+}
 
-  tbb::parallel_for(size_t{0}, tasks.size(), [&](size_t i) {
-    ImageTask& task = tasks[i];
-    Result<ImageSize> size = ReadImageSize(task.image);
-    if (!size) {
-      task.label = tl::unexpected(size.error());
-      return;
-    }
-    task.sample.image_path = task.image.lexically_relative(layout.root).generic_string();
-    task.sample.width = size->width;
-    task.sample.height = size->height;
-    task.sample.channels = size->channels;
-    task.sample.split = task.split;
-    const fs::path label = LabelPathOf(task.image);
-    std::error_code ec;
-    if (!fs::exists(label, ec)) {
-      task.label = ParsedYoloLabel{};
-      return;
-    }
-    Result<std::string> text = ReadFile(label);
-    if (!text) {
-      task.label = tl::unexpected(text.error());
-      return;
-    }
-    task.label = ParseYoloLabel(*text, label.string(), format, size->width, size->height, class_count,
-                                options.lenient);
-  });
+struct ParsedImage {
+  Result<ParsedYoloLabel> label = Fail("not read");
+  Sample sample;
+};
 
-  Dataset dataset;
-  dataset.root = layout.root;
-  dataset.attributes = std::move(layout.extras);
-  std::set<int> used;
-  std::set<fs::path> labels_read;
-  for (ImageTask& task : tasks) {
-    labels_read.insert(LabelPathOf(task.image));
-    if (!task.label) {
-      if (!options.lenient) return tl::unexpected(task.label.error());
-      NoteSkipped(task.label.error(), report);
-      continue;
-    }
-    for (const Error& e : task.label->skipped) NoteSkipped(e, report);
-    for (ParsedYoloObject& o : task.label->objects) {
-      used.insert(o.object.category_id);
-      task.sample.objects.push_back(std::move(o.object));
-    }
-    dataset.samples.push_back(std::move(task.sample));
+ParsedImage ParseYoloImage(const YoloListing& listing, size_t i) {
+  const auto& [image, split] = listing.images[i];
+  ParsedImage out;
+  Result<ImageSize> size = ReadImageSize(image);
+  if (!size) {
+    out.label = tl::unexpected(size.error());
+    return out;
   }
-  // Categories: every named class (so indices survive), else the indices used.
-  if (layout.has_names) {
-    for (size_t k = 0; k < layout.names.size(); ++k)
-      dataset.categories.push_back({static_cast<int>(k) + 1, layout.names[k], "", {}});
+  out.sample.image_path = image.lexically_relative(listing.layout.root).generic_string();
+  out.sample.width = size->width;
+  out.sample.height = size->height;
+  out.sample.channels = size->channels;
+  out.sample.split = split;
+  const fs::path label = LabelPathOf(image);
+  std::error_code ec;
+  if (!fs::exists(label, ec)) {
+    out.label = ParsedYoloLabel{};
+    return out;
+  }
+  Result<std::string> text = ReadFile(label);
+  if (!text) {
+    out.label = tl::unexpected(text.error());
+    return out;
+  }
+  out.label = ParseYoloLabel(*text, label.string(), listing.format, size->width, size->height, listing.class_count,
+                             listing.options.lenient);
+  return out;
+}
+
+// A parsed image as Read() keeps it, or nullopt when lenient skips it (noted). Adds the
+// class indices its objects use to `used`.
+Result<std::optional<Sample>> SettleYoloImage(ParsedImage&& parsed, bool lenient, Report& report, std::set<int>& used) {
+  if (!parsed.label) {
+    if (!lenient) return tl::unexpected(parsed.label.error());
+    NoteSkipped(parsed.label.error(), report);
+    return std::nullopt;
+  }
+  for (const Error& e : parsed.label->skipped) NoteSkipped(e, report);
+  for (ParsedYoloObject& o : parsed.label->objects) {
+    used.insert(o.object.category_id);
+    parsed.sample.objects.push_back(std::move(o.object));
+  }
+  return std::move(parsed.sample);
+}
+
+// Reads every image's label in order, giving keep(image index, sample) each sample kept;
+// then the categories (every named class, so that indices survive, else the indices
+// used) and the count of label files without an image.
+template <typename Keep>
+Result<Dataset> ReadYoloImages(const YoloListing& listing, Report& report, Keep&& keep) {
+  std::set<int> used;
+  GRASPKIT_RETURN_IF_ERROR(ParseInChunks(
+      listing.images.size(), [&](size_t i) { return ParseYoloImage(listing, i); },
+      [&](size_t i, ParsedImage&& parsed) -> Status {
+        GRASPKIT_TRY(std::optional<Sample> sample,
+                     SettleYoloImage(std::move(parsed), listing.options.lenient, report, used));
+        if (sample) keep(i, std::move(*sample));
+        return {};
+      }));
+  Dataset header;
+  header.root = listing.layout.root;
+  header.attributes = listing.layout.extras;
+  if (listing.layout.has_names) {
+    for (size_t k = 0; k < listing.layout.names.size(); ++k)
+      header.categories.push_back({static_cast<int>(k) + 1, listing.layout.names[k], "", {}});
   } else {
-    for (int id : used) dataset.categories.push_back({id, std::to_string(id - 1), "", {}});
+    for (int id : used) header.categories.push_back({id, std::to_string(id - 1), "", {}});
     if (!used.empty()) report.Count("classes named by their index (no data.yaml names, no --classes)",
                                     static_cast<int64_t>(used.size()));
   }
+  std::set<fs::path> labels_read;
+  for (const auto& [image, split] : listing.images) labels_read.insert(LabelPathOf(image));
   int64_t orphans = 0;
-  for (const fs::path& dir : label_dirs) {
+  for (const fs::path& dir : listing.label_dirs) {
     if (!IsDir(dir)) continue;
     auto files = ListFiles(dir, {".txt"}, Recurse::kYes);
     if (!files) continue;
     for (const fs::path& f : *files) orphans += !labels_read.count(f);
   }
   report.Count("label files without an image (left out)", orphans);
+  return header;
+}
+
+Result<Dataset> ReadVariant(const fs::path& path, Format format, const ReadOptions& options, Report& report) {
+  GRASPKIT_TRY(const std::unique_ptr<YoloListing> listing, ListYolo(path, format, options, report));
+  std::vector<Sample> samples;
+  GRASPKIT_TRY(Dataset dataset,
+               ReadYoloImages(*listing, report, [&](size_t, Sample&& sample) { samples.push_back(std::move(sample)); }));
+  dataset.samples = std::move(samples);
   return dataset;
+}
+
+Result<std::unique_ptr<SampleSource>> OpenVariantSource(const fs::path& path, Format format,
+                                                        const ReadOptions& options, Report& report) {
+  GRASPKIT_TRY(std::shared_ptr<YoloListing> listing, ListYolo(path, format, options, report));
+  auto kept = std::make_shared<std::vector<size_t>>();
+  std::vector<std::string> image_paths;
+  GRASPKIT_TRY(Dataset header, ReadYoloImages(*listing, report, [&](size_t i, Sample&& sample) {
+                 kept->push_back(i);
+                 image_paths.push_back(std::move(sample.image_path));
+               }));
+  return MakeRereadSource(format, std::move(header), std::move(image_paths),
+                          [listing, kept](size_t index) -> Result<Sample> {
+                            const size_t i = (*kept)[index];
+                            Report again;
+                            std::set<int> used;
+                            GRASPKIT_TRY(std::optional<Sample> sample,
+                                         SettleYoloImage(ParseYoloImage(*listing, i), listing->options.lenient,
+                                                         again, used));
+                            if (!sample) return Fail("the label can no longer be read", listing->images[i].first);
+                            return std::move(*sample);
+                          });
 }
 
 // Which variant the label lines of a dataset show: kYolo for box lines only, kYoloObb
@@ -276,6 +335,18 @@ int DetectVariant(const fs::path& path, Format format) {
 int DetectYolo(const fs::path& path) { return DetectVariant(path, Format::kYolo); }
 int DetectYoloSeg(const fs::path& path) { return DetectVariant(path, Format::kYoloSeg); }
 int DetectYoloObb(const fs::path& path) { return DetectVariant(path, Format::kYoloObb); }
+
+Result<std::unique_ptr<SampleSource>> OpenYoloSource(const fs::path& path, const ReadOptions& options, Report& report) {
+  return OpenVariantSource(path, Format::kYolo, options, report);
+}
+Result<std::unique_ptr<SampleSource>> OpenYoloSegSource(const fs::path& path, const ReadOptions& options,
+                                                        Report& report) {
+  return OpenVariantSource(path, Format::kYoloSeg, options, report);
+}
+Result<std::unique_ptr<SampleSource>> OpenYoloObbSource(const fs::path& path, const ReadOptions& options,
+                                                        Report& report) {
+  return OpenVariantSource(path, Format::kYoloObb, options, report);
+}
 
 Result<Dataset> ReadYolo(const fs::path& path, const ReadOptions& options, Report& report) {
   return ReadVariant(path, Format::kYolo, options, report);

@@ -153,6 +153,11 @@ fs::path WriteFolder(const TempDir& tmp, Format format, bool with_bad_file) {
     if (!fs::exists(labels)) labels = out / "train" / "labelTxt";
     std::ofstream(labels / "broken.txt") << "1 2 3 4 5 6 7 8 cup 0\n1 2 nan\n";
   }
+  if (with_bad_file && (format == Format::kYolo || format == Format::kYoloSeg || format == Format::kYoloObb)) {
+    // An image whose label file has a bad line.
+    fs::copy_file(tmp / "images" / dataset.samples[0].image_path, out / "images" / "train" / "broken.png");
+    std::ofstream(out / "labels" / "train" / "broken.txt") << "0 0.5 nan 0.1\n";
+  }
   return out;
 }
 
@@ -178,11 +183,13 @@ TEST_P(StreamingSource, BadFileFailsAtOpeningOrIsSkippedOnceWhenLenient) {
   TempDir tmp;
   const fs::path folder = WriteFolder(tmp, GetParam(), true);
   Report report;
-  Result<std::unique_ptr<SampleSource>> strict = SampleSource::Open(folder, {}, report);
+  ReadOptions strict_options;
+  strict_options.format = GetParam();  // a bad line can hide which YOLO variant it is
+  Result<std::unique_ptr<SampleSource>> strict = SampleSource::Open(folder, strict_options, report);
   ASSERT_FALSE(strict);
   EXPECT_NE(strict.error().ToString().find("broken."), std::string::npos) << strict.error().ToString();
 
-  ReadOptions lenient;
+  ReadOptions lenient = strict_options;
   lenient.lenient = true;
   Report read_report, source_report;
   const Result<Dataset> read = Read(folder, lenient, read_report);
@@ -196,8 +203,13 @@ TEST_P(StreamingSource, BadFileFailsAtOpeningOrIsSkippedOnceWhenLenient) {
   EXPECT_FALSE(source_report.counts().empty()) << "the skip is counted";
 }
 
-INSTANTIATE_TEST_SUITE_P(PerFileFormats, StreamingSource, ::testing::Values(Format::kLabelMe, Format::kDota),
-                         [](const auto& info) { return std::string(FormatName(info.param)); });
+INSTANTIATE_TEST_SUITE_P(PerFileFormats, StreamingSource, ::testing::Values(Format::kLabelMe, Format::kDota, Format::kYolo, Format::kYoloSeg,
+                                                                            Format::kYoloObb),
+                         [](const auto& info) {
+                           std::string name = FormatName(info.param);
+                           std::erase(name, '-');
+                           return name;
+                         });
 
 TEST(SampleSource, OtherFormatsAreReadWholeAndHandedOut) {
   TempDir tmp;
