@@ -86,6 +86,38 @@ TEST(AugmentCommand, SameSeedGivesIdenticalOutputWithOneOrTwoThreads) {
   EXPECT_TRUE(fs::exists(dir / "out1.graspkit.json"));
 }
 
+TEST(AugmentCommand, LabelsStreamToPerImageFormatsAndAreHeldForCoco) {
+  TempDir dir;
+  const fs::path source = WriteDataset(dir, 3);
+  graspkit::testing::WriteText(dir / "p.yaml", kPipeline);
+  for (const auto& [to, streamed] : {std::pair{"yolo-seg", true}, std::pair{"coco", false}}) {
+    const auto r = RunGraspkit({"augment", source.string(), (dir / to).string(), "--config", (dir / "p.yaml").string(),
+                                "--to", to, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find(std::string("\"labels_streamed\": ") + (streamed ? "true" : "false")), std::string::npos)
+        << to << ": " << r.out;
+  }
+  EXPECT_EQ(Files(dir / "yolo-seg").size(), 6u * 2 + 1) << "6 copies: images, label files, data.yaml";
+}
+
+TEST(AugmentCommand, LenientSkipOfAStreamedImageLeavesNoLabelsOfIt) {
+  TempDir dir;
+  const fs::path source = WriteDataset(dir, 3);
+  graspkit::testing::WriteText(source / "001.jpg", "not a JPEG");
+  graspkit::testing::WriteText(dir / "p.yaml", kPipeline);
+  const auto strict = RunGraspkit({"augment", source.string(), (dir / "strict").string(), "--config",
+                                   (dir / "p.yaml").string(), "--quiet"});
+  EXPECT_NE(strict.exit_code, 0);
+  EXPECT_NE(strict.err.find("001.jpg"), std::string::npos) << strict.err;
+  EXPECT_FALSE(fs::exists(dir / "strict")) << "nothing half-written";
+  const auto r = RunGraspkit({"augment", source.string(), (dir / "out").string(), "--config", (dir / "p.yaml").string(),
+                              "--lenient", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto files = Files(dir / "out");
+  EXPECT_EQ(files.size(), 2u * 2 * 2) << "two inputs with two copies each: images and label files";
+  for (const auto& [name, bytes] : files) EXPECT_EQ(name.find("001"), std::string::npos) << name;
+}
+
 TEST(AugmentCommand, SeedAndCopiesFlagsReplaceTheConfiguration) {
   TempDir dir;
   const fs::path source = WriteDataset(dir, 2);
