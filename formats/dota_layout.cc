@@ -127,11 +127,8 @@ ParsedFile ParseDotaFile(const DotaFiles& found, size_t i, bool lenient) {
 // skips it (noted).
 Result<std::optional<Sample>> SettleDotaFile(ParsedFile&& file, const fs::path& path, ClassResolver& classes,
                                              bool lenient, Report& report) {
-  if (!file.label) {
-    if (!lenient) return tl::unexpected(file.label.error());
-    NoteSkipped(file.label.error(), report);
-    return std::nullopt;
-  }
+  GRASPKIT_TRY(const bool readable, KeepOrSkip(file.label, lenient, report));
+  if (!readable) return std::nullopt;
   report.Merge(file.report);
   for (const Error& e : file.label->skipped) NoteSkipped(e, report);
   for (ParsedDotaObject& o : file.label->objects) {

@@ -84,11 +84,8 @@ LabelMeFile ParseLabelMeFile(const fs::path& file, bool lenient) {
 // skips it (noted).
 Result<std::optional<Sample>> SettleLabelMeFile(LabelMeFile&& file, const fs::path& path, ClassResolver& classes,
                                                 bool lenient, Report& report, int64_t& ignored) {
-  if (!file.parsed) {
-    if (!lenient) return tl::unexpected(file.parsed.error());
-    NoteSkipped(file.parsed.error(), report);
-    return std::nullopt;
-  }
+  GRASPKIT_TRY(const bool readable, KeepOrSkip(file.parsed, lenient, report));
+  if (!readable) return std::nullopt;
   report.Merge(file.report);
   for (const Error& e : file.parsed->skipped) NoteSkipped(e, report);
   GRASPKIT_RETURN_IF_ERROR(AssignCategories(

@@ -24,5 +24,9 @@ Status MakeFolder(const std::filesystem::path& dir);
 // A record's outcome under --lenient: true when `status` is fine; false when it failed and
 // `lenient` (the failure is noted in `report`); the error otherwise.
 Result<bool> KeepOrSkip(const Status& status, bool lenient, Report& report);
+template <typename T>
+Result<bool> KeepOrSkip(const Result<T>& result, bool lenient, Report& report) {
+  return KeepOrSkip(result ? Status{} : Status(tl::unexpected(result.error())), lenient, report);
+}
 
 }  // namespace graspkit::formats

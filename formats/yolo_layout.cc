@@ -198,11 +198,8 @@ ParsedImage ParseYoloImage(const YoloListing& listing, size_t i) {
 // A parsed image as Read() keeps it, or nullopt when lenient skips it (noted). Adds the
 // class indices its objects use to `used`.
 Result<std::optional<Sample>> SettleYoloImage(ParsedImage&& parsed, bool lenient, Report& report, std::set<int>& used) {
-  if (!parsed.label) {
-    if (!lenient) return tl::unexpected(parsed.label.error());
-    NoteSkipped(parsed.label.error(), report);
-    return std::nullopt;
-  }
+  GRASPKIT_TRY(const bool readable, KeepOrSkip(parsed.label, lenient, report));
+  if (!readable) return std::nullopt;
   for (const Error& e : parsed.label->skipped) NoteSkipped(e, report);
   for (ParsedYoloObject& o : parsed.label->objects) {
     used.insert(o.object.category_id);
