@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/geometry_ops.h"
+#include "core/rle_spans.h"
 
 namespace graspkit::rle {
 namespace {
@@ -436,19 +437,31 @@ double IntersectionArea(const Mask& a, const Mask& b) {
 Polygon ToPolygon(const Mask& mask) {
   Polygon polygon;
   if (mask.height == 0 || mask.width == 0) return polygon;
+  // Traced on the mask's extent only: the same contours, shifted, for a fraction of the
+  // pixels (a small object in a large image would otherwise decode the whole image).
+  int x0 = mask.width, y0 = mask.height, x1 = 0, y1 = 0;
+  rle_internal::ForEachColumnSpan(mask, [&](int column, int row_begin, int row_end) {
+    x0 = std::min(x0, column), x1 = std::max(x1, column + 1);
+    y0 = std::min(y0, row_begin), y1 = std::max(y1, row_end);
+  });
+  if (x1 <= x0 || y1 <= y0) return polygon;
+  cv::Mat extent(y1 - y0, x1 - x0, CV_8UC1, cv::Scalar(0));
+  rle_internal::ForEachColumnSpan(mask, [&](int column, int row_begin, int row_end) {
+    for (int r = row_begin; r < row_end; ++r) extent.at<uint8_t>(r - y0, column - x0) = 1;
+  });
   // Each pixel becomes a 2 x 2 block; the outer boundary pixels of the blocks, mapped by
   // p -> ceil(p / 2), land on pixel corners (diagonal steps at concave corners collapse
-  // onto one corner). A 1-pixel zero border keeps OpenCV's tracing off the image edge.
+  // onto one corner). A 1-pixel zero border keeps OpenCV's tracing off the edge.
   cv::Mat up;
-  cv::resize(Decode(mask), up, cv::Size(), 2, 2, cv::INTER_NEAREST);
+  cv::resize(extent, up, cv::Size(), 2, 2, cv::INTER_NEAREST);
   cv::copyMakeBorder(up, up, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(up, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, cv::Point(-1, -1));
   for (const auto& contour : contours) {
     std::vector<Point> ring;
-    auto corner = [](int p) { return static_cast<double>((p + 1) / 2); };
+    auto corner = [](int p, int origin) { return static_cast<double>((p + 1) / 2 + origin); };
     for (const cv::Point& p : contour) {
-      const Point q(corner(p.x), corner(p.y));
+      const Point q(corner(p.x, x0), corner(p.y, y0));
       if (ring.empty() || ring.back() != q) ring.push_back(q);
     }
     while (ring.size() > 1 && ring.back() == ring.front()) ring.pop_back();

@@ -300,6 +300,52 @@ TEST(RleToPolygon, RandomHoleFreeMasksComeBackExactly) {
   }
 }
 
+// ToPolygon as it was before it traced the mask's extent only: the whole image traced.
+Polygon WholeImageToPolygon(const cv::Mat& pixels) {
+  cv::Mat up;
+  cv::resize(pixels, up, cv::Size(), 2, 2, cv::INTER_NEAREST);
+  cv::copyMakeBorder(up, up, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(up, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, cv::Point(-1, -1));
+  Polygon polygon;
+  for (const auto& contour : contours) {
+    std::vector<Point> ring;
+    for (const cv::Point& p : contour) {
+      const Point q((p.x + 1) / 2, (p.y + 1) / 2);
+      if (ring.empty() || ring.back() != q) ring.push_back(q);
+    }
+    while (ring.size() > 1 && ring.back() == ring.front()) ring.pop_back();
+    std::vector<Point> simple;
+    const size_t n = ring.size();
+    for (size_t k = 0; k < n; ++k) {
+      const Point &a = ring[(k + n - 1) % n], &b = ring[k], &c = ring[(k + 1) % n];
+      if ((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) != 0 || n < 3) simple.push_back(b);
+    }
+    if (SignedArea(simple) < 0) std::reverse(simple.begin(), simple.end());
+    polygon.rings.push_back(std::move(simple));
+  }
+  return polygon;
+}
+
+// Tracing the mask's extent gives the rings (same order, same first vertex) tracing the
+// whole image gave, for blobs of several parts that touch the image edges.
+TEST(RleToPolygon, TracingTheExtentEqualsTracingTheWholeImage) {
+  RandomStream random(11, "rle_to_polygon_extent");
+  for (int trial = 0; trial < 60; ++trial) {
+    const int h = 48, w = 64;
+    cv::Mat m = cv::Mat::zeros(h, w, CV_8U);
+    for (int k = 0; k < 1 + trial % 4; ++k) {
+      const cv::Point centre(static_cast<int>(random.Uniform(-5, w)), static_cast<int>(random.Uniform(-5, h)));
+      const cv::Size axes(static_cast<int>(random.Uniform(1, 12)), static_cast<int>(random.Uniform(1, 9)));
+      cv::ellipse(m, centre, axes, random.Uniform(0, 180), 0, 360, cv::Scalar(1), cv::FILLED);
+    }
+    const Polygon expected = WholeImageToPolygon(m);
+    const Polygon traced = rle::ToPolygon(rle::Encode(m));
+    ASSERT_EQ(traced.rings.size(), expected.rings.size()) << trial;
+    for (size_t r = 0; r < expected.rings.size(); ++r) EXPECT_EQ(traced.rings[r], expected.rings[r]) << trial << " ring " << r;
+  }
+}
+
 TEST(RleToPolygon, HolesAreFilled) {
   cv::Mat m = cv::Mat::zeros(6, 6, CV_8U);
   m(cv::Rect(1, 1, 4, 4)).setTo(1);
