@@ -35,8 +35,11 @@ graspkit_add_library(formats
     text_numbers.cc
     voc.cc
     voc_layout.cc
+    voc_parse.cc
     voc_segmentation.cc
     write_support.cc
+    xml_elements.cc
+    xml_scan.cc
     xml_tree.cc
     yolo.cc
     yolo_layout.cc

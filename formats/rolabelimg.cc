@@ -9,39 +9,27 @@
 #include "formats/text_numbers.h"
 #include "formats/voc.h"
 #include "formats/voc_layout.h"
+#include "formats/xml_elements.h"
 #include "formats/xml_tree.h"
 
 namespace graspkit::formats {
-namespace {
 
-using tinyxml2::XMLElement;
-
-Result<double> Field(const XMLElement* parent, const char* name, const std::string& path,
-                     const std::string& element_path) {
-  const XMLElement* child = parent->FirstChildElement(name);
-  if (!child) return Fail(std::string("missing <") + name + ">", path, Place(element_path, parent));
-  const std::string_view text = TextOf(child);
-  if (const std::optional<double> value = ParseDouble(text); value && std::isfinite(*value)) return *value;
-  return ParseFinite(text, path, Place(element_path + "/" + name, child));  // the error, with its place
-}
-
-}  // namespace
-
-Result<RotatedBox> ParseRoBndBox(const XMLElement* e, const std::string& path, const std::string& element_path) {
-  GRASPKIT_TRY(const double cx, Field(e, "cx", path, element_path));
-  GRASPKIT_TRY(const double cy, Field(e, "cy", path, element_path));
-  GRASPKIT_TRY(const double w, Field(e, "w", path, element_path));
-  GRASPKIT_TRY(const double h, Field(e, "h", path, element_path));
-  GRASPKIT_TRY(const double angle, Field(e, "angle", path, element_path));
+Result<RotatedBox> ParseRoBndBox(const XmlElements& xml, const XmlElement& e, const std::string& path,
+                                 const XmlPath& element_path) {
+  GRASPKIT_TRY(const double cx, ChildNumber(xml, e, "cx", path, element_path));
+  GRASPKIT_TRY(const double cy, ChildNumber(xml, e, "cy", path, element_path));
+  GRASPKIT_TRY(const double w, ChildNumber(xml, e, "w", path, element_path));
+  GRASPKIT_TRY(const double h, ChildNumber(xml, e, "h", path, element_path));
+  GRASPKIT_TRY(const double angle, ChildNumber(xml, e, "angle", path, element_path));
   if (!(w > 0) || !(h > 0))
     return Fail(fmt::format("rotated box has no area (w {}, h {})", FormatNumber(w), FormatNumber(h)), path,
                 Place(element_path, e));
   return FromRoLabelImg(cx, cy, w, h, angle);
 }
 
-XMLElement* AppendRoBndBox(XMLElement* object, const RotatedBox& box) {
+tinyxml2::XMLElement* AppendRoBndBox(tinyxml2::XMLElement* object, const RotatedBox& box) {
   const RotatedBox r = ToRoLabelImg(box);
-  XMLElement* e = object->InsertNewChildElement("robndbox");
+  tinyxml2::XMLElement* e = object->InsertNewChildElement("robndbox");
   AppendText(e, "cx", FormatNumber(r.cx));
   AppendText(e, "cy", FormatNumber(r.cy));
   AppendText(e, "w", FormatNumber(r.w));

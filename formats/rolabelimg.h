@@ -22,9 +22,13 @@
 
 namespace graspkit::formats {
 
-// Reads <robndbox> (`place` names it in messages).
-Result<RotatedBox> ParseRoBndBox(const tinyxml2::XMLElement* robndbox, const std::string& path,
-                                 const std::string& element_path);
+class XmlElements;
+struct XmlElement;
+class XmlPath;
+
+// Reads <robndbox> of `xml` (formats/xml_elements.h; `element_path` names it in messages).
+Result<RotatedBox> ParseRoBndBox(const XmlElements& xml, const XmlElement& robndbox, const std::string& path,
+                                 const XmlPath& element_path);
 // Appends <robndbox> for `box` to `object`.
 tinyxml2::XMLElement* AppendRoBndBox(tinyxml2::XMLElement* object, const RotatedBox& box);
 

@@ -44,7 +44,10 @@ std::string ScalarText(const nlohmann::json& value) {
 
 Status ParseXml(tinyxml2::XMLDocument& doc, const std::string& bytes, const std::string& path) {
   const tinyxml2::XMLError error = doc.Parse(bytes.data(), bytes.size());
-  if (error == tinyxml2::XML_SUCCESS) return {};
+  if (error == tinyxml2::XML_SUCCESS) {
+    if (doc.RootElement()) return {};
+    return Fail(std::string("malformed XML: ") + Describe(tinyxml2::XML_ERROR_EMPTY_DOCUMENT), path);  // only comments
+  }
   std::string where;
   if (doc.ErrorLineNum() > 0) where = "line " + std::to_string(doc.ErrorLineNum());
   // A file cut short (a killed writer) is the common case: say so.
@@ -57,38 +60,6 @@ Status ParseXml(tinyxml2::XMLDocument& doc, const std::string& bytes, const std:
       return Fail("malformed XML: the file ends before </" + root + "> (truncated?)", path, where);
   }
   return Fail(std::string("malformed XML: ") + Describe(error), path, where);
-}
-
-std::string Place(const std::string& element_path, const XMLElement* element) {
-  if (!element || element->GetLineNum() <= 0) return element_path;
-  return element_path + " (line " + std::to_string(element->GetLineNum()) + ")";
-}
-
-std::string_view TextOf(const XMLElement* element) {
-  const char* text = element ? element->GetText() : nullptr;
-  return text ? Trim(text) : std::string_view();
-}
-
-nlohmann::json ElementToJson(const XMLElement* element) {
-  const bool has_children = element->FirstChildElement() != nullptr;
-  if (!has_children && !element->FirstAttribute()) return std::string(TextOf(element));
-  nlohmann::json out = nlohmann::json::object();
-  for (const tinyxml2::XMLAttribute* a = element->FirstAttribute(); a; a = a->Next())
-    out[std::string("@") + a->Name()] = a->Value();
-  for (const XMLElement* child = element->FirstChildElement(); child; child = child->NextSiblingElement()) {
-    const std::string name = child->Name();
-    nlohmann::json value = ElementToJson(child);
-    auto it = out.find(name);
-    if (it == out.end()) {
-      out[name] = std::move(value);
-    } else {
-      if (!it->is_array()) *it = nlohmann::json::array({*it});  // a repeated child
-      it->push_back(std::move(value));
-    }
-  }
-  const std::string_view text = TextOf(element);
-  if (!text.empty()) out["#text"] = std::string(text);
-  return out;
 }
 
 bool IsXmlName(const std::string& name) {

@@ -1,17 +1,14 @@
 // SPDX-License-Identifier: MIT
 // tinyxml2 helpers shared by the VOC-style readers and writers (private to formats/):
-// parsing with messages that name the line, places for messages, and a lossless mapping
-// between XML elements the model has no field for and JSON attributes.
+// parsing with messages that name the line, and writing JSON attributes back as the
+// XML elements they came from (formats/xml_elements.h reads them).
 //
-// Element -> JSON: an element with only text becomes its trimmed text (a string); an
-// element with children or XML attributes becomes an object whose keys are the child
-// names (repeated children become an array), "@name" for XML attributes and "#text" for
-// text beside children. JSON -> element is the inverse; numbers and booleans become
-// their text, null an empty element.
+// JSON -> element: the inverse of ElementToJson (formats/xml_elements.h): an object's
+// keys become child elements, "@name" XML attributes and "#text" the text; an array
+// repeats the element; numbers and booleans become their text, null an empty element.
 #pragma once
 
 #include <string>
-#include <string_view>
 
 #include <nlohmann/json.hpp>
 #include <tinyxml2.h>
@@ -20,16 +17,9 @@
 
 namespace graspkit::formats {
 
-// Parses `bytes` (with or without a declaration, a UTF-8 BOM, CRLF line ends) into `doc`.
+// Parses `bytes` (with or without a declaration, a UTF-8 BOM, CRLF line ends) into `doc`;
+// fails also when the document has no element.
 Status ParseXml(tinyxml2::XMLDocument& doc, const std::string& bytes, const std::string& path);
-
-// "annotation/object[2]/bndbox (line 25)" for messages.
-std::string Place(const std::string& element_path, const tinyxml2::XMLElement* element);
-
-// Trimmed text of `element`, "" when it has none.
-std::string_view TextOf(const tinyxml2::XMLElement* element);
-
-nlohmann::json ElementToJson(const tinyxml2::XMLElement* element);
 
 // Whether `name` can be an XML element name (letters, digits, '_', '-', '.'; starting
 // with a letter or '_'; no ':' so that private hints never reach XML).

@@ -18,8 +18,10 @@ graspkit_add_test(formats
     voc_detections_test.cc
     voc_segmentation_test.cc
     voc_test.cc
+    xml_scan_test.cc
+    xml_trees.cc
     yolo_test.cc
-  LINK_LIBS graspkit_formats opencv_imgcodecs
+  LINK_LIBS graspkit_formats opencv_imgcodecs PkgConfig::TINYXML2
 )
 
 graspkit_add_test(formats_cli
@@ -35,8 +37,11 @@ graspkit_add_test(formats_interop
   SRCS
     coco_interop_test.cc
     dota_interop_test.cc
+    fixtures.cc
     generated_datasets.cc
     interop_test.cc
-  LINK_LIBS graspkit_formats
+    xml_scan_interop_test.cc
+    xml_trees.cc
+  LINK_LIBS graspkit_formats opencv_imgcodecs PkgConfig::TINYXML2
   LABELS interop
 )

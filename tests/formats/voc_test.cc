@@ -222,5 +222,62 @@ TEST(Voc, FindsImagesNamedWithoutExtensionAndFillsMissingSizes) {
   EXPECT_EQ(report.CountOf("image sizes read from the image files (no <size> in the annotation)"), 1);
 }
 
+// What the fast scanner (formats/xml_scan.h) gives up on goes through tinyxml2: the same
+// sample either way, and the same messages with the same lines.
+TEST(Voc, ReadsUnusualXmlThroughTinyXmlToTheSameSample) {
+  const Result<ParsedXml> plain = Parse(kAnnotation);
+  ASSERT_TRUE(plain);
+  std::string doctype = kAnnotation, vertical_tab = kAnnotation;
+  doctype.insert(0, "<!DOCTYPE annotation>");
+  vertical_tab.insert(vertical_tab.find("<segmented>"), "\v");
+  for (const std::string& xml : {doctype, vertical_tab, kAnnotation + std::string("<second/>\n")}) {
+    const Result<ParsedXml> other = Parse(xml);
+    ASSERT_TRUE(other) << other.error().ToString();
+    EXPECT_EQ(other->sample, plain->sample);
+    EXPECT_EQ(other->class_names, plain->class_names);
+    EXPECT_EQ(other->object_lines, plain->object_lines);
+    EXPECT_EQ(other->size_line, plain->size_line);
+  }
+}
+
+TEST(Voc, ReadsEntitiesCdataAndCommentsInText) {
+  const Result<ParsedXml> parsed = Parse(
+      "<annotation><filename>a&amp;b.jpg</filename><object><name><!-- label --><![CDATA[cup <large>]]></name>"
+      "<note lang=\"en\">&lt;fragile&gt;</note>"
+      "<bndbox><xmin>&#49;</xmin><ymin> 2 </ymin><xmax>30</xmax><ymax>40</ymax></bndbox></object></annotation>");
+  ASSERT_TRUE(parsed) << parsed.error().ToString();
+  EXPECT_EQ(parsed->filename, "a&b.jpg");
+  EXPECT_EQ(parsed->class_names[0], "cup <large>");
+  EXPECT_EQ(parsed->sample.objects[0].attributes.at("note"),
+            nlohmann::json({{"@lang", "en"}, {"#text", "<fragile>"}}));
+  EXPECT_EQ(std::get<Box>(parsed->sample.objects[0].geometry), (Box{0, 1, 30, 40}));
+}
+
+TEST(Voc, NonFiniteCoordinatesFailWithTheirPlaceEitherWay) {
+  for (const char* value : {"nan", "inf", "-inf", "NaN"}) {
+    const std::string xml = std::string("<annotation>\n<object><name>cup</name>\n<bndbox><xmin>1</xmin>\n<ymin>") +
+                            value + "</ymin><xmax>5</xmax><ymax>5</ymax></bndbox></object>\n</annotation>\n";
+    const std::string expected = std::string("a.xml:annotation/object[1]/bndbox/ymin (line 4): not a finite number: '") +
+                                 value + "'";
+    for (const std::string& variant : {xml, "<!DOCTYPE annotation>" + xml}) {
+      const Result<ParsedXml> parsed = Parse(variant);
+      ASSERT_FALSE(parsed) << variant;
+      EXPECT_EQ(parsed.error().ToString(), expected);
+    }
+  }
+}
+
+TEST(Voc, MalformedXmlFailsWithTinyXmlsMessage) {
+  const Result<ParsedXml> truncated = Parse("<annotation>\n<object><name>cup</name>\n<bndbox><xmin>1");
+  ASSERT_FALSE(truncated);
+  EXPECT_EQ(truncated.error().ToString(), "a.xml:line 3: malformed XML: the file ends before </annotation> (truncated?)");
+  const Result<ParsedXml> comment_only = Parse("<!-- nothing here -->\n");
+  ASSERT_FALSE(comment_only);
+  EXPECT_EQ(comment_only.error().ToString(), "a.xml: malformed XML: no XML element in the file");
+  const Result<ParsedXml> duplicate = Parse("<annotation a=\"1\" a=\"2\"></annotation>");
+  ASSERT_FALSE(duplicate);
+  EXPECT_EQ(duplicate.error().ToString(), "a.xml:line 1: malformed XML: malformed attribute");
+}
+
 }  // namespace
 }  // namespace graspkit::formats
