@@ -6,6 +6,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include "annotate/detection_match.h"
 #include "core/geometry_ops.h"
@@ -24,11 +25,13 @@ void CheckClasses(const LintSource& source, const DatasetCheckOptions& options, 
   for (const Category& c : d.categories) instances[c.name] = 0;
   for (const std::string& name : options.class_names) instances[name] += 0;
   const std::set<std::string> listed(options.class_names.begin(), options.class_names.end());
+  std::map<int, int64_t> by_id;  // counted by id, named once per class below
   for (size_t i = 0; i < d.samples.size(); ++i) {
     for (size_t k = 0; k < d.samples[i].objects.size(); ++k) {
+      ++by_id[d.samples[i].objects[k].category_id];
+      if (listed.empty()) continue;
       const std::string name = d.CategoryName(d.samples[i].objects[k].category_id);
-      ++instances[name];
-      if (listed.empty() || listed.count(name)) continue;
+      if (listed.count(name)) continue;
       const std::string nearest = NearestName(name, options.class_names);
       out.push_back(Finding{Severity::kError, "unknown-class", source.label_file[i], source.object_where[i][k],
                             "class '" + name + "' is not in the class list" +
@@ -36,6 +39,7 @@ void CheckClasses(const LintSource& source, const DatasetCheckOptions& options, 
                             false});
     }
   }
+  for (const auto& [id, n] : by_id) instances[d.CategoryName(id)] += n;
   if (options.min_instances <= 0) return;
   for (const auto& [name, n] : instances) {
     if (n >= options.min_instances) continue;
@@ -139,26 +143,30 @@ void CheckDataset(const LintSource& source, const DatasetCheckOptions& options,
                   const std::vector<std::pair<int, int>>& image_sizes, std::vector<Finding>& out) {
   CheckClasses(source, options, out);
   CheckSplits(source, out);
-  for (size_t i = 0; i < source.dataset.samples.size(); ++i) {
+  // Each sample on its own, in parallel; findings kept in sample order.
+  std::vector<std::vector<Finding>> per_sample(source.dataset.samples.size());
+  tbb::parallel_for(size_t{0}, per_sample.size(), [&](size_t i) {
+    std::vector<Finding>& found = per_sample[i];
     const Sample& s = source.dataset.samples[i];
     if (s.objects.empty())
-      out.push_back(Finding{Severity::kWarning, "no-objects", source.label_file[i], "", "no objects (a background image)",
-                            false});
+      found.push_back(Finding{Severity::kWarning, "no-objects", source.label_file[i], "",
+                              "no objects (a background image)", false});
     std::vector<size_t> earlier;
     const std::vector<size_t> duplicates =
         DuplicateObjects(s.objects, options.duplicate_iou, image_sizes[i].first, image_sizes[i].second, &earlier);
     for (size_t n = 0; n < duplicates.size(); ++n) {
       const size_t k = duplicates[n], j = earlier[n];
-      out.push_back(Finding{Severity::kWarning, "duplicate-object", source.label_file[i], source.object_where[i][k],
-                            fmt::format("duplicates the '{}' at {} (IoU {:.3f} >= {})",
-                                        source.dataset.CategoryName(s.objects[k].category_id), source.object_where[i][j],
-                                        GeometryIou(s.objects[j].geometry, s.objects[k].geometry, image_sizes[i].first,
-                                                    image_sizes[i].second),
-                                        options.duplicate_iou),
-                            true});
+      found.push_back(Finding{Severity::kWarning, "duplicate-object", source.label_file[i], source.object_where[i][k],
+                              fmt::format("duplicates the '{}' at {} (IoU {:.3f} >= {})",
+                                          source.dataset.CategoryName(s.objects[k].category_id), source.object_where[i][j],
+                                          GeometryIou(s.objects[j].geometry, s.objects[k].geometry, image_sizes[i].first,
+                                                      image_sizes[i].second),
+                                          options.duplicate_iou),
+                              true});
     }
-    if (source.format == formats::Format::kLabelMe) CheckGroups(source, i, out);
-  }
+    if (source.format == formats::Format::kLabelMe) CheckGroups(source, i, found);
+  });
+  for (const std::vector<Finding>& found : per_sample) out.insert(out.end(), found.begin(), found.end());
 }
 
 }  // namespace graspkit::annotate

@@ -62,6 +62,20 @@ std::vector<std::pair<std::string, double>> Numbers(const Geometry& g) {
   return out;
 }
 
+// Numbers(g) all finite, without building their names.
+bool AllFinite(const Geometry& g) {
+  auto finite = [](std::initializer_list<double> values) {
+    for (double v : values)
+      if (!std::isfinite(v)) return false;
+    return true;
+  };
+  if (const Box* b = std::get_if<Box>(&g)) return finite({b->x0, b->y0, b->x1, b->y1});
+  if (const RotatedBox* r = std::get_if<RotatedBox>(&g)) return finite({r->cx, r->cy, r->w, r->h, r->angle_rad});
+  for (const auto& [name, value] : Numbers(g))
+    if (!std::isfinite(value)) return false;
+  return true;
+}
+
 std::string KindPhrase(GeometryKind kind) {
   switch (kind) {
     case GeometryKind::kBox: return "box";
@@ -175,11 +189,12 @@ class Checker {
 
   void Add(Severity severity, const std::string& code, const std::string& message, bool fixable,
            const std::string& sub_place = {}) {
-    out_.push_back(Finding{severity, code, place_.file, place_.where + sub_place, message, fixable});
+    out_.push_back(Finding{severity, code, std::string(place_.file), std::string(place_.where) + sub_place, message, fixable});
   }
 
   // False when the geometry is not finite (nothing else is worth checking then).
   bool CheckFinite(const Geometry& g, const std::string& sub_place) {
+    if (AllFinite(g)) return true;  // the common case, without naming every number
     for (const auto& [name, value] : Numbers(g)) {
       if (std::isfinite(value)) continue;
       Add(Severity::kError, "not-finite", fmt::format("{} has a non-finite number: {} = {}", KindPhrase(KindOf(g)), name, value),

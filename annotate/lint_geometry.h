@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "annotate/lint_finding.h"
@@ -22,10 +23,10 @@ struct ShapeContext {
   bool voc_one_based = false;
 };
 
-// Where findings about the object are reported.
+// Where findings about the object are reported (views: copied only into findings).
 struct Place {
-  std::string file;
-  std::string where;
+  std::string_view file;
+  std::string_view where;
 };
 
 // Appends what is wrong with `object` (its geometry and its grasps): non-finite numbers,

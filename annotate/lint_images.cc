@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "annotate/lint_images.h"
 
+#include <algorithm>
 #include <map>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -58,12 +60,12 @@ std::vector<Finding> CheckOne(const LintSource& source, size_t i, bool decode, I
   const bool declared = s.width > 0 && s.height > 0;
   facts.width = declared ? s.width : shown_w;
   facts.height = declared ? s.height : shown_h;
-  const std::string turn = fmt::format("EXIF orientation {}", header->exif_orientation);
+  auto turn = [&] { return fmt::format("EXIF orientation {}", header->exif_orientation); };  // for messages only
   if (declared && (s.width != stored_w || s.height != stored_h) && (s.width != shown_w || s.height != shown_h)) {
     add(Severity::kError, "image-size-mismatch",
         fmt::format("the label says {} but image '{}' is {}{}", Size(s.width, s.height), s.image_path,
                     Size(stored_w, stored_h),
-                    header->QuarterTurned() ? " (" + Size(shown_w, shown_h) + " as its " + turn + " shows it)" : ""));
+                    header->QuarterTurned() ? " (" + Size(shown_w, shown_h) + " as its " + turn() + " shows it)" : ""));
   } else if (header->QuarterTurned()) {
     const std::string labels =
         !declared ? "readers disagree on which one the labels refer to"
@@ -72,10 +74,23 @@ std::vector<Finding> CheckOne(const LintSource& source, size_t i, bool decode, I
               "turned"
             : "the labels match the turned view, so readers that ignore EXIF see the objects in the wrong place";
     add(Severity::kWarning, "exif-rotated",
-        fmt::format("image '{}' is stored {} but its {} displays it {}: {}", s.image_path, Size(stored_w, stored_h), turn,
+        fmt::format("image '{}' is stored {} but its {} displays it {}: {}", s.image_path, Size(stored_w, stored_h), turn(),
                     Size(shown_w, shown_h), labels));
   }
   return out;
+}
+
+// `file` as lexically_normal gives it, without building the normal form when the path
+// has no "." or ".." part and no empty one (the usual case: nothing to normalise).
+std::string NormalKey(const fs::path& file) {
+  std::string text = file.generic_string();
+  for (size_t start = 0; start <= text.size();) {
+    const size_t end = std::min(text.find('/', start), text.size());
+    const std::string_view part(text.data() + start, end - start);
+    if (part == "." || part == ".." || (part.empty() && start > 0)) return file.lexically_normal().generic_string();
+    start = end + 1;
+  }
+  return text;
 }
 
 bool SameBytes(const fs::path& a, const fs::path& b) {
@@ -100,7 +115,7 @@ void CheckDuplicateImages(const LintSource& source, const std::vector<ImageFacts
   std::unordered_set<std::string> seen;
   for (size_t i = 0; i < facts.size(); ++i) {
     if (facts[i].file.empty() || facts[i].file_bytes <= 0) continue;
-    if (!seen.insert(facts[i].file.lexically_normal().generic_string()).second) continue;
+    if (!seen.insert(NormalKey(facts[i].file)).second) continue;
     by_size[{facts[i].file_bytes, facts[i].prefix_hash}].push_back(i);
   }
   for (const auto& [fingerprint, samples] : by_size) {

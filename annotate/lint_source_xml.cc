@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: MIT
 // VOC and roLabelImg datasets read for lint: one read and one formats::ParseVocXml per
-// file, places kept, ImageSets/Main lists checked for samples in two splits.
+// file (without the attributes lint never checks), places kept, ImageSets/Main lists
+// checked for samples in two splits.
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
-#include <sstream>
+#include <cctype>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "annotate/io_support.h"
 #include "annotate/lint_raw.h"
@@ -55,7 +59,29 @@ struct FileRead {
   std::vector<Finding> raw;
   std::string image_path;
   Result<ImageHeader> header = Fail("not read");
+  std::vector<std::string> places;  // of the parsed objects
 };
+
+// Calls visit(word, number) with the first blank-separated word of every line of `text`
+// that has one (what getline and >> give, without a stream per line).
+template <typename Visit>
+void ForEachFirstWord(std::string_view text, Visit visit) {
+  const auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  std::string word;
+  int number = 1;
+  for (size_t start = 0; start < text.size(); ++number) {
+    const size_t end = std::min(text.find('\n', start), text.size());
+    size_t i = start;
+    while (i < end && blank(text[i])) ++i;
+    size_t j = i;
+    while (j < end && !blank(text[j])) ++j;
+    if (j > i) {
+      word.assign(text.data() + i, j - i);
+      visit(word, number);
+    }
+    start = end + 1;
+  }
+}
 
 int SplitPriority(const std::string& split) {
   static const std::vector<std::string> kOrder = {"train", "val", "test"};
@@ -98,19 +124,14 @@ void ReadSplitLists(const fs::path& root, const std::vector<std::string>& ids, L
       source.findings.push_back(RejectedByReader(text.error(), root));
       continue;
     }
-    std::istringstream lines(*text);
-    std::string line;
-    for (int number = 1; std::getline(lines, line); ++number) {
-      std::istringstream tokens(line);
-      std::string id;
-      if (!(tokens >> id)) continue;
+    ForEachFirstWord(*text, [&](const std::string& id, int number) {
       auto sample = index.find(id);
       if (sample == index.end()) {
         source.findings.push_back(Finding{Severity::kWarning, "split-unknown-id", reported, "line " + std::to_string(number),
                                           "'" + id + "' has no annotation file", false});
-        continue;
+        return;
       }
-      if (split == "trainval") continue;
+      if (split == "trainval") return;
       auto [it, fresh] = first.emplace(id, Listed{split, reported, number});
       if (fresh) {
         source.dataset.samples[sample->second].split = split;
@@ -119,7 +140,7 @@ void ReadSplitLists(const fs::path& root, const std::vector<std::string>& ids, L
             Severity::kError, "sample-in-two-splits", reported, "line " + std::to_string(number),
             fmt::format("'{}' is also in {} ({} line {})", id, it->second.split, it->second.file, it->second.line), false});
       }
-    }
+    });
   }
 }
 
@@ -140,9 +161,16 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
   } else {
     dataset.root = path;
     images_dir = voc_tree ? path / "JPEGImages" : path;
-    GRASPKIT_TRY(files, ListFiles(voc_tree ? path / "Annotations" : path, {".xml"}));
-    if (files.empty()) return Fail("no .xml annotation files", voc_tree ? path / "Annotations" : path);
   }
+  // The two folders are listed at once (each listing waits on the file system).
+  std::optional<ImageNames> images;
+  Result<std::vector<fs::path>> listed = files;
+  tbb::parallel_invoke([&] { images.emplace(images_dir); },
+                       [&] {
+                         if (files.empty()) listed = ListFiles(voc_tree ? path / "Annotations" : path, {".xml"});
+                       });
+  GRASPKIT_TRY(files, std::move(listed));
+  if (files.empty()) return Fail("no .xml annotation files", voc_tree ? path / "Annotations" : path);
 
   // Reported names: the files sit in one folder, so one prefix serves them all.
   const std::string prefix_of_files = files.size() == 1 ? std::string() : ReportedPath(files[0].parent_path(), dataset.root);
@@ -151,10 +179,9 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     reported[i] = files.size() == 1 ? ReportedPath(files[i], dataset.root)
                   : prefix_of_files.empty() || prefix_of_files == "." ? files[i].filename().string()
                                                                       : prefix_of_files + "/" + files[i].filename().string();
-  const ImageNames images(images_dir);
   const fs::path prefix = images_dir.lexically_relative(dataset.root);
   auto image_path_of = [&](const formats::ParsedXml& file, size_t i) {
-    const std::string image = images.Resolve(file.filename, files[i].stem().string());
+    const std::string image = images->Resolve(file.filename, files[i].stem().string());
     return (prefix.empty() || prefix == ".") ? image : (prefix / image).generic_string();
   };
   std::vector<FileRead> reads(files.size());
@@ -165,16 +192,24 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
       return;
     }
     CheckXmlPrologue(*bytes, reported[i], reads[i].raw);
-    reads[i].parsed = formats::ParseVocXml(*bytes, files[i].string(), offset, /*lenient=*/true);
+    // Lint checks no attribute: the parser need not build them.
+    reads[i].parsed = formats::ParseVocXml(*bytes, files[i].string(), offset, /*lenient=*/true, formats::VocExtras::kDrop);
+    if (!reads[i].parsed) return;
     // The image header in the same pass, while this file is being handled.
-    if (reads[i].parsed) {
-      reads[i].image_path = image_path_of(*reads[i].parsed, i);
-      reads[i].header = ReadImageHeader(dataset.root / reads[i].image_path);
-    }
+    const formats::ParsedXml& file = *reads[i].parsed;
+    reads[i].image_path = image_path_of(file, i);
+    reads[i].header = ReadImageHeader(dataset.root / reads[i].image_path);
+    reads[i].places.reserve(file.sample.objects.size());
+    for (size_t k = 0; k < file.sample.objects.size(); ++k) reads[i].places.push_back(file.ObjectWhere(k));
   });
 
   dataset.samples.reserve(files.size());
+  source.label_file.reserve(files.size());
+  source.image_where.reserve(files.size());
+  source.object_where.reserve(files.size());
+  source.image_headers.reserve(files.size());
   std::vector<std::string> ids;
+  ids.reserve(files.size());
   for (size_t i = 0; i < files.size(); ++i) {
     FileRead& read = reads[i];
     source.findings.insert(source.findings.end(), read.raw.begin(), read.raw.end());
@@ -185,20 +220,15 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     formats::ParsedXml& file = *read.parsed;
     for (const Error& e : file.skipped) source.findings.push_back(RejectedByReader(e, dataset.root));
     Sample sample = std::move(file.sample);
-    const std::string stem = files[i].stem().string();
     sample.image_path = std::move(read.image_path);
     source.image_headers.push_back(std::move(read.header));
-    std::vector<std::string> places;
-    places.reserve(sample.objects.size());
-    for (size_t k = 0; k < sample.objects.size(); ++k) {
-      // ids in first-seen order, as the reader gives them
+    // ids in first-seen order, as the reader gives them
+    for (size_t k = 0; k < sample.objects.size(); ++k)
       sample.objects[k].category_id = dataset.AddCategory(file.class_names[k]);
-      places.push_back(file.ObjectWhere(k));
-    }
     source.label_file.push_back(std::move(reported[i]));
     source.image_where.push_back("annotation/filename");
-    source.object_where.push_back(std::move(places));
-    ids.push_back(stem);
+    source.object_where.push_back(std::move(read.places));
+    ids.push_back(files[i].stem().string());
     dataset.samples.push_back(std::move(sample));
   }
   if (voc_tree) ReadSplitLists(dataset.root, ids, source);

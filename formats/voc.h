@@ -44,10 +44,15 @@ struct ParsedXml {
   std::string ObjectWhere(size_t k) const;
 };
 
+// Whether ParseVocXml keeps the elements and XML attributes the model has no field for
+// (as attributes, see above), or drops them (for callers that never look at them: lint).
+enum class VocExtras { kKeep, kDrop };
+
 // Parses one annotation file. Bad input fails naming `path` and the element (and line);
-// with `lenient`, a bad object is left out and listed in `skipped` instead.
+// with `lenient`, a bad object is left out and listed in `skipped` instead. Dropping the
+// extras changes nothing else (not the objects, flags, errors or skips).
 Result<ParsedXml> ParseVocXml(const std::string& bytes, const std::string& path, VocOffset offset,
-                              bool lenient);
+                              bool lenient, VocExtras extras = VocExtras::kKeep);
 
 // The annotation file of `sample`, whose objects hold only boxes (VOC) or boxes and
 // rotated boxes (roLabelImg). `filename` is written as <filename>.

@@ -63,7 +63,8 @@ Result<Box> ParseBndBox(const XmlElements& xml, const XmlElement& e, const std::
 }
 
 Result<Object> ParseObject(const XmlElements& xml, const XmlElement& e, const std::string& path, const XmlPath& where,
-                           VocOffset offset, std::string& class_name) {
+                           VocOffset offset, VocExtras extras, std::string& class_name) {
+  const bool keep = extras == VocExtras::kKeep;
   Object object;
   const XmlElement* name = xml.Child(e, "name");
   if (!name) return Fail("object has no <name>", path, Place(where, e));
@@ -81,17 +82,20 @@ Result<Object> ParseObject(const XmlElements& xml, const XmlElement& e, const st
   if (rotated) {
     if (!robndbox) return Fail("object has no <robndbox>", path, Place(where, e));
     GRASPKIT_TRY(object.geometry, ParseRoBndBox(xml, *robndbox, path, XmlPath(where, "robndbox")));
-    if (nlohmann::json extra = ExtraChildren(xml, *robndbox, {"cx", "cy", "w", "h", "angle"}); !extra.is_null())
+    if (nlohmann::json extra = keep ? ExtraChildren(xml, *robndbox, {"cx", "cy", "w", "h", "angle"}) : nullptr;
+        !extra.is_null())
       object.attributes["robndbox"] = std::move(extra);
   } else {
     if (!bndbox)
       return Fail(type ? "object has no <bndbox>" : "object has no <bndbox> or <robndbox>", path, Place(where, e));
     GRASPKIT_TRY(object.geometry, ParseBndBox(xml, *bndbox, path, XmlPath(where, "bndbox"), offset));
-    if (nlohmann::json extra = ExtraChildren(xml, *bndbox, {"xmin", "ymin", "xmax", "ymax"}); !extra.is_null())
+    if (nlohmann::json extra = keep ? ExtraChildren(xml, *bndbox, {"xmin", "ymin", "xmax", "ymax"}) : nullptr;
+        !extra.is_null())
       object.attributes["bndbox"] = std::move(extra);
   }
 
-  for (const XmlAttribute& a : xml.Attributes(e)) object.attributes["@" + std::string(a.name)] = std::string(a.value);
+  if (keep)
+    for (const XmlAttribute& a : xml.Attributes(e)) object.attributes["@" + std::string(a.name)] = std::string(a.value);
   for (const XmlElement* child = xml.FirstChild(e); child; child = xml.Next(*child)) {
     const std::string_view tag = child->name;
     if (tag == "name" || tag == "type" || tag == "bndbox" || tag == "robndbox") continue;
@@ -113,7 +117,7 @@ Result<Object> ParseObject(const XmlElements& xml, const XmlElement& e, const st
       } else {
         GRASPKIT_TRY(object.score, ParseFinite(child->text, path, Place(XmlPath(where, tag), *child)));
       }
-    } else {
+    } else if (keep) {
       AddAttribute(object.attributes, std::string(tag), ElementToJson(xml, *child));
     }
   }
@@ -132,15 +136,23 @@ Result<int> SizeField(const XmlElements& xml, const XmlElement& size, std::strin
   return static_cast<int>(value);
 }
 
-Result<ParsedXml> ParseVocElements(const XmlElements& xml, const std::string& path, VocOffset offset, bool lenient) {
+Result<ParsedXml> ParseVocElements(const XmlElements& xml, const std::string& path, VocOffset offset, bool lenient,
+                                   VocExtras extras) {
+  const bool keep = extras == VocExtras::kKeep;
   const XmlElement& root = xml.Root();
   if (root.name != "annotation")
     return Fail("expected the root element <annotation>, found <" + std::string(root.name) + ">", path,
                 Place(XmlPath(root.name), root));
   ParsedXml parsed;
   Sample& sample = parsed.sample;
-  for (const XmlAttribute& a : xml.Attributes(root))
+  for (const XmlAttribute& a : keep ? xml.Attributes(root) : std::span<const XmlAttribute>())
     sample.attributes[a.name == "verified" ? std::string(a.name) : "@" + std::string(a.name)] = std::string(a.value);
+  size_t objects = 0;  // to size the per-object lists once
+  for (const XmlElement* child = xml.FirstChild(root); child; child = xml.Next(*child)) objects += child->name == "object";
+  sample.objects.reserve(objects);
+  parsed.class_names.reserve(objects);
+  parsed.object_numbers.reserve(objects);
+  parsed.object_lines.reserve(objects);
   int object_index = 0;
   for (const XmlElement* child = xml.FirstChild(root); child; child = xml.Next(*child)) {
     const std::string_view tag = child->name;
@@ -151,12 +163,13 @@ Result<ParsedXml> ParseVocElements(const XmlElements& xml, const std::string& pa
       GRASPKIT_TRY(sample.width, SizeField(xml, *child, "width", path));
       GRASPKIT_TRY(sample.height, SizeField(xml, *child, "height", path));
       GRASPKIT_TRY(sample.channels, SizeField(xml, *child, "depth", path));
-      if (nlohmann::json extra = ExtraChildren(xml, *child, {"width", "height", "depth"}); !extra.is_null())
+      if (nlohmann::json extra = keep ? ExtraChildren(xml, *child, {"width", "height", "depth"}) : nullptr;
+          !extra.is_null())
         sample.attributes["size"] = std::move(extra);
     } else if (tag == "object") {
       const XmlPath where("annotation/object", ++object_index);
       std::string class_name;
-      Result<Object> object = ParseObject(xml, *child, path, where, offset, class_name);
+      Result<Object> object = ParseObject(xml, *child, path, where, offset, extras, class_name);
       if (object) {
         sample.objects.push_back(std::move(*object));
         parsed.class_names.push_back(std::move(class_name));
@@ -167,7 +180,7 @@ Result<ParsedXml> ParseVocElements(const XmlElements& xml, const std::string& pa
       } else {
         return tl::unexpected(object.error());
       }
-    } else {
+    } else if (keep) {
       AddAttribute(sample.attributes, std::string(tag), ElementToJson(xml, *child));
     }
   }
@@ -177,14 +190,16 @@ Result<ParsedXml> ParseVocElements(const XmlElements& xml, const std::string& pa
 }  // namespace
 
 std::string ParsedXml::ObjectWhere(size_t k) const {
-  return "annotation/object[" + std::to_string(object_numbers[k]) + "] (line " + std::to_string(object_lines[k]) + ")";
+  return fmt::format("annotation/object[{}] (line {})", object_numbers[k], object_lines[k]);  // one allocation
 }
 
-Result<ParsedXml> ParseVocXml(const std::string& bytes, const std::string& path, VocOffset offset, bool lenient) {
-  if (const std::optional<XmlElements> scanned = ScanXml(bytes)) return ParseVocElements(*scanned, path, offset, lenient);
+Result<ParsedXml> ParseVocXml(const std::string& bytes, const std::string& path, VocOffset offset, bool lenient,
+                              VocExtras extras) {
+  if (const std::optional<XmlElements> scanned = ScanXml(bytes))
+    return ParseVocElements(*scanned, path, offset, lenient, extras);
   tinyxml2::XMLDocument doc;  // unusual or malformed: tinyxml2 reads it, or names the error
   GRASPKIT_RETURN_IF_ERROR(ParseXml(doc, bytes, path));
-  return ParseVocElements(ElementsOf(doc), path, offset, lenient);
+  return ParseVocElements(ElementsOf(doc), path, offset, lenient, extras);
 }
 
 }  // namespace graspkit::formats

@@ -5,6 +5,8 @@
 #include "formats/xml_scan.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -16,16 +18,38 @@ namespace {
 
 constexpr size_t kMaxDepth = 64;  // tinyxml2 stops at 100; deeper files take its path
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-bool IsNameStart(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':'; }
-bool IsNameChar(char c) { return IsNameStart(c) || (c >= '0' && c <= '9') || c == '.' || c == '-'; }
+// Character classes by table: one load per byte in the scanner's inner loops.
+enum CharClass : uint8_t { kSpace = 1, kNameStart = 2, kNameChar = 4 };
+constexpr std::array<uint8_t, 256> kClasses = [] {
+  std::array<uint8_t, 256> classes{};
+  for (char c : {' ', '\t', '\n', '\r'}) classes[static_cast<uint8_t>(c)] = kSpace;
+  for (int c = 0; c < 256; ++c) {
+    const bool letter = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == ':';
+    const bool other = (c >= '0' && c <= '9') || c == '.' || c == '-';
+    if (letter) classes[c] |= kNameStart | kNameChar;
+    if (other) classes[c] |= kNameChar;
+  }
+  return classes;
+}();
+bool Is(char c, CharClass kind) { return (kClasses[static_cast<uint8_t>(c)] & kind) != 0; }
+bool IsSpace(char c) { return Is(c, kSpace); }
+bool IsNameStart(char c) { return Is(c, kNameStart); }
+bool IsNameChar(char c) { return Is(c, kNameChar); }
 
 // Bytes tinyxml2 treats in ways the scanner does not follow: NUL ends its input, '\v' and
 // '\f' are whitespace to it but not to Trim, a lone CR is a line end it does not count.
 bool HasUnusualBytes(std::string_view bytes) {
-  if (bytes.find_first_of(std::string_view("\0\v\f", 3)) != std::string_view::npos) return true;
+  for (char c : {'\0', '\v', '\f'})  // one memchr each: far faster than a loop testing every byte
+    if (bytes.find(c) != std::string_view::npos) return true;
   for (size_t cr = bytes.find('\r'); cr != std::string_view::npos; cr = bytes.find('\r', cr + 1))
     if (cr + 1 == bytes.size() || bytes[cr + 1] != '\n') return true;
+  return false;
+}
+
+// Whether `raw` needs Decode: a CR, or with `entities` an '&'.
+bool NeedsDecoding(std::string_view raw, bool entities) {
+  for (char c : raw)
+    if (c == '\r' || (c == '&' && entities)) return true;
   return false;
 }
 
@@ -126,8 +150,9 @@ class Scanner {
     bool text_seen = false;  // a child other than a comment came: GetText is settled
   };
 
-  bool Starts(std::string_view s) const {
-    return static_cast<size_t>(end_ - p_) >= s.size() && std::memcmp(p_, s.data(), s.size()) == 0;
+  template <size_t N>
+  bool Starts(const char (&s)[N]) const {  // N - 1 known here: the compare is inlined
+    return static_cast<size_t>(end_ - p_) >= N - 1 && std::memcmp(p_, s, N - 1) == 0;
   }
   void CountLines(const char* from, const char* to) { line_ += static_cast<int>(std::count(from, to, '\n')); }
   void SkipSpace() {
@@ -153,7 +178,7 @@ class Scanner {
   }
   // `raw` as tinyxml2 stores it: a view of the bytes unless something needs decoding.
   bool Value(std::string_view raw, bool entities, std::string_view& value) {
-    if (raw.find_first_of(entities ? "&\r" : "\r") == std::string_view::npos) {
+    if (!NeedsDecoding(raw, entities)) {
       value = raw;
       return true;
     }
