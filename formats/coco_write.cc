@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // COCO instances JSON writer (formats/coco.h): nlohmann json per record, streamed into one
-// string, so no document-sized tree is ever built.
+// string, so no document-sized tree is ever built; records are formatted on all cores.
+#include <atomic>
 #include <unordered_set>
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include "core/files.h"
 #include "core/geometry_ops.h"
@@ -97,23 +99,37 @@ class CocoWriter {
         out_ += it->second.dump();
       }
     }
+    // Each sample's image and annotations as text, on all cores; joined in sample order.
+    std::vector<size_t> first_annotation(samples_.size() + 1, 0);
+    for (size_t s = 0; s < samples_.size(); ++s)
+      first_annotation[s + 1] = first_annotation[s] + samples_[s]->objects.size();
+    std::vector<std::string> images(samples_.size()), annotations(samples_.size());
+    std::atomic<int64_t> areas_computed{0};
+    tbb::parallel_for(size_t{0}, samples_.size(), [&](size_t s) {
+      const Sample& sample = *samples_[s];
+      images[s] = ImageJson(sample, file_names_.empty() ? sample.image_path : file_names_[s], image_ids[s]).dump();
+      int64_t computed = 0;
+      for (size_t k = 0; k < sample.objects.size(); ++k) {
+        if (k) annotations[s] += ",";
+        const int64_t id = annotation_ids[first_annotation[s] + k];
+        annotations[s] += AnnotationJson(sample.objects[k], id, image_ids[s], computed).dump();
+      }
+      areas_computed += computed;
+    });
+    report_.Count("COCO areas computed from the geometry (none carried)", areas_computed.load());
     key("images");
     out_ += "[";
     for (size_t s = 0; s < samples_.size(); ++s) {
       if (s) out_ += ",";
-      out_ += ImageJson(*samples_[s], file_names_.empty() ? samples_[s]->image_path : file_names_[s], image_ids[s])
-                  .dump();
+      out_ += images[s];
     }
     out_ += "]";
     key("annotations");
     out_ += "[";
-    size_t n = 0;
-    for (size_t s = 0; s < samples_.size(); ++s) {
-      for (const Object& object : samples_[s]->objects) {
-        const int64_t id = annotation_ids[n++];
-        if (out_.back() != '[') out_ += ",";
-        out_ += AnnotationJson(object, id, image_ids[s]).dump();
-      }
+    for (const std::string& text : annotations) {
+      if (text.empty()) continue;
+      if (out_.back() != '[') out_ += ",";
+      out_ += text;
     }
     out_ += "]";
     key("categories");
@@ -172,7 +188,8 @@ class CocoWriter {
     return std::nullopt;
   }
 
-  ojson AnnotationJson(const Object& object, int64_t id, int64_t image_id) {
+  // Counts in `areas_computed` the areas computed for want of a carried one.
+  ojson AnnotationJson(const Object& object, int64_t id, int64_t image_id, int64_t& areas_computed) const {
     ojson item;
     item["id"] = id;
     item["image_id"] = image_id;
@@ -183,7 +200,7 @@ class CocoWriter {
     if (object.area && !options_.recompute_area) {
       item["area"] = *object.area;
     } else {
-      if (!options_.recompute_area) report_.Count("COCO areas computed from the geometry (none carried)");
+      if (!options_.recompute_area) ++areas_computed;
       item["area"] = Area(object.geometry);
     }
     item["iscrowd"] = object.iscrowd ? 1 : 0;

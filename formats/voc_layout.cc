@@ -287,6 +287,7 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
   const fs::path image_prefix = layout.images_dir.lexically_relative(layout.root);
   std::vector<Result<ParsedXml>> parsed(layout.files.size(), Fail("not read"));
   std::vector<Report> reports(layout.files.size());
+  const bool object_masks = layout.voc_tree && HasSegmentationObjects(layout.root);
   tbb::parallel_for(size_t{0}, layout.files.size(), [&](size_t i) {
     const std::string file = layout.files[i].string();
     Result<std::string> bytes = ReadFile(layout.files[i]);
@@ -307,7 +308,7 @@ Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options,
         return;
       }
     }
-    if (!layout.voc_tree) return;
+    if (!object_masks) return;
     Status masks = AttachSegmentationMasks(layout.root, layout.files[i].stem().string(), *parsed[i], reports[i]);
     if (!masks) parsed[i] = tl::unexpected(masks.error());
   });

@@ -172,6 +172,8 @@ bool IsSegmentationOnlyFolder(const fs::path& root) {
   return IsDir(root) && !IsDir(root / "Annotations") && (HasPngs(root / kObjectDir) || HasPngs(root / kClassDir));
 }
 
+bool HasSegmentationObjects(const fs::path& root) { return IsDir(root / kObjectDir); }
+
 Status AttachSegmentationMasks(const fs::path& root, const std::string& id, ParsedXml& parsed, Report& report) {
   const fs::path png = root / kObjectDir / (id + ".png");
   std::error_code ec;

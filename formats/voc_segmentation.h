@@ -41,6 +41,10 @@ bool HasMask(const Sample& sample);
 // Whether `root` holds segmentation images but no Annotations folder.
 bool IsSegmentationOnlyFolder(const std::filesystem::path& root);
 
+// Whether `root` has a SegmentationObject folder (without one, AttachSegmentationMasks
+// has nothing to attach: callers skip it and its file look-up per annotation).
+bool HasSegmentationObjects(const std::filesystem::path& root);
+
 // Gives the objects of `parsed` (a file of a VOC tree at `root` whose annotation stem is
 // `id`) their masks from SegmentationObject/<id>.png when it exists. Fails on an
 // unreadable PNG or one whose size differs from <size>.
