@@ -64,7 +64,13 @@ Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<s
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
   }
   if (ec) return Fail("cannot list folder: " + ec.message(), dir);
-  std::sort(files.begin(), files.end());
+  if (recurse == Recurse::kYes) {
+    std::sort(files.begin(), files.end());
+  } else {
+    // Files of one folder: their text orders them as path's part-by-part compare does, and
+    // several times faster (10,000 annotation files).
+    std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) { return a.native() < b.native(); });
+  }
   return files;
 }
 
