@@ -155,10 +155,13 @@ class Scanner {
     return static_cast<size_t>(end_ - p_) >= N - 1 && std::memcmp(p_, s, N - 1) == 0;
   }
   void CountLines(const char* from, const char* to) { line_ += static_cast<int>(std::count(from, to, '\n')); }
+  // The loops below step a local pointer: bytes read through a char* may alias p_, which
+  // would otherwise be stored back to memory at every byte.
   void SkipSpace() {
-    const char* from = p_;
-    while (p_ < end_ && IsSpace(*p_)) ++p_;
-    CountLines(from, p_);
+    const char* p = p_;
+    while (p < end_ && IsSpace(*p)) ++p;
+    CountLines(p_, p);
+    p_ = p;
   }
   // Moves past the next `close` after `open_length` bytes; its content in `inside`.
   bool SkipPast(size_t open_length, std::string_view close, std::string_view* inside = nullptr) {
@@ -171,10 +174,12 @@ class Scanner {
     return true;
   }
   std::string_view Name() {
-    const char* start = p_;
-    if (p_ == end_ || !IsNameStart(*p_)) return {};
-    while (p_ < end_ && IsNameChar(*p_)) ++p_;
-    return {start, static_cast<size_t>(p_ - start)};
+    const char* const start = p_;
+    if (start == end_ || !IsNameStart(*start)) return {};
+    const char* p = start + 1;
+    while (p < end_ && IsNameChar(*p)) ++p;
+    p_ = p;
+    return {start, static_cast<size_t>(p - start)};
   }
   // `raw` as tinyxml2 stores it: a view of the bytes unless something needs decoding.
   bool Value(std::string_view raw, bool entities, std::string_view& value) {
