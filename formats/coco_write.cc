@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // COCO instances JSON writer (formats/coco.h): nlohmann json per record, streamed into one
 // string, so no document-sized tree is ever built; records are formatted on all cores.
+#include <algorithm>
 #include <atomic>
 #include <unordered_set>
 
@@ -99,24 +100,13 @@ class CocoWriter {
         out_ += it->second.dump();
       }
     }
-    // Each sample's image and annotations as text, on all cores; joined in sample order.
-    std::vector<size_t> first_annotation(samples_.size() + 1, 0);
-    for (size_t s = 0; s < samples_.size(); ++s)
-      first_annotation[s + 1] = first_annotation[s] + samples_[s]->objects.size();
-    std::vector<std::string> images(samples_.size()), annotations(samples_.size());
-    std::atomic<int64_t> areas_computed{0};
+    // Records formatted on all cores and joined in sample order; the annotations a chunk of
+    // samples at a time, so that their text is held twice only for one chunk.
+    std::vector<std::string> images(samples_.size());
     tbb::parallel_for(size_t{0}, samples_.size(), [&](size_t s) {
       const Sample& sample = *samples_[s];
       images[s] = ImageJson(sample, file_names_.empty() ? sample.image_path : file_names_[s], image_ids[s]).dump();
-      int64_t computed = 0;
-      for (size_t k = 0; k < sample.objects.size(); ++k) {
-        if (k) annotations[s] += ",";
-        const int64_t id = annotation_ids[first_annotation[s] + k];
-        annotations[s] += AnnotationJson(sample.objects[k], id, image_ids[s], computed).dump();
-      }
-      areas_computed += computed;
     });
-    report_.Count("COCO areas computed from the geometry (none carried)", areas_computed.load());
     key("images");
     out_ += "[";
     for (size_t s = 0; s < samples_.size(); ++s) {
@@ -124,13 +114,37 @@ class CocoWriter {
       out_ += images[s];
     }
     out_ += "]";
+    images = {};
     key("annotations");
     out_ += "[";
-    for (const std::string& text : annotations) {
-      if (text.empty()) continue;
-      if (out_.back() != '[') out_ += ",";
-      out_ += text;
+    constexpr size_t kChunk = 1024;
+    std::vector<size_t> first_annotation(samples_.size() + 1, 0);
+    for (size_t s = 0; s < samples_.size(); ++s)
+      first_annotation[s + 1] = first_annotation[s] + samples_[s]->objects.size();
+    std::vector<std::string> annotations(std::min(kChunk, samples_.size()));
+    std::atomic<int64_t> areas_computed{0};
+    for (size_t chunk = 0; chunk < samples_.size(); chunk += kChunk) {
+      const size_t end = std::min(chunk + kChunk, samples_.size());
+      tbb::parallel_for(chunk, end, [&](size_t s) {
+        const Sample& sample = *samples_[s];
+        std::string& text = annotations[s - chunk];
+        text.clear();
+        int64_t computed = 0;
+        for (size_t k = 0; k < sample.objects.size(); ++k) {
+          if (k) text += ",";
+          const int64_t id = annotation_ids[first_annotation[s] + k];
+          text += AnnotationJson(sample.objects[k], id, image_ids[s], computed).dump();
+        }
+        areas_computed += computed;
+      });
+      for (size_t s = chunk; s < end; ++s) {
+        const std::string& text = annotations[s - chunk];
+        if (text.empty()) continue;
+        if (out_.back() != '[') out_ += ",";
+        out_ += text;
+      }
     }
+    report_.Count("COCO areas computed from the geometry (none carried)", areas_computed.load());
     out_ += "]";
     key("categories");
     out_ += "[";
