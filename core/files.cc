@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <unistd.h>
 
 namespace graspkit {
@@ -46,6 +47,22 @@ std::string LowerExtension(const fs::path& path) {
   return ext;
 }
 
+namespace {
+
+// LowerExtension of a listed file, read off its text: no path objects per entry (a listing
+// of 20,000 entries built and parsed 20,000 of them).
+std::string LowerExtensionOfFile(const std::string& file) {
+  const size_t slash = file.rfind('/');
+  const std::string_view name = std::string_view(file).substr(slash == std::string::npos ? 0 : slash + 1);
+  const size_t dot = name.rfind('.');
+  if (name == ".." || dot == std::string_view::npos || dot == 0) return {};
+  std::string ext(name.substr(dot));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
 Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
                                         Recurse recurse) {
   std::error_code ec;
@@ -54,7 +71,7 @@ Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<s
   auto consider = [&](const fs::directory_entry& entry) {
     if (!entry.is_regular_file(ec)) return;
     if (!extensions.empty() &&
-        std::find(extensions.begin(), extensions.end(), LowerExtension(entry.path())) == extensions.end())
+        std::find(extensions.begin(), extensions.end(), LowerExtensionOfFile(entry.path().native())) == extensions.end())
       return;
     files.push_back(entry.path());
   };
