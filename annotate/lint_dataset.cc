@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -52,7 +53,7 @@ void CheckClasses(const LintSource& source, const DatasetCheckOptions& options, 
 }
 
 void CheckSplits(const LintSource& source, std::vector<Finding>& out) {
-  std::map<std::string, std::vector<size_t>> by_image;
+  std::map<std::string_view, std::vector<size_t>> by_image;  // views: the samples outlive it
   for (size_t i = 0; i < source.dataset.samples.size(); ++i)
     by_image[source.dataset.samples[i].image_path].push_back(i);
   for (const auto& [image, samples] : by_image) {

@@ -60,6 +60,7 @@ struct FileRead {
   std::string image_path;
   Result<ImageHeader> header = Fail("not read");
   std::vector<std::string> places;  // of the parsed objects
+  std::string stem;                 // of the annotation file: the sample's id in split lists
 };
 
 // Calls visit(word, number) with the first blank-separated word of every line of `text`
@@ -180,12 +181,13 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
                   : prefix_of_files.empty() || prefix_of_files == "." ? files[i].filename().string()
                                                                       : prefix_of_files + "/" + files[i].filename().string();
   const fs::path prefix = images_dir.lexically_relative(dataset.root);
-  auto image_path_of = [&](const formats::ParsedXml& file, size_t i) {
-    const std::string image = images->Resolve(file.filename, files[i].stem().string());
+  auto image_path_of = [&](const formats::ParsedXml& file, const std::string& annotation_stem) {
+    const std::string image = images->Resolve(file.filename, annotation_stem);
     return (prefix.empty() || prefix == ".") ? image : (prefix / image).generic_string();
   };
   std::vector<FileRead> reads(files.size());
   tbb::parallel_for(size_t{0}, files.size(), [&](size_t i) {
+    reads[i].stem = files[i].stem().string();
     Result<std::string> bytes = ReadFile(files[i]);
     if (!bytes) {
       reads[i].parsed = tl::unexpected(bytes.error());
@@ -197,7 +199,7 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     if (!reads[i].parsed) return;
     // The image header in the same pass, while this file is being handled.
     const formats::ParsedXml& file = *reads[i].parsed;
-    reads[i].image_path = image_path_of(file, i);
+    reads[i].image_path = image_path_of(file, reads[i].stem);
     reads[i].header = ReadImageHeader(dataset.root / reads[i].image_path);
     reads[i].places.reserve(file.sample.objects.size());
     for (size_t k = 0; k < file.sample.objects.size(); ++k) reads[i].places.push_back(file.ObjectWhere(k));
@@ -228,7 +230,7 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     source.label_file.push_back(std::move(reported[i]));
     source.image_where.push_back("annotation/filename");
     source.object_where.push_back(std::move(read.places));
-    ids.push_back(files[i].stem().string());
+    ids.push_back(std::move(read.stem));
     dataset.samples.push_back(std::move(sample));
   }
   if (voc_tree) ReadSplitLists(dataset.root, ids, source);
