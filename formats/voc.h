@@ -15,7 +15,7 @@
 // <difficult>, <occluded> the object's flags; graspkit's own <group_id>, <track_id>,
 // <score>, <iscrowd> their fields; every other element (folder, path, source, owner,
 // segmented, pose, part, actions, unknown ones) and XML attribute (roLabelImg's
-// verified) is kept as an attribute (formats/xml_tree.h) and written back.
+// verified) is kept as an attribute (formats/xml_elements.h: ElementToJson) and written back.
 #pragma once
 
 #include <filesystem>
