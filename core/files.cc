@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -83,6 +84,22 @@ std::string LowerExtension(const fs::path& path) {
   return ext;
 }
 
+namespace {
+
+// LowerExtension of a listed file, read off its text: no path objects per entry (a listing
+// of 20,000 entries built and parsed 20,000 of them).
+std::string LowerExtensionOfFile(const std::string& file) {
+  const size_t slash = file.rfind('/');
+  const std::string_view name = std::string_view(file).substr(slash == std::string::npos ? 0 : slash + 1);
+  const size_t dot = name.rfind('.');
+  if (name == ".." || dot == std::string_view::npos || dot == 0) return {};
+  std::string ext(name.substr(dot));
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
 Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
                                         Recurse recurse) {
   std::error_code ec;
@@ -91,7 +108,7 @@ Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<s
   auto consider = [&](const fs::directory_entry& entry) {
     if (!entry.is_regular_file(ec)) return;
     if (!extensions.empty() &&
-        std::find(extensions.begin(), extensions.end(), LowerExtension(entry.path())) == extensions.end())
+        std::find(extensions.begin(), extensions.end(), LowerExtensionOfFile(entry.path().native())) == extensions.end())
       return;
     files.push_back(entry.path());
   };
@@ -101,7 +118,13 @@ Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<s
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
   }
   if (ec) return Fail("cannot list folder: " + ec.message(), dir);
-  std::sort(files.begin(), files.end());
+  if (recurse == Recurse::kYes) {
+    std::sort(files.begin(), files.end());
+  } else {
+    // Files of one folder: their text orders them as path's part-by-part compare does, and
+    // several times faster (10,000 annotation files).
+    std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) { return a.native() < b.native(); });
+  }
   return files;
 }
 

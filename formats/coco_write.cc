@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 // COCO instances JSON writer (formats/coco.h): nlohmann json per record, streamed into one
-// string, so no document-sized tree is ever built.
+// string, so no document-sized tree is ever built; records are formatted on all cores.
+#include <algorithm>
+#include <atomic>
 #include <unordered_set>
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include "core/files.h"
 #include "core/geometry_ops.h"
@@ -97,24 +100,51 @@ class CocoWriter {
         out_ += it->second.dump();
       }
     }
+    // Records formatted on all cores and joined in sample order; the annotations a chunk of
+    // samples at a time, so that their text is held twice only for one chunk.
+    std::vector<std::string> images(samples_.size());
+    tbb::parallel_for(size_t{0}, samples_.size(), [&](size_t s) {
+      const Sample& sample = *samples_[s];
+      images[s] = ImageJson(sample, file_names_.empty() ? sample.image_path : file_names_[s], image_ids[s]).dump();
+    });
     key("images");
     out_ += "[";
     for (size_t s = 0; s < samples_.size(); ++s) {
       if (s) out_ += ",";
-      out_ += ImageJson(*samples_[s], file_names_.empty() ? samples_[s]->image_path : file_names_[s], image_ids[s])
-                  .dump();
+      out_ += images[s];
     }
     out_ += "]";
+    images = {};
     key("annotations");
     out_ += "[";
-    size_t n = 0;
-    for (size_t s = 0; s < samples_.size(); ++s) {
-      for (const Object& object : samples_[s]->objects) {
-        const int64_t id = annotation_ids[n++];
+    constexpr size_t kChunk = 1024;
+    std::vector<size_t> first_annotation(samples_.size() + 1, 0);
+    for (size_t s = 0; s < samples_.size(); ++s)
+      first_annotation[s + 1] = first_annotation[s] + samples_[s]->objects.size();
+    std::vector<std::string> annotations(std::min(kChunk, samples_.size()));
+    std::atomic<int64_t> areas_computed{0};
+    for (size_t chunk = 0; chunk < samples_.size(); chunk += kChunk) {
+      const size_t end = std::min(chunk + kChunk, samples_.size());
+      tbb::parallel_for(chunk, end, [&](size_t s) {
+        const Sample& sample = *samples_[s];
+        std::string& text = annotations[s - chunk];
+        text.clear();
+        int64_t computed = 0;
+        for (size_t k = 0; k < sample.objects.size(); ++k) {
+          if (k) text += ",";
+          const int64_t id = annotation_ids[first_annotation[s] + k];
+          text += AnnotationJson(sample.objects[k], id, image_ids[s], computed).dump();
+        }
+        areas_computed += computed;
+      });
+      for (size_t s = chunk; s < end; ++s) {
+        const std::string& text = annotations[s - chunk];
+        if (text.empty()) continue;
         if (out_.back() != '[') out_ += ",";
-        out_ += AnnotationJson(object, id, image_ids[s]).dump();
+        out_ += text;
       }
     }
+    report_.Count("COCO areas computed from the geometry (none carried)", areas_computed.load());
     out_ += "]";
     key("categories");
     out_ += "[";
@@ -172,7 +202,8 @@ class CocoWriter {
     return std::nullopt;
   }
 
-  ojson AnnotationJson(const Object& object, int64_t id, int64_t image_id) {
+  // Counts in `areas_computed` the areas computed for want of a carried one.
+  ojson AnnotationJson(const Object& object, int64_t id, int64_t image_id, int64_t& areas_computed) const {
     ojson item;
     item["id"] = id;
     item["image_id"] = image_id;
@@ -183,7 +214,7 @@ class CocoWriter {
     if (object.area && !options_.recompute_area) {
       item["area"] = *object.area;
     } else {
-      if (!options_.recompute_area) report_.Count("COCO areas computed from the geometry (none carried)");
+      if (!options_.recompute_area) ++areas_computed;
       item["area"] = Area(object.geometry);
     }
     item["iscrowd"] = object.iscrowd ? 1 : 0;
