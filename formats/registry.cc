@@ -13,8 +13,8 @@ namespace graspkit::formats {
 
 const std::vector<FormatEntry>& RegisteredFormats() {
   static const std::vector<FormatEntry> kFormats = {
-      {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities, OpenVocSink},
-      {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities, OpenRoLabelImgSink},
+      {Format::kVoc, DetectVoc, ReadVoc, WriteVoc, VocCapabilities, OpenVocSink, OpenVocSource},
+      {Format::kRoLabelImg, DetectRoLabelImg, ReadRoLabelImg, WriteRoLabelImg, RoLabelImgCapabilities, OpenRoLabelImgSink, OpenRoLabelImgSource},
       {Format::kLabelMe, DetectLabelMe, ReadLabelMe, WriteLabelMe, LabelMeCapabilities, OpenLabelMeSink, OpenLabelMeSource},
       {Format::kDota, DetectDota, ReadDota, WriteDota, DotaCapabilities, OpenDotaSink, OpenDotaSource},
       {Format::kCoco, DetectCoco, ReadCocoLayout, WriteCocoLayout, CocoCapabilities},

@@ -44,6 +44,10 @@ Result<Dataset> ReadRoLabelImg(const fs::path& path, const ReadOptions& options,
   return ReadXmlDataset(path, options, report);
 }
 
+Result<std::unique_ptr<SampleSource>> OpenRoLabelImgSource(const fs::path& path, const ReadOptions& options, Report& report) {
+  return OpenXmlSource(path, Format::kRoLabelImg, options, report);
+}
+
 Result<std::unique_ptr<SampleSink>> OpenRoLabelImgSink(const Dataset& header, size_t count, const WriteTarget& target,
                                                        const WriteOptions& options) {
   return OpenXmlSink(header, count, target, options, XmlDialect::kRoLabelImg);

@@ -20,6 +20,7 @@
 
 #include "formats/registry.h"
 #include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 
 namespace graspkit::formats {
 
@@ -36,6 +37,8 @@ tinyxml2::XMLElement* AppendRoBndBox(tinyxml2::XMLElement* object, const Rotated
 // Registry entry (formats/registry.h).
 int DetectRoLabelImg(const std::filesystem::path& path);
 Result<Dataset> ReadRoLabelImg(const std::filesystem::path& path, const ReadOptions& options, Report& report);
+Result<std::unique_ptr<SampleSource>> OpenRoLabelImgSource(const std::filesystem::path& path, const ReadOptions& options,
+                                                           Report& report);
 Result<std::unique_ptr<SampleSink>> OpenRoLabelImgSink(const Dataset& header, size_t count, const WriteTarget& target,
                                                        const WriteOptions& options);
 Result<std::vector<ImagePlacement>> WriteRoLabelImg(const Dataset& dataset, const WriteTarget& target,

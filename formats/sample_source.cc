@@ -57,6 +57,10 @@ class RereadSource : public SampleSource {
 
 }  // namespace
 
+std::unique_ptr<SampleSource> MakeWholeSource(Format format, Dataset dataset) {
+  return std::make_unique<WholeSource>(format, std::move(dataset));
+}
+
 std::unique_ptr<SampleSource> MakeRereadSource(Format format, Dataset header, std::vector<std::string> image_paths,
                                                std::function<Result<Sample>(size_t index)> reread) {
   return std::make_unique<RereadSource>(format, std::move(header), std::move(image_paths), std::move(reread));
@@ -76,7 +80,7 @@ Result<std::unique_ptr<SampleSource>> SampleSource::Open(const std::filesystem::
   if (!entry) return Fail(std::string("this build cannot read format '") + FormatName(format) + "'");
   if (entry->open_source) return entry->open_source(path, options, report);
   GRASPKIT_TRY(Dataset dataset, entry->read(path, options, report));
-  return std::unique_ptr<SampleSource>(new WholeSource(format, std::move(dataset)));
+  return MakeWholeSource(format, std::move(dataset));
 }
 
 }  // namespace graspkit::formats

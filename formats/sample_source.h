@@ -2,7 +2,7 @@
 // Reading a dataset sample by sample, for callers that handle each sample once in a
 // bounded pipeline (augment), so that memory does not hold every sample's labels:
 //
-// - LabelMe, DOTA and YOLO folders are scanned once when opened (each file parsed, its image
+// - VOC and roLabelImg trees, LabelMe, DOTA and YOLO folders are scanned once when opened (each file parsed, its image
 //   path and classes kept: categories are settled in file order, as Read() settles them,
 //   and bad files are skipped or fail there), then each file is parsed again when its
 //   sample is taken;
@@ -48,6 +48,9 @@ class SampleSource {
   Dataset header_;
   std::vector<std::string> image_paths_;
 };
+
+// For readers: a source handing out the samples of a dataset read whole.
+std::unique_ptr<SampleSource> MakeWholeSource(Format format, Dataset dataset);
 
 // For readers: a source whose samples are parsed again when taken. `header` holds the
 // root and the categories the scan settled; `reread(i)` gives sample i as the scan read

@@ -123,6 +123,14 @@ Result<Dataset> ReadVoc(const fs::path& path, const ReadOptions& options, Report
   return ReadXmlDataset(path, options, report);
 }
 
+Result<std::unique_ptr<SampleSource>> OpenVocSource(const fs::path& path, const ReadOptions& options, Report& report) {
+  if (IsSegmentationOnlyFolder(path)) {
+    GRASPKIT_TRY(Dataset dataset, ReadSegmentationFolder(path, options, report));
+    return MakeWholeSource(Format::kVoc, std::move(dataset));
+  }
+  return OpenXmlSource(path, Format::kVoc, options, report);
+}
+
 Result<std::unique_ptr<SampleSink>> OpenVocSink(const Dataset& header, size_t count, const WriteTarget& target,
                                                 const WriteOptions& options) {
   return OpenXmlSink(header, count, target, options, XmlDialect::kVoc);

@@ -24,6 +24,7 @@
 
 #include "formats/registry.h"
 #include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 
 namespace graspkit::formats {
 
@@ -63,6 +64,8 @@ std::string FormatVocXml(const Sample& sample, const Dataset& dataset, const std
 // Registry entry (formats/registry.h).
 int DetectVoc(const std::filesystem::path& path);
 Result<Dataset> ReadVoc(const std::filesystem::path& path, const ReadOptions& options, Report& report);
+Result<std::unique_ptr<SampleSource>> OpenVocSource(const std::filesystem::path& path, const ReadOptions& options,
+                                                    Report& report);
 Result<std::unique_ptr<SampleSink>> OpenVocSink(const Dataset& header, size_t count, const WriteTarget& target,
                                                 const WriteOptions& options);
 Result<std::vector<ImagePlacement>> WriteVoc(const Dataset& dataset, const WriteTarget& target,

@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <memory>
+#include <optional>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -13,8 +17,10 @@
 
 #include "core/files.h"
 #include "formats/image_size.h"
+#include "formats/layout_support.h"
 #include "formats/read_support.h"
 #include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 #include "formats/text_numbers.h"
 #include "formats/voc_segmentation.h"
 #include "formats/write_support.h"
@@ -28,11 +34,6 @@ struct XmlLayout {
   std::vector<fs::path> files;
   bool voc_tree = false;  // Annotations/ + JPEGImages/ + ImageSets/
 };
-
-bool IsDir(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_directory(p, ec);
-}
 
 Result<XmlLayout> FindLayout(const fs::path& path) {
   XmlLayout layout;
@@ -59,6 +60,7 @@ Result<XmlLayout> FindLayout(const fs::path& path) {
 // The image files of one folder, listed once, looked up by name or stem.
 class ImageFolder {
  public:
+  ImageFolder() = default;
   explicit ImageFolder(const fs::path& dir) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return;
@@ -194,9 +196,14 @@ Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& pa
   return {};
 }
 
-}  // namespace
-
-Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, Dataset& dataset, Report& report) {
+// Reads ImageSets/Main (else ImageSets/Segmentation) for the samples with annotation
+// stems `ids`: splits[i] is sample i's split (train, val, test before other lists,
+// trainval last); per-class flag files (classes from `categories`) are checked against
+// flag_of(sample, category) and disagreements counted.
+Status ReadVocSplitLists(const fs::path& root, const std::vector<std::string>& ids, const Dataset& categories,
+                         const std::function<int(size_t sample, int category)>& flag_of, std::vector<std::string>& splits,
+                         Report& report) {
+  splits.assign(ids.size(), std::string());
   fs::path dir = root / "ImageSets" / "Main";
   if (!IsDir(dir)) dir = root / "ImageSets" / "Segmentation";
   if (!IsDir(dir)) return {};
@@ -209,7 +216,7 @@ Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, 
   for (const fs::path& file : files) {
     const std::string stem = file.stem().string();
     const size_t underscore = stem.rfind('_');
-    if (underscore != std::string::npos && dataset.FindCategory(stem.substr(0, underscore)))
+    if (underscore != std::string::npos && categories.FindCategory(stem.substr(0, underscore)))
       flag_files.push_back({stem.substr(0, underscore), file});
     else
       lists.emplace_back(stem, file);
@@ -231,12 +238,12 @@ Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, 
         ++unknown;
         continue;
       }
-      Sample& sample = dataset.samples[it->second];
+      std::string& sample_split = splits[it->second];
       const int p = SplitPriority(split);
-      if (sample.split.empty()) {
-        sample.split = split;
+      if (sample_split.empty()) {
+        sample_split = split;
         priority[it->second] = p;
-      } else if (p < 4 && priority[it->second] < 4 && sample.split != split) {
+      } else if (p < 4 && priority[it->second] < 4 && sample_split != split) {
         ++twice;
       }
     }
@@ -247,7 +254,7 @@ Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, 
   // Per-class flags are derived from the annotations; say when a file disagrees.
   int64_t disagree = 0;
   for (const ClassFlagFile& flags : flag_files) {
-    const int category = dataset.FindCategory(flags.class_name)->id;
+    const int category = categories.FindCategory(flags.class_name)->id;
     GRASPKIT_TRY(const std::string text, ReadFile(flags.path));
     std::istringstream lines(text);
     std::string line;
@@ -262,13 +269,30 @@ Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, 
                     "line " + std::to_string(number));
       auto it = index.find(id);
       if (it == index.end()) continue;
-      int expected = -1;
-      for (const Object& o : dataset.samples[it->second].objects)
-        if (o.category_id == category) expected = std::max(expected, o.difficult ? 0 : 1);
-      disagree += expected != *flag ? 1 : 0;
+      disagree += flag_of(it->second, category) != *flag ? 1 : 0;
     }
   }
   report.Count("per-class split flags that disagree with the annotations (ImageSets/Main)", disagree);
+  return {};
+}
+
+// 1 when the sample has an object of the category, 0 when only difficult ones, else -1.
+int ClassFlag(const Sample& sample, int category) {
+  int flag = -1;
+  for (const Object& o : sample.objects)
+    if (o.category_id == category) flag = std::max(flag, o.difficult ? 0 : 1);
+  return flag;
+}
+
+}  // namespace
+
+Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, Dataset& dataset, Report& report) {
+  std::vector<std::string> splits;
+  GRASPKIT_RETURN_IF_ERROR(ReadVocSplitLists(
+      root, ids, dataset, [&](size_t i, int category) { return ClassFlag(dataset.samples[i], category); }, splits,
+      report));
+  for (size_t i = 0; i < splits.size(); ++i)
+    if (!splits[i].empty()) dataset.samples[i].split = std::move(splits[i]);
   return {};
 }
 
@@ -293,63 +317,161 @@ int DetectXmlDataset(const fs::path& path, XmlDialect dialect) {
   return base;
 }
 
-Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options, Report& report) {
-  GRASPKIT_TRY(const XmlLayout layout, FindLayout(path));
-  const ImageFolder images(layout.images_dir);
-  const fs::path image_prefix = layout.images_dir.lexically_relative(layout.root);
-  std::vector<Result<ParsedXml>> parsed(layout.files.size(), Fail("not read"));
-  std::vector<Report> reports(layout.files.size());
-  const bool object_masks = layout.voc_tree && HasSegmentationObjects(layout.root);
-  tbb::parallel_for(size_t{0}, layout.files.size(), [&](size_t i) {
-    const std::string file = layout.files[i].string();
-    Result<std::string> bytes = ReadFile(layout.files[i]);
-    if (!bytes) {
-      parsed[i] = tl::unexpected(bytes.error());
-      return;
-    }
-    parsed[i] = ParseVocXml(*bytes, file, options.voc_offset, options.lenient);
-    if (!parsed[i]) return;
-    Sample& sample = parsed[i]->sample;
-    const ImageFolder::Found image = images.Resolve(parsed[i]->filename, layout.files[i].stem().string());
-    sample.image_path =
-        (image_prefix.empty() || image_prefix == ".") ? image.name : (image_prefix / image.name).generic_string();
-    if (image.exists) {
-      Status size = CheckSize(*parsed[i], layout.root / sample.image_path, file, options.lenient, reports[i]);
-      if (!size) {
-        parsed[i] = tl::unexpected(size.error());
-        return;
-      }
-    }
-    if (!object_masks) return;
-    Status masks = AttachSegmentationMasks(layout.root, layout.files[i].stem().string(), *parsed[i], reports[i]);
-    if (!masks) parsed[i] = tl::unexpected(masks.error());
-  });
+namespace {
 
+// The annotation files of a layout and how their samples are read.
+struct XmlFiles {
+  XmlLayout layout;
+  ImageFolder images;
+  fs::path image_prefix;
+  bool object_masks = false;
+  ReadOptions options;
+};
+
+Result<std::unique_ptr<XmlFiles>> FindXmlFiles(const fs::path& path, const ReadOptions& options) {
+  auto found = std::make_unique<XmlFiles>();
+  GRASPKIT_TRY(found->layout, FindLayout(path));
+  found->images = ImageFolder(found->layout.images_dir);
+  found->image_prefix = found->layout.images_dir.lexically_relative(found->layout.root);
+  found->object_masks = found->layout.voc_tree && HasSegmentationObjects(found->layout.root);
+  found->options = options;
+  return found;
+}
+
+struct XmlFile {
+  Result<ParsedXml> parsed = Fail("not read");
+  Report report;
+};
+
+XmlFile ParseXmlFile(const XmlFiles& found, size_t i) {
+  const XmlLayout& layout = found.layout;
+  const std::string file = layout.files[i].string();
+  XmlFile out;
+  Result<std::string> bytes = ReadFile(layout.files[i]);
+  if (!bytes) {
+    out.parsed = tl::unexpected(bytes.error());
+    return out;
+  }
+  out.parsed = ParseVocXml(*bytes, file, found.options.voc_offset, found.options.lenient);
+  if (!out.parsed) return out;
+  Sample& sample = out.parsed->sample;
+  const ImageFolder::Found image = found.images.Resolve(out.parsed->filename, layout.files[i].stem().string());
+  const fs::path& prefix = found.image_prefix;
+  sample.image_path = (prefix.empty() || prefix == ".") ? image.name : (prefix / image.name).generic_string();
+  if (image.exists) {
+    Status size = CheckSize(*out.parsed, layout.root / sample.image_path, file, found.options.lenient, out.report);
+    if (!size) {
+      out.parsed = tl::unexpected(size.error());
+      return out;
+    }
+  }
+  if (!found.object_masks) return out;
+  Status masks = AttachSegmentationMasks(layout.root, layout.files[i].stem().string(), *out.parsed, out.report);
+  if (!masks) out.parsed = tl::unexpected(masks.error());
+  return out;
+}
+
+// A parsed file as Read() keeps it: its sample with categories, or nullopt when lenient
+// skips it (noted).
+Result<std::optional<Sample>> SettleXmlFile(XmlFile&& file, const fs::path& path, ClassResolver& classes,
+                                            bool lenient, Report& report, int64_t& ignored) {
+  GRASPKIT_TRY(const bool readable, KeepOrSkip(file.parsed, lenient, report));
+  if (!readable) return std::nullopt;
+  report.Merge(file.report);
+  ParsedXml& parsed = *file.parsed;
+  for (const Error& e : parsed.skipped) NoteSkipped(e, report);
+  GRASPKIT_RETURN_IF_ERROR(AssignCategories(
+      parsed.sample, parsed.class_names, classes, path.string(), [&](size_t k) { return parsed.ObjectWhere(k); },
+      lenient, report, ignored));
+  return std::move(parsed.sample);
+}
+
+// Settles every file in order, giving keep(file index, sample) each sample kept.
+template <typename Keep>
+Status ReadXmlFiles(const XmlFiles& found, ClassResolver& classes, Report& report, Keep&& keep) {
+  int64_t ignored = 0;
+  const std::vector<fs::path>& files = found.layout.files;
+  GRASPKIT_RETURN_IF_ERROR(ParseInChunks(
+      files.size(), [&](size_t i) { return ParseXmlFile(found, i); },
+      [&](size_t i, XmlFile&& file) -> Status {
+        GRASPKIT_TRY(std::optional<Sample> sample,
+                     SettleXmlFile(std::move(file), files[i], classes, found.options.lenient, report, ignored));
+        if (sample) keep(i, std::move(*sample));
+        return {};
+      }));
+  report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);
+  return {};
+}
+
+// What a streaming source keeps of a VOC tree: the files kept, their splits, the classes.
+struct XmlScan {
+  std::unique_ptr<XmlFiles> found;
+  Dataset categories;  // the resolver's
+  std::optional<ClassResolver> classes;
+  std::mutex mutex;  // over classes
+  std::vector<size_t> kept;         // file index of each sample
+  std::vector<std::string> splits;  // of each sample
+};
+
+}  // namespace
+
+Result<Dataset> ReadXmlDataset(const fs::path& path, const ReadOptions& options, Report& report) {
+  GRASPKIT_TRY(const std::unique_ptr<XmlFiles> found, FindXmlFiles(path, options));
   Dataset dataset;
-  dataset.root = layout.root;
+  dataset.root = found->layout.root;
   ClassResolver classes(options.class_names, dataset);
   std::vector<std::string> ids;
-  int64_t ignored = 0;
-  for (size_t i = 0; i < parsed.size(); ++i) {
-    if (!parsed[i]) {
-      if (!options.lenient) return tl::unexpected(parsed[i].error());
-      NoteSkipped(parsed[i].error(), report);
-      continue;
-    }
-    report.Merge(reports[i]);
-    ParsedXml& file = *parsed[i];
-    for (const Error& e : file.skipped) NoteSkipped(e, report);
-    Sample sample = std::move(file.sample);
-    const std::string stem = layout.files[i].stem().string();
-    GRASPKIT_RETURN_IF_ERROR(AssignCategories(
-        sample, file.class_names, classes, layout.files[i].string(), [&](size_t k) { return file.ObjectWhere(k); },
-        options.lenient, report, ignored));
-    ids.push_back(stem);
+  GRASPKIT_RETURN_IF_ERROR(ReadXmlFiles(*found, classes, report, [&](size_t i, Sample&& sample) {
+    ids.push_back(found->layout.files[i].stem().string());
     dataset.samples.push_back(std::move(sample));
-  }
-  report.Count(std::string("objects labelled ") + kIgnoreLabel + " left out", ignored);
-  if (layout.voc_tree) GRASPKIT_RETURN_IF_ERROR(ReadVocSplits(layout.root, ids, dataset, report));
+  }));
+  if (found->layout.voc_tree) GRASPKIT_RETURN_IF_ERROR(ReadVocSplits(found->layout.root, ids, dataset, report));
   return dataset;
+}
+
+Result<std::unique_ptr<SampleSource>> OpenXmlSource(const fs::path& path, Format format, const ReadOptions& options,
+                                                    Report& report) {
+  auto scan = std::make_shared<XmlScan>();
+  GRASPKIT_TRY(scan->found, FindXmlFiles(path, options));
+  scan->classes.emplace(options.class_names, scan->categories);
+  std::vector<std::string> ids, image_paths;
+  std::vector<std::vector<std::pair<int, int>>> flags;  // the class flags the split lists are checked against
+  GRASPKIT_RETURN_IF_ERROR(ReadXmlFiles(*scan->found, *scan->classes, report, [&](size_t i, Sample&& sample) {
+    scan->kept.push_back(i);
+    ids.push_back(scan->found->layout.files[i].stem().string());
+    image_paths.push_back(std::move(sample.image_path));
+    std::vector<std::pair<int, int>>& own = flags.emplace_back();
+    for (const Object& o : sample.objects)
+      if (std::none_of(own.begin(), own.end(), [&](const auto& f) { return f.first == o.category_id; }))
+        own.emplace_back(o.category_id, ClassFlag(sample, o.category_id));
+  }));
+  if (scan->found->layout.voc_tree) {
+    auto flag_of = [&](size_t i, int category) {
+      for (const auto& [id, flag] : flags[i])
+        if (id == category) return flag;
+      return -1;
+    };
+    GRASPKIT_RETURN_IF_ERROR(
+        ReadVocSplitLists(scan->found->layout.root, ids, scan->categories, flag_of, scan->splits, report));
+  } else {
+    scan->splits.assign(ids.size(), std::string());
+  }
+  Dataset header = scan->categories;
+  header.root = scan->found->layout.root;
+  // The scan took the counts; a file read again only needs its sample.
+  return MakeRereadSource(format, std::move(header), std::move(image_paths), [scan](size_t index) -> Result<Sample> {
+    const size_t i = scan->kept[index];
+    const fs::path& file = scan->found->layout.files[i];
+    Report again;
+    int64_t ignored = 0;
+    XmlFile parsed = ParseXmlFile(*scan->found, i);
+    const std::lock_guard<std::mutex> lock(scan->mutex);
+    GRASPKIT_TRY(std::optional<Sample> sample, SettleXmlFile(std::move(parsed), file, *scan->classes,
+                                                             scan->found->options.lenient, again, ignored));
+    if (!sample) return Fail("the file can no longer be read", file);
+    sample->split = scan->splits[index];
+    return std::move(*sample);
+  });
 }
 
 namespace {

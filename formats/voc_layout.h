@@ -9,6 +9,7 @@
 
 #include "formats/registry.h"
 #include "formats/sample_sink.h"
+#include "formats/sample_source.h"
 #include "formats/voc.h"
 
 namespace graspkit::formats {
@@ -21,6 +22,11 @@ int DetectXmlDataset(const std::filesystem::path& path, XmlDialect dialect);
 // files, or one XML file. Annotation files are parsed in parallel; categories get ids in
 // the order of the sorted file list.
 Result<Dataset> ReadXmlDataset(const std::filesystem::path& path, const ReadOptions& options, Report& report);
+
+// ReadXmlDataset one sample at a time (formats/sample_source.h): the files are scanned
+// once (image paths, classes, splits), then each is parsed again when taken.
+Result<std::unique_ptr<SampleSource>> OpenXmlSource(const std::filesystem::path& path, Format format,
+                                                    const ReadOptions& options, Report& report);
 
 // Assigns the samples (annotation stems `ids`) their splits from ImageSets/Main, else (a
 // segmentation release) ImageSets/Segmentation: train, val, test before other lists,

@@ -148,6 +148,8 @@ fs::path WriteFolder(const TempDir& tmp, Format format, bool with_bad_file) {
   const fs::path out = tmp / FormatName(format);
   EXPECT_TRUE(Write(dataset, out, options, report));
   if (with_bad_file && format == Format::kLabelMe) std::ofstream(out / "broken.json") << "{\"shapes\": [ {\"label\": 3";
+  if (with_bad_file && (format == Format::kVoc || format == Format::kRoLabelImg))
+    std::ofstream(out / "Annotations" / "broken.xml") << "<annotation><filename>x.png</filename><object><name>cup";
   if (with_bad_file && format == Format::kDota) {
     fs::path labels = out / "labelTxt";
     if (!fs::exists(labels)) labels = out / "train" / "labelTxt";
@@ -203,7 +205,8 @@ TEST_P(StreamingSource, BadFileFailsAtOpeningOrIsSkippedOnceWhenLenient) {
   EXPECT_FALSE(source_report.counts().empty()) << "the skip is counted";
 }
 
-INSTANTIATE_TEST_SUITE_P(PerFileFormats, StreamingSource, ::testing::Values(Format::kLabelMe, Format::kDota, Format::kYolo, Format::kYoloSeg,
+INSTANTIATE_TEST_SUITE_P(PerFileFormats, StreamingSource, ::testing::Values(Format::kVoc, Format::kRoLabelImg, Format::kLabelMe, Format::kDota,
+                                                                            Format::kYolo, Format::kYoloSeg,
                                                                             Format::kYoloObb),
                          [](const auto& info) {
                            std::string name = FormatName(info.param);
