@@ -80,18 +80,10 @@ LabelMeFile ParseLabelMeFile(const fs::path& file, bool lenient) {
   return out;
 }
 
-// A parsed file as Read() keeps it: its sample with categories, or nullopt when lenient
-// skips it (noted).
 Result<std::optional<Sample>> SettleLabelMeFile(LabelMeFile&& file, const fs::path& path, ClassResolver& classes,
                                                 bool lenient, Report& report, int64_t& ignored) {
-  GRASPKIT_TRY(const bool readable, KeepOrSkip(file.parsed, lenient, report));
-  if (!readable) return std::nullopt;
-  report.Merge(file.report);
-  for (const Error& e : file.parsed->skipped) NoteSkipped(e, report);
-  GRASPKIT_RETURN_IF_ERROR(AssignCategories(
-      file.parsed->sample, file.parsed->class_names, classes, path.string(),
-      [&](size_t k) { return file.parsed->wheres[k]; }, lenient, report, ignored));
-  return std::move(file.parsed->sample);
+  return SettleParsedFile(file.parsed, file.report, path.string(), classes, lenient, report, ignored,
+                          [&](size_t k) { return file.parsed->wheres[k]; });
 }
 
 // Settles every file in order, giving keep(file index, sample) each sample kept.

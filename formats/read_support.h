@@ -107,4 +107,24 @@ Status AssignCategories(Sample& sample, const std::vector<std::string>& class_na
 std::vector<std::filesystem::path> SomeFiles(const std::filesystem::path& dir, const std::string& extension, size_t n);
 
 
+// A label file parsed on its own (`parsed`: a sample, the class name of each object and
+// the bad records lenient left out; `file_report`: what its parse counted) as Read()
+// keeps it: its sample with categories, or nullopt when it failed and lenient skips it
+// (noted). where(k) names object k in errors.
+template <typename Parsed, typename Where>
+Result<std::optional<Sample>> SettleParsedFile(Result<Parsed>& parsed, const Report& file_report,
+                                               const std::string& path, ClassResolver& classes, bool lenient,
+                                               Report& report, int64_t& ignored, Where&& where) {
+  if (!parsed) {
+    if (!lenient) return tl::unexpected(parsed.error());
+    NoteSkipped(parsed.error(), report);
+    return std::nullopt;
+  }
+  report.Merge(file_report);
+  for (const Error& e : parsed->skipped) NoteSkipped(e, report);
+  GRASPKIT_RETURN_IF_ERROR(
+      AssignCategories(parsed->sample, parsed->class_names, classes, path, where, lenient, report, ignored));
+  return std::move(parsed->sample);
+}
+
 }  // namespace graspkit::formats

@@ -371,19 +371,10 @@ XmlFile ParseXmlFile(const XmlFiles& found, size_t i) {
   return out;
 }
 
-// A parsed file as Read() keeps it: its sample with categories, or nullopt when lenient
-// skips it (noted).
 Result<std::optional<Sample>> SettleXmlFile(XmlFile&& file, const fs::path& path, ClassResolver& classes,
                                             bool lenient, Report& report, int64_t& ignored) {
-  GRASPKIT_TRY(const bool readable, KeepOrSkip(file.parsed, lenient, report));
-  if (!readable) return std::nullopt;
-  report.Merge(file.report);
-  ParsedXml& parsed = *file.parsed;
-  for (const Error& e : parsed.skipped) NoteSkipped(e, report);
-  GRASPKIT_RETURN_IF_ERROR(AssignCategories(
-      parsed.sample, parsed.class_names, classes, path.string(), [&](size_t k) { return parsed.ObjectWhere(k); },
-      lenient, report, ignored));
-  return std::move(parsed.sample);
+  return SettleParsedFile(file.parsed, file.report, path.string(), classes, lenient, report, ignored,
+                          [&](size_t k) { return file.parsed->ObjectWhere(k); });
 }
 
 // Settles every file in order, giving keep(file index, sample) each sample kept.
