@@ -37,10 +37,16 @@ Result<std::vector<fs::path>> LabelFiles(const fs::path& path, const std::string
   return files;
 }
 
+// A walk that stops at the first match, without listing and sorting the tree: detection
+// runs every detector over datasets of thousands of files.
 int DetectBySuffix(const fs::path& path, const std::string& suffix) {
   if (!IsDir(path)) return EndsWith(path.filename().string(), suffix) ? 50 : 0;
-  auto files = LabelFiles(path, suffix);
-  return files && !files->empty() ? 90 : 0;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+    if (!EndsWith(it->path().native(), suffix)) continue;
+    if (LowerExtension(it->path()) == ".txt" && it->is_regular_file(ec)) return 90;
+  }
+  return 0;
 }
 
 // The image named `stem` (any image extension) beside label files, as expected with the
