@@ -130,6 +130,7 @@ struct XmlRecord {
   std::string name;
   std::string split;
   std::map<int, int> flags;  // category id -> flag
+  bool segmented = false;    // has segmentation images
 };
 
 // ImageSets/Main/<split>.txt and <class>_<split>.txt, for the classes some sample has.
@@ -473,18 +474,17 @@ class XmlSink : public SampleSink {
  public:
   XmlSink(const Dataset& header, size_t count, const WriteTarget& target, const WriteOptions& options,
           XmlDialect dialect)
-      : header_(HeaderOf(header)), target_(target), options_(options), dialect_(dialect), records_(count),
-        segmented_(count, false) {
+      : header_(HeaderOf(header)), target_(target), options_(options), dialect_(dialect), records_(count) {
     class_index_ = SegmentationClassIndices(header_, class_names_);
   }
 
   Result<std::optional<fs::path>> Add(size_t index, const Sample& s, const std::string& name, Report& report) override {
     const std::string xml = FormatVocXml(s, header_, name + ImageExtension(s), dialect_, options_.voc_offset, report);
     GRASPKIT_RETURN_IF_ERROR(WriteFile(target_.staging / "Annotations" / (name + ".xml"), xml));
+    XmlRecord record{name, s.split, {}, false};
     if (dialect_ == XmlDialect::kVoc) {
-      GRASPKIT_TRY(segmented_[index], WriteSegmentationImagesOf(s, class_index_, name, target_.staging, report));
+      GRASPKIT_TRY(record.segmented, WriteSegmentationImagesOf(s, class_index_, name, target_.staging, report));
     }
-    XmlRecord record{name, s.split, {}};
     for (const Object& o : s.objects) {
       auto [it, fresh] = record.flags.emplace(o.category_id, o.difficult ? 0 : 1);
       if (!fresh) it->second = std::max(it->second, o.difficult ? 0 : 1);
@@ -501,7 +501,7 @@ class XmlSink : public SampleSink {
     for (size_t i = 0; i < records_.size(); ++i) {
       if (!records_[i]) continue;
       added.push_back(&*records_[i]);
-      if (segmented_[i]) segmented.push_back({records_[i]->name, records_[i]->split});
+      if (records_[i]->segmented) segmented.push_back({records_[i]->name, records_[i]->split});
     }
     GRASPKIT_RETURN_IF_ERROR(WriteSplits(target_.staging, header_, added, report));
     return WriteSegmentationLists(segmented, class_names_, target_.staging);
@@ -514,8 +514,7 @@ class XmlSink : public SampleSink {
   const XmlDialect dialect_;
   std::map<int, int> class_index_;
   std::vector<std::string> class_names_;
-  std::vector<std::optional<XmlRecord>> records_;  // of each sample added
-  std::vector<bool> segmented_;
+  std::vector<std::optional<XmlRecord>> records_;  // of each sample added (one element each: Add runs in parallel)
 };
 
 }  // namespace
