@@ -22,12 +22,18 @@ struct ErrorManager {
 void OnError(j_common_ptr info) { std::longjmp(reinterpret_cast<ErrorManager*>(info->err)->jump, 1); }
 void OnMessage(j_common_ptr) {}
 
+// libjpeg's error manager with errors jumping back to `error.jump` and messages silenced.
+jpeg_error_mgr* QuietErrors(ErrorManager& error) {
+  jpeg_error_mgr* base = jpeg_std_error(&error.base);
+  error.base.error_exit = OnError;
+  error.base.output_message = OnMessage;
+  return base;
+}
+
 bool DecodeInto(std::string_view bytes, cv::Mat& out, std::vector<JSAMPROW>& rows) {
   jpeg_decompress_struct info;
   ErrorManager error;
-  info.err = jpeg_std_error(&error.base);
-  error.base.error_exit = OnError;
-  error.base.output_message = OnMessage;
+  info.err = QuietErrors(error);
   if (setjmp(error.jump)) {
     jpeg_destroy_decompress(&info);
     return false;
@@ -56,9 +62,7 @@ bool EncodeInto(const cv::Mat& image, int quality, unsigned char*& buffer, unsig
                 std::vector<JSAMPROW>& rows) {
   jpeg_compress_struct info;
   ErrorManager error;
-  info.err = jpeg_std_error(&error.base);
-  error.base.error_exit = OnError;
-  error.base.output_message = OnMessage;
+  info.err = QuietErrors(error);
   if (setjmp(error.jump)) {
     jpeg_destroy_compress(&info);
     return false;
