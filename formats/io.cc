@@ -14,11 +14,6 @@
 namespace graspkit::formats {
 namespace {
 
-Result<const FormatEntry*> EntryFor(Format format, const char* action) {
-  if (const FormatEntry* entry = FindFormat(format)) return entry;
-  return Fail(std::string("this build cannot ") + action + " format '" + FormatName(format) + "'");
-}
-
 // Fails on the first sample whose image is needed but is neither on disk nor embedded.
 Status CheckImagesExist(const Dataset& dataset) {
   for (const Sample& sample : dataset.samples) GRASPKIT_RETURN_IF_ERROR(CheckImageExists(dataset.root, sample));
@@ -32,9 +27,7 @@ Status PlaceImages(const Dataset& dataset, const std::vector<ImagePlacement>& pl
   int64_t embedded = 0, absent = 0;
   for (const ImagePlacement& p : placements) {
     const Sample& sample = dataset.samples[p.sample];
-    std::error_code ec;
-    const fs::path source = ImageSource(dataset.root, sample);
-    if (source.empty() || !fs::is_regular_file(source, ec)) ++embedded;
+    if (ImageFromLabels(dataset.root, sample)) ++embedded;
     if (sample.image_path.empty() && sample.embedded_image.empty()) ++absent;
   }
   std::vector<Status> results(placements.size());
@@ -44,9 +37,7 @@ Status PlaceImages(const Dataset& dataset, const std::vector<ImagePlacement>& pl
   });
   for (const Status& status : results)
     if (!status) return status;
-  report.Count("images written from the data embedded in their labels", embedded - absent);
-  report.Count(mode == ImageMode::kLink ? "images linked" : mode == ImageMode::kMove ? "images written" : "images copied",
-               static_cast<int64_t>(placements.size()) - embedded);
+  CountPlacedImages(mode, static_cast<int64_t>(placements.size()) - embedded, embedded - absent, report);
   return {};
 }
 
@@ -122,7 +113,7 @@ Result<Format> Detect(const fs::path& path) {
   return Fail("cannot tell the format: it could be " + names + " (name it with --from FORMAT)", path);
 }
 
-Result<Dataset> Read(const fs::path& path, const ReadOptions& options, Report& report) {
+Result<const FormatEntry*> ReaderFor(const fs::path& path, const ReadOptions& options) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Fail("no such file or folder", path);
   Format format;
@@ -131,7 +122,11 @@ Result<Dataset> Read(const fs::path& path, const ReadOptions& options, Report& r
   } else {
     GRASPKIT_TRY(format, Detect(path));
   }
-  GRASPKIT_TRY(const FormatEntry* entry, EntryFor(format, "read"));
+  return EntryFor(format, "read");
+}
+
+Result<Dataset> Read(const fs::path& path, const ReadOptions& options, Report& report) {
+  GRASPKIT_TRY(const FormatEntry* entry, ReaderFor(path, options));
   return entry->read(path, options, report);
 }
 

@@ -34,4 +34,9 @@ const FormatEntry* FindFormat(Format format) {
   return nullptr;
 }
 
+Result<const FormatEntry*> EntryFor(Format format, const char* action) {
+  if (const FormatEntry* entry = FindFormat(format)) return entry;
+  return Fail(std::string("this build cannot ") + action + " format '" + FormatName(format) + "'");
+}
+
 }  // namespace graspkit::formats

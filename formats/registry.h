@@ -66,5 +66,10 @@ struct FormatEntry {
 // The entry of `format`, or nullptr when this build has no reader/writer for it.
 const FormatEntry* FindFormat(Format format);
 const std::vector<FormatEntry>& RegisteredFormats();
+// FindFormat, failing with "this build cannot <action> format ..." when absent.
+Result<const FormatEntry*> EntryFor(Format format, const char* action);
+// The entry that reads `path`: options.format, else the detected format (io.cc). Fails
+// when the path does not exist or the format cannot be told.
+Result<const FormatEntry*> ReaderFor(const std::filesystem::path& path, const ReadOptions& options);
 
 }  // namespace graspkit::formats

@@ -68,19 +68,10 @@ std::unique_ptr<SampleSource> MakeRereadSource(Format format, Dataset header, st
 
 Result<std::unique_ptr<SampleSource>> SampleSource::Open(const std::filesystem::path& path, const ReadOptions& options,
                                                          Report& report) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Fail("no such file or folder", path);
-  Format format;
-  if (options.format) {
-    format = *options.format;
-  } else {
-    GRASPKIT_TRY(format, Detect(path));
-  }
-  const FormatEntry* entry = FindFormat(format);
-  if (!entry) return Fail(std::string("this build cannot read format '") + FormatName(format) + "'");
+  GRASPKIT_TRY(const FormatEntry* entry, ReaderFor(path, options));
   if (entry->open_source) return entry->open_source(path, options, report);
   GRASPKIT_TRY(Dataset dataset, entry->read(path, options, report));
-  return MakeWholeSource(format, std::move(dataset));
+  return MakeWholeSource(entry->format, std::move(dataset));
 }
 
 }  // namespace graspkit::formats

@@ -11,8 +11,7 @@ Result<std::unique_ptr<StreamWriter>> StreamWriter::Open(const Dataset& header,
                                                          const std::vector<std::string>& image_paths,
                                                          const fs::path& out, const WriteOptions& options,
                                                          nlohmann::ordered_json config) {
-  const FormatEntry* entry = FindFormat(options.format);
-  if (!entry) return Fail(std::string("this build cannot write format '") + FormatName(options.format) + "'");
+  GRASPKIT_TRY(const FormatEntry* entry, EntryFor(options.format, "write"));
   std::error_code ec;
   if (options.overwrite == Overwrite::kNo && fs::exists(out, ec))
     return Fail("the output exists (use --overwrite to replace it)", out);
@@ -50,12 +49,10 @@ Status StreamWriter::Add(size_t index, Sample sample) {
   const Sample prepared = PrepareSample(sample, caps_, options_.format, local);
   GRASPKIT_TRY(const std::optional<fs::path> dest, sink_->Add(index, prepared, names_[index], local));
   if (dest && images != ImageMode::kNone) {
-    const fs::path source = ImageSource(header_.root, prepared);
-    std::error_code ec;
-    const bool embedded = source.empty() || !fs::is_regular_file(source, ec);
+    // Asked before placing: a moved image is no longer at its source.
+    const bool from_labels = ImageFromLabels(header_.root, prepared);
     GRASPKIT_RETURN_IF_ERROR(PlaceImage(header_.root, prepared, output_->staging() / *dest, images));
-    if (embedded) local.Count("images written from the data embedded in their labels");
-    else local.Count(images == ImageMode::kLink ? "images linked" : images == ImageMode::kMove ? "images written" : "images copied");
+    CountPlacedImages(images, from_labels ? 0 : 1, from_labels ? 1 : 0, local);
   }
   samples_written_ += 1;
   objects_written_ += static_cast<int64_t>(prepared.objects.size());

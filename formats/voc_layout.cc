@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -124,13 +123,31 @@ bool UsableAsFileName(const std::string& name) {
          name != "." && name != "..";
 }
 
-// What the split lists need of a written sample: its name, split, and each class's flag
-// (1 present, 0 only difficult).
+// The per-class flag of each class a sample has, as ImageSets/Main/<class>_<split>.txt
+// holds it: 1 when some object of the class is not difficult, 0 when all are (a class
+// the sample lacks is -1, and not in the map).
+using ClassFlags = std::map<int, int>;  // category id -> flag
+
+ClassFlags ClassFlagsOf(const Sample& sample) {
+  ClassFlags flags;
+  for (const Object& o : sample.objects) {
+    auto [it, fresh] = flags.emplace(o.category_id, o.difficult ? 0 : 1);
+    if (!fresh) it->second = std::max(it->second, o.difficult ? 0 : 1);
+  }
+  return flags;
+}
+
+int FlagOf(const ClassFlags& flags, int category) {
+  auto it = flags.find(category);
+  return it == flags.end() ? -1 : it->second;
+}
+
+// What the split lists need of a written sample: its name, split, and class flags.
 struct XmlRecord {
   std::string name;
   std::string split;
-  std::map<int, int> flags;  // category id -> flag
-  bool segmented = false;    // has segmentation images
+  ClassFlags flags;
+  bool segmented = false;  // has segmentation images
 };
 
 // ImageSets/Main/<split>.txt and <class>_<split>.txt, for the classes some sample has.
@@ -166,8 +183,7 @@ Status WriteSplits(const fs::path& staging, const Dataset& header, const std::ve
       }
       std::string flags;
       for (const XmlRecord* r : samples) {
-        auto it = r->flags.find(category.id);
-        flags += fmt::format("{} {:2d}\n", r->name, it == r->flags.end() ? -1 : it->second);
+        flags += fmt::format("{} {:2d}\n", r->name, FlagOf(r->flags, category.id));
       }
       GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (category.name + "_" + split + ".txt"), flags));
     }
@@ -200,9 +216,9 @@ Status CheckSize(ParsedXml& parsed, const fs::path& image, const std::string& pa
 // Reads ImageSets/Main (else ImageSets/Segmentation) for the samples with annotation
 // stems `ids`: splits[i] is sample i's split (train, val, test before other lists,
 // trainval last); per-class flag files (classes from `categories`) are checked against
-// flag_of(sample, category) and disagreements counted.
+// class_flags[sample] and disagreements counted.
 Status ReadVocSplitLists(const fs::path& root, const std::vector<std::string>& ids, const Dataset& categories,
-                         const std::function<int(size_t sample, int category)>& flag_of, std::vector<std::string>& splits,
+                         const std::vector<ClassFlags>& class_flags, std::vector<std::string>& splits,
                          Report& report) {
   splits.assign(ids.size(), std::string());
   fs::path dir = root / "ImageSets" / "Main";
@@ -270,28 +286,21 @@ Status ReadVocSplitLists(const fs::path& root, const std::vector<std::string>& i
                     "line " + std::to_string(number));
       auto it = index.find(id);
       if (it == index.end()) continue;
-      disagree += flag_of(it->second, category) != *flag ? 1 : 0;
+      disagree += FlagOf(class_flags[it->second], category) != *flag ? 1 : 0;
     }
   }
   report.Count("per-class split flags that disagree with the annotations (ImageSets/Main)", disagree);
   return {};
 }
 
-// 1 when the sample has an object of the category, 0 when only difficult ones, else -1.
-int ClassFlag(const Sample& sample, int category) {
-  int flag = -1;
-  for (const Object& o : sample.objects)
-    if (o.category_id == category) flag = std::max(flag, o.difficult ? 0 : 1);
-  return flag;
-}
-
 }  // namespace
 
 Status ReadVocSplits(const fs::path& root, const std::vector<std::string>& ids, Dataset& dataset, Report& report) {
+  std::vector<ClassFlags> flags;
+  flags.reserve(dataset.samples.size());
+  for (const Sample& sample : dataset.samples) flags.push_back(ClassFlagsOf(sample));
   std::vector<std::string> splits;
-  GRASPKIT_RETURN_IF_ERROR(ReadVocSplitLists(
-      root, ids, dataset, [&](size_t i, int category) { return ClassFlag(dataset.samples[i], category); }, splits,
-      report));
+  GRASPKIT_RETURN_IF_ERROR(ReadVocSplitLists(root, ids, dataset, flags, splits, report));
   for (size_t i = 0; i < splits.size(); ++i)
     if (!splits[i].empty()) dataset.samples[i].split = std::move(splits[i]);
   return {};
@@ -427,24 +436,16 @@ Result<std::unique_ptr<SampleSource>> OpenXmlSource(const fs::path& path, Format
   GRASPKIT_TRY(scan->found, FindXmlFiles(path, options));
   scan->classes.emplace(options.class_names, scan->categories);
   std::vector<std::string> ids, image_paths;
-  std::vector<std::vector<std::pair<int, int>>> flags;  // the class flags the split lists are checked against
+  std::vector<ClassFlags> flags;  // what the split lists are checked against
   GRASPKIT_RETURN_IF_ERROR(ReadXmlFiles(*scan->found, *scan->classes, report, [&](size_t i, Sample&& sample) {
     scan->kept.push_back(i);
     ids.push_back(scan->found->layout.files[i].stem().string());
     image_paths.push_back(std::move(sample.image_path));
-    std::vector<std::pair<int, int>>& own = flags.emplace_back();
-    for (const Object& o : sample.objects)
-      if (std::none_of(own.begin(), own.end(), [&](const auto& f) { return f.first == o.category_id; }))
-        own.emplace_back(o.category_id, ClassFlag(sample, o.category_id));
+    flags.push_back(ClassFlagsOf(sample));
   }));
   if (scan->found->layout.voc_tree) {
-    auto flag_of = [&](size_t i, int category) {
-      for (const auto& [id, flag] : flags[i])
-        if (id == category) return flag;
-      return -1;
-    };
     GRASPKIT_RETURN_IF_ERROR(
-        ReadVocSplitLists(scan->found->layout.root, ids, scan->categories, flag_of, scan->splits, report));
+        ReadVocSplitLists(scan->found->layout.root, ids, scan->categories, flags, scan->splits, report));
   } else {
     scan->splits.assign(ids.size(), std::string());
   }
@@ -481,13 +482,9 @@ class XmlSink : public SampleSink {
   Result<std::optional<fs::path>> Add(size_t index, const Sample& s, const std::string& name, Report& report) override {
     const std::string xml = FormatVocXml(s, header_, name + ImageExtension(s), dialect_, options_.voc_offset, report);
     GRASPKIT_RETURN_IF_ERROR(WriteFile(target_.staging / "Annotations" / (name + ".xml"), xml));
-    XmlRecord record{name, s.split, {}, false};
+    XmlRecord record{name, s.split, ClassFlagsOf(s), false};
     if (dialect_ == XmlDialect::kVoc) {
       GRASPKIT_TRY(record.segmented, WriteSegmentationImagesOf(s, class_index_, name, target_.staging, report));
-    }
-    for (const Object& o : s.objects) {
-      auto [it, fresh] = record.flags.emplace(o.category_id, o.difficult ? 0 : 1);
-      if (!fresh) it->second = std::max(it->second, o.difficult ? 0 : 1);
     }
     records_[index] = std::move(record);
     if (options_.six_digit_names) report.Count("images renamed to six-digit names");

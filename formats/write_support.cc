@@ -46,6 +46,18 @@ fs::path ImageSource(const fs::path& root, const Sample& sample) {
   return root / sample.image_path;
 }
 
+bool ImageFromLabels(const fs::path& root, const Sample& sample) {
+  const fs::path source = ImageSource(root, sample);
+  std::error_code ec;
+  return source.empty() || !fs::is_regular_file(source, ec);
+}
+
+void CountPlacedImages(ImageMode mode, int64_t from_files, int64_t from_labels, Report& report) {
+  report.Count("images written from the data embedded in their labels", from_labels);
+  report.Count(mode == ImageMode::kLink ? "images linked" : mode == ImageMode::kMove ? "images written" : "images copied",
+               from_files);
+}
+
 Status CheckImageExists(const fs::path& root, const Sample& sample) {
   if (!sample.embedded_image.empty() || sample.image_path.empty()) return {};
   std::error_code ec;

@@ -29,6 +29,13 @@ bool HasImage(const Sample& sample);
 // The image of `sample` on disk (below `root`), or empty when it has no path.
 std::filesystem::path ImageSource(const std::filesystem::path& root, const Sample& sample);
 
+// Whether the sample's image is written from the bytes its labels embed (no file on disk).
+bool ImageFromLabels(const std::filesystem::path& root, const Sample& sample);
+
+// Counts placed images as writers report them: `from_labels` written from embedded bytes,
+// `from_files` copied, linked or written (moved) as `mode` says.
+void CountPlacedImages(ImageMode mode, int64_t from_files, int64_t from_labels, Report& report);
+
 // Fails when the sample's image is needed but is neither on disk nor embedded.
 Status CheckImageExists(const std::filesystem::path& root, const Sample& sample);
 
