@@ -2,7 +2,6 @@
 // DOTA folder layouts and registry entry (formats/dota.h).
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <optional>
 
 #include <tbb/parallel_for.h>
@@ -163,9 +162,7 @@ Status ReadDotaFiles(const DotaFiles& found, const ReadOptions& options, ClassRe
 struct DotaScan {
   ReadOptions options;
   std::unique_ptr<DotaFiles> found;
-  Dataset categories;  // the resolver's
-  std::optional<ClassResolver> classes;
-  std::mutex mutex;  // over classes
+  std::optional<ScannedClasses> classes;
   std::vector<size_t> kept;  // file index of each sample
 };
 
@@ -224,24 +221,22 @@ Result<std::unique_ptr<SampleSource>> OpenDotaSource(const fs::path& path, const
   auto scan = std::make_shared<DotaScan>();
   scan->options = options;
   GRASPKIT_TRY(scan->found, FindFiles(path));
-  scan->classes.emplace(options.class_names, scan->categories);
+  scan->classes.emplace(options.class_names);
   std::vector<std::string> image_paths;
-  GRASPKIT_RETURN_IF_ERROR(ReadDotaFiles(*scan->found, options, *scan->classes, report, [&](size_t i, Sample&& sample) {
+  GRASPKIT_RETURN_IF_ERROR(ReadDotaFiles(*scan->found, options, scan->classes->resolver(), report,
+                                         [&](size_t i, Sample&& sample) {
     scan->kept.push_back(i);
     image_paths.push_back(std::move(sample.image_path));
   }));
-  Dataset header = scan->categories;
+  Dataset header = scan->classes->categories();
   header.root = scan->found->root;
-  // The scan took the counts; a file read again only needs its sample.
   return MakeRereadSource(Format::kDota, std::move(header), std::move(image_paths), [scan](size_t index) -> Result<Sample> {
     const size_t i = scan->kept[index];
-    Report again;
+    const fs::path& file = *scan->found->files[i].second;
     ParsedFile parsed = ParseDotaFile(*scan->found, i, scan->options.lenient);
-    const std::lock_guard<std::mutex> lock(scan->mutex);
-    GRASPKIT_TRY(std::optional<Sample> sample, SettleDotaFile(std::move(parsed), *scan->found->files[i].second,
-                                                              *scan->classes, scan->options.lenient, again));
-    if (!sample) return Fail("the file can no longer be read", *scan->found->files[i].second);
-    return std::move(*sample);
+    return scan->classes->SettleAgain(file, [&](ClassResolver& classes, Report& again) {
+      return SettleDotaFile(std::move(parsed), file, classes, scan->options.lenient, again);
+    });
   });
 }
 

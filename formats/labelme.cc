@@ -3,7 +3,6 @@
 #include "formats/labelme.h"
 
 #include <fstream>
-#include <mutex>
 #include <optional>
 
 #include <tbb/parallel_for.h>
@@ -106,9 +105,7 @@ Status ReadLabelMeFiles(const std::vector<fs::path>& files, const ReadOptions& o
 // What a streaming LabelMe source keeps: the files kept and the settled classes.
 struct LabelMeScan {
   ReadOptions options;
-  Dataset categories;  // the resolver's
-  std::optional<ClassResolver> classes;
-  std::mutex mutex;  // over classes
+  std::optional<ScannedClasses> classes;
   std::vector<fs::path> files;
 };
 
@@ -130,27 +127,23 @@ Result<std::unique_ptr<SampleSource>> OpenLabelMeSource(const fs::path& path, co
   GRASPKIT_TRY(const std::vector<fs::path> files, LabelFiles(path));
   auto scan = std::make_shared<LabelMeScan>();
   scan->options = options;
-  scan->classes.emplace(options.class_names, scan->categories);
+  scan->classes.emplace(options.class_names);
   std::vector<std::string> image_paths;
-  GRASPKIT_RETURN_IF_ERROR(ReadLabelMeFiles(files, options, *scan->classes, report, [&](size_t i, Sample&& sample) {
+  GRASPKIT_RETURN_IF_ERROR(ReadLabelMeFiles(files, options, scan->classes->resolver(), report, [&](size_t i, Sample&& sample) {
     scan->files.push_back(files[i]);
     image_paths.push_back(std::move(sample.image_path));
   }));
-  Dataset header = scan->categories;
+  Dataset header = scan->classes->categories();
   header.root = RootOf(path);
-  // The scan took the counts; a file read again only needs its sample.
   return MakeRereadSource(Format::kLabelMe, std::move(header), std::move(image_paths),
                           [scan](size_t index) -> Result<Sample> {
                             const fs::path& file = scan->files[index];
-                            Report again;
-                            int64_t ignored = 0;
                             LabelMeFile parsed = ParseLabelMeFile(file, scan->options.lenient);
-                            const std::lock_guard<std::mutex> lock(scan->mutex);
-                            GRASPKIT_TRY(std::optional<Sample> sample,
-                                         SettleLabelMeFile(std::move(parsed), file, *scan->classes,
-                                                           scan->options.lenient, again, ignored));
-                            if (!sample) return Fail("the file can no longer be read", file);
-                            return std::move(*sample);
+                            return scan->classes->SettleAgain(file, [&](ClassResolver& classes, Report& again) {
+                              int64_t ignored = 0;
+                              return SettleLabelMeFile(std::move(parsed), file, classes, scan->options.lenient, again,
+                                                       ignored);
+                            });
                           });
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -106,6 +107,36 @@ Status AssignCategories(Sample& sample, const std::vector<std::string>& class_na
 // directory order: what a detector sniffs, without listing a large folder.
 std::vector<std::filesystem::path> SomeFiles(const std::filesystem::path& dir, const std::string& extension, size_t n);
 
+
+// The classes a streaming reader's scan settled (formats/sample_source.h), for the files
+// it reads again when their samples are taken, from several threads at once.
+class ScannedClasses {
+ public:
+  explicit ScannedClasses(const std::vector<std::string>& class_names) : resolver_(class_names, categories_) {}
+  ScannedClasses(const ScannedClasses&) = delete;
+  ScannedClasses& operator=(const ScannedClasses&) = delete;
+
+  // The scan's resolver (one thread), and the categories it settled.
+  ClassResolver& resolver() { return resolver_; }
+  const Dataset& categories() const { return categories_; }
+
+  // A file read again: settle(resolver, report) under a lock (the resolver may add names;
+  // after the scan none are new), its report dropped (the scan took the counts). A file
+  // that is skipped now fails, naming `path`.
+  template <typename Settle>
+  Result<Sample> SettleAgain(const std::filesystem::path& path, Settle&& settle) {
+    Report again;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    GRASPKIT_TRY(std::optional<Sample> sample, settle(resolver_, again));
+    if (!sample) return Fail("the file can no longer be read", path);
+    return std::move(*sample);
+  }
+
+ private:
+  Dataset categories_;  // before resolver_, which refers to it
+  ClassResolver resolver_;
+  std::mutex mutex_;
+};
 
 // A label file parsed on its own (`parsed`: a sample, the class name of each object and
 // the bad records lenient left out; `file_report`: what its parse counted) as Read()

@@ -6,7 +6,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -407,9 +406,7 @@ Status ReadXmlFiles(const XmlFiles& found, ClassResolver& classes, Report& repor
 // What a streaming source keeps of a VOC tree: the files kept, their splits, the classes.
 struct XmlScan {
   std::unique_ptr<XmlFiles> found;
-  Dataset categories;  // the resolver's
-  std::optional<ClassResolver> classes;
-  std::mutex mutex;  // over classes
+  std::optional<ScannedClasses> classes;
   std::vector<size_t> kept;         // file index of each sample
   std::vector<std::string> splits;  // of each sample
 };
@@ -434,10 +431,10 @@ Result<std::unique_ptr<SampleSource>> OpenXmlSource(const fs::path& path, Format
                                                     Report& report) {
   auto scan = std::make_shared<XmlScan>();
   GRASPKIT_TRY(scan->found, FindXmlFiles(path, options));
-  scan->classes.emplace(options.class_names, scan->categories);
+  scan->classes.emplace(options.class_names);
   std::vector<std::string> ids, image_paths;
   std::vector<ClassFlags> flags;  // what the split lists are checked against
-  GRASPKIT_RETURN_IF_ERROR(ReadXmlFiles(*scan->found, *scan->classes, report, [&](size_t i, Sample&& sample) {
+  GRASPKIT_RETURN_IF_ERROR(ReadXmlFiles(*scan->found, scan->classes->resolver(), report, [&](size_t i, Sample&& sample) {
     scan->kept.push_back(i);
     ids.push_back(scan->found->layout.files[i].stem().string());
     image_paths.push_back(std::move(sample.image_path));
@@ -445,25 +442,22 @@ Result<std::unique_ptr<SampleSource>> OpenXmlSource(const fs::path& path, Format
   }));
   if (scan->found->layout.voc_tree) {
     GRASPKIT_RETURN_IF_ERROR(
-        ReadVocSplitLists(scan->found->layout.root, ids, scan->categories, flags, scan->splits, report));
+        ReadVocSplitLists(scan->found->layout.root, ids, scan->classes->categories(), flags, scan->splits, report));
   } else {
     scan->splits.assign(ids.size(), std::string());
   }
-  Dataset header = scan->categories;
+  Dataset header = scan->classes->categories();
   header.root = scan->found->layout.root;
-  // The scan took the counts; a file read again only needs its sample.
   return MakeRereadSource(format, std::move(header), std::move(image_paths), [scan](size_t index) -> Result<Sample> {
     const size_t i = scan->kept[index];
     const fs::path& file = scan->found->layout.files[i];
-    Report again;
-    int64_t ignored = 0;
     XmlFile parsed = ParseXmlFile(*scan->found, i);
-    const std::lock_guard<std::mutex> lock(scan->mutex);
-    GRASPKIT_TRY(std::optional<Sample> sample, SettleXmlFile(std::move(parsed), file, *scan->classes,
-                                                             scan->found->options.lenient, again, ignored));
-    if (!sample) return Fail("the file can no longer be read", file);
-    sample->split = scan->splits[index];
-    return std::move(*sample);
+    GRASPKIT_TRY(Sample sample, scan->classes->SettleAgain(file, [&](ClassResolver& classes, Report& again) {
+      int64_t ignored = 0;
+      return SettleXmlFile(std::move(parsed), file, classes, scan->found->options.lenient, again, ignored);
+    }));
+    sample.split = scan->splits[index];
+    return sample;
   });
 }
 
