@@ -25,6 +25,5 @@ graspkit_add_library(annotate
   PRIVATE_LINK_LIBS
     TBB::tbb
     fmt::fmt
-    opencv_imgcodecs
     opencv_imgproc
 )

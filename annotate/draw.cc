@@ -8,12 +8,12 @@
 #include <unordered_map>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
 
 #include "annotate/contact_sheet.h"
 #include "annotate/detection_match.h"
 #include "annotate/render.h"
+#include "core/image_codecs.h"
 #include "formats/coco.h"
 
 namespace graspkit::annotate {
@@ -70,14 +70,14 @@ Result<std::vector<Sample>> ReadDetections(const Dataset& truth, const DrawOptio
 cv::Mat LoadImage(const Dataset& dataset, const Sample& s, bool& missing) {
   cv::Mat image;
   const fs::path file = dataset.root / s.image_path;
-  if (!s.image_path.empty()) image = cv::imread(file.string(), cv::IMREAD_COLOR);
+  if (!s.image_path.empty()) image = ReadImage(file.string(), cv::IMREAD_COLOR);
   if (image.empty() && !s.embedded_image.empty()) {
     const cv::Mat bytes(1, static_cast<int>(s.embedded_image.size()), CV_8U, const_cast<char*>(s.embedded_image.data()));
-    image = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    image = DecodeImage(bytes, cv::IMREAD_COLOR);
   }
   if (!image.empty() && s.width > 0 && s.height > 0 && (image.cols != s.width || image.rows != s.height) &&
       image.cols == s.height && image.rows == s.width)
-    image = cv::imread(file.string(), cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION);
+    image = ReadImage(file.string(), cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION);
   missing = image.empty();
   if (missing)
     image = cv::Mat(std::max(s.height, 64), std::max(s.width, 64), CV_8UC3, cv::Scalar(40, 40, 40));
@@ -182,7 +182,7 @@ Status Draw(const fs::path& path, const formats::ReadOptions& read, const DrawOp
     }
     tbb::parallel_for(size_t{0}, n, [&](size_t i) {
       const fs::path file = output.staging() / file_of[i];
-      written[i] = cv::imwrite(file.string(), render(i)) ? Status{} : Fail("cannot write picture", file);
+      written[i] = WriteImage(file.string(), render(i)) ? Status{} : Fail("cannot write picture", file);
     });
   } else {
     const size_t per = static_cast<size_t>(options.sheet);
@@ -195,7 +195,7 @@ Status Draw(const fs::path& path, const formats::ReadOptions& read, const DrawOp
         captions[k] = truth.samples[first + k].Stem();
       });
       const fs::path file = output.staging() / fmt::format("sheet_{:04}{}", page, options.ext);
-      written[first] = cv::imwrite(file.string(), ContactSheet(tiles, captions, options.tile_px))
+      written[first] = WriteImage(file.string(), ContactSheet(tiles, captions, options.tile_px))
                            ? Status{}
                            : Fail("cannot write contact sheet", file);
     }

@@ -8,11 +8,11 @@
 #include <unordered_set>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
 
 #include "annotate/image_header.h"
 #include "core/files.h"
+#include "core/image_codecs.h"
 
 namespace graspkit::annotate {
 namespace {
@@ -48,7 +48,7 @@ std::vector<Finding> CheckOne(const LintSource& source, size_t i, bool decode, I
     add(Severity::kError, "image-unreadable", "image '" + s.image_path + "': " + header.error().message);
     return out;
   }
-  if (decode && !facts.file.empty() && cv::imread(facts.file.string(), cv::IMREAD_UNCHANGED).empty()) {
+  if (decode && !facts.file.empty() && ReadImage(facts.file.string(), cv::IMREAD_UNCHANGED).empty()) {
     add(Severity::kError, "image-unreadable", "image '" + s.image_path + "' has a valid header but does not decode");
     return out;
   }

@@ -44,7 +44,6 @@ graspkit_add_library(augment
     opencv_core
   PRIVATE_LINK_LIBS
     opencv_imgproc
-    opencv_imgcodecs
     fmt::fmt
     yaml-cpp
     opencv_photo

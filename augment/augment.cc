@@ -4,12 +4,12 @@
 #include <atomic>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include "augment/config.h"
 #include "augment/preview.h"
 #include "augment/scratch_folder.h"
 #include "core/files.h"
+#include "core/image_codecs.h"
 #include "formats/io.h"
 #include "formats/sample_source.h"
 #include "formats/stream_writer.h"
@@ -97,7 +97,7 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   io.preview = [&](const cv::Mat& before, const Sample& in, const cv::Mat& after, const Sample& out) -> Status {
     const fs::path path = previews->staging() / (fs::path(out.image_path).stem().string() + ".jpg");
     std::vector<uint8_t> bytes;
-    cv::imencode(".jpg", DrawPreview(before, in, after, out), bytes, {cv::IMWRITE_JPEG_QUALITY, 90});
+    EncodeImage(".jpg", DrawPreview(before, in, after, out), bytes, {cv::IMWRITE_JPEG_QUALITY, 90});
     return WriteFile(path, std::string(bytes.begin(), bytes.end()));
   };
   io.progress = options.progress;

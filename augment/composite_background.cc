@@ -2,11 +2,11 @@
 #include "augment/composite_background.h"
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/files.h"
 #include "core/geometry_ops.h"
+#include "core/image_codecs.h"
 #include "core/rle.h"
 
 namespace graspkit::augment {
@@ -67,7 +67,7 @@ Result<BackgroundSet> BackgroundSet::Open(const std::filesystem::path& dir, cons
   BackgroundSet set;
   size_t used = 0;
   for (const auto& file : files) {
-    cv::Mat image = cv::imread(file.string(), cv::IMREAD_COLOR);
+    cv::Mat image = ReadImage(file.string(), cv::IMREAD_COLOR);
     const cv::Size output = config.size.area() > 0 ? config.size : image.size();
     const size_t bytes = static_cast<size_t>(output.area()) * 3;
     const bool keep = used + bytes <= cache_bytes;
@@ -90,7 +90,7 @@ Result<BackgroundSet> BackgroundSet::FromImages(std::vector<std::pair<std::strin
 
 Result<cv::Mat> BackgroundSet::Load(size_t i) const {
   if (!cached_[i].empty()) return cached_[i];
-  cv::Mat image = cv::imread(paths_[i].string(), cv::IMREAD_COLOR);
+  cv::Mat image = ReadImage(paths_[i].string(), cv::IMREAD_COLOR);
   if (image.empty()) return Fail("cannot decode background image", paths_[i]);
   return ToOutputSize(image, output_sizes_[i]);
 }

@@ -5,7 +5,6 @@
 #include <optional>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
@@ -15,6 +14,7 @@
 #include "augment/scratch_folder.h"
 #include "augment/synth_run.h"
 #include "core/files.h"
+#include "core/image_codecs.h"
 #include "formats/io.h"
 
 namespace graspkit::augment {
@@ -56,7 +56,7 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
     std::optional<std::string> bytes = jpeg ? EncodeJpeg(scene->image, config.jpeg_quality) : std::nullopt;
     if (!bytes) {
       std::vector<uint8_t> encoded;
-      if (!cv::imencode(jpeg ? ".jpg" : ".png", scene->image, encoded, encode_params)) {
+      if (!EncodeImage(jpeg ? ".jpg" : ".png", scene->image, encoded, encode_params)) {
         errors[i] = Error{"cannot encode image", (image_dir / file).string(), ""};
         return;
       }

@@ -6,13 +6,13 @@
 #include <optional>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
 #include "augment/warp.h"
 #include "core/files.h"
 #include "core/geometry_ops.h"
+#include "core/image_codecs.h"
 #include "core/rle.h"
 
 namespace graspkit::augment {
@@ -26,10 +26,10 @@ Result<cv::Mat> LoadPhoto(const Dataset& dataset, const Sample& sample, CutoutPi
   std::error_code ec;
   cv::Mat photo;
   if (!sample.image_path.empty() && fs::is_regular_file(path, ec)) {
-    photo = cv::imread(path.string(), cv::IMREAD_COLOR);
+    photo = ReadImage(path.string(), cv::IMREAD_COLOR);
   } else if (!sample.embedded_image.empty()) {
     const std::vector<uint8_t> bytes(sample.embedded_image.begin(), sample.embedded_image.end());
-    photo = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    photo = DecodeImage(bytes, cv::IMREAD_COLOR);
   } else {
     return Fail("image not found", path);
   }

@@ -7,10 +7,10 @@
 #include <functional>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/image_codecs.h"
 
 namespace graspkit::augment {
 
@@ -168,8 +168,8 @@ void JitterHsv(cv::Mat& image, double hue_deg, double saturation, double value) 
 void RecompressJpeg(cv::Mat& image, int quality) {
   OnColour(image, [&](cv::Mat& m) {
     std::vector<uint8_t> bytes;
-    cv::imencode(".jpg", m, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
-    m = cv::imdecode(bytes, m.channels() == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+    EncodeImage(".jpg", m, bytes, {cv::IMWRITE_JPEG_QUALITY, quality});
+    m = DecodeImage(bytes, m.channels() == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
   });
 }
 

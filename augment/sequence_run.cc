@@ -8,7 +8,6 @@
 #include <optional>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
 
@@ -16,6 +15,7 @@
 #include "augment/param_yaml.h"
 #include "augment/synth_run.h"
 #include "core/angle_conventions.h"
+#include "core/image_codecs.h"
 #include "formats/io.h"
 
 namespace graspkit::augment {
@@ -99,7 +99,7 @@ Status WritePngs(const SequenceConfig& config, const Shard& shard, int64_t count
     for (int t = 0; t < config.frames; ++t) {
       const cv::Mat frame(config.size, CV_8U, shard.masks.get() + (i * config.frames + t) * frame_bytes);
       const fs::path path = dir / fmt::format("{}_f{}.png", PaddedIndex(shard.first + static_cast<int64_t>(i), count), t);
-      if (!cv::imwrite(path.string(), frame * gain)) return Fail("cannot write image", path);
+      if (!WriteImage(path.string(), frame * gain)) return Fail("cannot write image", path);
     }
   }
   return {};

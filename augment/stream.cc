@@ -9,12 +9,12 @@
 #include <thread>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/global_control.h>
 #include <tbb/parallel_pipeline.h>
 
 #include "augment/jpeg_codec.h"
 #include "core/files.h"
+#include "core/image_codecs.h"
 
 namespace graspkit::augment {
 
@@ -37,7 +37,7 @@ Result<std::string> Encode(const cv::Mat& image, const std::string& path, int jp
   }
   std::vector<uint8_t> bytes;
   try {
-    if (!cv::imencode(ext, image, bytes, params)) return Fail("cannot encode the augmented image as " + ext, path);
+    if (!EncodeImage(ext, image, bytes, params)) return Fail("cannot encode the augmented image as " + ext, path);
   } catch (const cv::Exception& e) {
     return Fail("cannot encode the augmented image as " + ext + ": " + e.err, path);
   }
@@ -56,7 +56,7 @@ Status Process(const Pipeline& pipeline, const Sample& sample, const std::vector
   std::optional<cv::Mat> jpeg = DecodeJpeg(bytes);
   const cv::Mat image =
       jpeg ? std::move(*jpeg)
-           : cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
+           : DecodeImage(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
                           cv::IMREAD_UNCHANGED);
   if (image.empty()) return Fail("cannot decode the image", sample.image_path);
   if (image.depth() != CV_8U) return Fail("augment works on 8-bit images; this one has more bits per channel", sample.image_path);

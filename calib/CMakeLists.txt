@@ -35,6 +35,5 @@ graspkit_add_library(calib
     Ceres::ceres
     yaml-cpp
     fmt::fmt
-    opencv_imgcodecs
     TBB::tbb
 )

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
 
 #include "calib/board_render.h"
@@ -13,6 +12,7 @@
 #include "calib/transform_io.h"
 
 #include "core/files.h"
+#include "core/image_codecs.h"
 #include "core/random.h"
 
 namespace graspkit::calib {
@@ -197,7 +197,7 @@ Result<Report> RunSimulate(const SimulationOptions& options) {
     std::vector<bool> written(sim.problem.views.size(), false);
     tbb::parallel_for(size_t{0}, sim.problem.views.size(), [&](size_t i) {
       const cv::Mat image = RenderView(texture, options.camera, sim.seen_camera_from_target[i]);
-      written[i] = cv::imwrite((dir / "images" / (sim.problem.views[i].name + ".png")).string(), image);
+      written[i] = WriteImage((dir / "images" / (sim.problem.views[i].name + ".png")).string(), image);
     });
     for (size_t i = 0; i < written.size(); ++i)
       if (!written[i]) return Fail("cannot write image", dir / "images" / (sim.problem.views[i].name + ".png"));

@@ -6,10 +6,10 @@
 #include <fnmatch.h>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <tbb/parallel_for.h>
 
 #include "core/files.h"
+#include "core/image_codecs.h"
 
 namespace graspkit::calib {
 
@@ -63,7 +63,7 @@ Result<Views> DetectViews(const fs::path& dir, const BoardSpec& board, const std
     View& view = out.views[k];
     view.image = files[k];
     view.name = files[k].stem().string();
-    const cv::Mat image = cv::imread(files[k].string(), cv::IMREAD_GRAYSCALE);
+    const cv::Mat image = ReadImage(files[k].string(), cv::IMREAD_GRAYSCALE);
     if (image.empty()) return;
     sizes[k] = image.size();
     view.corners = DetectBoard(board, image);

@@ -6,6 +6,7 @@ graspkit_add_library(core
     files.cc
     geometry.cc
     geometry_ops.cc
+    image_codecs.cc
     random.cc
     report.cc
     rle.cc
@@ -16,4 +17,8 @@ graspkit_add_library(core
     opencv_imgproc
   PRIVATE_LINK_LIBS
     fmt::fmt
+    ${CMAKE_DL_LIBS}
 )
+# image_codecs.cc opens OpenCV's imgcodecs on first use instead of linking it (see there).
+target_compile_definitions(graspkit_core PRIVATE
+  GRASPKIT_IMGCODECS_SONAME="$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>")

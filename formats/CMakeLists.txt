@@ -54,7 +54,6 @@ graspkit_add_library(formats
     PkgConfig::TINYXML2
     TBB::tbb
     fmt::fmt
-    opencv_imgcodecs
     simdjson::simdjson
     yaml-cpp
 )

@@ -7,9 +7,8 @@
 #include <fstream>
 #include <optional>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/files.h"
+#include "core/image_codecs.h"
 
 namespace graspkit::formats {
 namespace {
@@ -98,7 +97,7 @@ std::optional<ImageSize> HeaderSize(const Bytes& b) {
 
 Result<ImageSize> Decoded(const Bytes& bytes, const std::string& what) {
   const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-  const cv::Mat image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+  const cv::Mat image = DecodeImage(buffer, cv::IMREAD_UNCHANGED);
   if (image.empty()) return Fail("not an image OpenCV can read", what);
   return ImageSize{image.cols, image.rows, image.channels()};
 }

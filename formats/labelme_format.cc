@@ -6,9 +6,8 @@
 #include <cmath>
 #include <set>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/geometry_ops.h"
+#include "core/image_codecs.h"
 #include "core/rle.h"
 #include "formats/base64.h"
 #include "formats/derive.h"
@@ -131,7 +130,7 @@ Result<ordered_json> MaskShape(const Mask& mask, const ShapeWriter& writer, cons
   if (crop.area() <= 0) return Fail("empty mask");
   const cv::Mat patch = dense(crop) * 255;
   std::vector<uchar> png;
-  cv::imencode(".png", patch, png);
+  EncodeImage(".png", patch, png);
   ordered_json shape = writer.Make(
       "mask", PointsJson({{extent.x0, extent.y0}, {extent.x1 - 1, extent.y1 - 1}}), attributes);
   shape["mask"] = EncodeBase64(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));

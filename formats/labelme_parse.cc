@@ -6,11 +6,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/angle_conventions.h"
 #include "core/files.h"
 #include "core/geometry_ops.h"
+#include "core/image_codecs.h"
 #include "core/rle.h"
 #include "formats/base64.h"
 #include "formats/derive.h"
@@ -202,7 +202,7 @@ class FileParser {
     const std::optional<std::string> png = DecodeBase64(mask->get_ref<const std::string&>());
     if (!png) return Fail("mask is not base64", path_, where + ".mask");
     const cv::Mat buffer(1, static_cast<int>(png->size()), CV_8U, const_cast<char*>(png->data()));
-    const cv::Mat decoded = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+    const cv::Mat decoded = DecodeImage(buffer, cv::IMREAD_UNCHANGED);
     if (decoded.empty()) return Fail("mask is not a PNG image", path_, where + ".mask");
     std::vector<cv::Mat> channels;
     cv::split(decoded, channels);

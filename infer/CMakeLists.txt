@@ -25,5 +25,4 @@ graspkit_add_library(infer
     fmt::fmt
     TBB::tbb
     opencv_imgproc
-    opencv_imgcodecs
 )

@@ -4,7 +4,8 @@
 #include <algorithm>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
+
+#include "core/image_codecs.h"
 
 namespace graspkit::infer {
 namespace {
@@ -86,7 +87,7 @@ Status WritePlots(const std::filesystem::path& dir, Overwrite overwrite,
   for (const auto& [name, canvas] : plots) {
     GRASPKIT_RETURN_IF_ERROR(WriteFile(out.staging() / (name + ".svg"), canvas.ToSvg()));
     const std::filesystem::path png = out.staging() / (name + ".png");
-    if (!cv::imwrite(png.string(), canvas.ToImage())) return Fail("cannot write the PNG", png);
+    if (!WriteImage(png.string(), canvas.ToImage())) return Fail("cannot write the PNG", png);
   }
   return out.Commit();
 }

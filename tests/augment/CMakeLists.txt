@@ -12,7 +12,7 @@ graspkit_add_test(augment
     stream_test.cc
     warp_object_test.cc
     warp_pixels_test.cc
-  LINK_LIBS graspkit_augment graspkit_augment_test_scene
+  LINK_LIBS graspkit_augment graspkit_augment_test_scene opencv_imgcodecs
 )
 
 graspkit_add_test(augment_cli
@@ -40,7 +40,7 @@ graspkit_add_test(augment_synth
     sequence_run_test.cc
     sequence_test.cc
     synth_docs_test.cc
-  LINK_LIBS graspkit_augment
+  LINK_LIBS graspkit_augment opencv_imgcodecs
 )
 
 graspkit_add_test(augment_synth_cli

@@ -1,6 +1,7 @@
 graspkit_add_test(core
   SRCS
     files_test.cc
+    image_codecs_test.cc
     angle_conventions_test.cc
     geometry_ops_test.cc
     random_test.cc
