@@ -5,6 +5,8 @@
 #include <memory>
 #include <system_error>
 
+#include "formats/json_support.h"
+
 namespace graspkit::formats::json {
 
 namespace {
@@ -161,7 +163,11 @@ nlohmann::json ToNlohmann(const element& value) {
       return out;
     }
     case simdjson::dom::element_type::STRING: return std::string(std::string_view(value));
-    case simdjson::dom::element_type::INT64: return int64_t(value);
+    case simdjson::dom::element_type::INT64: {
+      // As nlohmann types what it parses: a non-negative integer is unsigned.
+      const int64_t i = int64_t(value);
+      return i >= 0 ? nlohmann::json(static_cast<uint64_t>(i)) : nlohmann::json(i);
+    }
     case simdjson::dom::element_type::UINT64: return uint64_t(value);
     case simdjson::dom::element_type::DOUBLE: return double(value);
     case simdjson::dom::element_type::BOOL: return bool(value);
@@ -171,3 +177,15 @@ nlohmann::json ToNlohmann(const element& value) {
 }
 
 }  // namespace graspkit::formats::json
+
+namespace graspkit::formats {
+
+std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes) {
+  // One parser per thread: its buffers are reused from file to file.
+  thread_local simdjson::dom::parser parser;
+  simdjson::dom::element root;
+  if (parser.parse(bytes.data(), bytes.size(), true).get(root)) return std::nullopt;
+  return json::ToNlohmann(root);
+}
+
+}  // namespace graspkit::formats

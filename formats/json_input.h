@@ -98,7 +98,8 @@ Status ForEachArrayElement(std::string_view text, const std::string& file, const
 Status ForEachArrayElementInFile(const std::filesystem::path& file, const char* expected,
                                  const ElementVisitor& visit, size_t window_bytes = 1 << 16);
 
-// A copy of `value` as nlohmann json, for attributes carried but not understood.
+// A copy of `value` as nlohmann json, typed as nlohmann's own parser types it (integers
+// >= 0 unsigned): for attributes carried but not understood, and ParseJson's fast path.
 nlohmann::json ToNlohmann(const element& value);
 
 }  // namespace graspkit::formats::json

@@ -50,6 +50,10 @@ std::string LineAndColumn(const std::string& bytes, size_t end) {
 }  // namespace
 
 Result<json> ParseJson(const std::string& bytes, const std::string& path) {
+  // simdjson reads the text 3-5x faster than nlohmann's lexer; its tree is then copied
+  // into nlohmann's. What simdjson rejects (syntax, NaN, 1e999, integers past 64 bits) is
+  // parsed again by nlohmann, so that results and messages stay exactly nlohmann's.
+  if (std::optional<json> parsed = ParseJsonWithSimdjson(bytes)) return std::move(*parsed);
   try {
     return json::parse(bytes);
   } catch (const json::parse_error& e) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -17,6 +18,9 @@ namespace graspkit::formats {
 // Parses `bytes`; a syntax error names "line L, column C" and what was wrong; NaN and
 // Infinity (which Python writes) get their own message.
 Result<nlohmann::json> ParseJson(const std::string& bytes, const std::string& path);
+// ParseJson's fast path (json_input.cc): simdjson's parse copied into nlohmann's tree, or
+// nullopt for whatever simdjson rejects.
+std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes);
 
 // "$.shapes" + "points" -> "$.shapes.points"; keys that are not identifiers are quoted:
 // "$.flags[\"is hard\"]".

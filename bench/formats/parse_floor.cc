@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The floor a conversion is measured against: read every label file's bytes and parse
-// them with the parser graspkit uses (tinyxml2 for .xml, nlohmann-json for .json), on all
-// cores with oneTBB as graspkit's readers do, and nothing else.
+// them, on all cores with oneTBB as graspkit's readers do, and nothing else. With the
+// parsers graspkit's readers use (the default: formats::ScanXml for .xml, formats::ParseJson
+// for .json, simdjson copied into nlohmann's tree) or with the reference libraries they
+// replaced (tinyxml2, nlohmann-json's own parser).
 //
-// usage: parse_floor FOLDER EXT   (EXT = xml or json; prints files, bytes, seconds)
+// usage: parse_floor FOLDER EXT [graspkit|reference]   (EXT = xml or json; prints files, bytes, seconds)
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -14,12 +16,15 @@
 #include <tinyxml2.h>
 
 #include "core/files.h"
+#include "formats/json_support.h"
+#include "formats/xml_scan.h"
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: parse_floor FOLDER EXT\n");
+  if (argc != 3 && argc != 4) {
+    std::fprintf(stderr, "usage: parse_floor FOLDER EXT [graspkit|reference]\n");
     return 2;
   }
+  const bool reference = argc == 4 && std::string(argv[3]) == "reference";
   const auto start = std::chrono::steady_clock::now();
   const std::string ext = std::string(".") + argv[2];
   auto files = graspkit::ListFiles(argv[1], {ext});
@@ -32,7 +37,18 @@ int main(int argc, char** argv) {
     const auto text = graspkit::ReadFile((*files)[i]);
     if (!text) return;
     bytes += text->size();
-    if (ext == ".xml") {
+    if (ext == ".xml" && !reference) {
+      const auto scanned = graspkit::formats::ScanXml(*text);
+      if (scanned) {
+        elements += 1;
+        return;
+      }
+    }
+    if (ext == ".json" && !reference) {
+      elements += graspkit::formats::ParseJson(*text, (*files)[i].string()).has_value();
+      return;
+    }
+    if (ext == ".xml") {  // the reference parser, and graspkit's fallback when the scanner gives up
       tinyxml2::XMLDocument doc;
       doc.Parse(text->data(), text->size());
       elements += doc.RootElement() != nullptr;

@@ -3,8 +3,10 @@
 # usage: bench/formats/run_convert_bench.sh [N=10000] [RUNS=5]
 #   (after: scripts/build -DGRASPKIT_BENCH=ON)
 # Prints, per conversion, the median wall time of RUNS runs of the floor (parse_floor:
-# read the same files and parse them with the same parser on all cores) and of
-# `graspkit convert ... --images none`, their ratio, and graspkit's peak resident memory.
+# read the same files and parse them with the parser graspkit's reader uses, on all
+# cores), of the reference floor (the same with tinyxml2 / nlohmann-json's parser, the
+# libraries graspkit's own parsers replaced) and of `graspkit convert ... --images none`,
+# the ratios, and graspkit's peak resident memory.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 n=${1:-10000}
@@ -34,7 +36,7 @@ measure() {
 }
 
 echo "files: $n per set; $(nproc) cores; runs: $runs (median); load average: $(cut -d' ' -f1-3 /proc/loadavg)"
-printf '%-16s %8s %8s %6s %10s %10s %6s %8s\n' conversion floor_s conv_s ratio floor_cpu conv_cpu ratio peak_MB
+printf '%-16s %8s %8s %8s %6s %6s %10s %10s %6s %8s\n' conversion floor_s ref_s conv_s ratio r_ref floor_cpu conv_cpu ratio peak_MB
 for case in "voc:coco:Annotations:xml" "labelme:yolo:.:json" "labelme:coco:.:json"; do
   IFS=: read -r from to sub ext <<<"$case"
   if ! "$gk" convert --help >/dev/null || ! "$gk" convert "$work/in/$from" "$work/probe" --to "$to" --images none \
@@ -43,9 +45,10 @@ for case in "voc:coco:Annotations:xml" "labelme:yolo:.:json" "labelme:coco:.:jso
     continue
   fi
   rm -rf "$work/probe" "$work/probe.graspkit.json"
-  read -r floor floor_cpu _ < <(measure "$bench/parse_floor" "$work/in/$from/$sub" "$ext")
+  read -r floor floor_cpu _ < <(measure "$bench/parse_floor" "$work/in/$from/$sub" "$ext" graspkit)
+  read -r ref _ _ < <(measure "$bench/parse_floor" "$work/in/$from/$sub" "$ext" reference)
   read -r convert convert_cpu peak < <(measure "$gk" convert "$work/in/$from" "$work/out" --to "$to" --images none)
-  printf '%-16s %8.2f %8.2f %6.2f %10.2f %10.2f %6.2f %8.1f\n' "$from -> $to" "$floor" "$convert" \
-    "$(echo "$convert / $floor" | bc -l)" "$floor_cpu" "$convert_cpu" "$(echo "$convert_cpu / $floor_cpu" | bc -l)" \
+  printf '%-16s %8.2f %8.2f %8.2f %6.2f %6.2f %10.2f %10.2f %6.2f %8.1f\n' "$from -> $to" "$floor" "$ref" "$convert" \
+    "$(echo "$convert / $floor" | bc -l)" "$(echo "$convert / $ref" | bc -l)" "$floor_cpu" "$convert_cpu" "$(echo "$convert_cpu / $floor_cpu" | bc -l)" \
     "$(echo "$peak / 1024" | bc -l)"
 done

@@ -10,6 +10,7 @@ graspkit_add_test(formats
     generated_datasets.cc
     grasp_lists_test.cc
     io_test.cc
+    json_parse_test.cc
     json_stream_test.cc
     labelme_test.cc
     rolabelimg_test.cc

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// formats::ParseJson: the simdjson fast path gives nlohmann's own tree (values and number
+// types), and whatever simdjson rejects gets nlohmann's result and message.
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "formats/json_support.h"
+
+namespace graspkit::formats {
+namespace {
+
+using nlohmann::json;
+
+// Same values and, unlike json's operator==, the same number type at every node.
+bool SameTree(const json& a, const json& b) {
+  if (a.type() != b.type()) return false;
+  if (a.is_object()) {
+    if (a.size() != b.size()) return false;
+    for (auto it = a.begin(), jt = b.begin(); it != a.end(); ++it, ++jt)
+      if (it.key() != jt.key() || !SameTree(*it, *jt)) return false;
+    return true;
+  }
+  if (a.is_array()) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!SameTree(a[i], b[i])) return false;
+    return true;
+  }
+  if (a.is_number_float()) return std::memcmp(&a.get_ref<const double&>(), &b.get_ref<const double&>(), 8) == 0;
+  return a == b;
+}
+
+TEST(ParseJson, GivesNlohmannsTreeWithItsNumberTypes) {
+  const std::vector<std::string> texts = {
+      R"({"version": "5.4.1", "shapes": [{"label": "cup", "points": [[1, 2.5], [-3, 4e2], [0.1, 1E-7]],
+          "group_id": null, "flags": {"b": true, "a": false}, "shape_type": "polygon"}],
+          "imageHeight": 480, "imageWidth": 640, "big": 18446744073709551615, "neg": -9223372036854775808})",
+      R"({"dup": 1, "dup": 2, "text": "caf\u00e9 \"quoted\" \\ \n tab\t", "utf8": "Bürste ✓", "empty": {}, "list": []})",
+      "\xEF\xBB\xBF{\"bom\": 1}",
+      R"([0.1, 0.30000000000000004, 1.7976931348623157e308, 5e-324, 123456789012345678, -1.5, 2.0])",
+      "  \r\n\t 42 ",
+  };
+  for (const std::string& text : texts) {
+    const Result<json> parsed = ParseJson(text, "x.json");
+    ASSERT_TRUE(parsed) << text << ": " << parsed.error().ToString();
+    EXPECT_TRUE(SameTree(*parsed, json::parse(text))) << text << "\n" << parsed->dump();
+  }
+  // simdjson rejects integers past 64 bits; nlohmann reads them as floating point.
+  const std::string huge = R"({"id": 123456789012345678901234567890})";
+  ASSERT_TRUE(ParseJson(huge, "x.json"));
+  EXPECT_TRUE(SameTree(*ParseJson(huge, "x.json"), json::parse(huge)));
+}
+
+TEST(ParseJson, RejectedTextKeepsNlohmannsMessages) {
+  const Result<json> syntax = ParseJson("{\n  \"a\": [1, 2,,]\n}", "bad.json");
+  ASSERT_FALSE(syntax);
+  EXPECT_EQ(syntax.error().path, "bad.json");
+  EXPECT_EQ(syntax.error().where, "line 2, column 14");
+  EXPECT_EQ(syntax.error().message.rfind("malformed JSON: syntax error", 0), 0u) << syntax.error().message;
+
+  const Result<json> nan = ParseJson(R"({"points": [[NaN, 1]]})", "nan.json");
+  ASSERT_FALSE(nan);
+  EXPECT_EQ(nan.error().message, "not a finite number: NaN and Infinity are not JSON");
+
+  const Result<json> overflow = ParseJson("{\"x\": 1e999}", "big.json");
+  ASSERT_FALSE(overflow);
+  EXPECT_EQ(overflow.error().message, "not a finite number: 1e999 is out of range");
+  EXPECT_EQ(overflow.error().where, "line 1, column 7");
+
+  EXPECT_FALSE(ParseJson("{\"a\": 1", "cut.json"));
+  EXPECT_FALSE(ParseJson("", "empty.json"));
+  EXPECT_FALSE(ParseJson("{\"s\": \"\xff\"}", "utf8.json"));
+}
+
+}  // namespace
+}  // namespace graspkit::formats
