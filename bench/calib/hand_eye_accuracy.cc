@@ -3,9 +3,12 @@
 // HORAUD, ANDREFF, DANIILIDIS) and calibrateRobotWorldHandEye (SHAH, LI) on the same
 // simulated data (calib/simulate.h), over a grid of pose counts, robot/camera pose noise
 // and outlier fractions. OpenCV gets the PnP poses of the same noisy corners graspkit
-// refines. Prints a Markdown report.
+// refines. For the outlier-free cells it also draws the errors of an efficient estimator
+// from the Cramer-Rao bound (hand_eye_bound.h), the floor no method can beat on average.
+// Prints a Markdown report.
 //
 // usage: bench_calib_hand_eye [--trials N] [--setup eye-in-hand|eye-to-hand] [--threads N]
+//                             [--closed-forms-only 1]   (skips graspkit's solves: a quick look at the bound)
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -21,6 +24,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "bench/calib/hand_eye_bound.h"
 #include "calib/hand_eye_closed_form.h"
 #include "calib/pnp.h"
 #include "calib/simulate.h"
@@ -43,7 +47,10 @@ struct Trial {
   std::array<double, kMethods> rot_deg, trans_mm;  // NaN when the method failed
   double solve_ms = 0;                             // graspkit default
   double solve_robot_ms = 0;
+  std::vector<double> bound_rot_deg, bound_trans_mm;  // draws at the bound; outlier-free cells only
 };
+
+constexpr int kBoundDraws = 25;  // per trial, so that the bound's median rests on 5,000 draws
 
 double Quantile(std::vector<double> v, double q) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
@@ -64,7 +71,7 @@ double ThreadCpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed) {
+Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed, bool closed_forms_only) {
   SimulationOptions o;
   o.setup = setup;
   o.poses = cell.poses;
@@ -77,7 +84,16 @@ Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed) {
   Trial t;
   t.rot_deg.fill(NAN);
   t.trans_mm.fill(NAN);
-  for (int m = 0; m < 2; ++m) {
+  if (cell.outliers == 0) {
+    const auto covariance = graspkit::bench::HandEyeBound(sim, cell.rot_deg, cell.trans_mm, o.pixel_noise_px);
+    graspkit::RandomStream random(seed, "bound");
+    for (int k = 0; k < kBoundDraws; ++k) {
+      const auto e = graspkit::bench::DrawBoundError(covariance, random);
+      t.bound_rot_deg.push_back(e.rot_deg);
+      t.bound_trans_mm.push_back(e.trans_mm);
+    }
+  }
+  for (int m = 0; m < (closed_forms_only ? 0 : 2); ++m) {
     HandEyeSolveOptions options;
     options.robot_noise = m == 0 ? RobotNoise::kNone : RobotNoise::kEstimate;
     const double start = ThreadCpuMs();
@@ -114,10 +130,12 @@ Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed) {
 
 int main(int argc, char** argv) {
   int trials = 200, threads = 2;
+  bool closed_forms_only = false;
   Setup setup = Setup::kEyeInHand;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--trials")) trials = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--closed-forms-only")) closed_forms_only = std::atoi(argv[i + 1]) != 0;
     if (!std::strcmp(argv[i], "--setup")) setup = std::strcmp(argv[i + 1], "eye-to-hand") ? Setup::kEyeInHand : Setup::kEyeToHand;
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
@@ -131,7 +149,8 @@ int main(int argc, char** argv) {
   std::vector<std::vector<Trial>> results(cells.size(), std::vector<Trial>(trials));
   tbb::parallel_for(size_t{0}, cells.size() * trials, [&](size_t k) {
     const size_t c = k / trials, t = k % trials;
-    results[c][t] = RunTrial(setup, cells[c], graspkit::StreamSeed(7, fmt::format("cell{}", c), t));
+    results[c][t] = RunTrial(setup, cells[c], graspkit::StreamSeed(7, fmt::format("cell{}", c), t),
+                             closed_forms_only);
   });
   const double total_s = Ms(begin, std::chrono::steady_clock::now()) / 1000;
 
@@ -209,5 +228,31 @@ int main(int argc, char** argv) {
              "outlier pass, covariance), thread CPU time: graspkit median {:.1f} ms (95th {:.1f} ms), robot-noise "
              "median {:.1f} ms (95th {:.1f} ms).\n",
              Quantile(times20, 0.5), Quantile(times20, 0.95), Quantile(times20_robot, 0.5), Quantile(times20_robot, 0.95));
+
+  // The bound: an efficient estimator's median errors, and how close the methods come.
+  fmt::print("\nCramer-Rao bound, outlier-free cells: median errors of an efficient estimator ({} draws per trial from "
+             "its covariance at the true poses), and each median over the bound's. The 0.7x target is reachable in a "
+             "cell only where 0.7 x the best OpenCV median is at least the bound's (rotation and translation both).\n\n",
+             kBoundDraws);
+  fmt::print("| poses | rot noise deg | trans noise mm | bound rot / mm | best OpenCV / bound (rot, mm) | graspkit "
+             "robot-noise / bound (rot, mm) | 0.7 x best OpenCV / bound (rot, mm) | reachable |\n|---|---|---|---|---|---|---|---|\n");
+  int reachable = 0;
+  for (size_t c = 0; c < half; ++c) {
+    std::vector<double> rot, mm;
+    for (const Trial& t : results[c]) {
+      rot.insert(rot.end(), t.bound_rot_deg.begin(), t.bound_rot_deg.end());
+      mm.insert(mm.end(), t.bound_trans_mm.begin(), t.bound_trans_mm.end());
+    }
+    const double bound_rot = Quantile(rot, 0.5), bound_mm = Quantile(mm, 0.5);
+    double best_rot = INFINITY, best_mm = INFINITY;
+    for (int k = 2; k < kMethods; ++k) best_rot = std::min(best_rot, medians[c].rot[k]), best_mm = std::min(best_mm, medians[c].mm[k]);
+    const bool ok = 0.7 * best_rot >= bound_rot && 0.7 * best_mm >= bound_mm;
+    reachable += ok;
+    fmt::print("| {} | {} | {} | {:.3f} / {:.2f} | {:.2f}, {:.2f} | {:.2f}, {:.2f} | {:.2f}, {:.2f} | {} |\n", cells[c].poses,
+               cells[c].rot_deg, cells[c].trans_mm, bound_rot, bound_mm, best_rot / bound_rot, best_mm / bound_mm,
+               medians[c].rot[1] / bound_rot, medians[c].mm[1] / bound_mm, 0.7 * best_rot / bound_rot,
+               0.7 * best_mm / bound_mm, ok ? "yes" : "no");
+  }
+  fmt::print("\nThe 0.7x target is reachable by an efficient estimator in {} of {} outlier-free cells.\n", reachable, half);
   return 0;
 }
