@@ -96,10 +96,17 @@ fs::path ConfigPathFor(const fs::path& out) {
 Result<Format> Detect(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Fail("no such file or folder", path);
+  // Detectors only read, so they run at once: the Cornell and Jacquard ones each walk the
+  // whole tree, which on 10,000-file datasets is most of detection's time.
+  const std::vector<FormatEntry>& entries = RegisteredFormats();
+  std::vector<int> scores(entries.size());
+  tbb::parallel_for(
+      size_t{0}, entries.size(), [&](size_t i) { scores[i] = entries[i].detect(path); }, tbb::simple_partitioner());
   int best = 0;
   std::vector<Format> winners;
-  for (const FormatEntry& entry : RegisteredFormats()) {
-    const int score = entry.detect(path);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const FormatEntry& entry = entries[i];
+    const int score = scores[i];
     if (score <= 0 || score < best) continue;
     if (score > best) winners.clear();
     best = score;
