@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// COCO instances JSON writer (formats/coco.h): nlohmann json per record, streamed into one
-// string, so no document-sized tree is ever built; records are formatted on all cores.
+// COCO instances JSON writer (formats/coco.h): records formatted into one string (the
+// annotations straight, the rest as nlohmann json per record), so no document-sized tree
+// is ever built; records are formatted on all cores.
 #include <algorithm>
 #include <atomic>
 #include <unordered_set>
@@ -14,6 +15,7 @@
 #include "formats/coco_json.h"
 #include "formats/coco_layout.h"
 #include "formats/derive.h"
+#include "formats/json_support.h"
 
 namespace graspkit::formats {
 
@@ -133,7 +135,7 @@ class CocoWriter {
         for (size_t k = 0; k < sample.objects.size(); ++k) {
           if (k) text += ",";
           const int64_t id = annotation_ids[first_annotation[s] + k];
-          text += AnnotationJson(sample.objects[k], id, image_ids[s], computed).dump();
+          AppendAnnotation(text, sample.objects[k], id, image_ids[s], computed);
         }
         areas_computed += computed;
       });
@@ -189,57 +191,110 @@ class CocoWriter {
     return item;
   }
 
-  // A dataset brought down by PrepareForWrite holds boxes (no segmentation), polygons and
-  // masks only.
-  std::optional<ojson> Segmentation(const Object& object) const {
-    if (const auto* polygon = std::get_if<Polygon>(&object.geometry)) return coco::PolygonJson(*polygon);
-    if (const auto* mask = std::get_if<Mask>(&object.geometry)) {
+  // One annotation record appended to `out` as nlohmann's dump() of it would read (the
+  // same keys in the same order, the same numbers), without building the record: these
+  // are most of a COCO file. Counts in `areas_computed` the areas computed for want of a
+  // carried one. A dataset brought down by PrepareForWrite holds boxes (no segmentation),
+  // polygons and masks only.
+  void AppendAnnotation(std::string& out, const Object& object, int64_t id, int64_t image_id,
+                        int64_t& areas_computed) const {
+    const char* written[12];  // the keys so far: attributes of those names are not written again
+    size_t count = 0;
+    auto key = [&](const char* name) {
+      out += count == 0 ? "{\"" : ",\"";
+      out += name;
+      out += "\":";
+      written[count++] = name;
+    };
+    key("id");
+    AppendJsonInteger(out, id);
+    key("image_id");
+    AppendJsonInteger(out, image_id);
+    key("category_id");
+    AppendJsonInteger(out, object.category_id);
+    if (const auto* polygon = std::get_if<Polygon>(&object.geometry)) {
+      key("segmentation");
+      out += '[';
+      for (size_t r = 0; r < polygon->rings.size(); ++r) {
+        out += r ? ",[" : "[";
+        for (size_t i = 0; i < polygon->rings[r].size(); ++i) {
+          if (i) out += ',';
+          AppendJsonDouble(out, polygon->rings[r][i].x);
+          out += ',';
+          AppendJsonDouble(out, polygon->rings[r][i].y);
+        }
+        out += ']';
+      }
+      out += ']';
+    } else if (const auto* mask = std::get_if<Mask>(&object.geometry)) {
       const bool compressed =
           options_.rle == CocoRle::kCompressed || (options_.rle == CocoRle::kAsCoco && !object.iscrowd);
-      return coco::RleJson(*mask, compressed);
+      key("segmentation");
+      out += coco::RleJson(*mask, compressed).dump();
+    } else {
+      GRASPKIT_CHECK(std::holds_alternative<Box>(object.geometry), "COCO writer given an unprepared dataset");
+      if (object.attributes.count(kCocoEmptySegmentationHint)) {
+        key("segmentation");
+        out += "[]";
+      }
     }
-    GRASPKIT_CHECK(std::holds_alternative<Box>(object.geometry), "COCO writer given an unprepared dataset");
-    return std::nullopt;
-  }
-
-  // Counts in `areas_computed` the areas computed for want of a carried one.
-  ojson AnnotationJson(const Object& object, int64_t id, int64_t image_id, int64_t& areas_computed) const {
-    ojson item;
-    item["id"] = id;
-    item["image_id"] = image_id;
-    item["category_id"] = object.category_id;
-    if (std::optional<ojson> segmentation = Segmentation(object)) item["segmentation"] = std::move(*segmentation);
-    else if (object.attributes.count(kCocoEmptySegmentationHint)) item["segmentation"] = ojson::array();
-    item["bbox"] = coco::BoxJson(object.bbox ? *object.bbox : BoundingBox(object.geometry));
+    const Box box = object.bbox ? *object.bbox : BoundingBox(object.geometry);
+    key("bbox");
+    for (double v : {box.x0, box.y0, box.Width(), box.Height()}) {
+      out += out.back() == ':' ? '[' : ',';
+      AppendJsonDouble(out, v);
+    }
+    out += ']';
+    key("area");
     if (object.area && !options_.recompute_area) {
-      item["area"] = *object.area;
+      AppendJsonDouble(out, *object.area);
     } else {
       if (!options_.recompute_area) ++areas_computed;
-      item["area"] = Area(object.geometry);
+      AppendJsonDouble(out, Area(object.geometry));
     }
-    item["iscrowd"] = object.iscrowd ? 1 : 0;
+    key("iscrowd");
+    out += object.iscrowd ? '1' : '0';
     if (object.keypoints) {
       const PointSet& points = *object.keypoints;
-      item["keypoints"] = coco::KeypointsJson(points, nullptr);
+      key("keypoints");
+      out += coco::KeypointsJson(points, nullptr).dump();
       if (!object.attributes.count("num_keypoints")) {
         int labelled = 0;
         for (size_t i = 0; i < points.points.size(); ++i)
           labelled += i >= points.visibility.size() || points.visibility[i] > 0;
-        item["num_keypoints"] = labelled;
+        key("num_keypoints");
+        AppendJsonInteger(out, labelled);
       }
     }
-    ojson flags = ojson::object();
-    if (auto it = object.attributes.find("attributes"); it != object.attributes.end() && it->second.is_object())
-      for (const auto& [name, value] : it->second.items()) flags[name] = value;
-    if (object.difficult) flags["difficult"] = true;
-    if (object.truncated) flags["truncated"] = true;
-    if (object.occluded) flags["occluded"] = true;
-    if (object.group_id) flags["group_id"] = *object.group_id;
-    if (object.track_id) flags["track_id"] = *object.track_id;
-    if (!flags.empty()) item["attributes"] = std::move(flags);
-    if (object.score) item["score"] = *object.score;
-    AddAttributes(item, object.attributes);
-    return item;
+    const bool any_flag = object.difficult || object.truncated || object.occluded || object.group_id || object.track_id;
+    const auto given = object.attributes.find("attributes");
+    const bool given_flags = given != object.attributes.end() && given->second.is_object() && !given->second.empty();
+    if (any_flag || given_flags) {
+      ojson flags = ojson::object();
+      if (given_flags)
+        for (const auto& [name, value] : given->second.items()) flags[name] = value;
+      if (object.difficult) flags["difficult"] = true;
+      if (object.truncated) flags["truncated"] = true;
+      if (object.occluded) flags["occluded"] = true;
+      if (object.group_id) flags["group_id"] = *object.group_id;
+      if (object.track_id) flags["track_id"] = *object.track_id;
+      key("attributes");
+      out += flags.dump();
+    }
+    if (object.score) {
+      key("score");
+      AppendJsonDouble(out, *object.score);
+    }
+    for (const auto& [name, value] : object.attributes) {
+      if (IsPrivateHintKey(name) ||
+          std::any_of(written, written + count, [&](const char* k) { return name == k; }))
+        continue;
+      out += ',';
+      out += ojson(name).dump();
+      out += ':';
+      out += value.dump();
+    }
+    out += '}';
   }
 
   const Dataset& dataset_;

@@ -2,6 +2,7 @@
 #include "formats/json_support.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 
 #include "formats/text_numbers.h"
@@ -78,6 +79,22 @@ Result<json> ParseJson(const std::string& bytes, const std::string& path) {
     return Fail("not a finite number: " + number + " is out of range", path,
                 at == std::string::npos ? "" : LineAndColumn(bytes, at));
   }
+}
+
+void AppendJsonDouble(std::string& out, double value) {
+  if (!std::isfinite(value)) {
+    out += "null";
+    return;
+  }
+  char buffer[64];  // nlohmann's serializer uses the same routine and buffer size
+  const char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, static_cast<size_t>(end - buffer));
+}
+
+void AppendJsonInteger(std::string& out, int64_t value) {
+  char buffer[24];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, static_cast<size_t>(end - buffer));
 }
 
 std::string JsonKey(const std::string& where, const std::string& key) {

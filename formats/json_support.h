@@ -22,6 +22,12 @@ Result<nlohmann::json> ParseJson(const std::string& bytes, const std::string& pa
 // nullopt for whatever simdjson rejects.
 std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes);
 
+// Numbers appended to JSON text exactly as nlohmann's dump() writes them (doubles: the
+// shortest digits that read back to the same value, ".0" on integral values, null for NaN
+// and infinities), for writers that format records without building a tree.
+void AppendJsonDouble(std::string& out, double value);
+void AppendJsonInteger(std::string& out, int64_t value);
+
 // "$.shapes" + "points" -> "$.shapes.points"; keys that are not identifiers are quoted:
 // "$.flags[\"is hard\"]".
 std::string JsonKey(const std::string& where, const std::string& key);

@@ -183,6 +183,44 @@ Dataset AsCocoHoldsIt(const Dataset& dataset) {
   return out;
 }
 
+// The annotations are formatted without a JSON tree: the text must be what nlohmann's dump
+// of the record gives, key order, numbers, flags merged into "attributes", extra keys
+// after them and the clashing or private ones left out.
+TEST(CocoWrite, AnnotationRecordTextIsNlohmannsDump) {
+  Dataset dataset;
+  dataset.categories.push_back(Category{3, "cup", "", {}});
+  Sample sample;
+  sample.image_path = "a.jpg";
+  sample.width = 64;
+  sample.height = 48;
+  Object object;
+  object.category_id = 3;
+  object.geometry = Polygon{{{{1, 2}, {10.5, 2}, {10.5, 1e-7}}, {{20, 20}, {30, 20}, {30, 30.25}}}};
+  object.area = 12.0;
+  object.difficult = true;
+  object.group_id = 4;
+  object.score = 0.1 + 0.2;
+  object.keypoints = PointSet{{{3, 4}, {5, 6}}, {2, 0}};
+  object.attributes["attributes"] = {{"colour", "red"}, {"difficult", false}};
+  object.attributes["area"] = 99;        // a key the record has: not written twice
+  object.attributes["coco:id"] = 17;     // a private hint: the id, not a key
+  object.attributes["note \"x\""] = nlohmann::json::array({1.5, "\u00e9"});
+  sample.objects.push_back(object);
+  dataset.samples.push_back(sample);
+  Report report;
+  Result<std::string> text = FormatCoco(dataset, {}, report);
+  ASSERT_TRUE(text) << text.error().ToString();
+  const nlohmann::json doc = nlohmann::json::parse(*text);
+  const std::string annotation = nlohmann::ordered_json::parse(*text)["annotations"][0].dump();
+  EXPECT_EQ(annotation,
+            R"({"id":17,"image_id":1,"category_id":3,"segmentation":[[1.0,2.0,10.5,2.0,10.5,1e-07],[20.0,20.0,30.0,)"
+            R"(20.0,30.0,30.25]],"bbox":[1.0,1e-07,29.0,30.2499999],"area":12.0,"iscrowd":0,"keypoints":[3.0,4.0,2,5.0,)"
+            R"(6.0,0],"num_keypoints":1,"attributes":{"colour":"red","difficult":true,"group_id":4},)"
+            R"("score":0.30000000000000004,"note \"x\"":[1.5,"é"]})");
+  // And the file's own bytes hold the record as written (parse and dump change nothing).
+  EXPECT_NE(text->find(annotation), std::string::npos);
+}
+
 TEST(CocoWrite, RoundTripOfEveryGeometryKindAndFlag) {
   const Dataset dataset = testing::FormatsTestDataset();
   Report report;

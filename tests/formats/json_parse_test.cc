@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // formats::ParseJson: the simdjson fast path gives nlohmann's own tree (values and number
 // types), and whatever simdjson rejects gets nlohmann's result and message.
+#include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,25 @@ TEST(ParseJson, GivesNlohmannsTreeWithItsNumberTypes) {
   const std::string huge = R"({"id": 123456789012345678901234567890})";
   ASSERT_TRUE(ParseJson(huge, "x.json"));
   EXPECT_TRUE(SameTree(*ParseJson(huge, "x.json"), json::parse(huge)));
+}
+
+TEST(JsonNumbers, AppendedAsNlohmannDumpsThem) {
+  for (double v : {0.0, -0.0, 1.0, -2.5, 0.1, 0.30000000000000004, 1e-7, 123456789.0, 1e21, 1e22, 5e-324,
+                   1.7976931348623157e308, 640.0, 0.5, 1.0 / 3}) {
+    std::string out;
+    AppendJsonDouble(out, v);
+    EXPECT_EQ(out, json(v).dump()) << v;
+  }
+  for (double v : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    std::string out;
+    AppendJsonDouble(out, v);
+    EXPECT_EQ(out, "null");
+  }
+  for (int64_t v : {int64_t{0}, int64_t{-1}, int64_t{42}, INT64_MIN, INT64_MAX}) {
+    std::string out = "x";
+    AppendJsonInteger(out, v);
+    EXPECT_EQ(out, "x" + json(v).dump());
+  }
 }
 
 TEST(ParseJson, RejectedTextKeepsNlohmannsMessages) {
