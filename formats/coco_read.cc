@@ -52,18 +52,18 @@ class CocoReader {
     }
     if (!has_images) return doc_.Fail(root, "missing \"images\"");
     if (!has_categories) return doc_.Fail(root, "missing \"categories\"");
-    GRASPKIT_RETURN_IF_ERROR(ReadList(categories, root.Key("categories"), "categories", &CocoReader::ReadCategory));
-    GRASPKIT_RETURN_IF_ERROR(ReadList(images, root.Key("images"), "images", &CocoReader::ReadImage));
+    GRASPKIT_RETURN_IF_ERROR(ReadList(categories, root.Key("categories"), &CocoReader::ReadCategory));
+    GRASPKIT_RETURN_IF_ERROR(ReadList(images, root.Key("images"), &CocoReader::ReadImage));
     if (has_annotations)
       GRASPKIT_RETURN_IF_ERROR(
-          ReadList(annotations, root.Key("annotations"), "annotations", &CocoReader::ReadAnnotation));
+          ReadList(annotations, root.Key("annotations"), &CocoReader::ReadAnnotation));
     return std::move(dataset_);
   }
 
  private:
   using ItemReader = Status (CocoReader::*)(const element&, const Path&);
 
-  Status ReadList(const element& value, const Path& path, const char* what, ItemReader read) {
+  Status ReadList(const element& value, const Path& path, ItemReader read) {
     GRASPKIT_TRY(json::array items, doc_.Array(value, path));
     size_t i = 0;
     for (element item : items) {

@@ -76,7 +76,7 @@ bool DecodeIndices(PngContext& context, cv::Mat& indices, std::vector<png_bytep>
   return true;
 }
 
-bool EncodeIndices(PngContext& context, const cv::Mat& indices, const Palette& palette, std::vector<png_color>& colors,
+bool EncodeIndices(PngContext& context, const cv::Mat& indices, std::vector<png_color>& colors,
                    std::vector<png_bytep>& rows) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, OnError, OnWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -140,7 +140,7 @@ Result<std::string> EncodeIndexedPng(const cv::Mat& indices, const Palette& pale
   for (int i = 0; i < 256; ++i) colors[i] = {palette[i][0], palette[i][1], palette[i][2]};
   std::vector<png_bytep> rows(indices.rows);
   for (int y = 0; y < indices.rows; ++y) rows[y] = const_cast<png_bytep>(indices.ptr<png_byte>(y));
-  if (!EncodeIndices(context, indices, palette, colors, rows))
+  if (!EncodeIndices(context, indices, colors, rows))
     return Fail(std::string("cannot encode the PNG: ") + context.message);
   return out;
 }

@@ -60,7 +60,9 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& repo
   read.voc_offset = options.voc_offset;
   read.format = options.truth_format;
   GRASPKIT_TRY(in.truth, formats::Read(options.truth, read, report));
-  EvalSetOptions set_options{options.detections.string(), options.lenient};
+  EvalSetOptions set_options;
+  set_options.detections_path = options.detections.string();
+  set_options.lenient = options.lenient;
   if (options.metric == Metric::kGrasp) {
     // The rectangle metric is class-agnostic, and predicted-grasp files carry no scores
     // (an image's first grasp is then its top-1).

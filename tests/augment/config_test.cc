@@ -70,7 +70,9 @@ TEST(Config, EveryKeyOfEveryTransformIsDocumented) {
     const std::string text = docs.substr(section, end - section);
     const ParamList keys = MakeTransform(type)->Params(false);
     for (const Param& p : keys.params())
-      if (p.key != "p") EXPECT_NE(text.find("| `" + p.key + "` |"), std::string::npos) << type << "." << p.key;
+      if (p.key != "p") {
+        EXPECT_NE(text.find("| `" + p.key + "` |"), std::string::npos) << type << "." << p.key;
+      }
   }
 }
 

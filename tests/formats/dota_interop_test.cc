@@ -38,7 +38,9 @@ TEST(DotaInterop, DevkitLabelFilesWriteBackUnchangedApartFromNumberFormatting) {
   EXPECT_EQ(dataset->samples.size(), 7u);
   EXPECT_EQ(dataset->ObjectCount(), 984u);
   for (const Sample& sample : dataset->samples)
-    if (sample.Stem() == "P1888") EXPECT_EQ(sample.width, 712) << "size from images/P1888.png";
+    if (sample.Stem() == "P1888") {
+      EXPECT_EQ(sample.width, 712) << "size from images/P1888.png";
+    }
 
   testing::TempDir dir;
   WriteOptions write;

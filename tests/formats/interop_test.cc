@@ -204,7 +204,9 @@ TEST(LabelMeInterop, InstancesToVocSegmentationAgreeWithLabelme2voc) {
       ++instances;
     }
     for (int c = 1; c < 255; ++c)
-      if (cv::countNonZero(their_classes == c)) EXPECT_EQ(our_names.at(c), their_names.at(c));
+      if (cv::countNonZero(their_classes == c)) {
+        EXPECT_EQ(our_names.at(c), their_names.at(c));
+      }
     const cv::Mat labelled = (theirs != 255) & (their_classes != 255);
     const double differ = cv::countNonZero((our_classes != their_classes) & labelled);
     EXPECT_LT(differ / cv::countNonZero(labelled), 0.02);

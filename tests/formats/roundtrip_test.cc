@@ -140,8 +140,9 @@ TEST_P(CrossFormat, KeepsWhatTheMiddleFormatHolds) {
       PrepareForWrite(*x, FindFormat(middle)->capabilities(), middle, ignored), FindFormat(outer)->capabilities(),
       outer, ignored);
   testing::ExpectSameDataset(expected, *x2);
-  if (!FitsAlready(*x, FindFormat(middle)->capabilities(), middle))
+  if (!FitsAlready(*x, FindFormat(middle)->capabilities(), middle)) {
     EXPECT_FALSE(lost.counts().empty()) << "what the middle format could not hold is named";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

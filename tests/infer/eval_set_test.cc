@@ -15,7 +15,7 @@ using testing::BoxObject;
 using testing::EmptyDataset;
 
 Result<EvalSet> Build(const Dataset& truth, const Dataset& dets, bool lenient, Report& report) {
-  return BuildEvalSet(truth, dets, EvalSetOptions{"dets.json", lenient}, report);
+  return BuildEvalSet(truth, dets, EvalSetOptions{"dets.json", lenient, false, std::nullopt}, report);
 }
 
 TEST(EvalSet, MatchesImagesByStemAndClassesByName) {
