@@ -4,6 +4,7 @@
 // checked for samples in two splits.
 #include <algorithm>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <cctype>
@@ -28,20 +29,22 @@ namespace {
 namespace fs = std::filesystem;
 
 // An image folder listed once: <filename> is found by name, else by stem (roLabelImg
-// writes names without extension), else by the annotation file's stem.
+// writes names without extension), else by the annotation file's stem. The stems are
+// indexed on the first name not found (most datasets never need them); Resolve is called
+// from many threads.
 class ImageNames {
  public:
   explicit ImageNames(const fs::path& dir) {
     std::error_code ec;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-      if (!formats::IsImageExtension(LowerExtension(it->path()))) continue;
-      names_.insert(it->path().filename().string());
-      by_stem_[it->path().stem().string()].insert(it->path().filename().string());
-    }
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (formats::IsImageExtension(LowerExtension(it->path()))) names_.insert(it->path().filename().string());
   }
   std::string Resolve(const std::string& filename, const std::string& annotation_stem) const {
     const std::string name = fs::path(filename).filename().string();
     if (!name.empty() && names_.count(name)) return name;
+    std::call_once(stems_indexed_, [this] {
+      for (const std::string& n : names_) by_stem_[fs::path(n).stem().string()].insert(n);
+    });
     for (const std::string& stem : {fs::path(name).stem().string(), annotation_stem}) {
       auto it = by_stem_.find(stem);
       if (!stem.empty() && it != by_stem_.end()) return *it->second.begin();
@@ -51,7 +54,8 @@ class ImageNames {
 
  private:
   std::unordered_set<std::string> names_;
-  std::unordered_map<std::string, std::set<std::string>> by_stem_;
+  mutable std::once_flag stems_indexed_;
+  mutable std::unordered_map<std::string, std::set<std::string>> by_stem_;
 };
 
 struct FileRead {
