@@ -158,8 +158,11 @@ nlohmann::json ToNlohmann(const element& value) {
       return out;
     }
     case simdjson::dom::element_type::ARRAY: {
+      const array items(value);
       nlohmann::json out = nlohmann::json::array();
-      for (element item : array(value)) out.push_back(ToNlohmann(item));
+      auto& copy = out.get_ref<nlohmann::json::array_t&>();
+      copy.reserve(items.size());  // O(1) on simdjson's tape; LabelMe points are most of a file
+      for (element item : items) copy.push_back(ToNlohmann(item));
       return out;
     }
     case simdjson::dom::element_type::STRING: return std::string(std::string_view(value));
