@@ -26,6 +26,14 @@ bool LooksLikeCoco(const fs::path& file) {
          head.find("\"categories\"") != std::string::npos;
 }
 
+// graspkit's effective-configuration file beside an output (formats/io.h ConfigPathFor):
+// JSON with an "images" key, never a dataset.
+bool IsConfigFile(const fs::path& file) {
+  const std::string name = file.filename().string();
+  const std::string suffix = ".graspkit.json";
+  return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 // The instances files of a folder: annotations/*.json, else *.json directly in it when
 // there are only a few (a folder of thousands of JSON files is a per-image format such as
 // LabelMe, not worth sniffing file by file).
@@ -38,7 +46,7 @@ std::vector<fs::path> InstanceFiles(const fs::path& folder) {
     if (!files) continue;
     std::vector<fs::path> coco;
     for (const fs::path& f : *files)
-      if (LooksLikeCoco(f)) coco.push_back(f);
+      if (!IsConfigFile(f) && LooksLikeCoco(f)) coco.push_back(f);
     if (!coco.empty()) return coco;
   }
   return {};

@@ -42,6 +42,18 @@ TEST(Detect, FindsVocTreesAndFlatFolders) {
   EXPECT_EQ(Detect(tmp / "flat/a.xml"), Format::kVoc);
 }
 
+// The configuration files graspkit writes beside its outputs ("images": "copy") are not
+// COCO files: a folder holding outputs and their configurations is not a COCO folder.
+TEST(Detect, IgnoresGraspkitsOwnConfigurationFiles) {
+  TempDir tmp;
+  WriteText(tmp / "runs/out.graspkit.json", R"({"format": "labelme", "images": "copy", "overwrite": false})");
+  fs::create_directories(tmp / "runs/out");
+  EXPECT_EQ(Detect(tmp / "runs").error().ToString(),
+            (tmp / "runs").string() + ": cannot tell the format: no known label layout here (name it with --from FORMAT)");
+  WriteText(tmp / "runs/instances.json", R"({"images": [], "annotations": [], "categories": []})");
+  EXPECT_EQ(Detect(tmp / "runs"), Format::kCoco);
+}
+
 WriteOptions To(Format format, ImageMode images = ImageMode::kCopy) {
   WriteOptions w;
   w.format = format;
