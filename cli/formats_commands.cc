@@ -64,6 +64,7 @@ struct ConvertFlags {
   bool overwrite = false;
   bool six_digit_names = false;
   bool embed_image_data = false;
+  bool recompute_area = false;
   ReadFlags read;
   OutputFlags output;
 };
@@ -89,6 +90,9 @@ void RegisterConvert(CLI::App& app) {
   convert->add_flag("--six-digit-names", flags->six_digit_names,
                     "Rename images and labels 000001, 000002, ... in input order (voc, rolabelimg, labelme)");
   convert->add_flag("--embed-image-data", flags->embed_image_data, "LabelMe output: embed each image as imageData");
+  convert->add_flag("--recompute-area", flags->recompute_area,
+                    "COCO output: write each annotation's area computed from its geometry (polygon area, mask pixel "
+                    "count, box area) instead of the area read with it; objects read without one always get it");
   AddOutputFlags(*convert, flags->output);
   convert->callback([flags] {
     formats::ConvertOptions options;
@@ -100,6 +104,7 @@ void RegisterConvert(CLI::App& app) {
                                                              : OrDie(formats::ParseVocOffset(flags->out_voc_offset));
     options.write.six_digit_names = flags->six_digit_names;
     options.write.embed_image_data = flags->embed_image_data;
+    options.write.recompute_area = flags->recompute_area;
     Report report;
     OrDie(formats::Convert(flags->source, flags->destination, options, report));
     PrintReport(report, flags->output);

@@ -130,7 +130,8 @@ Result<Dataset> ReadCocoLayout(const fs::path& path, const ReadOptions& options,
 
 Result<std::vector<ImagePlacement>> WriteCocoLayout(const Dataset& dataset, const WriteTarget& target,
                                                     const WriteOptions& options, Report& report) {
-  const CocoWriteOptions coco_options;
+  CocoWriteOptions coco_options;
+  coco_options.recompute_area = options.recompute_area;
   if (LowerExtension(target.target) == ".json") {
     GRASPKIT_RETURN_IF_ERROR(WriteFile(target.staging, FormatPreparedCoco(dataset, coco_options, report)));
     if (options.images != ImageMode::kNone)

@@ -35,6 +35,9 @@ Status ConvertOptions::Validate() const {
     return Fail(std::string("write.six_digit_names = true: only voc, rolabelimg and labelme outputs rename "
                             "images (the output format is ") +
                 FormatName(to) + ")");
+  if (write.recompute_area && to != Format::kCoco)
+    return Fail(std::string("write.recompute_area = true: only coco outputs write areas (the output format is ") +
+                FormatName(to) + ")");
   if (write.embed_image_data && to != Format::kLabelMe)
     return Fail(std::string("write.embed_image_data = true: only labelme outputs embed images (the output "
                             "format is ") +

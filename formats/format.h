@@ -61,6 +61,7 @@ struct WriteOptions {
   VocOffset voc_offset = VocOffset::kOneBased;
   bool embed_image_data = false;  // LabelMe: write imageData
   bool six_digit_names = false;   // VOC: rename images 000001.jpg, ...
+  bool recompute_area = false;    // COCO: write the area of the geometry, not the carried one
 };
 
 // Detects the format of a file or folder from its layout and contents.

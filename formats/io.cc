@@ -84,6 +84,7 @@ nlohmann::ordered_json ToJson(const WriteOptions& options) {
   j["voc_offset"] = VocOffsetName(options.voc_offset);
   j["embed_image_data"] = options.embed_image_data;
   j["six_digit_names"] = options.six_digit_names;
+  j["recompute_area"] = options.recompute_area;
   return j;
 }
 

@@ -52,6 +52,30 @@ TEST(ConvertCommand, ConvertsAndSaysWhatItDerived) {
   EXPECT_FALSE(fs::exists(tmp / "lm2/a.png"));
 }
 
+// COCO areas are carried unless asked: --recompute-area writes the geometry's own.
+TEST(ConvertCommand, RecomputeAreaOnlyWhenAsked) {
+  TempDir tmp;
+  WriteText(tmp / "in.json", R"({"images": [{"id": 1, "file_name": "a.jpg", "width": 20, "height": 10}],
+    "categories": [{"id": 1, "name": "cup"}],
+    "annotations": [{"id": 1, "image_id": 1, "category_id": 1, "bbox": [0, 0, 4, 2], "area": 123.5, "iscrowd": 0,
+                     "segmentation": [[0, 0, 4, 0, 4, 2, 0, 2]]}]})");
+  auto area_of = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"convert", (tmp / "in.json").string(), (tmp / "out.json").string(), "--to",
+                                     "coco", "--images", "none", "--overwrite"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = RunGraspkit(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(testing::ReadText(tmp / "out.json"))["annotations"][0]["area"].get<double>();
+  };
+  EXPECT_EQ(area_of({}), 123.5);
+  EXPECT_EQ(area_of({"--recompute-area"}), 8.0);
+  const auto wrong = RunGraspkit({"convert", (tmp / "in.json").string(), (tmp / "voc").string(), "--to", "voc",
+                                  "--recompute-area"});
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.err.find("only coco outputs write areas (the output format is voc)"), std::string::npos) << wrong.err;
+  EXPECT_FALSE(fs::exists(tmp / "voc"));
+}
+
 TEST(ConvertCommand, RefusesToReplaceWithoutOverwrite) {
   TempDir tmp;
   const fs::path labelme = MakeLabelMe(tmp);
