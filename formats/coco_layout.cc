@@ -8,6 +8,7 @@
 
 #include "core/files.h"
 #include "formats/coco.h"
+#include "formats/io.h"
 #include "formats/layout_support.h"
 #include "formats/read_support.h"
 #include "formats/write_support.h"
@@ -26,14 +27,6 @@ bool LooksLikeCoco(const fs::path& file) {
          head.find("\"categories\"") != std::string::npos;
 }
 
-// graspkit's effective-configuration file beside an output (formats/io.h ConfigPathFor):
-// JSON with an "images" key, never a dataset.
-bool IsConfigFile(const fs::path& file) {
-  const std::string name = file.filename().string();
-  const std::string suffix = ".graspkit.json";
-  return name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // The instances files of a folder: annotations/*.json, else *.json directly in it when
 // there are only a few (a folder of thousands of JSON files is a per-image format such as
 // LabelMe, not worth sniffing file by file).
@@ -46,7 +39,7 @@ std::vector<fs::path> InstanceFiles(const fs::path& folder) {
     if (!files) continue;
     std::vector<fs::path> coco;
     for (const fs::path& f : *files)
-      if (!IsConfigFile(f) && LooksLikeCoco(f)) coco.push_back(f);
+      if (!IsConfigPath(f) && LooksLikeCoco(f)) coco.push_back(f);  // a config has an "images" key
     if (!coco.empty()) return coco;
   }
   return {};

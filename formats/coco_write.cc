@@ -240,9 +240,10 @@ class CocoWriter {
     }
     const Box box = object.bbox ? *object.bbox : BoundingBox(object.geometry);
     key("bbox");
-    for (double v : {box.x0, box.y0, box.Width(), box.Height()}) {
-      out += out.back() == ':' ? '[' : ',';
-      AppendJsonDouble(out, v);
+    const double bbox[4] = {box.x0, box.y0, box.Width(), box.Height()};
+    for (int i = 0; i < 4; ++i) {
+      out += i ? ',' : '[';
+      AppendJsonDouble(out, bbox[i]);
     }
     out += ']';
     key("area");

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string_view>
 
 #include <tbb/parallel_for.h>
 
@@ -88,10 +89,18 @@ nlohmann::ordered_json ToJson(const WriteOptions& options) {
   return j;
 }
 
+constexpr std::string_view kConfigSuffix = ".graspkit.json";
+
 fs::path ConfigPathFor(const fs::path& out) {
   fs::path name = out.filename();
   if (name.empty()) name = out.parent_path().filename();
-  return out.parent_path() / (name.string() + ".graspkit.json");
+  return out.parent_path() / (name.string() + std::string(kConfigSuffix));
+}
+
+bool IsConfigPath(const fs::path& file) {
+  const std::string name = file.filename().string();
+  return name.size() > kConfigSuffix.size() &&
+         std::string_view(name).substr(name.size() - kConfigSuffix.size()) == kConfigSuffix;
 }
 
 Result<Format> Detect(const fs::path& path) {

@@ -24,6 +24,8 @@ nlohmann::ordered_json ToJson(const WriteOptions& options);
 
 // The effective-configuration file written beside every output: "<out>.graspkit.json".
 std::filesystem::path ConfigPathFor(const std::filesystem::path& out);
+// Whether `file` is named as such a file (JSON, never a dataset: detectors skip it).
+bool IsConfigPath(const std::filesystem::path& file);
 
 // Write() with the configuration to record beside the output (a command's full
 // options, seed included); Write() records ToJson(options).

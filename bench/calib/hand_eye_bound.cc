@@ -20,8 +20,7 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 // translation: the way simulate.cc perturbs poses.
 Rigid Nudge(const Rigid& pose, const double* d) {
   const Eigen::Vector3d w(d[0], d[1], d[2]);
-  const double angle = w.norm();
-  const Eigen::Matrix3d r = angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d r = w.norm() > 0 ? calib::AxisAngle(w, w.norm()) : Eigen::Matrix3d::Identity();
   return calib::MakeRigid(r * pose.rotation(), pose.translation() + Eigen::Vector3d(d[3], d[4], d[5]));
 }
 
