@@ -8,9 +8,13 @@
 #include <fstream>
 #include <sstream>
 #include <string_view>
+
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <fmt/format.h>
 
 namespace graspkit {
 
@@ -86,16 +90,57 @@ std::string LowerExtension(const fs::path& path) {
 
 namespace {
 
-// LowerExtension of a listed file, read off its text: no path objects per entry (a listing
-// of 20,000 entries built and parsed 20,000 of them).
-std::string LowerExtensionOfFile(const std::string& file) {
-  const size_t slash = file.rfind('/');
-  const std::string_view name = std::string_view(file).substr(slash == std::string::npos ? 0 : slash + 1);
+// Whether `name` ends in one of `extensions` (lower case, with the dot), compared without
+// case and without building a string.
+bool HasExtension(std::string_view name, const std::vector<std::string>& extensions) {
+  if (extensions.empty()) return true;
   const size_t dot = name.rfind('.');
-  if (name == ".." || dot == std::string_view::npos || dot == 0) return {};
-  std::string ext(name.substr(dot));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
+  if (name == ".." || dot == std::string_view::npos || dot == 0) return false;
+  const std::string_view ext = name.substr(dot);
+  return std::any_of(extensions.begin(), extensions.end(), [&](const std::string& wanted) {
+    return wanted.size() == ext.size() && std::equal(ext.begin(), ext.end(), wanted.begin(), [](char a, char b) {
+             return std::tolower(static_cast<unsigned char>(a)) == b;
+           });
+  });
+}
+
+// The files of one folder with readdir: directory_iterator builds a path and an entry for
+// every name (20,000 names of a VOC tree: 31 ms where readdir takes 9).
+Result<std::vector<fs::path>> ListFolder(const fs::path& dir, const std::vector<std::string>& extensions) {
+  DIR* folder = ::opendir(dir.c_str());
+  if (!folder) return Fail(std::string("cannot list folder: ") + std::strerror(errno), dir);
+  std::vector<std::string> names;
+  std::string full = dir.native();
+  if (!full.empty() && full.back() != '/') full += '/';
+  const size_t prefix = full.size();
+  for (;;) {
+    errno = 0;  // readdir's end and its failure both return null; only errno tells them apart
+    const dirent* entry = ::readdir(folder);
+    if (!entry) break;
+    const std::string_view name(entry->d_name);
+    if (name == "." || name == ".." || !HasExtension(name, extensions)) continue;
+    bool regular = entry->d_type == DT_REG;
+    if (entry->d_type == DT_LNK || entry->d_type == DT_UNKNOWN) {  // follow links, as is_regular_file does
+      full.resize(prefix);
+      full += name;
+      struct stat info {};
+      regular = ::stat(full.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+    }
+    if (regular) names.emplace_back(name);
+  }
+  const int read_error = errno;
+  ::closedir(folder);
+  if (read_error != 0) return Fail(std::string("cannot list folder: ") + std::strerror(read_error), dir);
+  // Files of one folder: their names order them as path's part-by-part compare does.
+  std::sort(names.begin(), names.end());
+  std::vector<fs::path> files;
+  files.reserve(names.size());
+  for (const std::string& name : names) {
+    full.resize(prefix);
+    full += name;
+    files.emplace_back(full);
+  }
+  return files;
 }
 
 }  // namespace
@@ -104,27 +149,15 @@ Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<s
                                         Recurse recurse) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
+  if (recurse == Recurse::kNo) return ListFolder(dir, extensions);
   std::vector<fs::path> files;
-  auto consider = [&](const fs::directory_entry& entry) {
-    if (!entry.is_regular_file(ec)) return;
-    if (!extensions.empty() &&
-        std::find(extensions.begin(), extensions.end(), LowerExtensionOfFile(entry.path().native())) == extensions.end())
-      return;
-    files.push_back(entry.path());
-  };
-  if (recurse == Recurse::kYes) {
-    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
-  } else {
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::directory_entry& entry = *it;
+    if (entry.is_regular_file(ec) && HasExtension(entry.path().filename().native(), extensions))
+      files.push_back(entry.path());
   }
   if (ec) return Fail("cannot list folder: " + ec.message(), dir);
-  if (recurse == Recurse::kYes) {
-    std::sort(files.begin(), files.end());
-  } else {
-    // Files of one folder: their text orders them as path's part-by-part compare does, and
-    // several times faster (10,000 annotation files).
-    std::sort(files.begin(), files.end(), [](const fs::path& a, const fs::path& b) { return a.native() < b.native(); });
-  }
+  std::sort(files.begin(), files.end());
   return files;
 }
 
@@ -170,8 +203,10 @@ Result<AtomicOutput> AtomicOutput::Create(const fs::path& target, Overwrite over
   static std::atomic<int> counter{0};
   fs::path name = target.filename();
   if (name.empty() || name == "." || name == "..") name = "output";
-  const fs::path staging = parent / ("." + name.string() + ".partial-" + std::to_string(::getpid()) + "-" +
-                                     std::to_string(counter++));
+  std::string leaf = ".";  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + string
+  leaf += name.native();
+  leaf += fmt::format(".partial-{}-{}", ::getpid(), counter++);
+  const fs::path staging = parent / leaf;
   fs::remove_all(staging, ec);
   return AtomicOutput(target, staging, overwrite);
 }

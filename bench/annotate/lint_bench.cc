@@ -7,14 +7,18 @@
 // classes, about 1% of them reaching past the image) with 640x480 JPEG photos-like
 // images, and train/val lists. Then, alternating R times (after one warm-up each):
 //   floor: ReadImageHeader(image) + ReadFile(annotation) for every sample, in parallel;
+//   floor + parse: the same plus formats::ParseVocXml of each annotation;
+//   listing: readdir of the annotation and image folders, both at once;
 //   lint:  annotate::Lint(DIR) with default options;
 // and once: decoding every image with cv::imread (what lint avoids).
+#include <dirent.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -24,6 +28,7 @@
 #include <opencv2/imgproc.hpp>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "annotate/image_header.h"
 #include "annotate/lint.h"
@@ -87,6 +92,22 @@ void Generate(const fs::path& dir, int samples) {
   (void)graspkit::WriteFile(dir / "ImageSets" / "Main" / "val.txt", val);
 }
 
+// The names in `dir` ending in `suffix`, sorted: readdir and nothing else, the least any
+// listing costs.
+std::vector<std::string> ListNames(const fs::path& dir, const char* suffix) {
+  std::vector<std::string> names;
+  DIR* d = opendir(dir.c_str());
+  if (!d) return names;
+  const size_t n = std::strlen(suffix);
+  while (const dirent* e = readdir(d)) {
+    const size_t length = std::strlen(e->d_name);
+    if (length > n && std::memcmp(e->d_name + length - n, suffix, n) == 0) names.emplace_back(e->d_name, length);
+  }
+  closedir(d);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 double Seconds(const std::chrono::steady_clock::time_point& start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -142,6 +163,14 @@ int main(int argc, char** argv) {
     });
     return objects.load();
   };
+  // What any lint must do besides reading: list the two folders (lint is given a path, not
+  // a list of files), here with bare readdir, both at once.
+  auto list = [&] {
+    std::vector<std::string> annotations, images;
+    tbb::parallel_invoke([&] { annotations = ListNames(dir / "Annotations", ".xml"); },
+                         [&] { images = ListNames(dir / "JPEGImages", ".jpg"); });
+    return annotations.size() + images.size();
+  };
   int64_t findings = 0;
   auto lint = [&] {
     auto result = graspkit::annotate::Lint(dir, graspkit::annotate::LintOptions{});
@@ -155,7 +184,8 @@ int main(int argc, char** argv) {
   floor();  // warm the page cache and every code path
   parse_floor();
   lint();
-  std::vector<double> floor_s, parse_s, lint_s;
+  list();
+  std::vector<double> floor_s, parse_s, list_s, lint_s;
   for (int r = 0; r < repeats; ++r) {
     auto t = std::chrono::steady_clock::now();
     floor();
@@ -163,6 +193,9 @@ int main(int argc, char** argv) {
     t = std::chrono::steady_clock::now();
     parse_floor();
     parse_s.push_back(Seconds(t));
+    t = std::chrono::steady_clock::now();
+    list();
+    list_s.push_back(Seconds(t));
     t = std::chrono::steady_clock::now();
     lint();
     lint_s.push_back(Seconds(t));
@@ -176,14 +209,17 @@ int main(int argc, char** argv) {
 
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  const double f = Median(floor_s), p = Median(parse_s), l = Median(lint_s);
+  const double f = Median(floor_s), p = Median(parse_s), ls = Median(list_s), l = Median(lint_s);
   fmt::print("samples {}  threads {}  repeats {}  findings {}\n", stems.size(), threads, repeats, findings);
   fmt::print("| measure | median s | per sample us |\n|---|---|---|\n");
   fmt::print("| floor: header + annotation read | {:.3f} | {:.1f} |\n", f, 1e6 * f / stems.size());
   fmt::print("| floor + formats::ParseVocXml of each file | {:.3f} | {:.1f} |\n", p, 1e6 * p / stems.size());
+  fmt::print("| listing the annotation and image folders (readdir, both at once) | {:.3f} | {:.1f} |\n", ls,
+             1e6 * ls / stems.size());
   fmt::print("| graspkit lint | {:.3f} | {:.1f} |\n", l, 1e6 * l / stems.size());
   fmt::print("| decode every image (cv::imread), once | {:.3f} | {:.1f} |\n", decode_s, 1e6 * decode_s / stems.size());
-  fmt::print("lint / floor = {:.2f}   (floor + parse) / floor = {:.2f}   lint / (floor + parse) = {:.2f}   peak RSS {} MB\n",
-             l / f, p / f, l / p, usage.ru_maxrss / 1024);
+  fmt::print("lint / floor = {:.2f}   (floor + parse) / floor = {:.2f}   (listing + floor + parse) / floor = {:.2f}   "
+             "lint / (listing + floor + parse) = {:.2f}   peak RSS {} MB\n",
+             l / f, p / f, (ls + p) / f, l / (ls + p), usage.ru_maxrss / 1024);
   return 0;
 }

@@ -29,6 +29,55 @@ TEST(ListFiles, FiltersByLowerCaseExtensionAndSorts) {
   EXPECT_EQ((*files)[1].filename(), "b.XML");
 }
 
+TEST(ListFiles, FollowsLinksAndSkipsFoldersAndNamesWithoutExtension) {
+  TempDir tmp;
+  testing::WriteText(tmp / "a.xml", "x");
+  fs::create_directories(tmp / "folder.xml");
+  testing::WriteText(tmp / ".xml", "x");  // a hidden file, not an extension
+  testing::WriteText(tmp / "noext", "x");
+  fs::create_symlink(tmp / "a.xml", tmp / "link.xml");
+  fs::create_symlink(tmp / "gone.xml", tmp / "dangling.xml");
+  auto files = ListFiles(tmp.path(), {".xml"});
+  ASSERT_TRUE(files);
+  ASSERT_EQ(files->size(), 2u);
+  EXPECT_EQ((*files)[0], tmp / "a.xml");
+  EXPECT_EQ((*files)[1], tmp / "link.xml");
+  auto all = ListFiles(tmp.path(), {});
+  ASSERT_TRUE(all);
+  EXPECT_EQ(all->size(), 4u);  // a.xml, .xml, noext, link.xml
+}
+
+TEST(ListFiles, RecursesInPathOrderWhenAsked) {
+  TempDir tmp;
+  testing::WriteText(tmp / "b" / "x.txt", "x");
+  testing::WriteText(tmp / "a.txt", "x");
+  testing::WriteText(tmp / "b.txt", "x");
+  auto flat = ListFiles(tmp.path(), {".txt"});
+  ASSERT_TRUE(flat);
+  EXPECT_EQ(flat->size(), 2u);
+  auto deep = ListFiles(tmp.path(), {".txt"}, Recurse::kYes);
+  ASSERT_TRUE(deep);
+  ASSERT_EQ(deep->size(), 3u);
+  EXPECT_EQ((*deep)[0], tmp / "a.txt");
+  EXPECT_EQ((*deep)[1], tmp / "b" / "x.txt");  // path order: "b" before "b.txt"
+  EXPECT_EQ((*deep)[2], tmp / "b.txt");
+}
+
+TEST(ListFiles, NamesAMissingFolder) {
+  TempDir tmp;
+  auto r = ListFiles(tmp / "nope", {".xml"});
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().ToString(), (tmp / "nope").string() + ": not a folder");
+}
+
+TEST(AtomicOutput, StagesBesideTheTargetUnderAHiddenName) {
+  TempDir tmp;
+  auto out = AtomicOutput::Create(tmp / "out.json", Overwrite::kNo);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out->staging().parent_path(), tmp.path());
+  EXPECT_EQ(out->staging().filename().string().rfind(".out.json.partial-", 0), 0u);
+}
+
 TEST(AtomicOutput, TargetAppearsOnlyOnCommit) {
   TempDir tmp;
   const auto target = tmp / "out";
