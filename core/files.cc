@@ -143,21 +143,74 @@ Result<std::vector<fs::path>> ListFolder(const fs::path& dir, const std::vector<
   return files;
 }
 
+// WalkFiles below `folder` (its text, ending in '/'); false when `visit` stopped the walk.
+bool WalkFolder(std::string& folder, const std::function<bool(const std::string&, std::string_view)>& visit) {
+  DIR* listing = ::opendir(folder.c_str());
+  if (!listing) return true;  // unreadable: skipped
+  const size_t length = folder.size();
+  bool going = true;
+  while (going) {
+    const dirent* entry = ::readdir(listing);
+    if (!entry) break;
+    const std::string_view name(entry->d_name);
+    if (name == "." || name == "..") continue;
+    unsigned char type = entry->d_type;
+    if (type == DT_UNKNOWN || type == DT_LNK) {
+      struct stat info {};
+      const int flags = type == DT_UNKNOWN ? AT_SYMLINK_NOFOLLOW : 0;
+      if (::fstatat(::dirfd(listing), entry->d_name, &info, flags) != 0) continue;
+      if (S_ISREG(info.st_mode)) type = DT_REG;
+      else if (S_ISDIR(info.st_mode) && type == DT_UNKNOWN) type = DT_DIR;  // a link to a folder stays unfollowed
+      else if (S_ISLNK(info.st_mode) && ::stat((folder + entry->d_name).c_str(), &info) == 0 && S_ISREG(info.st_mode))
+        type = DT_REG;
+      else continue;
+    }
+    if (type == DT_REG) {
+      going = visit(folder, name);
+    } else if (type == DT_DIR) {
+      folder += name;
+      folder += '/';
+      going = WalkFolder(folder, visit);
+      folder.resize(length);
+    }
+  }
+  ::closedir(listing);
+  return going;
+}
+
 }  // namespace
+
+Status WalkFiles(const fs::path& dir, const std::function<bool(const std::string& folder, std::string_view name)>& visit) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
+  DIR* root = ::opendir(dir.c_str());
+  if (!root) return Fail(std::string("cannot list folder: ") + std::strerror(errno), dir);
+  ::closedir(root);
+  std::string folder = dir.native();
+  if (folder.empty() || folder.back() != '/') folder += '/';
+  WalkFolder(folder, visit);
+  return {};
+}
 
 Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
                                         Recurse recurse) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
   if (recurse == Recurse::kNo) return ListFolder(dir, extensions);
+  std::vector<std::string> found;
+  GRASPKIT_RETURN_IF_ERROR(WalkFiles(dir, [&](const std::string& folder, std::string_view name) {
+    if (HasExtension(name, extensions)) found.push_back(folder + std::string(name));
+    return true;
+  }));
+  // Path order (part by part): the text's order with '/' below every other character.
+  auto rank = [](char c) { return c == '/' ? 0 : static_cast<unsigned char>(c) + 1; };
+  std::sort(found.begin(), found.end(), [&](const std::string& a, const std::string& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                        [&](char x, char y) { return rank(x) < rank(y); });
+  });
   std::vector<fs::path> files;
-  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const fs::directory_entry& entry = *it;
-    if (entry.is_regular_file(ec) && HasExtension(entry.path().filename().native(), extensions))
-      files.push_back(entry.path());
-  }
-  if (ec) return Fail("cannot list folder: " + ec.message(), dir);
-  std::sort(files.begin(), files.end());
+  files.reserve(found.size());
+  for (std::string& f : found) files.emplace_back(std::move(f));
   return files;
 }
 

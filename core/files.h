@@ -3,7 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -22,6 +24,13 @@ Status WriteFile(const fs::path& path, const std::string& bytes);
 enum class Recurse { kNo, kYes };
 Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
                                         Recurse recurse = Recurse::kNo);
+
+// Calls `visit(folder, name)` for every regular file below `dir`, depth first in no set
+// order; `folder` is the file's folder with a trailing '/'. Links to files are followed,
+// links to folders are not (as std::filesystem::recursive_directory_iterator does);
+// unreadable subfolders are skipped. Stops early when `visit` returns false. Names only:
+// no path object per entry.
+Status WalkFiles(const fs::path& dir, const std::function<bool(const std::string& folder, std::string_view name)>& visit);
 
 // Lower-case extension with the dot (".jpg"), "" when none.
 std::string LowerExtension(const fs::path& path);

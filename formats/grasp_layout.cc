@@ -41,12 +41,12 @@ Result<std::vector<fs::path>> LabelFiles(const fs::path& path, const std::string
 // runs every detector over datasets of thousands of files.
 int DetectBySuffix(const fs::path& path, const std::string& suffix) {
   if (!IsDir(path)) return EndsWith(path.filename().string(), suffix) ? 50 : 0;
-  std::error_code ec;
-  for (fs::recursive_directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
-    if (!EndsWith(it->path().native(), suffix)) continue;
-    if (LowerExtension(it->path()) == ".txt" && it->is_regular_file(ec)) return 90;
-  }
-  return 0;
+  bool found = false;  // the suffixes end in ".txt", so the name alone decides
+  (void)WalkFiles(path, [&](const std::string&, std::string_view name) {
+    found = name.size() >= suffix.size() && name.substr(name.size() - suffix.size()) == suffix;
+    return !found;
+  });
+  return found ? 90 : 0;
 }
 
 // The image named `stem` (any image extension) beside label files, as expected with the

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/files.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "tests/kit/test_kit.h"
@@ -61,6 +63,26 @@ TEST(ListFiles, RecursesInPathOrderWhenAsked) {
   EXPECT_EQ((*deep)[0], tmp / "a.txt");
   EXPECT_EQ((*deep)[1], tmp / "b" / "x.txt");  // path order: "b" before "b.txt"
   EXPECT_EQ((*deep)[2], tmp / "b.txt");
+}
+
+TEST(WalkFiles, VisitsFilesBelowWithoutFollowingFolderLinksAndStopsWhenAsked) {
+  TempDir tmp;
+  testing::WriteText(tmp / "a" / "b" / "deep.txt", "x");
+  testing::WriteText(tmp / "top.txt", "x");
+  fs::create_directories(tmp / "empty");
+  fs::create_directory_symlink(tmp / "a", tmp / "link-to-a");
+  fs::create_symlink(tmp / "top.txt", tmp / "link-to-top.txt");
+  std::vector<std::string> seen;
+  ASSERT_TRUE(WalkFiles(tmp.path(), [&](const std::string& folder, std::string_view name) {
+    seen.push_back(fs::path(folder + std::string(name)).lexically_relative(tmp.path()).string());
+    return true;
+  }));
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<std::string>{"a/b/deep.txt", "link-to-top.txt", "top.txt"}));
+  int visits = 0;
+  ASSERT_TRUE(WalkFiles(tmp.path(), [&](const std::string&, std::string_view) { return ++visits < 1; }));
+  EXPECT_EQ(visits, 1);
+  EXPECT_FALSE(WalkFiles(tmp / "top.txt", [](const std::string&, std::string_view) { return true; }));
 }
 
 TEST(ListFiles, NamesAMissingFolder) {
