@@ -35,9 +35,9 @@ namespace fs = std::filesystem;
 class ImageNames {
  public:
   explicit ImageNames(const fs::path& dir) {
-    std::error_code ec;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
-      if (formats::IsImageExtension(LowerExtension(it->path()))) names_.insert(it->path().filename().string());
+    if (Result<std::vector<std::string>> names = ListNames(dir, {}))
+      for (std::string& name : *names)
+        if (formats::IsImageExtension(LowerExtension(fs::path(name)))) names_.insert(std::move(name));
   }
   std::string Resolve(const std::string& filename, const std::string& annotation_stem) const {
     const std::string name = fs::path(filename).filename().string();

@@ -104,9 +104,9 @@ bool HasExtension(std::string_view name, const std::vector<std::string>& extensi
   });
 }
 
-// The files of one folder with readdir: directory_iterator builds a path and an entry for
+// The names of one folder with readdir: directory_iterator builds a path and an entry for
 // every name (20,000 names of a VOC tree: 31 ms where readdir takes 9).
-Result<std::vector<fs::path>> ListFolder(const fs::path& dir, const std::vector<std::string>& extensions) {
+Result<std::vector<std::string>> NamesInFolder(const fs::path& dir, const std::vector<std::string>& extensions) {
   DIR* folder = ::opendir(dir.c_str());
   if (!folder) return Fail(std::string("cannot list folder: ") + std::strerror(errno), dir);
   std::vector<std::string> names;
@@ -133,14 +133,7 @@ Result<std::vector<fs::path>> ListFolder(const fs::path& dir, const std::vector<
   if (read_error != 0) return Fail(std::string("cannot list folder: ") + std::strerror(read_error), dir);
   // Files of one folder: their names order them as path's part-by-part compare does.
   std::sort(names.begin(), names.end());
-  std::vector<fs::path> files;
-  files.reserve(names.size());
-  for (const std::string& name : names) {
-    full.resize(prefix);
-    full += name;
-    files.emplace_back(full);
-  }
-  return files;
+  return names;
 }
 
 // WalkFiles below `folder` (its text, ending in '/'); false when `visit` stopped the walk.
@@ -192,11 +185,30 @@ Status WalkFiles(const fs::path& dir, const std::function<bool(const std::string
   return {};
 }
 
+Result<std::vector<std::string>> ListNames(const fs::path& dir, const std::vector<std::string>& extensions) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
+  return NamesInFolder(dir, extensions);
+}
+
 Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
                                         Recurse recurse) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
-  if (recurse == Recurse::kNo) return ListFolder(dir, extensions);
+  if (recurse == Recurse::kNo) {
+    GRASPKIT_TRY(const std::vector<std::string> names, NamesInFolder(dir, extensions));
+    std::string full = dir.native();
+    if (!full.empty() && full.back() != '/') full += '/';
+    const size_t prefix = full.size();
+    std::vector<fs::path> files;
+    files.reserve(names.size());
+    for (const std::string& name : names) {
+      full.resize(prefix);
+      full += name;
+      files.emplace_back(full);
+    }
+    return files;
+  }
   std::vector<std::string> found;
   GRASPKIT_RETURN_IF_ERROR(WalkFiles(dir, [&](const std::string& folder, std::string_view name) {
     if (HasExtension(name, extensions)) found.push_back(folder + std::string(name));

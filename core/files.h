@@ -25,6 +25,10 @@ enum class Recurse { kNo, kYes };
 Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
                                         Recurse recurse = Recurse::kNo);
 
+// The names of the regular files directly in `dir` as ListFiles would list them, without
+// building a path for each.
+Result<std::vector<std::string>> ListNames(const fs::path& dir, const std::vector<std::string>& extensions);
+
 // Calls `visit(folder, name)` for every regular file below `dir`, depth first in no set
 // order; `folder` is the file's folder with a trailing '/'. Links to files are followed,
 // links to folders are not (as std::filesystem::recursive_directory_iterator does);

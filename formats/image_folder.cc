@@ -9,10 +9,12 @@
 namespace graspkit::formats {
 
 ImageFolder::ImageFolder(const std::filesystem::path& dir) {
-  auto files = ListFiles(dir, {});
-  if (!files) return;
-  for (const std::filesystem::path& file : *files)
-    if (IsImageExtension(LowerExtension(file))) by_stem_.emplace(file.stem().string(), file.filename().string());
+  auto names = ListNames(dir, {});
+  if (!names) return;
+  for (const std::string& name : *names) {
+    const std::filesystem::path file(name);
+    if (IsImageExtension(LowerExtension(file))) by_stem_.emplace(file.stem().string(), name);
+  }
 }
 
 std::optional<std::string> ImageFolder::Find(const std::string& stem) const {

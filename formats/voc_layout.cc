@@ -60,13 +60,13 @@ class ImageFolder {
  public:
   ImageFolder() = default;
   explicit ImageFolder(const fs::path& dir) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-      if (!IsImageExtension(LowerExtension(it->path()))) continue;
-      const std::string name = it->path().filename().string();
+    Result<std::vector<std::string>> names = ListNames(dir, {});
+    if (!names) return;
+    for (const std::string& name : *names) {
+      const fs::path file(name);
+      if (!IsImageExtension(LowerExtension(file))) continue;
       names_.insert(name);
-      by_stem_[it->path().stem().string()].insert(name);
+      by_stem_[file.stem().string()].insert(name);
     }
   }
 
