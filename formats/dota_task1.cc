@@ -87,7 +87,7 @@ Status WriteDotaTask1(const Dataset& detections, const fs::path& folder, Report&
       std::string& out = lines[object.category_id];
       out += id + " " + FormatNumber(*object.score);
       for (const Point& p : std::get<Polygon>(object.geometry).rings[0])
-        out += " " + FormatNumber(p.x) + " " + FormatNumber(p.y);
+        out.append(" ").append(FormatNumber(p.x)).append(" ").append(FormatNumber(p.y));
       out += "\n";
     }
   }

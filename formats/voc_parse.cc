@@ -95,7 +95,7 @@ Result<Object> ParseObject(const XmlElements& xml, const XmlElement& e, const st
   }
 
   if (keep)
-    for (const XmlAttribute& a : xml.Attributes(e)) object.attributes["@" + std::string(a.name)] = std::string(a.value);
+    for (const XmlAttribute& a : xml.Attributes(e)) object.attributes[std::string("@").append(a.name)] = std::string(a.value);
   for (const XmlElement* child = xml.FirstChild(e); child; child = xml.Next(*child)) {
     const std::string_view tag = child->name;
     if (tag == "name" || tag == "type" || tag == "bndbox" || tag == "robndbox") continue;
@@ -146,7 +146,7 @@ Result<ParsedXml> ParseVocElements(const XmlElements& xml, const std::string& pa
   ParsedXml parsed;
   Sample& sample = parsed.sample;
   for (const XmlAttribute& a : keep ? xml.Attributes(root) : std::span<const XmlAttribute>())
-    sample.attributes[a.name == "verified" ? std::string(a.name) : "@" + std::string(a.name)] = std::string(a.value);
+    sample.attributes[a.name == "verified" ? std::string(a.name) : std::string("@").append(a.name)] = std::string(a.value);
   size_t objects = 0;  // to size the per-object lists once
   for (const XmlElement* child = xml.FirstChild(root); child; child = xml.Next(*child)) objects += child->name == "object";
   sample.objects.reserve(objects);

@@ -42,7 +42,7 @@ TEST(Lint, FindsEveryPlantedProblemInItsPlaceAndNothingElse) {
   EXPECT_EQ(result->format, formats::Format::kRoLabelImg);
   auto object = [&](const std::string& stem, int n, const std::string& tail = "") {
     return fmt::format("annotation/object[{}]{} (line {})", n, tail,
-                       f.Line(stem, tail.empty() ? "<object>" : "<" + tail.substr(tail.rfind('/') + 1) + ">", n));
+                       f.Line(stem, tail.empty() ? "<object>" : std::string("<").append(tail.substr(tail.rfind('/') + 1)).append(">"), n));
   };
   const std::vector<std::string> expected = {
       "warning rare-class " + f.root.generic_string() + " | class 'spoon'",
