@@ -65,6 +65,7 @@ struct ConvertFlags {
   bool six_digit_names = false;
   bool embed_image_data = false;
   bool recompute_area = false;
+  std::string rle = "as-coco";
   ReadFlags read;
   OutputFlags output;
 };
@@ -93,6 +94,11 @@ void RegisterConvert(CLI::App& app) {
   convert->add_flag("--recompute-area", flags->recompute_area,
                     "COCO output: write each annotation's area computed from its geometry (polygon area, mask pixel "
                     "count, box area) instead of the area read with it; objects read without one always get it");
+  convert->add_option("--rle", flags->rle,
+                      "COCO output: masks as run lengths as-coco (default: crowd regions uncompressed as COCO's own "
+                      "ground truth, others compressed), compressed (pycocotools' strings everywhere) or "
+                      "uncompressed (integer lists everywhere)")
+      ->check(CLI::IsMember({"as-coco", "compressed", "uncompressed"}));
   AddOutputFlags(*convert, flags->output);
   convert->callback([flags] {
     formats::ConvertOptions options;
@@ -105,6 +111,7 @@ void RegisterConvert(CLI::App& app) {
     options.write.six_digit_names = flags->six_digit_names;
     options.write.embed_image_data = flags->embed_image_data;
     options.write.recompute_area = flags->recompute_area;
+    options.write.coco_rle = OrDie(formats::ParseCocoRle(flags->rle));
     Report report;
     OrDie(formats::Convert(flags->source, flags->destination, options, report));
     PrintReport(report, flags->output);

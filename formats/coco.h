@@ -51,13 +51,6 @@ Result<Dataset> ReadCoco(const std::filesystem::path& json_file, const ReadOptio
 Result<Dataset> ParseCoco(std::string_view json_text, const std::string& file, const ReadOptions& options,
                           Report& report);
 
-// How masks' run lengths are written.
-enum class CocoRle {
-  kAsCoco,         // crowd regions uncompressed (as COCO's own ground truth), others compressed
-  kCompressed,     // pycocotools' compressed string everywhere
-  kUncompressed,   // integer lists everywhere
-};
-
 struct CocoWriteOptions {
   CocoRle rle = CocoRle::kAsCoco;
   // Write `area` computed from the geometry instead of the carried Object::area (an

@@ -125,6 +125,7 @@ Result<std::vector<ImagePlacement>> WriteCocoLayout(const Dataset& dataset, cons
                                                     const WriteOptions& options, Report& report) {
   CocoWriteOptions coco_options;
   coco_options.recompute_area = options.recompute_area;
+  coco_options.rle = options.coco_rle;
   if (LowerExtension(target.target) == ".json") {
     GRASPKIT_RETURN_IF_ERROR(WriteFile(target.staging, FormatPreparedCoco(dataset, coco_options, report)));
     if (options.images != ImageMode::kNone)

@@ -38,6 +38,9 @@ Status ConvertOptions::Validate() const {
   if (write.recompute_area && to != Format::kCoco)
     return Fail(std::string("write.recompute_area = true: only coco outputs write areas (the output format is ") +
                 FormatName(to) + ")");
+  if (write.coco_rle != CocoRle::kAsCoco && to != Format::kCoco)
+    return Fail(std::string("write.coco_rle = ") + CocoRleName(write.coco_rle) +
+                ": only coco outputs write run lengths (the output format is " + FormatName(to) + ")");
   if (write.embed_image_data && to != Format::kLabelMe)
     return Fail(std::string("write.embed_image_data = true: only labelme outputs embed images (the output "
                             "format is ") +

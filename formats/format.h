@@ -54,6 +54,13 @@ struct ReadOptions {
 // --images choice.
 enum class ImageMode { kCopy, kLink, kNone, kMove };
 
+// How COCO masks' run lengths are written.
+enum class CocoRle {
+  kAsCoco,         // crowd regions uncompressed (as COCO's own ground truth), others compressed
+  kCompressed,     // pycocotools' compressed string everywhere
+  kUncompressed,   // integer lists everywhere
+};
+
 struct WriteOptions {
   Format format = Format::kCoco;
   ImageMode images = ImageMode::kCopy;  // what happens to the image files
@@ -62,6 +69,7 @@ struct WriteOptions {
   bool embed_image_data = false;  // LabelMe: write imageData
   bool six_digit_names = false;   // VOC: rename images 000001.jpg, ...
   bool recompute_area = false;    // COCO: write the area of the geometry, not the carried one
+  CocoRle coco_rle = CocoRle::kAsCoco;  // COCO: how masks are written
 };
 
 // Detects the format of a file or folder from its layout and contents.

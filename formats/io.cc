@@ -60,6 +60,21 @@ Result<ImageMode> ParseImageMode(const std::string& name) {
   return Fail("unknown image mode '" + name + "' (expected copy, link or none)");
 }
 
+const char* CocoRleName(CocoRle rle) {
+  switch (rle) {
+    case CocoRle::kAsCoco: return "as-coco";
+    case CocoRle::kCompressed: return "compressed";
+    case CocoRle::kUncompressed: return "uncompressed";
+  }
+  return "unknown";
+}
+
+Result<CocoRle> ParseCocoRle(const std::string& name) {
+  for (CocoRle rle : {CocoRle::kAsCoco, CocoRle::kCompressed, CocoRle::kUncompressed})
+    if (name == CocoRleName(rle)) return rle;
+  return Fail("unknown COCO mask encoding '" + name + "' (expected as-coco, compressed or uncompressed)");
+}
+
 const char* VocOffsetName(VocOffset offset) { return offset == VocOffset::kOneBased ? "one" : "zero"; }
 
 Result<VocOffset> ParseVocOffset(const std::string& name) {
@@ -86,6 +101,7 @@ nlohmann::ordered_json ToJson(const WriteOptions& options) {
   j["embed_image_data"] = options.embed_image_data;
   j["six_digit_names"] = options.six_digit_names;
   j["recompute_area"] = options.recompute_area;
+  j["coco_rle"] = CocoRleName(options.coco_rle);
   return j;
 }
 

@@ -15,6 +15,8 @@ namespace graspkit::formats {
 // "copy", "link", "none".
 const char* ImageModeName(ImageMode mode);
 Result<ImageMode> ParseImageMode(const std::string& name);
+const char* CocoRleName(CocoRle rle);  // as-coco, compressed, uncompressed
+Result<CocoRle> ParseCocoRle(const std::string& name);
 // "one" (VOC devkit, 1-based inclusive) and "zero" (integers as continuous coordinates).
 const char* VocOffsetName(VocOffset offset);
 Result<VocOffset> ParseVocOffset(const std::string& name);

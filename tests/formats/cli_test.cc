@@ -76,6 +76,44 @@ TEST(ConvertCommand, RecomputeAreaOnlyWhenAsked) {
   EXPECT_FALSE(fs::exists(tmp / "voc"));
 }
 
+TEST(ConvertCommand, RleEncodingAsAsked) {
+  TempDir tmp;
+  WriteText(tmp / "in.json", R"({"images": [{"id": 1, "file_name": "a.jpg", "width": 20, "height": 10}],
+    "categories": [{"id": 1, "name": "cup"}],
+    "annotations": [
+      {"id": 1, "image_id": 1, "category_id": 1, "bbox": [0, 5, 1, 3], "area": 3, "iscrowd": 1,
+       "segmentation": {"counts": [5, 3, 192], "size": [10, 20]}},
+      {"id": 2, "image_id": 1, "category_id": 1, "bbox": [5, 0, 1, 10], "area": 10, "iscrowd": 0,
+       "segmentation": {"counts": [50, 10, 140], "size": [10, 20]}}]})");
+  // Whether each annotation's counts are written as a string (compressed) or a list.
+  auto compressed = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"convert", (tmp / "in.json").string(), (tmp / "out.json").string(), "--to",
+                                     "coco", "--images", "none", "--overwrite"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = RunGraspkit(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto out = nlohmann::json::parse(testing::ReadText(tmp / "out.json"));
+    std::vector<bool> strings;
+    for (const auto& a : out["annotations"]) strings.push_back(a["segmentation"]["counts"].is_string());
+    return strings;
+  };
+  EXPECT_EQ(compressed({}), (std::vector<bool>{false, true}));  // as COCO's own ground truth
+  EXPECT_EQ(compressed({"--rle", "compressed"}), (std::vector<bool>{true, true}));
+  EXPECT_EQ(compressed({"--rle", "uncompressed"}), (std::vector<bool>{false, false}));
+  EXPECT_EQ(nlohmann::json::parse(testing::ReadText(tmp / "out.json"))["annotations"][1]["segmentation"]["counts"],
+            nlohmann::json::parse("[50, 10, 140]"));
+  EXPECT_EQ(nlohmann::json::parse(testing::ReadText(tmp / "out.json.graspkit.json"))["write"]["coco_rle"],
+            "uncompressed");
+  const auto wrong = RunGraspkit({"convert", (tmp / "in.json").string(), (tmp / "voc").string(), "--to", "voc",
+                                  "--rle", "compressed"});
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.err.find("write.coco_rle = compressed: only coco outputs write run lengths (the output format is "
+                           "voc)"),
+            std::string::npos)
+      << wrong.err;
+  EXPECT_FALSE(fs::exists(tmp / "voc"));
+}
+
 TEST(ConvertCommand, RefusesToReplaceWithoutOverwrite) {
   TempDir tmp;
   const fs::path labelme = MakeLabelMe(tmp);
