@@ -5,4 +5,5 @@ graspkit_add_executable(coco_to_dota_bench SRCS coco_to_dota_bench.cc LINK_LIBS 
 # Conversion speed (run_convert_bench.sh): generated VOC and LabelMe label sets, and the
 # read + parse floor the conversions are measured against.
 graspkit_add_executable(make_label_sets SRCS make_label_sets.cc LINK_LIBS graspkit_formats fmt::fmt)
-graspkit_add_executable(parse_floor SRCS parse_floor.cc LINK_LIBS graspkit_formats PkgConfig::TINYXML2 TBB::tbb nlohmann_json::nlohmann_json)
+graspkit_add_executable(parse_floor SRCS parse_floor.cc LINK_LIBS graspkit_formats PkgConfig::TINYXML2 TBB::tbb nlohmann_json::nlohmann_json
+                        simdjson::simdjson fmt::fmt)
