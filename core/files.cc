@@ -63,11 +63,9 @@ bool WriteAll(int fd, const char* data, size_t size) {
   return true;
 }
 
-}  // namespace
-
-// POSIX calls, not streams: writers make thousands of small files, and the folders are
-// created only when the first open says they are missing.
-Status WriteFile(const fs::path& path, const std::string& bytes) {
+// Writes `count` byte runs to `path`. POSIX calls, not streams: writers make thousands of
+// small files, and the folders are created only when the first open says they are missing.
+Status WriteRuns(const fs::path& path, const std::string_view* runs, size_t count) {
   constexpr int kFlags = O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC;
   int fd = ::open(path.c_str(), kFlags, 0666);
   if (fd < 0 && errno == ENOENT && path.has_parent_path()) {
@@ -76,10 +74,23 @@ Status WriteFile(const fs::path& path, const std::string& bytes) {
     fd = ::open(path.c_str(), kFlags, 0666);
   }
   if (fd < 0) return Fail(std::string("cannot create file: ") + std::strerror(errno), path);
-  const bool written = WriteAll(fd, bytes.data(), bytes.size());
+  bool written = true;
+  for (size_t i = 0; i < count && written; ++i) written = WriteAll(fd, runs[i].data(), runs[i].size());
   const int error = errno;
   if (::close(fd) != 0 || !written) return Fail(std::string("cannot write file: ") + std::strerror(written ? errno : error), path);
   return {};
+}
+
+}  // namespace
+
+Status WriteFile(const fs::path& path, const std::string& bytes) {
+  const std::string_view run(bytes);
+  return WriteRuns(path, &run, 1);
+}
+
+Status WriteFileParts(const fs::path& path, const std::vector<std::string>& parts) {
+  const std::vector<std::string_view> runs(parts.begin(), parts.end());
+  return WriteRuns(path, runs.data(), runs.size());
 }
 
 std::string LowerExtension(const fs::path& path) {

@@ -18,6 +18,9 @@ namespace fs = std::filesystem;
 Result<std::string> ReadFile(const fs::path& path);
 // Writes `bytes` to `path` (binary), creating parent folders.
 Status WriteFile(const fs::path& path, const std::string& bytes);
+// The same for bytes held in parts, written one after the other (a large output built in
+// blocks need never be joined into one string).
+Status WriteFileParts(const fs::path& path, const std::vector<std::string>& parts);
 
 // Regular files directly in `dir` (or below it when `recursive`) whose extension, lower
 // case and with the dot, is one of `extensions` (all files when empty); sorted by path.

@@ -127,7 +127,11 @@ Result<std::vector<ImagePlacement>> WriteCocoLayout(const Dataset& dataset, cons
   coco_options.recompute_area = options.recompute_area;
   coco_options.rle = options.coco_rle;
   if (LowerExtension(target.target) == ".json") {
-    GRASPKIT_RETURN_IF_ERROR(WriteFile(target.staging, FormatPreparedCoco(dataset, coco_options, report)));
+    std::vector<const Sample*> all;
+    all.reserve(dataset.samples.size());
+    for (const Sample& sample : dataset.samples) all.push_back(&sample);
+    GRASPKIT_RETURN_IF_ERROR(
+        WriteFileParts(target.staging, FormatPreparedCocoPart(dataset, std::move(all), {}, coco_options, report)));
     if (options.images != ImageMode::kNone)
       report.Count("images not placed (a single COCO file has no image folder: write to a folder for that)",
                    static_cast<int64_t>(dataset.samples.size()));
@@ -158,9 +162,9 @@ Result<std::vector<ImagePlacement>> WriteCocoLayout(const Dataset& dataset, cons
   report.Count("image file names that were not plain relative paths replaced by the image's name", renamed);
   if (splits.empty()) splits[kCocoDefaultSplit];
   for (auto& [split, part] : splits)
-    GRASPKIT_RETURN_IF_ERROR(WriteFile(target.staging / "annotations" / ("instances_" + split + ".json"),
-                                       FormatPreparedCocoPart(dataset, std::move(part.samples),
-                                                              std::move(part.file_names), coco_options, report)));
+    GRASPKIT_RETURN_IF_ERROR(WriteFileParts(target.staging / "annotations" / ("instances_" + split + ".json"),
+                                            FormatPreparedCocoPart(dataset, std::move(part.samples),
+                                                                   std::move(part.file_names), coco_options, report)));
   return placements;
 }
 

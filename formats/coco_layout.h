@@ -29,8 +29,9 @@ CocoFileLayout CocoLayoutOf(const std::filesystem::path& json_file);
 struct CocoWriteOptions;
 // FormatPreparedCoco (formats/coco.h) of some samples of `dataset` (its categories and
 // attributes), without copying them; `file_names`, when not empty, are their file names.
-std::string FormatPreparedCocoPart(const Dataset& dataset, std::vector<const Sample*> samples,
-                                   std::vector<std::string> file_names, const CocoWriteOptions& options,
-                                   Report& report);
+// The text comes in blocks of about a megabyte, to be written one after the other.
+std::vector<std::string> FormatPreparedCocoPart(const Dataset& dataset, std::vector<const Sample*> samples,
+                                                std::vector<std::string> file_names, const CocoWriteOptions& options,
+                                                Report& report);
 
 }  // namespace graspkit::formats

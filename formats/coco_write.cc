@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// COCO instances JSON writer (formats/coco.h): records formatted into one string (the
-// annotations straight, the rest as nlohmann json per record), so no document-sized tree
-// is ever built; records are formatted on all cores.
+// COCO instances JSON writer (formats/coco.h): records formatted as text (the annotations
+// straight, the rest as nlohmann json per record), so no document-sized tree is ever
+// built; records are formatted on all cores, into blocks of about a megabyte, so the text
+// of a large file is never one string grown by doubling (every doubling touched fresh
+// pages and copied what was there: 31 MB for a 9 MB file).
 #include <algorithm>
 #include <atomic>
 #include <unordered_set>
@@ -74,6 +76,26 @@ std::vector<const Sample*> AllSamples(const Dataset& dataset) {
   return samples;
 }
 
+// Text appended in blocks of about kBlock bytes.
+class BlockText {
+ public:
+  static constexpr size_t kBlock = 1 << 20;
+  BlockText() { NewBlock(); }
+  std::string& tail() { return blocks_.back(); }
+  // Starts a new block when the last one is full; call between records.
+  void Seal() {
+    if (tail().size() >= kBlock) NewBlock();
+  }
+  std::vector<std::string> Take() { return std::move(blocks_); }
+
+ private:
+  void NewBlock() {
+    blocks_.emplace_back();
+    blocks_.back().reserve(kBlock + kBlock / 4);
+  }
+  std::vector<std::string> blocks_;
+};
+
 class CocoWriter {
  public:
   // Writes `samples` of `dataset` (with its categories and attributes); `file_names`, when
@@ -86,20 +108,22 @@ class CocoWriter {
         options_(options),
         report_(report) {}
 
-  std::string Write() {
+  std::vector<std::string> Write() {
     const std::vector<int64_t> image_ids = ImageIds(samples_);
     const std::vector<int64_t> annotation_ids = AnnotationIds(samples_, report_);
-    out_ = "{";
+    BlockText text;
+    auto out = [&text]() -> std::string& { return text.tail(); };
+    out() = "{";
     bool first_key = true;
     auto key = [&](const std::string& name) {
-      if (!first_key) out_ += ",";
+      if (!first_key) out() += ",";
       first_key = false;
-      out_ += ojson(name).dump() + ":";
+      out() += ojson(name).dump() + ":";
     };
     for (const char* name : {"info", "licenses"}) {
       if (auto it = dataset_.attributes.find(name); it != dataset_.attributes.end()) {
         key(name);
-        out_ += it->second.dump();
+        out() += it->second.dump();
       }
     }
     // Records formatted on all cores and joined in sample order; the annotations a chunk of
@@ -110,15 +134,17 @@ class CocoWriter {
       images[s] = ImageJson(sample, file_names_.empty() ? sample.image_path : file_names_[s], image_ids[s]).dump();
     });
     key("images");
-    out_ += "[";
+    out() += "[";
     for (size_t s = 0; s < samples_.size(); ++s) {
-      if (s) out_ += ",";
-      out_ += images[s];
+      if (s) out() += ",";
+      out() += images[s];
+      text.Seal();
     }
-    out_ += "]";
+    out() += "]";
     images = {};
     key("annotations");
-    out_ += "[";
+    out() += "[";
+    bool first_annotation_written = false;
     constexpr size_t kChunk = 1024;
     std::vector<size_t> first_annotation(samples_.size() + 1, 0);
     for (size_t s = 0; s < samples_.size(); ++s)
@@ -140,29 +166,31 @@ class CocoWriter {
         areas_computed += computed;
       });
       for (size_t s = chunk; s < end; ++s) {
-        const std::string& text = annotations[s - chunk];
-        if (text.empty()) continue;
-        if (out_.back() != '[') out_ += ",";
-        out_ += text;
+        const std::string& records = annotations[s - chunk];
+        if (records.empty()) continue;
+        if (first_annotation_written) out() += ",";
+        first_annotation_written = true;
+        out() += records;
+        text.Seal();
       }
     }
     report_.Count("COCO areas computed from the geometry (none carried)", areas_computed.load());
-    out_ += "]";
+    out() += "]";
     key("categories");
-    out_ += "[";
+    out() += "[";
     for (size_t c = 0; c < dataset_.categories.size(); ++c) {
-      if (c) out_ += ",";
-      out_ += CategoryJson(dataset_.categories[c]).dump();
+      if (c) out() += ",";
+      out() += CategoryJson(dataset_.categories[c]).dump();
     }
-    out_ += "]";
+    out() += "]";
     for (const auto& [name, value] : dataset_.attributes) {
       if (name == "info" || name == "licenses" || name == "images" || name == "annotations" || name == "categories")
         continue;
       key(name);
-      out_ += value.dump();
+      out() += value.dump();
     }
-    out_ += "}\n";
-    return std::move(out_);
+    out() += "}\n";
+    return text.Take();
   }
 
  private:
@@ -303,21 +331,26 @@ class CocoWriter {
   const std::vector<std::string> file_names_;
   const CocoWriteOptions& options_;
   Report& report_;
-  std::string out_;
 };
 
 }  // namespace
 
 std::vector<int64_t> CocoImageIds(const Dataset& dataset) { return ImageIds(AllSamples(dataset)); }
 
-std::string FormatPreparedCocoPart(const Dataset& dataset, std::vector<const Sample*> samples,
-                                   std::vector<std::string> file_names, const CocoWriteOptions& options,
-                                   Report& report) {
+std::vector<std::string> FormatPreparedCocoPart(const Dataset& dataset, std::vector<const Sample*> samples,
+                                                std::vector<std::string> file_names, const CocoWriteOptions& options,
+                                                Report& report) {
   return CocoWriter(dataset, std::move(samples), std::move(file_names), options, report).Write();
 }
 
 std::string FormatPreparedCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {
-  return CocoWriter(dataset, AllSamples(dataset), {}, options, report).Write();
+  const std::vector<std::string> blocks = CocoWriter(dataset, AllSamples(dataset), {}, options, report).Write();
+  size_t size = 0;
+  for (const std::string& block : blocks) size += block.size();
+  std::string text;
+  text.reserve(size);
+  for (const std::string& block : blocks) text += block;
+  return text;
 }
 
 Result<std::string> FormatCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {

@@ -221,6 +221,41 @@ TEST(CocoWrite, AnnotationRecordTextIsNlohmannsDump) {
   EXPECT_NE(text->find(annotation), std::string::npos);
 }
 
+// A file of several megabytes is formatted in blocks: the file holds the same bytes as the
+// text in one string, for a single file and for a folder layout's split file.
+TEST(CocoWrite, FileWrittenInBlocksIsTheWholeText) {
+  Dataset dataset;
+  dataset.categories.push_back(Category{1, "cup", "", {}});
+  for (int i = 0; i < 6000; ++i) {
+    Sample sample;
+    sample.image_path = "img" + std::to_string(i) + ".jpg";
+    sample.width = 640;
+    sample.height = 480;
+    for (int k = 0; k < 4; ++k) {
+      Object object;
+      object.category_id = 1;
+      const double x = i % 600 + k * 0.25, y = k * 10 + 0.5;
+      object.geometry = Polygon{{{{x, y}, {x + 30.125, y}, {x + 30.125, y + 20}, {x, y + 20}}}};
+      object.attributes["note"] = "object " + std::to_string(k);
+      sample.objects.push_back(object);
+    }
+    dataset.samples.push_back(sample);
+  }
+  Report report;
+  Result<std::string> text = FormatCoco(dataset, {}, report);
+  ASSERT_TRUE(text) << text.error().ToString();
+  ASSERT_GT(text->size(), 3u << 20);  // several blocks
+  testing::TempDir tmp;
+  WriteOptions options;
+  options.format = Format::kCoco;
+  options.images = ImageMode::kNone;
+  Report write_report;
+  ASSERT_TRUE(Write(dataset, tmp / "one.json", options, write_report));
+  EXPECT_TRUE(testing::ReadText(tmp / "one.json") == *text);
+  ASSERT_TRUE(Write(dataset, tmp / "folder", options, write_report));
+  EXPECT_TRUE(testing::ReadText(tmp / "folder" / "annotations" / "instances_default.json") == *text);
+}
+
 TEST(CocoWrite, RoundTripOfEveryGeometryKindAndFlag) {
   const Dataset dataset = testing::FormatsTestDataset();
   Report report;
