@@ -91,7 +91,11 @@ std::string FormatDotaLabel(const Sample& sample, const Dataset& dataset, Report
     const auto* polygon = std::get_if<Polygon>(&object.geometry);
     GRASPKIT_CHECK(polygon && polygon->rings.size() == 1 && polygon->rings[0].size() == 4,
                    "DOTA writer given an unprepared dataset");
-    for (const Point& p : polygon->rings[0]) out += FormatNumber(p.x) + " " + FormatNumber(p.y) + " ";
+    for (const Point& p : polygon->rings[0]) {
+      AppendNumber(out, p.x);
+      AppendNumber(out, p.y, ' ');
+      out += ' ';
+    }
     std::string name = dataset.CategoryName(object.category_id);
     if (name.find_first_of(" \t") != std::string::npos) {
       for (char& c : name)

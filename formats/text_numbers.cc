@@ -55,4 +55,15 @@ std::string FormatNumber(double value) {
   return fmt::format("{}", value);
 }
 
+void AppendNumber(std::string& out, double value, char separator) {
+  if (separator) out += separator;
+  if (value == 0) {  // no "-0"
+    out += '0';
+    return;
+  }
+  char text[32];  // the shortest text of a double takes at most 24 characters
+  const auto written = fmt::format_to_n(text, sizeof(text), "{}", value);
+  out.append(text, written.out);
+}
+
 }  // namespace graspkit::formats

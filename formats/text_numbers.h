@@ -26,5 +26,8 @@ Result<int64_t> ParseInteger(std::string_view text, const std::string& path, con
 
 // Shortest decimal text that reads back as `value`: 192 for 192.0, 107.36900369003689.
 std::string FormatNumber(double value);
+// FormatNumber(value) appended to `out` after `separator` (when not 0), without a string
+// of its own: label writers format hundreds of thousands of numbers.
+void AppendNumber(std::string& out, double value, char separator = 0);
 
 }  // namespace graspkit::formats

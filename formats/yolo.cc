@@ -115,8 +115,10 @@ std::string FormatYoloLabel(const Sample& sample, const std::map<int, int>& clas
         report.Count("boxes outside their image or of zero size: dropped (YOLO boxes need a size)");
         continue;
       }
-      line += " " + FormatNumber((box.x0 + box.x1) / 2 / w) + " " + FormatNumber((box.y0 + box.y1) / 2 / h) + " " +
-              FormatNumber(box.Width() / w) + " " + FormatNumber(box.Height() / h);
+      AppendNumber(line, (box.x0 + box.x1) / 2 / w, ' ');
+      AppendNumber(line, (box.y0 + box.y1) / 2 / h, ' ');
+      AppendNumber(line, box.Width() / w, ' ');
+      AppendNumber(line, box.Height() / h, ' ');
     } else {
       const auto* polygon = std::get_if<Polygon>(&object.geometry);
       GRASPKIT_CHECK(polygon && polygon->rings.size() == 1, "YOLO writer given an unprepared dataset");
@@ -124,12 +126,15 @@ std::string FormatYoloLabel(const Sample& sample, const std::map<int, int>& clas
         report.Count("polygons of fewer than 3 points dropped (YOLO would read them as boxes)");
         continue;
       }
-      for (const Point& p : polygon->rings[0])
-        line += " " + FormatNumber(clip(p.x, w) / w) + " " + FormatNumber(clip(p.y, h) / h);
+      for (const Point& p : polygon->rings[0]) {
+        AppendNumber(line, clip(p.x, w) / w, ' ');
+        AppendNumber(line, clip(p.y, h) / h, ' ');
+      }
     }
     if (clipped) report.Count("objects clipped to their image (YOLO coordinates lie in [0, 1])");
-    if (object.score) line += " " + FormatNumber(*object.score);
-    out += line + "\n";
+    if (object.score) AppendNumber(line, *object.score, ' ');
+    out += line;
+    out += '\n';
   }
   return out;
 }

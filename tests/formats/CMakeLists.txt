@@ -17,6 +17,7 @@ graspkit_add_test(formats
     roundtrip_test.cc
     samples_test.cc
     stream_io_test.cc
+    text_numbers_test.cc
     voc_detections_test.cc
     voc_segmentation_test.cc
     voc_test.cc
