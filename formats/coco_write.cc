@@ -131,7 +131,7 @@ class CocoWriter {
     std::vector<std::string> images(samples_.size());
     tbb::parallel_for(size_t{0}, samples_.size(), [&](size_t s) {
       const Sample& sample = *samples_[s];
-      images[s] = ImageJson(sample, file_names_.empty() ? sample.image_path : file_names_[s], image_ids[s]).dump();
+      AppendImage(images[s], sample, file_names_.empty() ? sample.image_path : file_names_[s], image_ids[s]);
     });
     key("images");
     out() += "[";
@@ -180,7 +180,7 @@ class CocoWriter {
     out() += "[";
     for (size_t c = 0; c < dataset_.categories.size(); ++c) {
       if (c) out() += ",";
-      out() += CategoryJson(dataset_.categories[c]).dump();
+      AppendCategory(out(), dataset_.categories[c]);
     }
     out() += "]";
     for (const auto& [name, value] : dataset_.attributes) {
@@ -194,29 +194,49 @@ class CocoWriter {
   }
 
  private:
-  // Extra keys; hints (ours, "coco:...") are not keys of the file.
-  static void AddAttributes(ojson& item, const Attributes& attributes) {
-    for (const auto& [name, value] : attributes)
-      if (!IsPrivateHintKey(name) && !item.contains(name)) item[name] = value;
+  // Attributes appended as extra keys of a record: hints (ours, "coco:...") and the
+  // record's own keys (`written`) are left out.
+  static void AppendAttributes(std::string& out, const Attributes& attributes, const char* const* written,
+                               size_t count) {
+    for (const auto& [name, value] : attributes) {
+      if (IsPrivateHintKey(name) || std::any_of(written, written + count, [&](const char* k) { return name == k; }))
+        continue;
+      out += ',';
+      AppendJsonString(out, name);
+      out += ':';
+      AppendJsonValue(out, value);
+    }
   }
 
-  ojson ImageJson(const Sample& sample, const std::string& file_name, int64_t id) const {
-    ojson image;
-    image["id"] = id;
-    image["file_name"] = file_name;
-    image["width"] = sample.width;
-    image["height"] = sample.height;
-    AddAttributes(image, sample.attributes);
-    return image;
+  // One image record as nlohmann's dump() of it would read.
+  static void AppendImage(std::string& out, const Sample& sample, const std::string& file_name, int64_t id) {
+    static const char* const kKeys[] = {"id", "file_name", "width", "height"};
+    out += "{\"id\":";
+    AppendJsonInteger(out, id);
+    out += ",\"file_name\":";
+    AppendJsonString(out, file_name);
+    out += ",\"width\":";
+    AppendJsonInteger(out, sample.width);
+    out += ",\"height\":";
+    AppendJsonInteger(out, sample.height);
+    AppendAttributes(out, sample.attributes, kKeys, 4);
+    out += '}';
   }
 
-  ojson CategoryJson(const Category& category) const {
-    ojson item;
-    item["id"] = category.id;
-    item["name"] = category.name;
-    if (!category.supercategory.empty()) item["supercategory"] = category.supercategory;
-    AddAttributes(item, category.attributes);
-    return item;
+  // One category record as nlohmann's dump() of it would read.
+  static void AppendCategory(std::string& out, const Category& category) {
+    static const char* const kKeys[] = {"id", "name", "supercategory"};
+    out += "{\"id\":";
+    AppendJsonInteger(out, category.id);
+    out += ",\"name\":";
+    AppendJsonString(out, category.name);
+    if (!category.supercategory.empty()) {
+      out += ",\"supercategory\":";
+      AppendJsonString(out, category.supercategory);
+    }
+    // "supercategory" stays an attribute's key when the category has none of its own
+    AppendAttributes(out, category.attributes, kKeys, category.supercategory.empty() ? 2 : 3);
+    out += '}';
   }
 
   // One annotation record appended to `out` as nlohmann's dump() of it would read (the
@@ -314,15 +334,7 @@ class CocoWriter {
       key("score");
       AppendJsonDouble(out, *object.score);
     }
-    for (const auto& [name, value] : object.attributes) {
-      if (IsPrivateHintKey(name) ||
-          std::any_of(written, written + count, [&](const char* k) { return name == k; }))
-        continue;
-      out += ',';
-      out += ojson(name).dump();
-      out += ':';
-      out += value.dump();
-    }
+    AppendAttributes(out, object.attributes, written, count);
     out += '}';
   }
 

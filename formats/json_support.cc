@@ -97,6 +97,29 @@ void AppendJsonInteger(std::string& out, int64_t value) {
   out.append(buffer, static_cast<size_t>(end - buffer));
 }
 
+void AppendJsonString(std::string& out, std::string_view text) {
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7F || c == '"' || c == '\\') {
+      out += json(std::string(text)).dump();
+      return;
+    }
+  }
+  out += '"';
+  out.append(text);
+  out += '"';
+}
+
+void AppendJsonValue(std::string& out, const json& value) {
+  switch (value.type()) {
+    case json::value_t::string: AppendJsonString(out, value.get_ref<const std::string&>()); return;
+    case json::value_t::number_integer: AppendJsonInteger(out, value.get<int64_t>()); return;
+    case json::value_t::number_float: AppendJsonDouble(out, value.get<double>()); return;
+    case json::value_t::boolean: out += value.get<bool>() ? "true" : "false"; return;
+    default: out += value.dump();  // objects, arrays, null, unsigned
+  }
+}
+
 std::string JsonKey(const std::string& where, const std::string& key) {
   bool identifier = !key.empty() && !std::isdigit(static_cast<unsigned char>(key[0]));
   for (char c : key) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
@@ -27,6 +28,11 @@ std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes);
 // and infinities), for writers that format records without building a tree.
 void AppendJsonDouble(std::string& out, double value);
 void AppendJsonInteger(std::string& out, int64_t value);
+// A string as dump() writes it: plain printable ASCII quoted as it is, anything else through
+// nlohmann's serializer (its escapes and its UTF-8 check).
+void AppendJsonString(std::string& out, std::string_view text);
+// Any value as dump() writes it; strings, numbers and booleans without a serializer.
+void AppendJsonValue(std::string& out, const nlohmann::json& value);
 
 // "$.shapes" + "points" -> "$.shapes.points"; keys that are not identifiers are quoted:
 // "$.flags[\"is hard\"]".

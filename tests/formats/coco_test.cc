@@ -221,6 +221,48 @@ TEST(CocoWrite, AnnotationRecordTextIsNlohmannsDump) {
   EXPECT_NE(text->find(annotation), std::string::npos);
 }
 
+// Image and category records are formatted without a JSON tree too: the text must be
+// nlohmann's dump of the record built key by key.
+TEST(CocoWrite, ImageAndCategoryRecordTextIsNlohmannsDump) {
+  Dataset dataset;
+  Category cup{3, "cup \"big\"", "", {}};
+  cup.attributes["supercategory"] = "kitchen";  // kept: the category has none of its own
+  cup.attributes["colour"] = nlohmann::json::array({"red", 1});
+  Category mug{5, "mug", "kitchen", {}};
+  mug.attributes["supercategory"] = "other";  // a key the record has: not written twice
+  dataset.categories = {cup, mug};
+  Sample sample;
+  sample.image_path = "caf\u00e9/a b.jpg";
+  sample.width = 64;
+  sample.height = 48;
+  sample.attributes["width"] = 99;  // a key the record has
+  sample.attributes["coco:id"] = 7;  // a private hint
+  sample.attributes["license"] = 1;
+  sample.attributes["big"] = uint64_t{18446744073709551615u};
+  sample.attributes["ratio"] = 0.1 + 0.2;
+  sample.attributes["checked"] = true;
+  sample.attributes["none"] = nullptr;
+  sample.attributes["source"] = {{"database", "The VOC2007 Database"}, {"image", "flickr"}};
+  sample.attributes["tab\there"] = "line\nbreak";
+  dataset.samples.push_back(sample);
+  Report report;
+  Result<std::string> text = FormatCoco(dataset, {}, report);
+  ASSERT_TRUE(text) << text.error().ToString();
+  const nlohmann::ordered_json doc = nlohmann::ordered_json::parse(*text);
+  nlohmann::ordered_json image;
+  image["id"] = 1;  // the sample has no source id: numbered from 1
+  image["file_name"] = sample.image_path;
+  image["width"] = 64;
+  image["height"] = 48;
+  for (const auto& [name, value] : sample.attributes)
+    if (name != "width" && name != "coco:id") image[name] = value;
+  EXPECT_EQ(doc["images"][0].dump(), image.dump());
+  EXPECT_NE(text->find(image.dump()), std::string::npos);
+  EXPECT_NE(text->find(R"({"id":3,"name":"cup \"big\"","colour":["red",1],"supercategory":"kitchen"})"), std::string::npos)
+      << *text;
+  EXPECT_NE(text->find(R"({"id":5,"name":"mug","supercategory":"kitchen"})"), std::string::npos) << *text;
+}
+
 // A file of several megabytes is formatted in blocks: the file holds the same bytes as the
 // text in one string, for a single file and for a folder layout's split file.
 TEST(CocoWrite, FileWrittenInBlocksIsTheWholeText) {

@@ -68,8 +68,28 @@ TEST(JsonNumbers, AppendedAsNlohmannDumpsThem) {
   for (int64_t v : {int64_t{0}, int64_t{-1}, int64_t{42}, INT64_MIN, INT64_MAX}) {
     std::string out = "x";
     AppendJsonInteger(out, v);
-    EXPECT_EQ(out, "x" + json(v).dump());
+    EXPECT_EQ(out, std::string("x").append(json(v).dump()));
   }
+}
+
+TEST(AppendJson, StringsAndValuesAreNlohmannsDump) {
+  const json values[] = {"plain", "quote \" and backslash \\", "tab\tnew\nline", "caf\u00e9", "\x7f", "",
+                         0,       -7,                          uint64_t{18446744073709551615u}, 0.1 + 0.2,
+                         1e300,   true,                        false,   nullptr,     json::array({1, "a"}),
+                         json{{"b", 1}, {"a", {{"z", 2.5}}}}};
+  for (const json& v : values) {
+    std::string out = "x";
+    AppendJsonValue(out, v);
+    EXPECT_EQ(out, std::string("x").append(v.dump())) << v.dump();
+    if (v.is_string()) {
+      std::string s = "x";
+      AppendJsonString(s, v.get<std::string>());
+      EXPECT_EQ(s, std::string("x").append(v.dump()));
+    }
+  }
+  // Text that is not UTF-8 is refused as dump() refuses it.
+  std::string out;
+  EXPECT_THROW(AppendJsonString(out, "\xff"), json::type_error);
 }
 
 TEST(ParseJson, RejectedTextKeepsNlohmannsMessages) {
