@@ -249,9 +249,9 @@ void DescribePlan(const SplitPlan& plan, Report& report) {
   std::string& text = report.text();
   text += fmt::format("{:<24}", "split");
   for (const std::string& name : plan.names) text += fmt::format(" {:>10}", name);
-  text += "\n" + fmt::format("{:<24}", "samples");
+  text += fmt::format("\n{:<24}", "samples");
   for (size_t j = 0; j < plan.names.size(); ++j) text += fmt::format(" {:>10}", plan.samples[j]);
-  text += "\n" + fmt::format("{:<24}", "  target");
+  text += fmt::format("\n{:<24}", "  target");
   for (size_t j = 0; j < plan.names.size(); ++j) text += fmt::format(" {:>10}", plan.target_samples[j]);
   text += "\n";
   for (size_t c = 0; c < plan.class_names.size(); ++c) {

@@ -44,7 +44,7 @@ const Param* ParamList::Find(const std::string& key) const {
 
 Status ParamList::Validate(const std::string& prefix) const {
   for (const Param& p : params_) {
-    const std::string bounds = "[" + augment::Number(p.min) + ", " + augment::Number(p.max) + "]";
+    const std::string bounds = fmt::format("[{}, {}]", augment::Number(p.min), augment::Number(p.max));
     auto out_of = [&](const std::string& what) {
       return FailAt(prefix + p.key, fmt::format("{} must be within {}, got {}", what, bounds, ValueText(p)));
     };
@@ -89,14 +89,14 @@ std::string ValueText(const Param& param) {
                         [](const int* v) { return std::to_string(*v); },
                         [](const uint64_t* v) { return std::to_string(*v); },
                         [](const bool* v) { return std::string(*v ? "true" : "false"); },
-                        [](const Range* v) { return "[" + Number(v->lo) + ", " + Number(v->hi) + "]"; },
-                        [](const cv::Size* v) { return "[" + std::to_string(v->width) + ", " + std::to_string(v->height) + "]"; },
+                        [](const Range* v) { return fmt::format("[{}, {}]", Number(v->lo), Number(v->hi)); },
+                        [](const cv::Size* v) { return fmt::format("[{}, {}]", v->width, v->height); },
                         [](const cv::Scalar* v) {
                           if ((*v)[0] == (*v)[1] && (*v)[1] == (*v)[2] && (*v)[2] == (*v)[3]) return Number((*v)[0]);
-                          return "[" + Number((*v)[0]) + ", " + Number((*v)[1]) + ", " + Number((*v)[2]) + "]";
+                          return fmt::format("[{}, {}, {}]", Number((*v)[0]), Number((*v)[1]), Number((*v)[2]));
                         },
                         [](const std::optional<Point>* v) {
-                          return *v ? "[" + Number((*v)->x) + ", " + Number((*v)->y) + "]" : std::string("null");
+                          return *v ? fmt::format("[{}, {}]", Number((*v)->x), Number((*v)->y)) : std::string("null");
                         },
                         [](const Choice& c) { return c.get(); },
                     },

@@ -5,7 +5,10 @@ namespace graspkit::calib {
 
 std::vector<int> FixedIntrinsics(CameraModel model, const IntrinsicsFreedom& freedom) {
   std::vector<int> fixed;
-  if (freedom.fix_focal) fixed.insert(fixed.end(), {0, 1});
+  if (freedom.fix_focal) {  // two push_backs: GCC 12 warns falsely (-Wstringop-overflow) on insert of a list
+    fixed.push_back(0);
+    fixed.push_back(1);
+  }
   if (freedom.fix_aspect_ratio && !freedom.fix_focal) fixed.push_back(1);
   if (freedom.fix_principal_point) fixed.insert(fixed.end(), {2, 3});
   const int distortion = DistortionCount(model);

@@ -29,7 +29,7 @@ int Dataset::AddCategory(const std::string& name) {
 
 std::string Dataset::CategoryName(int id) const {
   const Category* c = FindCategory(id);
-  return c ? c->name : "#" + std::to_string(id);
+  return c ? c->name : std::string("#").append(std::to_string(id));
 }
 
 size_t Dataset::ObjectCount() const {

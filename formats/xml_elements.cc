@@ -54,7 +54,7 @@ XmlElements ElementsOf(const tinyxml2::XMLDocument& doc) {
 std::string XmlPath::Text() const {
   std::string text = parent_ ? parent_->Text() + "/" : std::string();
   text += name_;
-  if (index_ > 0) text += "[" + std::to_string(index_) + "]";
+  if (index_ > 0) text.append("[").append(std::to_string(index_)).append("]");
   return text;
 }
 
@@ -75,7 +75,7 @@ nlohmann::json ElementToJson(const XmlElements& xml, const XmlElement& element) 
   const std::span<const XmlAttribute> attributes = xml.Attributes(element);
   if (element.first_child < 0 && attributes.empty()) return std::string(element.text);
   nlohmann::json out = nlohmann::json::object();
-  for (const XmlAttribute& a : attributes) out["@" + std::string(a.name)] = std::string(a.value);
+  for (const XmlAttribute& a : attributes) out[std::string("@").append(a.name)] = std::string(a.value);
   for (const XmlElement* child = xml.FirstChild(element); child; child = xml.Next(*child)) {
     std::string name(child->name);
     nlohmann::json value = ElementToJson(xml, *child);
