@@ -115,69 +115,71 @@ bool HasExtension(std::string_view name, const std::vector<std::string>& extensi
   });
 }
 
-// The names of one folder with readdir: directory_iterator builds a path and an entry for
-// every name (20,000 names of a VOC tree: 31 ms where readdir takes 9).
-Result<std::vector<std::string>> NamesInFolder(const fs::path& dir, const std::vector<std::string>& extensions) {
-  DIR* folder = ::opendir(dir.c_str());
-  if (!folder) return Fail(std::string("cannot list folder: ") + std::strerror(errno), dir);
-  std::vector<std::string> names;
-  std::string full = dir.native();
-  if (!full.empty() && full.back() != '/') full += '/';
-  const size_t prefix = full.size();
-  for (;;) {
-    errno = 0;  // readdir's end and its failure both return null; only errno tells them apart
-    const dirent* entry = ::readdir(folder);
-    if (!entry) break;
-    const std::string_view name(entry->d_name);
-    if (name == "." || name == ".." || !HasExtension(name, extensions)) continue;
-    bool regular = entry->d_type == DT_REG;
-    if (entry->d_type == DT_LNK || entry->d_type == DT_UNKNOWN) {  // follow links, as is_regular_file does
-      full.resize(prefix);
-      full += name;
-      struct stat info {};
-      regular = ::stat(full.c_str(), &info) == 0 && S_ISREG(info.st_mode);
-    }
-    if (regular) names.emplace_back(name);
-  }
-  const int read_error = errno;
-  ::closedir(folder);
-  if (read_error != 0) return Fail(std::string("cannot list folder: ") + std::strerror(read_error), dir);
-  // Files of one folder: their names order them as path's part-by-part compare does.
-  std::sort(names.begin(), names.end());
-  return names;
+// What a listed entry is. Links are followed to files but not to folders, as
+// std::filesystem's directory iterators do.
+enum class EntryKind { kFile, kFolder, kOther };
+EntryKind KindOf(DIR* listing, const dirent& entry) {
+  if (entry.d_type == DT_REG) return EntryKind::kFile;
+  if (entry.d_type == DT_DIR) return EntryKind::kFolder;
+  if (entry.d_type != DT_LNK && entry.d_type != DT_UNKNOWN) return EntryKind::kOther;
+  struct stat info {};
+  if (::fstatat(::dirfd(listing), entry.d_name, &info, AT_SYMLINK_NOFOLLOW) != 0) return EntryKind::kOther;
+  if (S_ISREG(info.st_mode)) return EntryKind::kFile;
+  if (S_ISDIR(info.st_mode)) return EntryKind::kFolder;
+  if (S_ISLNK(info.st_mode) && ::fstatat(::dirfd(listing), entry.d_name, &info, 0) == 0 && S_ISREG(info.st_mode))
+    return EntryKind::kFile;
+  return EntryKind::kOther;
 }
 
-// WalkFiles below `folder` (its text, ending in '/'); false when `visit` stopped the walk.
-bool WalkFolder(std::string& folder, const std::function<bool(const std::string&, std::string_view)>& visit) {
-  DIR* listing = ::opendir(folder.c_str());
-  if (!listing) return true;  // unreadable: skipped
-  const size_t length = folder.size();
-  bool going = true;
-  while (going) {
+// Calls visit(entry) for every entry of an open folder but "." and ".." until it returns
+// false; the error number when reading the folder failed, else 0. readdir, not
+// directory_iterator, which builds a path and an entry for every name (20,000 names of a
+// VOC tree: 31 ms where readdir takes 9).
+template <typename Visit>
+int ForEachEntry(DIR* listing, Visit visit) {
+  for (;;) {
+    errno = 0;  // readdir's end and its failure both return null; only errno tells them apart
     const dirent* entry = ::readdir(listing);
-    if (!entry) break;
+    if (!entry) return errno;
     const std::string_view name(entry->d_name);
     if (name == "." || name == "..") continue;
-    unsigned char type = entry->d_type;
-    if (type == DT_UNKNOWN || type == DT_LNK) {
-      struct stat info {};
-      const int flags = type == DT_UNKNOWN ? AT_SYMLINK_NOFOLLOW : 0;
-      if (::fstatat(::dirfd(listing), entry->d_name, &info, flags) != 0) continue;
-      if (S_ISREG(info.st_mode)) type = DT_REG;
-      else if (S_ISDIR(info.st_mode) && type == DT_UNKNOWN) type = DT_DIR;  // a link to a folder stays unfollowed
-      else if (S_ISLNK(info.st_mode) && ::stat((folder + entry->d_name).c_str(), &info) == 0 && S_ISREG(info.st_mode))
-        type = DT_REG;
-      else continue;
-    }
-    if (type == DT_REG) {
-      going = visit(folder, name);
-    } else if (type == DT_DIR) {
-      folder += name;
+    if (!visit(*entry)) return 0;
+  }
+}
+
+// `dir`'s text ending in '/', to which names are appended.
+std::string FolderPrefix(const fs::path& dir) {
+  std::string folder = dir.native();
+  if (folder.empty() || folder.back() != '/') folder += '/';
+  return folder;
+}
+
+Result<DIR*> OpenFolder(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
+  DIR* listing = ::opendir(dir.c_str());
+  if (!listing) return Fail(std::string("cannot list folder: ") + std::strerror(errno), dir);
+  return listing;
+}
+
+// WalkFiles below the open `listing` of `folder` (its text, ending in '/'), which it
+// closes; false when `visit` stopped the walk. Unreadable subfolders are skipped.
+bool WalkFolder(DIR* listing, std::string& folder,
+                const std::function<bool(const std::string&, std::string_view)>& visit) {
+  const size_t length = folder.size();
+  bool going = true;
+  ForEachEntry(listing, [&](const dirent& entry) {
+    const EntryKind kind = KindOf(listing, entry);
+    if (kind == EntryKind::kFile) {
+      going = visit(folder, entry.d_name);
+    } else if (kind == EntryKind::kFolder) {
+      folder += entry.d_name;
       folder += '/';
-      going = WalkFolder(folder, visit);
+      if (DIR* sub = ::opendir(folder.c_str())) going = WalkFolder(sub, folder, visit);
       folder.resize(length);
     }
-  }
+    return going;
+  });
   ::closedir(listing);
   return going;
 }
@@ -185,52 +187,47 @@ bool WalkFolder(std::string& folder, const std::function<bool(const std::string&
 }  // namespace
 
 Status WalkFiles(const fs::path& dir, const std::function<bool(const std::string& folder, std::string_view name)>& visit) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
-  DIR* root = ::opendir(dir.c_str());
-  if (!root) return Fail(std::string("cannot list folder: ") + std::strerror(errno), dir);
-  ::closedir(root);
-  std::string folder = dir.native();
-  if (folder.empty() || folder.back() != '/') folder += '/';
-  WalkFolder(folder, visit);
+  GRASPKIT_TRY(DIR* listing, OpenFolder(dir));
+  std::string folder = FolderPrefix(dir);
+  WalkFolder(listing, folder, visit);
   return {};
 }
 
 Result<std::vector<std::string>> ListNames(const fs::path& dir, const std::vector<std::string>& extensions) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
-  return NamesInFolder(dir, extensions);
+  GRASPKIT_TRY(DIR* listing, OpenFolder(dir));
+  std::vector<std::string> names;
+  const int error = ForEachEntry(listing, [&](const dirent& entry) {
+    // the name first: the kind may take a stat
+    if (HasExtension(entry.d_name, extensions) && KindOf(listing, entry) == EntryKind::kFile)
+      names.emplace_back(entry.d_name);
+    return true;
+  });
+  ::closedir(listing);
+  if (error != 0) return Fail(std::string("cannot list folder: ") + std::strerror(error), dir);
+  // Files of one folder: their names order them as path's part-by-part compare does.
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 Result<std::vector<fs::path>> ListFiles(const fs::path& dir, const std::vector<std::string>& extensions,
                                         Recurse recurse) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return Fail("not a folder", dir);
-  if (recurse == Recurse::kNo) {
-    GRASPKIT_TRY(const std::vector<std::string> names, NamesInFolder(dir, extensions));
-    std::string full = dir.native();
-    if (!full.empty() && full.back() != '/') full += '/';
-    const size_t prefix = full.size();
-    std::vector<fs::path> files;
-    files.reserve(names.size());
-    for (const std::string& name : names) {
-      full.resize(prefix);
-      full += name;
-      files.emplace_back(full);
-    }
-    return files;
-  }
   std::vector<std::string> found;
-  GRASPKIT_RETURN_IF_ERROR(WalkFiles(dir, [&](const std::string& folder, std::string_view name) {
-    if (HasExtension(name, extensions)) found.push_back(folder + std::string(name));
-    return true;
-  }));
-  // Path order (part by part): the text's order with '/' below every other character.
-  auto rank = [](char c) { return c == '/' ? 0 : static_cast<unsigned char>(c) + 1; };
-  std::sort(found.begin(), found.end(), [&](const std::string& a, const std::string& b) {
-    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
-                                        [&](char x, char y) { return rank(x) < rank(y); });
-  });
+  if (recurse == Recurse::kNo) {
+    GRASPKIT_TRY(found, ListNames(dir, extensions));
+    const std::string folder = FolderPrefix(dir);
+    for (std::string& name : found) name.insert(0, folder);
+  } else {
+    GRASPKIT_RETURN_IF_ERROR(WalkFiles(dir, [&](const std::string& folder, std::string_view name) {
+      if (HasExtension(name, extensions)) found.push_back(folder + std::string(name));
+      return true;
+    }));
+    // Path order (part by part): the text's order with '/' below every other character.
+    auto rank = [](char c) { return c == '/' ? 0 : static_cast<unsigned char>(c) + 1; };
+    std::sort(found.begin(), found.end(), [&](const std::string& a, const std::string& b) {
+      return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(),
+                                          [&](char x, char y) { return rank(x) < rank(y); });
+    });
+  }
   std::vector<fs::path> files;
   files.reserve(found.size());
   for (std::string& f : found) files.emplace_back(std::move(f));
