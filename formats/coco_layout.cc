@@ -127,11 +127,7 @@ Result<std::vector<ImagePlacement>> WriteCocoLayout(const Dataset& dataset, cons
   coco_options.recompute_area = options.recompute_area;
   coco_options.rle = options.coco_rle;
   if (LowerExtension(target.target) == ".json") {
-    std::vector<const Sample*> all;
-    all.reserve(dataset.samples.size());
-    for (const Sample& sample : dataset.samples) all.push_back(&sample);
-    GRASPKIT_RETURN_IF_ERROR(
-        WriteFileParts(target.staging, FormatPreparedCocoPart(dataset, std::move(all), {}, coco_options, report)));
+    GRASPKIT_RETURN_IF_ERROR(WriteFileParts(target.staging, FormatPreparedCocoBlocks(dataset, coco_options, report)));
     if (options.images != ImageMode::kNone)
       report.Count("images not placed (a single COCO file has no image folder: write to a folder for that)",
                    static_cast<int64_t>(dataset.samples.size()));

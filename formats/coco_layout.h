@@ -33,5 +33,8 @@ struct CocoWriteOptions;
 std::vector<std::string> FormatPreparedCocoPart(const Dataset& dataset, std::vector<const Sample*> samples,
                                                 std::vector<std::string> file_names, const CocoWriteOptions& options,
                                                 Report& report);
+// The same of every sample: FormatPreparedCoco's text, in blocks.
+std::vector<std::string> FormatPreparedCocoBlocks(const Dataset& dataset, const CocoWriteOptions& options,
+                                                  Report& report);
 
 }  // namespace graspkit::formats

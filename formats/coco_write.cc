@@ -118,7 +118,8 @@ class CocoWriter {
     auto key = [&](const std::string& name) {
       if (!first_key) out() += ",";
       first_key = false;
-      out() += ojson(name).dump() + ":";
+      AppendJsonString(out(), name);
+      out() += ':';
     };
     for (const char* name : {"info", "licenses"}) {
       if (auto it = dataset_.attributes.find(name); it != dataset_.attributes.end()) {
@@ -355,8 +356,13 @@ std::vector<std::string> FormatPreparedCocoPart(const Dataset& dataset, std::vec
   return CocoWriter(dataset, std::move(samples), std::move(file_names), options, report).Write();
 }
 
+std::vector<std::string> FormatPreparedCocoBlocks(const Dataset& dataset, const CocoWriteOptions& options,
+                                                  Report& report) {
+  return CocoWriter(dataset, AllSamples(dataset), {}, options, report).Write();
+}
+
 std::string FormatPreparedCoco(const Dataset& dataset, const CocoWriteOptions& options, Report& report) {
-  const std::vector<std::string> blocks = CocoWriter(dataset, AllSamples(dataset), {}, options, report).Write();
+  const std::vector<std::string> blocks = FormatPreparedCocoBlocks(dataset, options, report);
   size_t size = 0;
   for (const std::string& block : blocks) size += block.size();
   std::string text;
