@@ -3,14 +3,10 @@
 // file (without the attributes lint never checks), places kept, ImageSets/Main lists
 // checked for samples in two splits.
 #include <algorithm>
-#include <map>
-#include <mutex>
-#include <optional>
-#include <set>
 #include <cctype>
+#include <optional>
 #include <string_view>
 #include <unordered_map>
-#include <unordered_set>
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -20,43 +16,13 @@
 #include "annotate/lint_raw.h"
 #include "annotate/lint_source_formats.h"
 #include "core/files.h"
-#include "formats/image_size.h"
+#include "formats/image_folder.h"
 #include "formats/voc.h"
 
 namespace graspkit::annotate {
 namespace {
 
 namespace fs = std::filesystem;
-
-// An image folder listed once: <filename> is found by name, else by stem (roLabelImg
-// writes names without extension), else by the annotation file's stem. The stems are
-// indexed on the first name not found (most datasets never need them); Resolve is called
-// from many threads.
-class ImageNames {
- public:
-  explicit ImageNames(const fs::path& dir) {
-    if (Result<std::vector<std::string>> names = ListNames(dir, {}))
-      for (std::string& name : *names)
-        if (formats::IsImageExtension(LowerExtension(fs::path(name)))) names_.insert(std::move(name));
-  }
-  std::string Resolve(const std::string& filename, const std::string& annotation_stem) const {
-    const std::string name = fs::path(filename).filename().string();
-    if (!name.empty() && names_.count(name)) return name;
-    std::call_once(stems_indexed_, [this] {
-      for (const std::string& n : names_) by_stem_[fs::path(n).stem().string()].insert(n);
-    });
-    for (const std::string& stem : {fs::path(name).stem().string(), annotation_stem}) {
-      auto it = by_stem_.find(stem);
-      if (!stem.empty() && it != by_stem_.end()) return *it->second.begin();
-    }
-    return name.empty() ? annotation_stem : name;
-  }
-
- private:
-  std::unordered_set<std::string> names_;
-  mutable std::once_flag stems_indexed_;
-  mutable std::unordered_map<std::string, std::set<std::string>> by_stem_;
-};
 
 struct FileRead {
   Result<formats::ParsedXml> parsed = Fail("not read");
@@ -168,7 +134,7 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
     images_dir = voc_tree ? path / "JPEGImages" : path;
   }
   // The two folders are listed at once (each listing waits on the file system).
-  std::optional<ImageNames> images;
+  std::optional<formats::ImageNames> images;
   Result<std::vector<fs::path>> listed = files;
   tbb::parallel_invoke([&] { images.emplace(images_dir); },
                        [&] {
@@ -186,7 +152,7 @@ Result<LintSource> ReadXmlForLint(const fs::path& path, formats::Format format, 
                                                                       : prefix_of_files + "/" + files[i].filename().string();
   const fs::path prefix = images_dir.lexically_relative(dataset.root);
   auto image_path_of = [&](const formats::ParsedXml& file, const std::string& annotation_stem) {
-    const std::string image = images->Resolve(file.filename, annotation_stem);
+    const std::string image = images->Resolve(file.filename, annotation_stem).name;
     return (prefix.empty() || prefix == ".") ? image : (prefix / image).generic_string();
   };
   std::vector<FileRead> reads(files.size());

@@ -17,6 +17,25 @@ ImageFolder::ImageFolder(const std::filesystem::path& dir) {
   }
 }
 
+ImageNames::ImageNames(const std::filesystem::path& dir) {
+  if (Result<std::vector<std::string>> names = ListNames(dir, {}))
+    for (std::string& name : *names)
+      if (IsImageExtension(LowerExtension(std::filesystem::path(name)))) names_.insert(std::move(name));
+}
+
+ImageNames::Found ImageNames::Resolve(const std::string& filename, const std::string& label_stem) const {
+  const std::string name = std::filesystem::path(filename).filename().string();
+  if (!name.empty() && names_.count(name)) return {name, true};
+  std::call_once(stems_indexed_, [this] {
+    for (const std::string& n : names_) by_stem_[std::filesystem::path(n).stem().string()].insert(n);
+  });
+  for (const std::string& stem : {std::filesystem::path(name).stem().string(), label_stem}) {
+    auto it = by_stem_.find(stem);
+    if (!stem.empty() && it != by_stem_.end()) return {*it->second.begin(), true};
+  }
+  return {name.empty() ? label_stem : name, false};
+}
+
 std::optional<std::string> ImageFolder::Find(const std::string& stem) const {
   const auto it = by_stem_.find(stem);
   if (it == by_stem_.end()) return std::nullopt;

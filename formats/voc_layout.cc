@@ -14,6 +14,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/files.h"
+#include "formats/image_folder.h"
 #include "formats/image_size.h"
 #include "formats/layout_support.h"
 #include "formats/read_support.h"
@@ -54,43 +55,6 @@ Result<XmlLayout> FindLayout(const fs::path& path) {
   if (layout.files.empty()) return Fail("no .xml annotation files", annotations);
   return layout;
 }
-
-// The image files of one folder, listed once, looked up by name or stem.
-class ImageFolder {
- public:
-  ImageFolder() = default;
-  explicit ImageFolder(const fs::path& dir) {
-    Result<std::vector<std::string>> names = ListNames(dir, {});
-    if (!names) return;
-    for (const std::string& name : *names) {
-      const fs::path file(name);
-      if (!IsImageExtension(LowerExtension(file))) continue;
-      names_.insert(name);
-      by_stem_[file.stem().string()].insert(name);
-    }
-  }
-
-  // The image a file names in <filename> (maybe without extension, as roLabelImg
-  // writes it), else the one named like the annotation file; as named (and not found)
-  // when there is none.
-  struct Found {
-    std::string name;
-    bool exists = false;
-  };
-  Found Resolve(const std::string& filename, const std::string& annotation_stem) const {
-    const std::string name = fs::path(filename).filename().string();
-    if (!name.empty() && names_.count(name)) return {name, true};
-    for (const std::string& stem : {fs::path(name).stem().string(), annotation_stem}) {
-      auto it = by_stem_.find(stem);
-      if (!stem.empty() && it != by_stem_.end()) return {*it->second.begin(), true};
-    }
-    return {name.empty() ? annotation_stem : name, false};
-  }
-
- private:
-  std::set<std::string> names_;
-  std::unordered_map<std::string, std::set<std::string>> by_stem_;
-};
 
 bool Sniff(const fs::path& file, bool& typed) {
   std::ifstream in(file, std::ios::binary);
@@ -331,7 +295,7 @@ namespace {
 // The annotation files of a layout and how their samples are read.
 struct XmlFiles {
   XmlLayout layout;
-  ImageFolder images;
+  std::optional<ImageNames> images;
   fs::path image_prefix;
   bool object_masks = false;
   ReadOptions options;
@@ -340,7 +304,7 @@ struct XmlFiles {
 Result<std::unique_ptr<XmlFiles>> FindXmlFiles(const fs::path& path, const ReadOptions& options) {
   auto found = std::make_unique<XmlFiles>();
   GRASPKIT_TRY(found->layout, FindLayout(path));
-  found->images = ImageFolder(found->layout.images_dir);
+  found->images.emplace(found->layout.images_dir);
   found->image_prefix = found->layout.images_dir.lexically_relative(found->layout.root);
   found->object_masks = found->layout.voc_tree && HasSegmentationObjects(found->layout.root);
   found->options = options;
@@ -364,7 +328,7 @@ XmlFile ParseXmlFile(const XmlFiles& found, size_t i) {
   out.parsed = ParseVocXml(*bytes, file, found.options.voc_offset, found.options.lenient);
   if (!out.parsed) return out;
   Sample& sample = out.parsed->sample;
-  const ImageFolder::Found image = found.images.Resolve(out.parsed->filename, layout.files[i].stem().string());
+  const ImageNames::Found image = found.images->Resolve(out.parsed->filename, layout.files[i].stem().string());
   const fs::path& prefix = found.image_prefix;
   sample.image_path = (prefix.empty() || prefix == ".") ? image.name : (prefix / image.name).generic_string();
   if (image.exists) {
