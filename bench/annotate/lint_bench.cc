@@ -8,17 +8,15 @@
 // images, and train/val lists. Then, alternating R times (after one warm-up each):
 //   floor: ReadImageHeader(image) + ReadFile(annotation) for every sample, in parallel;
 //   floor + parse: the same plus formats::ParseVocXml of each annotation;
-//   listing: readdir of the annotation and image folders, both at once;
+//   listing: ListNames (readdir) of the annotation and image folders, both at once;
 //   lint:  annotate::Lint(DIR) with default options;
 // and once: decoding every image with cv::imread (what lint avoids).
-#include <dirent.h>
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -92,22 +90,6 @@ void Generate(const fs::path& dir, int samples) {
   (void)graspkit::WriteFile(dir / "ImageSets" / "Main" / "val.txt", val);
 }
 
-// The names in `dir` ending in `suffix`, sorted: readdir and nothing else, the least any
-// listing costs.
-std::vector<std::string> ListNames(const fs::path& dir, const char* suffix) {
-  std::vector<std::string> names;
-  DIR* d = opendir(dir.c_str());
-  if (!d) return names;
-  const size_t n = std::strlen(suffix);
-  while (const dirent* e = readdir(d)) {
-    const size_t length = std::strlen(e->d_name);
-    if (length > n && std::memcmp(e->d_name + length - n, suffix, n) == 0) names.emplace_back(e->d_name, length);
-  }
-  closedir(d);
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 double Seconds(const std::chrono::steady_clock::time_point& start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -164,11 +146,11 @@ int main(int argc, char** argv) {
     return objects.load();
   };
   // What any lint must do besides reading: list the two folders (lint is given a path, not
-  // a list of files), here with bare readdir, both at once.
+  // a list of files), here names only (core's ListNames: readdir), both at once.
   auto list = [&] {
     std::vector<std::string> annotations, images;
-    tbb::parallel_invoke([&] { annotations = ListNames(dir / "Annotations", ".xml"); },
-                         [&] { images = ListNames(dir / "JPEGImages", ".jpg"); });
+    tbb::parallel_invoke([&] { annotations = graspkit::ListNames(dir / "Annotations", {".xml"}).value(); },
+                         [&] { images = graspkit::ListNames(dir / "JPEGImages", {".jpg"}).value(); });
     return annotations.size() + images.size();
   };
   int64_t findings = 0;
@@ -214,7 +196,7 @@ int main(int argc, char** argv) {
   fmt::print("| measure | median s | per sample us |\n|---|---|---|\n");
   fmt::print("| floor: header + annotation read | {:.3f} | {:.1f} |\n", f, 1e6 * f / stems.size());
   fmt::print("| floor + formats::ParseVocXml of each file | {:.3f} | {:.1f} |\n", p, 1e6 * p / stems.size());
-  fmt::print("| listing the annotation and image folders (readdir, both at once) | {:.3f} | {:.1f} |\n", ls,
+  fmt::print("| listing the annotation and image folders (ListNames, both at once) | {:.3f} | {:.1f} |\n", ls,
              1e6 * ls / stems.size());
   fmt::print("| graspkit lint | {:.3f} | {:.1f} |\n", l, 1e6 * l / stems.size());
   fmt::print("| decode every image (cv::imread), once | {:.3f} | {:.1f} |\n", decode_s, 1e6 * decode_s / stems.size());
