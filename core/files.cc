@@ -276,10 +276,7 @@ Result<AtomicOutput> AtomicOutput::Create(const fs::path& target, Overwrite over
   static std::atomic<int> counter{0};
   fs::path name = target.filename();
   if (name.empty() || name == "." || name == "..") name = "output";
-  std::string leaf = ".";  // appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + string
-  leaf += name.native();
-  leaf += fmt::format(".partial-{}-{}", ::getpid(), counter++);
-  const fs::path staging = parent / leaf;
+  const fs::path staging = parent / fmt::format(".{}.partial-{}-{}", name.native(), ::getpid(), counter++);
   fs::remove_all(staging, ec);
   return AtomicOutput(target, staging, overwrite);
 }
