@@ -52,6 +52,17 @@ TEST(ConvertCommand, ConvertsAndSaysWhatItDerived) {
   EXPECT_FALSE(fs::exists(tmp / "lm2/a.png"));
 }
 
+// `graspkit convert tmp/in.json tmp/out.json --to coco` with `extra` flags, replacing any
+// earlier output; what it wrote, parsed.
+nlohmann::json CocoToCoco(const TempDir& tmp, const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {"convert", (tmp / "in.json").string(), (tmp / "out.json").string(), "--to",
+                                   "coco", "--images", "none", "--overwrite"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = RunGraspkit(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(testing::ReadText(tmp / "out.json"));
+}
+
 // COCO areas are carried unless asked: --recompute-area writes the geometry's own.
 TEST(ConvertCommand, RecomputeAreaOnlyWhenAsked) {
   TempDir tmp;
@@ -60,12 +71,7 @@ TEST(ConvertCommand, RecomputeAreaOnlyWhenAsked) {
     "annotations": [{"id": 1, "image_id": 1, "category_id": 1, "bbox": [0, 0, 4, 2], "area": 123.5, "iscrowd": 0,
                      "segmentation": [[0, 0, 4, 0, 4, 2, 0, 2]]}]})");
   auto area_of = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"convert", (tmp / "in.json").string(), (tmp / "out.json").string(), "--to",
-                                     "coco", "--images", "none", "--overwrite"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const auto r = RunGraspkit(args);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    return nlohmann::json::parse(testing::ReadText(tmp / "out.json"))["annotations"][0]["area"].get<double>();
+    return CocoToCoco(tmp, extra)["annotations"][0]["area"].get<double>();
   };
   EXPECT_EQ(area_of({}), 123.5);
   EXPECT_EQ(area_of({"--recompute-area"}), 8.0);
@@ -87,12 +93,7 @@ TEST(ConvertCommand, RleEncodingAsAsked) {
        "segmentation": {"counts": [50, 10, 140], "size": [10, 20]}}]})");
   // Whether each annotation's counts are written as a string (compressed) or a list.
   auto compressed = [&](const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"convert", (tmp / "in.json").string(), (tmp / "out.json").string(), "--to",
-                                     "coco", "--images", "none", "--overwrite"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const auto r = RunGraspkit(args);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    const auto out = nlohmann::json::parse(testing::ReadText(tmp / "out.json"));
+    const nlohmann::json out = CocoToCoco(tmp, extra);
     std::vector<bool> strings;
     for (const auto& a : out["annotations"]) strings.push_back(a["segmentation"]["counts"].is_string());
     return strings;
