@@ -18,7 +18,6 @@ graspkit_add_library(annotate
     render.cc
     split.cc
     split_plan.cc
-    thread_limit.cc
   PUBLIC_LINK_LIBS
     graspkit_core
     graspkit_formats

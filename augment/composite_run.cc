@@ -13,6 +13,7 @@
 #include "augment/param_yaml.h"
 #include "augment/scratch_folder.h"
 #include "augment/synth_run.h"
+#include "core/progress.h"
 #include "core/files.h"
 #include "core/image_codecs.h"
 #include "formats/io.h"

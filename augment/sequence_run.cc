@@ -14,6 +14,7 @@
 #include "augment/npy.h"
 #include "augment/param_yaml.h"
 #include "augment/synth_run.h"
+#include "core/progress.h"
 #include "core/angle_conventions.h"
 #include "core/image_codecs.h"
 #include "formats/io.h"

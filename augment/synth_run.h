@@ -1,50 +1,12 @@
 // SPDX-License-Identifier: MIT
-// What the synthesis runners (composite scenes, mask sequences) share: a progress bar,
-// a thread limit, the names of numbered outputs.
+// What the synthesis runners (composite scenes, mask sequences) share: the names of
+// numbered outputs (their progress bar and thread limit are core/progress.h).
 #pragma once
 
-#include <atomic>
-#include <chrono>
 #include <cstdint>
-#include <memory>
-#include <mutex>
 #include <string>
 
 namespace graspkit::augment {
-
-// A progress bar on stderr, safe to tick from many threads. It draws only when enabled
-// and stderr is a terminal, at most ten times a second.
-class ProgressBar {
- public:
-  // `what` names the items ("images"); `enabled` false (--quiet) never draws.
-  ProgressBar(std::string what, int64_t total, bool enabled);
-  ~ProgressBar();  // ends the line it drew
-  ProgressBar(const ProgressBar&) = delete;
-  ProgressBar& operator=(const ProgressBar&) = delete;
-
-  void Tick(int64_t n = 1);
-
- private:
-  void Draw(int64_t done);
-
-  std::string what_;
-  int64_t total_ = 0;
-  bool enabled_ = false;
-  std::atomic<int64_t> done_{0};
-  std::mutex draw_mutex_;
-  std::chrono::steady_clock::time_point start_, last_draw_;
-  bool drew_ = false;
-};
-
-// Caps the threads TBB uses while alive; `threads` 0 leaves every core.
-class ThreadLimit {
- public:
-  explicit ThreadLimit(int threads);
-  ~ThreadLimit();
-
- private:
-  std::unique_ptr<struct ThreadLimitState> state_;
-};
 
 // Item `index` of `count`, zero-padded to at least 6 digits ("000042"), so names sort in
 // index order.

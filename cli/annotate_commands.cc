@@ -6,9 +6,9 @@
 #include "annotate/grasps.h"
 #include "annotate/lint.h"
 #include "annotate/split.h"
-#include "annotate/thread_limit.h"
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "core/progress.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
 
@@ -103,7 +103,7 @@ void RegisterLint(CLI::App& app) {
   lint->add_flag("--overwrite", flags->overwrite, "With --fix: replace --out if it exists");
   AddOutputFlags(*lint, flags->output);
   lint->callback([flags] {
-    annotate::ThreadLimit threads(flags->dataset.threads);
+    ThreadLimit threads(flags->dataset.threads);
     annotate::LintOptions options;
     if (!flags->dataset.from.empty()) options.format = OrDie(formats::ParseFormat(flags->dataset.from));
     if (!flags->dataset.classes.empty()) options.class_names = OrDie(formats::ReadClassNames(flags->dataset.classes));
@@ -184,7 +184,7 @@ void RegisterSplit(CLI::App& app) {
   split->add_flag("--lenient", flags->lenient, "Skip bad records (counted) instead of failing");
   AddOutputFlags(*split, flags->output);
   split->callback([flags] {
-    annotate::ThreadLimit threads(flags->dataset.threads);
+    ThreadLimit threads(flags->dataset.threads);
     annotate::SplitOptions options;
     options.ratios.clear();
     for (const std::string& r : SplitList(flags->ratios)) {
@@ -252,7 +252,7 @@ void RegisterDraw(CLI::App& app) {
   draw->add_flag("--lenient", flags->lenient, "Skip bad records (counted) instead of failing");
   AddOutputFlags(*draw, flags->output);
   draw->callback([flags] {
-    annotate::ThreadLimit threads(flags->dataset.threads);
+    ThreadLimit threads(flags->dataset.threads);
     annotate::DrawOptions options;
     options.detections = flags->detections;
     if (!flags->detections_from.empty()) options.detections_format = OrDie(formats::ParseFormat(flags->detections_from));
@@ -305,7 +305,7 @@ void RegisterGrasps(CLI::App& app) {
   grasps->add_flag("--lenient", flags->lenient, "Skip bad records (counted) instead of failing");
   AddOutputFlags(*grasps, flags->output);
   grasps->callback([flags] {
-    annotate::ThreadLimit threads(flags->dataset.threads);
+    ThreadLimit threads(flags->dataset.threads);
     annotate::GraspRuleOptions rule;
     rule.rule = OrDie(annotate::ParseGraspRule(flags->rule));
     rule.max_opening_px = flags->max_opening;

@@ -1,14 +1,151 @@
 // SPDX-License-Identifier: MIT
-// Commands of the infer library: eval.
+// Commands of the infer library: infer, eval.
+#include <cstdio>
 #include <memory>
+
+#include <fmt/format.h>
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "formats/io.h"
+#include "formats/read_support.h"
+#include "formats/yolo_yaml.h"
+#include "infer/eval_model.h"
 #include "infer/evaluate.h"
+#include "infer/run_inference.h"
 
 namespace graspkit::cli {
 namespace {
+
+// The flags `infer` and `eval --model` share: the model and its post-processing.
+struct ModelFlags {
+  std::string model, head = "auto", imgsz, classes, resize = "letterbox";
+  std::vector<float> mean, std;
+  infer::InferOptions options;
+  std::string timings;
+};
+
+// --imgsz 640 or 640x480 (W x H).
+void ParseImageSize(const std::string& text, int& width, int& height) {
+  if (text.empty()) return;
+  int w = 0, h = 0;
+  char x = 0;
+  const int n = std::sscanf(text.c_str(), "%d%c%d", &w, &x, &h);
+  if (n == 1) h = w;
+  else if (n != 3 || (x != 'x' && x != 'X')) Die("--imgsz must be N or WxH, not '" + text + "'", 2);
+  if (w <= 0 || h <= 0) Die("--imgsz must be positive, not '" + text + "'", 2);
+  width = w, height = h;
+}
+
+// --classes names.txt (one per line) or data.yaml (its names).
+std::vector<std::string> ReadModelClasses(const std::string& file) {
+  if (file.empty()) return {};
+  const std::string ext = LowerExtension(file);
+  if (ext == ".yaml" || ext == ".yml") {
+    Report ignored;
+    auto yaml = OrDie(formats::ReadDataYaml(file, ignored));
+    if (!yaml.has_names) Die(file + ": no names in this data.yaml");
+    return yaml.names;
+  }
+  return OrDie(formats::ReadClassNames(file));
+}
+
+std::array<float, 3> Triple(const std::vector<float>& v, const char* flag) {
+  if (v.size() == 1) return {v[0], v[0], v[0]};
+  if (v.size() != 3) Die(fmt::format("{} takes one or three values (network channel order), not {}", flag, v.size()), 2);
+  return {v[0], v[1], v[2]};
+}
+
+infer::InferOptions ResolveModelFlags(ModelFlags& flags, bool quiet) {
+  infer::InferOptions o = flags.options;
+  o.model.model = flags.model;
+  o.model.head = OrDie(infer::ParseHead(flags.head));
+  ParseImageSize(flags.imgsz, o.model.width, o.model.height);
+  o.model.class_names = ReadModelClasses(flags.classes);
+  if (flags.resize != "letterbox" && flags.resize != "stretch") Die("--resize must be letterbox or stretch", 2);
+  o.model.resize = flags.resize == "stretch" ? infer::Resize::kStretch : infer::Resize::kLetterbox;
+  if (!flags.mean.empty()) o.model.mean = Triple(flags.mean, "--mean");
+  if (!flags.std.empty()) o.model.std = Triple(flags.std, "--std");
+  o.model.threads = o.threads;
+  o.progress = !quiet;
+  return o;
+}
+
+void AddModelFlags(CLI::App& command, ModelFlags& flags) {
+  command.add_option("--model", flags.model, "The network: an ONNX file exported at a fixed input size")->required();
+  command.add_option("--head", flags.head,
+                     "Output family: auto (from the output shapes; says what it found) | yolov8 | yolov8-obb | "
+                     "yolov8-seg | yolov5 (yolo11* = yolov8*)")
+      ->capture_default_str();
+  command.add_option("--imgsz", flags.imgsz, "Input size N or WxH; must equal the export's (default: the export's)");
+  command.add_option("--classes", flags.classes,
+                     "The model's class names in index order: names.txt or data.yaml (default: the model's metadata "
+                     "names, else class0..)");
+  command.add_option("--conf", flags.options.conf, "Confidence threshold: kept when > conf")->capture_default_str();
+  command.add_option("--iou", flags.options.iou,
+                     "NMS IoU threshold (Ultralytics 0.7; YOLOv5's detect.py 0.45); OBB: probabilistic IoU")
+      ->capture_default_str();
+  command.add_option("--max-det", flags.options.max_det, "Detections kept per image")->capture_default_str();
+  command.add_flag("--agnostic-nms", flags.options.agnostic, "NMS across classes");
+  command.add_option("--resize", flags.resize,
+                     "letterbox (Ultralytics: gain min(W/w, H/h), centred, padding 114) | stretch")
+      ->capture_default_str();
+  command.add_option("--mean", flags.mean, "Per-channel mean subtracted, in pixel units (default 0)")->expected(1, 3);
+  command.add_option("--std", flags.std, "Per-channel divisor, in pixel units (default 255)")->expected(1, 3);
+  command.add_option("--threads", flags.options.threads,
+                     "Threads: images decoded and post-processed at once, and OpenCV's for the forward pass (0 = one "
+                     "per core)")
+      ->capture_default_str();
+  command.add_option("--timings", flags.timings,
+                     "Write per-image stage times as CSV image,stage,milliseconds,class (eval --metric latency reads "
+                     "it; class = the image's top detection)");
+  command.add_flag("--lenient", flags.options.lenient, "Skip images that fail to decode, and count them");
+}
+
+struct InferFlags {
+  ModelFlags model;
+  std::string images, out, to = "coco-results", from, check, dataset_classes;
+  bool overwrite = false;
+  OutputFlags output;
+};
+
+void RunInfer(InferFlags& flags) {
+  if (!flags.check.empty()) {
+    Report report;
+    infer::ModelOptions m;
+    flags.model.model = flags.check;
+    infer::InferOptions o = ResolveModelFlags(flags.model, true);
+    auto model = infer::Model::Open(o.model, report);
+    if (!model) Die(model.error());
+    report.text() = infer::FactsText(model->facts());
+    report.figures()["head"] = model->facts().head;
+    report.figures()["import_as_is"] = model->facts().import_as_is;
+    report.figures()["cut_at"] = model->facts().cut_at;
+    report.figures()["identities_folded"] = model->facts().identities_folded;
+    report.figures()["classes"] = model->class_names();
+    PrintReport(report, flags.output);
+    return;
+  }
+  if (flags.images.empty() || flags.out.empty()) Die("--images and --out are required (or --check MODEL)", 2);
+  infer::InferOptions o = ResolveModelFlags(flags.model, flags.output.quiet);
+  o.images = flags.images;
+  if (!flags.from.empty()) o.images_format = OrDie(formats::ParseFormat(flags.from));
+  if (!flags.dataset_classes.empty()) o.dataset_classes = OrDie(formats::ReadClassNames(flags.dataset_classes));
+  infer::DetectionOutput out{flags.to, flags.out, flags.overwrite ? Overwrite::kYes : Overwrite::kNo,
+                             flags.model.timings};
+  OrDie(infer::ValidateOutput(out));
+  Report report;
+  auto model = OrDie(infer::Model::Open(o.model, report));
+  const Dataset source = OrDie(infer::ReadImageSource(o, report));
+  const infer::InferRun run = OrDie(infer::RunInference(o, model, source, report));
+  OrDie(infer::WriteDetections(run, out, report));
+  infer::ReportInferRun(run, model, report);
+  report.text() = "model: " + model.facts().head + "\n" +
+                  (model.facts().cut_at.empty() ? std::string()
+                                                : "the stock decode was cut off: graspkit decodes the raw head maps\n") +
+                  report.text() + "wrote " + flags.out + "\n";
+  PrintReport(report, flags.output);
+}
 
 struct EvalFlags {
   std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format, voc_offset = "one";
@@ -16,6 +153,8 @@ struct EvalFlags {
   bool overwrite = false;
   infer::EvalOptions options;
   OutputFlags output;
+  ModelFlags model;
+  std::string save, save_to = "coco-results";
 };
 
 void RunEval(EvalFlags& flags) {
@@ -32,14 +171,58 @@ void RunEval(EvalFlags& flags) {
   if (!flags.detections_format.empty()) o.detections_format = OrDie(formats::ParseFormat(flags.detections_format));
   o.voc_offset = OrDie(formats::ParseVocOffset(flags.voc_offset));
   Report report;
+  if (!flags.model.model.empty()) {
+    if (!o.detections.empty()) Die("give --det (detections made elsewhere) or --model (run the network), not both", 2);
+    infer::EvalModelOptions m;
+    m.eval = o;
+    flags.model.options.threads = o.threads;
+    m.infer = ResolveModelFlags(flags.model, flags.output.quiet);
+    m.keep = {flags.save_to, flags.save, o.overwrite, flags.model.timings};
+    OrDie(infer::EvaluateModel(m, report));
+    PrintReport(report, flags.output);
+    return;
+  }
+  if (o.detections.empty()) Die("--det or --model is required", 2);
   OrDie(infer::Evaluate(o, report));
   PrintReport(report, flags.output);
+}
+
+void RegisterInferCommand(CLI::App& app) {
+  auto flags = std::make_shared<InferFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "infer",
+      "Run an exported detection network (ONNX, through OpenCV DNN) over a dataset's images and write scored "
+      "detections. Families: YOLOv8 / YOLO11 detect, OBB, seg (stock exports too: graspkit cuts the decode OpenCV 4.6 "
+      "cannot import and decodes the raw head in C++), YOLOv5. Pre- and post-processing as Ultralytics' predict: "
+      "letterbox, confidence > conf, class-wise NMS, boxes mapped back and clipped to the photo. Pixel frame: origin "
+      "at the top-left image corner; rotated boxes in radians, clockwise on screen, w >= h, angle in [-pi/2, pi/2).");
+  cmd->add_option("--images", flags->images,
+                  "A dataset in any format graspkit reads (its images in its order, so that detections line up with "
+                  "its truth), a folder of images or a .txt list of image paths");
+  cmd->add_option("--out", flags->out, "Output file or folder (atomic)");
+  cmd->add_option("--to", flags->to,
+                  "coco-results (a COCO results list; image and category ids those of the dataset) | dota-task1 | a "
+                  "dataset format (coco, labelme, voc, rolabelimg, dota, yolo, yolo-seg, yolo-obb: labels with scores "
+                  "where the format holds them, to open and correct in a labelling tool)")
+      ->capture_default_str();
+  cmd->add_option("--from", flags->from, "Format of --images when detection is ambiguous");
+  cmd->add_option("--dataset-classes", flags->dataset_classes, "Class list of an --images dataset with class indices (YOLO)");
+  cmd->add_option("--check", flags->check,
+                  "Say what MODEL is (inputs, outputs, opset), whether OpenCV imports it as it is, what graspkit does "
+                  "to run it and which family it recognised; runs nothing else");
+  cmd->add_flag("--overwrite", flags->overwrite, "Replace existing outputs");
+  AddModelFlags(*cmd, flags->model);
+  cmd->get_option("--model")->required(false);
+  AddOutputFlags(*cmd, flags->output);
+  cmd->callback([flags] { RunInfer(*flags); });
 }
 
 }  // namespace
 
 void RegisterInferCommands(CLI::App& app) {
+  RegisterInferCommand(app);
   auto flags = std::make_shared<EvalFlags>();
+  flags->model.options.conf = 0.001f;  // Ultralytics' val: every candidate counts towards AP
   CLI::App* eval = app.add_subcommand(
       "eval",
       "Score detections against ground truth: COCO, VOC07, VOC, DOTA AP, F-score, grasp success, "
@@ -52,7 +235,7 @@ void RegisterInferCommands(CLI::App& app) {
                    "Detections: a dataset carrying scores, e.g. COCO results JSON, DOTA Task1 files, VOC per-class "
                    "files (<class>.txt or comp4_det_test_<class>.txt: image score xmin ymin xmax ymax, 1-based like "
                    "VOC XML), YOLO txt with a confidence column (prediction: sequences; latency: the timing CSV image,stage,milliseconds[,class])")
-      ->required();
+      ;
   eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency")
       ->capture_default_str();
   eval->add_option("--iou-type", flags->iou_type,
@@ -86,6 +269,21 @@ void RegisterInferCommands(CLI::App& app) {
       ->capture_default_str();
   eval->add_flag("--lenient", flags->options.lenient,
                  "Skip bad detections and detections on unknown images or classes, and count them");
+  // eval --model: run the network on --gt's images first (the same flags as infer).
+  eval->add_option("--model", flags->model.model,
+                   "Run this network (ONNX) on --gt's images instead of reading --det; prints the latency table too");
+  eval->add_option("--head", flags->model.head, "eval --model: as infer --head")->capture_default_str();
+  eval->add_option("--imgsz", flags->model.imgsz, "eval --model: as infer --imgsz");
+  eval->add_option("--model-classes", flags->model.classes, "eval --model: as infer --classes");
+  eval->add_option("--det-conf", flags->model.options.conf,
+                   "eval --model: the network's confidence threshold (as infer --conf; mAP wants it low)")
+      ->capture_default_str();
+  eval->add_option("--nms-iou", flags->model.options.iou, "eval --model: as infer --iou")->capture_default_str();
+  eval->add_option("--max-det", flags->model.options.max_det, "eval --model: as infer --max-det")->capture_default_str();
+  eval->add_flag("--agnostic-nms", flags->model.options.agnostic, "eval --model: as infer --agnostic-nms");
+  eval->add_option("--timings", flags->model.timings, "eval --model: as infer --timings");
+  eval->add_option("--save", flags->save, "eval --model: keep the detections here too");
+  eval->add_option("--save-to", flags->save_to, "eval --model: format of --save, as infer --to")->capture_default_str();
   AddOutputFlags(*eval, flags->output);
   eval->callback([flags] { RunEval(*flags); });
 }

@@ -12,6 +12,10 @@ find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(Ceres 2.1 QUIET)
+# ONNX graphs read and cut before OpenCV imports them (infer/onnx_graph.h). Protobuf must
+# be found first: ONNX's CMake package refers to its target.
+find_package(Protobuf REQUIRED)
+find_package(ONNX REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)

@@ -7,6 +7,7 @@ graspkit_add_library(core
     geometry.cc
     geometry_ops.cc
     image_codecs.cc
+    progress.cc
     random.cc
     report.cc
     rle.cc
@@ -17,6 +18,7 @@ graspkit_add_library(core
     opencv_imgproc
   PRIVATE_LINK_LIBS
     fmt::fmt
+    TBB::tbb
     ${CMAKE_DL_LIBS}
 )
 # image_codecs.cc opens OpenCV's imgcodecs on first use instead of linking it (see there).

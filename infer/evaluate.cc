@@ -156,6 +156,10 @@ Status Evaluate(const EvalOptions& options, Report& report) {
   }
   Inputs inputs;
   GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, inputs, report));
+  return EvaluateSet(options, set, report);
+}
+
+Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& report) {
   std::vector<std::pair<std::string, PlotCanvas>> plots;
   switch (options.metric) {
     case Metric::kCoco: {

@@ -12,6 +12,7 @@
 #include "core/files.h"
 #include "core/report.h"
 #include "formats/format.h"
+#include "infer/eval_set.h"
 #include "infer/iou_model.h"
 #include "infer/voc_eval.h"
 
@@ -49,5 +50,9 @@ struct EvalOptions {
 };
 
 Status Evaluate(const EvalOptions& options, Report& report);
+
+// The detection metrics (coco, voc07, voc, dota, fscore, grasp) of `set`, truth and
+// detections already brought together (eval --model builds it from a network's output).
+Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& report);
 
 }  // namespace graspkit::infer

@@ -40,21 +40,27 @@ Result<LatencyEvaluation> EvaluateLatency(const std::filesystem::path& log) {
   GRASPKIT_TRY(int ms_col, table.RequireColumn("milliseconds"));
   const int class_col = table.Column("class");
   if (table.rows.empty()) return Fail("no timing rows", log);
+  std::vector<TimingRow> rows;
+  rows.reserve(table.rows.size());
+  for (const CsvRow& row : table.rows) {
+    GRASPKIT_TRY(double ms, table.Number(row, ms_col));
+    if (ms < 0) return Fail(fmt::format("negative time {} ms", ms), log, fmt::format("line {}", row.line));
+    rows.push_back({row.fields[image_col], row.fields[stage_col], ms, class_col >= 0 ? row.fields[class_col] : ""});
+  }
+  return SummariseLatency(rows);
+}
 
-  // (image, stage) -> ms, summed; image -> class.
+LatencyEvaluation SummariseLatency(const std::vector<TimingRow>& rows) {
+  // (image, stage) -> ms, summed; image -> class (its first row's).
   std::vector<std::string> stages;
   std::map<std::pair<std::string, std::string>, double> per_image_stage;
   std::map<std::string, std::string> class_of;
   std::vector<std::string> images;
-  for (const CsvRow& row : table.rows) {
-    GRASPKIT_TRY(double ms, table.Number(row, ms_col));
-    if (ms < 0) return Fail(fmt::format("negative time {} ms", ms), log, fmt::format("line {}", row.line));
-    const std::string& image = row.fields[image_col];
-    const std::string& stage = row.fields[stage_col];
-    if (std::find(stages.begin(), stages.end(), stage) == stages.end()) stages.push_back(stage);
-    auto [it, fresh] = class_of.emplace(image, class_col >= 0 ? row.fields[class_col] : "");
-    if (fresh) images.push_back(image);
-    per_image_stage[{image, stage}] += ms;
+  for (const TimingRow& row : rows) {
+    if (std::find(stages.begin(), stages.end(), row.stage) == stages.end()) stages.push_back(row.stage);
+    auto [it, fresh] = class_of.emplace(row.image, row.class_name);
+    if (fresh) images.push_back(row.image);
+    per_image_stage[{row.image, row.stage}] += row.milliseconds;
   }
   if (stages.size() > 1)
     for (const std::string& image : images)

@@ -26,6 +26,17 @@ struct LatencyEvaluation {
   std::vector<LatencyStats> rows;  // stages in first-seen order, then per class
 };
 
+// One row of a timing log: an image's time in one stage.
+struct TimingRow {
+  std::string image, stage;
+  double milliseconds = 0;
+  std::string class_name;  // empty: none
+};
+
+// The figures of a log's rows (stages in first-seen order; an image's class is that of
+// its first row).
+LatencyEvaluation SummariseLatency(const std::vector<TimingRow>& rows);
+
 // Fails naming file and line on a missing column, a non-number or a negative time.
 Result<LatencyEvaluation> EvaluateLatency(const std::filesystem::path& log);
 

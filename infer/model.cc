@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+#include "infer/model.h"
+
+#include <regex>
+
+#include <fmt/format.h>
+#include <opencv2/core/utils/logger.hpp>
+
+#include "infer/onnx_graph.h"
+
+namespace graspkit::infer {
+namespace {
+
+// Ultralytics writes its class names as a Python dict: {0: 'person', 1: "o'clock"}.
+std::vector<std::string> NamesFromMetadata(const std::string& text) {
+  std::vector<std::pair<int, std::string>> found;
+  static const std::regex entry(R"((\d+)\s*:\s*(?:'([^']*)'|\"([^\"]*)\"))");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) {
+    found.emplace_back(std::stoi((*it)[1]), (*it)[2].matched ? (*it)[2].str() : (*it)[3].str());
+  }
+  std::vector<std::string> names(found.size());
+  for (const auto& [index, name] : found) {
+    if (index < 0 || static_cast<size_t>(index) >= names.size()) return {};
+    names[static_cast<size_t>(index)] = name;
+  }
+  return names;
+}
+
+// Silences OpenCV's own error log while it tries an import, restores it after.
+class QuietOpenCv {
+ public:
+  QuietOpenCv() : level_(cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT)) {}
+  ~QuietOpenCv() { cv::utils::logging::setLogLevel(level_); }
+
+ private:
+  cv::utils::logging::LogLevel level_;
+};
+
+std::string LastLine(const std::string& message) {
+  std::string m = message;
+  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
+  const size_t at = m.rfind('\n');
+  return at == std::string::npos ? m : m.substr(at + 1);
+}
+
+Result<cv::dnn::Net> Import(const std::string& bytes, const std::string& path) {
+  try {
+    QuietOpenCv quiet;
+    cv::dnn::Net net = cv::dnn::readNetFromONNX(bytes.data(), bytes.size());
+    if (net.empty()) return Fail("OpenCV DNN imported an empty network", path);
+    return net;
+  } catch (const cv::Exception& e) {
+    return Fail("OpenCV DNN cannot import the model: " + LastLine(e.what()), path);
+  }
+}
+
+}  // namespace
+
+Status ModelOptions::Validate() const {
+  if (model.empty()) return Fail("ModelOptions.model: no model file given");
+  if (width < 0 || height < 0) return Fail(fmt::format("ModelOptions.imgsz: {}x{} must be positive", width, height));
+  if ((width == 0) != (height == 0)) return Fail("ModelOptions.imgsz: give both width and height or neither");
+  if (threads < 0) return Fail(fmt::format("ModelOptions.threads: {} must be >= 0", threads));
+  if (std) {
+    for (float s : *std) {
+      if (!(s > 0)) return Fail(fmt::format("ModelOptions.std: {} must be > 0", s));
+    }
+  }
+  return {};
+}
+
+std::string TryImport(const std::string& bytes) {
+  auto net = Import(bytes, "");
+  if (!net) return net.error().message;
+  return "imports";
+}
+
+Result<Model> Model::Open(const ModelOptions& options, Report& report) {
+  if (auto valid = options.Validate(); !valid) return Fail(valid.error());
+  const std::string path = options.model.string();
+  auto graph = OnnxGraph::Load(options.model);
+  if (!graph) return Fail(graph.error());
+  Model model;
+  ModelFacts& facts = model.facts_;
+  facts.producer = graph->Producer();
+  facts.opset = graph->Opset();
+  facts.nodes = graph->NodeCount();
+  for (const TensorInfo& out : graph->Outputs()) facts.output_texts.push_back(out.name + " " + ShapeText(out.shape));
+  const std::vector<TensorInfo> inputs = graph->Inputs();
+  if (inputs.size() != 1) {
+    return Fail(fmt::format("the model has {} inputs; graspkit runs single-image networks with one", inputs.size()), path);
+  }
+  facts.input_name = inputs[0].name;
+  facts.input_shape = inputs[0].shape;
+  const std::vector<int64_t>& shape = inputs[0].shape;
+  if (shape.size() != 4 || (shape[1] != 3 && shape[1] != -1)) {
+    return Fail(fmt::format("the model's input {} is {}, not an image batch [1, 3, H, W]", inputs[0].name,
+                            ShapeText(shape)), path);
+  }
+  const int export_h = static_cast<int>(shape[2]), export_w = static_cast<int>(shape[3]);
+  if (export_h <= 0 || export_w <= 0) {
+    if (options.width == 0) {
+      return Fail(fmt::format("the model's input {} has no fixed size ({}); give --imgsz (OpenCV DNN needs a "
+                              "fixed-size export)", inputs[0].name, ShapeText(shape)), path);
+    }
+  } else if (options.width && (options.width != export_w || options.height != export_h)) {
+    return Fail(fmt::format("--imgsz {}x{} is not the export's input size {}x{} (W x H); a network exported at a "
+                            "fixed size runs only at that size", options.width, options.height, export_w, export_h), path);
+  }
+  model.input_.width = options.width ? options.width : export_w;
+  model.input_.height = options.height ? options.height : export_h;
+  model.input_.resize = options.resize;
+  if (options.mean) model.input_.mean = *options.mean;
+  if (options.std) model.input_.std = *options.std;
+
+  facts.identities_folded = graph->FoldIdentityInitializers();
+  facts.import_as_is = TryImport(graph->Serialize());
+  if (const auto cut = graph->FindRawHead()) {
+    std::vector<std::string> outputs = cut->levels;
+    outputs.insert(outputs.end(), cut->extras.begin(), cut->extras.end());
+    if (!cut->prototypes.empty()) outputs.push_back(cut->prototypes);
+    if (auto status = graph->CutAt(outputs); !status) return Fail(status.error().message, path);
+    facts.cut_at = outputs;
+  }
+  auto net = Import(graph->Serialize(), path);
+  if (!net) return Fail(net.error());
+  model.net_ = std::move(*net);
+  model.net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+  model.net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+  for (const auto& name : model.net_.getUnconnectedOutLayersNames()) model.output_names_.push_back(name);
+
+  // One forward pass on a grey image: the output shapes tell the family, and it warms up.
+  cv::Mat blob, scratch;
+  MakeBlob(cv::Mat(model.input_.height, model.input_.width, CV_8UC3, cv::Scalar::all(114)), model.input_, blob, scratch);
+  std::vector<cv::Mat> outputs;
+  try {
+    QuietOpenCv quiet;
+    model.Forward(blob, outputs);
+  } catch (const cv::Exception& e) {
+    return Fail(fmt::format("OpenCV DNN imports the model but its forward pass fails at {}x{}: {}", model.input_.width,
+                            model.input_.height, LastLine(e.what())), path);
+  }
+  report.Count("warm-up forward passes (not timed)");
+  const auto metadata = graph->Metadata();
+  const auto task = metadata.find("task");
+  const int hint = static_cast<int>(options.class_names.size());
+  auto layout = RecognizeHead(outputs, model.output_names_, options.head, hint, task == metadata.end() ? "" : task->second);
+  if (!layout) return Fail(layout.error().message, path);
+  model.layout_ = std::move(*layout);
+  facts.head = model.layout_.description;
+
+  const int nc = model.layout_.classes;
+  const auto names = metadata.find("names");
+  if (!options.class_names.empty()) {
+    if (static_cast<int>(options.class_names.size()) != nc) {
+      return Fail(fmt::format("--classes lists {} names but the model has {} classes", options.class_names.size(), nc),
+                  path);
+    }
+    model.class_names_ = options.class_names;
+    facts.class_source = "--classes";
+  } else if (names != metadata.end() && static_cast<int>(NamesFromMetadata(names->second).size()) == nc) {
+    model.class_names_ = NamesFromMetadata(names->second);
+    facts.class_source = "the model's metadata (names)";
+  } else {
+    for (int k = 0; k < nc; ++k) model.class_names_.push_back("class" + std::to_string(k));
+    facts.class_source = "none given: class0 .. class" + std::to_string(nc - 1);
+  }
+  return model;
+}
+
+void Model::Forward(const cv::Mat& blob, std::vector<cv::Mat>& outputs) {
+  net_.setInput(blob);
+  net_.forward(scratch_, output_names_);
+  // The net reuses its output buffers on the next pass: hand out copies.
+  outputs.resize(scratch_.size());
+  for (size_t i = 0; i < scratch_.size(); ++i) scratch_[i].copyTo(outputs[i]);
+}
+
+std::string FactsText(const ModelFacts& facts) {
+  std::string t;
+  t += fmt::format("producer: {}, opset {}, {} nodes\n", facts.producer.empty() ? "?" : facts.producer, facts.opset,
+                   facts.nodes);
+  t += fmt::format("input: {} {}\n", facts.input_name, ShapeText(facts.input_shape));
+  for (const auto& o : facts.output_texts) t += "output: " + o + "\n";
+  t += "OpenCV DNN on the file as it is: " + facts.import_as_is + "\n";
+  if (facts.identities_folded) t += fmt::format("folded {} Identity nodes of initializers\n", facts.identities_folded);
+  if (!facts.cut_at.empty()) {
+    t += "cut the graph at the raw head (the decode runs in graspkit): ";
+    for (size_t i = 0; i < facts.cut_at.size(); ++i) t += (i ? ", " : "") + facts.cut_at[i];
+    t += "\n";
+  }
+  t += "recognised: " + facts.head + "\n";
+  t += "class names: " + facts.class_source + "\n";
+  return t;
+}
+
+}  // namespace graspkit::infer

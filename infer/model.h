@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// A detection network ready to run: the ONNX file read, repaired and, for YOLOv8-family
+// decodes OpenCV 4.6 cannot import, cut at its raw head (infer/onnx_graph.h); imported by
+// OpenCV DNN from memory; its family recognised from one forward pass
+// (infer/yolo_decode.h); its class names and input size found.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/dnn.hpp>
+
+#include "core/error.h"
+#include "core/report.h"
+#include "infer/letterbox.h"
+#include "infer/yolo_decode.h"
+
+namespace graspkit::infer {
+
+struct ModelOptions {
+  std::filesystem::path model;            // .onnx
+  Head head = Head::kAuto;
+  int width = 0, height = 0;              // --imgsz; 0 = the export's (must equal it when given)
+  std::vector<std::string> class_names;   // --classes; empty = the model's metadata or class0..
+  Resize resize = Resize::kLetterbox;
+  std::optional<std::array<float, 3>> mean, std;  // network channel order; default 0 / 255
+  int threads = 0;                        // OpenCV's threads for the forward pass; 0 = one per core
+
+  Status Validate() const;
+};
+
+// What graspkit found in the file and did to it (`infer --check`, the report).
+struct ModelFacts {
+  std::string producer;
+  int64_t opset = 0;
+  size_t nodes = 0;
+  std::string input_name;
+  std::vector<int64_t> input_shape;
+  std::vector<std::string> output_texts;  // "output0 [1, 84, 8400]"
+  std::string import_as_is;               // OpenCV's own verdict on the file unchanged: "imports" or its error
+  int identities_folded = 0;
+  std::vector<std::string> cut_at;        // raw head tensors the graph was cut at; empty = not cut
+  std::string head;                       // the recognised family
+  std::string class_source;               // where the class names came from
+};
+
+class Model {
+ public:
+  // Fails with the file named on an unreadable or corrupt ONNX file, an input size that
+  // is not the export's, outputs of no known family, a class list of the wrong length.
+  static Result<Model> Open(const ModelOptions& options, Report& report);
+
+  // Forward pass on `blob` (1 x 3 x H x W); `outputs` receives copies the caller owns.
+  void Forward(const cv::Mat& blob, std::vector<cv::Mat>& outputs);
+
+  const InputSpec& input() const { return input_; }
+  const HeadLayout& layout() const { return layout_; }
+  const std::vector<std::string>& class_names() const { return class_names_; }
+  const ModelFacts& facts() const { return facts_; }
+
+ private:
+  Model() = default;
+  cv::dnn::Net net_;
+  std::vector<std::string> output_names_;
+  std::vector<cv::Mat> scratch_;
+  InputSpec input_;
+  HeadLayout layout_;
+  std::vector<std::string> class_names_;
+  ModelFacts facts_;
+};
+
+// ModelFacts as text lines ("producer: pytorch 1.13.0", ...).
+std::string FactsText(const ModelFacts& facts);
+
+// Whether OpenCV DNN imports `bytes` unchanged ("imports") or why not (its message,
+// with its log silenced).
+std::string TryImport(const std::string& bytes);
+
+}  // namespace graspkit::infer

@@ -1,0 +1,368 @@
+// SPDX-License-Identifier: MIT
+#include "infer/run_inference.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include <fmt/format.h>
+#include <opencv2/core.hpp>
+#include <tbb/concurrent_queue.h>
+#include <tbb/parallel_pipeline.h>
+
+#include "core/angle_conventions.h"
+#include "core/image_codecs.h"
+#include "core/progress.h"
+#include "formats/coco.h"
+#include "formats/dota.h"
+#include "formats/io.h"
+#include "infer/eval_report.h"
+#include "infer/mask_assembly.h"
+
+namespace graspkit::infer {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+const std::vector<std::string> kImageExtensions = {".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".webp"};
+
+// One image on its way through the pipeline; reused, so buffers are allocated once per token.
+struct Work {
+  size_t index = 0;
+  cv::Mat image, blob, scratch;
+  LetterboxMap map;
+  std::vector<cv::Mat> outputs;
+  std::vector<float> coefficients;
+  std::vector<Object> objects;
+  double read_ms = 0, preprocess_ms = 0, forward_ms = 0, postprocess_ms = 0;
+  std::optional<Error> error;
+};
+
+// Ultralytics regularize_rboxes: w/h swapped where (angle mod pi) >= pi/2, angle mod pi/2.
+void Regularize(Candidate& c) {
+  const float pi = static_cast<float>(std::numbers::pi);
+  const float t = c.angle_rad - pi * std::floor(c.angle_rad / pi);
+  if (t >= pi / 2) std::swap(c.x1, c.y1);
+  c.angle_rad = c.angle_rad - (pi / 2) * std::floor(c.angle_rad / (pi / 2));
+}
+
+std::vector<Object> PostProcess(const InferOptions& options, const Model& model, Work& w,
+                                const std::vector<int>& category_ids) {
+  const HeadLayout& layout = model.layout();
+  const InputSpec& in = model.input();
+  std::vector<Candidate> candidates = DecodeCandidates(layout, w.outputs, in.width, in.height, options.conf,
+                                                       w.coefficients);
+  const HeadKind kind = layout.kind();
+  const std::vector<int> kept = kind == HeadKind::kObb
+                                    ? RotatedFastNms(candidates, options.iou, options.agnostic, options.max_det)
+                                    : ClassNms(candidates, options.iou, options.agnostic, options.max_det);
+  std::vector<Object> objects;
+  objects.reserve(kept.size());
+  for (int k : kept) {
+    Candidate c = candidates[static_cast<size_t>(k)];
+    Object o;
+    o.category_id = category_ids[static_cast<size_t>(c.category)];
+    o.score = c.score;
+    if (kind == HeadKind::kObb) {
+      Regularize(c);
+      // scale_boxes(xywh=True): the centre unpadded, all four divided by the gain, then
+      // clip_boxes on the four columns as if they were x, y, x, y.
+      const float gx = static_cast<float>(w.map.gain_x), gy = static_cast<float>(w.map.gain_y);
+      const float pw = static_cast<float>(w.map.photo_width), ph = static_cast<float>(w.map.photo_height);
+      const float cx = std::clamp((c.x0 - static_cast<float>(w.map.pad_left)) / gx, 0.f, pw);
+      const float cy = std::clamp((c.y0 - static_cast<float>(w.map.pad_top)) / gy, 0.f, ph);
+      const float bw = std::clamp(c.x1 / gx, 0.f, pw), bh = std::clamp(c.y1 / gy, 0.f, ph);
+      o.geometry = FromUltralytics(RotatedBox{cx, cy, bw, bh, c.angle_rad});
+    } else {
+      const Box box = w.map.BoxToPhoto(c.x0, c.y0, c.x1, c.y1);
+      if (kind == HeadKind::kSegment) {
+        const float* coefficients = w.coefficients.data() + static_cast<size_t>(c.anchor) * layout.extra_channels;
+        o.geometry = AssembleMask(w.outputs[static_cast<size_t>(layout.prototypes)], coefficients, c, in.width,
+                                  in.height, w.map);
+        o.bbox = box;
+      } else {
+        o.geometry = box;
+      }
+    }
+    objects.push_back(std::move(o));
+  }
+  return objects;
+}
+
+// The source's category id of each model class, by name; names it lacks are added.
+std::vector<int> CategoryIds(Dataset& dataset, const std::vector<std::string>& names) {
+  std::vector<int> ids;
+  for (const std::string& name : names) ids.push_back(dataset.AddCategory(name));
+  return ids;
+}
+
+}  // namespace
+
+Status InferOptions::Validate() const {
+  if (auto m = model.Validate(); !m) return m;
+  if (images.empty()) return Fail("InferOptions.images: no images given (--images)");
+  if (!(conf >= 0 && conf <= 1)) return Fail(fmt::format("InferOptions.conf: {} is not in [0, 1]", conf));
+  if (!(iou >= 0 && iou <= 1)) return Fail(fmt::format("InferOptions.iou: {} is not in [0, 1]", iou));
+  if (max_det < 1) return Fail(fmt::format("InferOptions.max_det: {} must be >= 1", max_det));
+  if (threads < 0) return Fail(fmt::format("InferOptions.threads: {} must be >= 0", threads));
+  return {};
+}
+
+Result<Dataset> ReadImageSource(const InferOptions& options, Report& report) {
+  const fs::path& path = options.images;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Fail("no such file or folder", path);
+  const bool list = fs::is_regular_file(path, ec) && LowerExtension(path) == ".txt";
+  if (!list) {
+    formats::ReadOptions read;
+    read.format = options.images_format;
+    read.class_names = options.dataset_classes;
+    read.lenient = options.lenient;
+    if (options.images_format || formats::Detect(path)) return formats::Read(path, read, report);
+  }
+  Dataset dataset;
+  if (list) {
+    dataset.root = path.parent_path();
+    GRASPKIT_TRY(const std::string text, ReadFile(path));
+    size_t line = 0, at = 0;
+    while (at < text.size()) {
+      size_t end = text.find('\n', at);
+      if (end == std::string::npos) end = text.size();
+      std::string entry = text.substr(at, end - at);
+      at = end + 1;
+      ++line;
+      while (!entry.empty() && (entry.back() == '\r' || entry.back() == ' ')) entry.pop_back();
+      if (entry.empty() || entry[0] == '#') continue;
+      Sample s;
+      s.image_path = entry;
+      dataset.samples.push_back(std::move(s));
+    }
+  } else if (fs::is_directory(path, ec)) {
+    dataset.root = path;
+    GRASPKIT_TRY(const auto names, ListNames(path, kImageExtensions));
+    for (const std::string& name : names) {
+      Sample s;
+      s.image_path = name;
+      dataset.samples.push_back(std::move(s));
+    }
+    std::sort(dataset.samples.begin(), dataset.samples.end(),
+              [](const Sample& a, const Sample& b) { return a.image_path < b.image_path; });
+  } else {
+    return Fail("not a dataset graspkit reads, an image folder or a .txt list of images", path);
+  }
+  if (dataset.samples.empty()) return Fail("no images (jpg, jpeg, png, bmp, tif, tiff, webp)", path);
+  return dataset;
+}
+
+Result<InferRun> RunInference(const InferOptions& options, Model& model, const Dataset& source, Report& report) {
+  if (auto valid = options.Validate(); !valid) return Fail(valid.error());
+  InferRun run;
+  run.detections.root = source.root;
+  run.detections.categories = source.categories;
+  run.detections.attributes = source.attributes;
+  const std::vector<int> category_ids = CategoryIds(run.detections, model.class_names());
+  run.detections.samples.reserve(source.samples.size());
+  for (const Sample& s : source.samples) {
+    Sample d;
+    d.image_path = s.image_path;
+    d.width = s.width, d.height = s.height, d.channels = s.channels;
+    d.split = s.split;
+    d.source_id = s.source_id;
+    run.detections.samples.push_back(std::move(d));
+  }
+  const size_t n = source.samples.size();
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  cv::setNumThreads(options.model.threads > 0 ? options.model.threads : threads);
+  const ThreadLimit limit(threads);
+  ProgressBar progress("images", static_cast<int64_t>(n), options.progress);
+
+  // Tokens: one being read, one in the forward pass, one being post-processed per thread.
+  const size_t tokens = static_cast<size_t>(threads) + 2;
+  std::vector<std::unique_ptr<Work>> pool_storage;
+  tbb::concurrent_queue<Work*> pool;
+  for (size_t i = 0; i < tokens; ++i) {
+    pool_storage.push_back(std::make_unique<Work>());
+    pool.push(pool_storage.back().get());
+  }
+  std::optional<Error> failure;
+  size_t next = 0;
+  int64_t skipped = 0;
+  run.timings.reserve(n * 4);
+  const auto start = Clock::now();
+  tbb::parallel_pipeline(
+      tokens,
+      tbb::make_filter<void, Work*>(tbb::filter_mode::serial_in_order,
+                                    [&](tbb::flow_control& fc) -> Work* {
+                                      Work* w = nullptr;
+                                      if (next >= n || failure || !pool.try_pop(w)) {
+                                        fc.stop();
+                                        return nullptr;
+                                      }
+                                      w->index = next++;
+                                      w->error.reset();
+                                      return w;
+                                    }) &
+          tbb::make_filter<Work*, Work*>(
+              tbb::filter_mode::parallel,
+              [&](Work* w) {
+                const Sample& s = source.samples[w->index];
+                const fs::path file = source.root / s.image_path;
+                auto t = Clock::now();
+                if (!s.embedded_image.empty()) {
+                  const cv::Mat bytes(1, static_cast<int>(s.embedded_image.size()), CV_8U,
+                                      const_cast<char*>(s.embedded_image.data()));
+                  w->image = DecodeImage(bytes, cv::IMREAD_COLOR);
+                } else {
+                  auto bytes = ReadFile(file);
+                  if (!bytes) {
+                    w->error = bytes.error();
+                    return w;
+                  }
+                  const cv::Mat raw(1, static_cast<int>(bytes->size()), CV_8U, bytes->data());
+                  w->image = DecodeImage(raw, cv::IMREAD_COLOR);
+                }
+                if (w->image.empty()) {
+                  w->error = Error{"the image does not decode (corrupt, truncated or not an image)", file.string(), ""};
+                  return w;
+                }
+                w->read_ms = MsSince(t);
+                t = Clock::now();
+                w->map = MakeBlob(w->image, model.input(), w->blob, w->scratch);
+                w->preprocess_ms = MsSince(t);
+                return w;
+              }) &
+          tbb::make_filter<Work*, Work*>(tbb::filter_mode::serial_in_order,
+                                         [&](Work* w) {
+                                           if (w->error) return w;
+                                           const auto t = Clock::now();
+                                           model.Forward(w->blob, w->outputs);
+                                           w->forward_ms = MsSince(t);
+                                           return w;
+                                         }) &
+          tbb::make_filter<Work*, Work*>(tbb::filter_mode::parallel,
+                                         [&](Work* w) {
+                                           if (w->error) return w;
+                                           const auto t = Clock::now();
+                                           w->objects = PostProcess(options, model, *w, category_ids);
+                                           w->postprocess_ms = MsSince(t);
+                                           return w;
+                                         }) &
+          tbb::make_filter<Work*, void>(tbb::filter_mode::serial_in_order, [&](Work* w) {
+            Sample& d = run.detections.samples[w->index];
+            if (w->error) {
+              if (options.lenient) {
+                ++skipped;
+                report.Count("images skipped (unreadable or not decodable)");
+                if (skipped <= 3) report.Warn(w->error->ToString());
+              } else if (!failure) {
+                failure = w->error;
+              }
+            } else {
+              d.width = w->image.cols;
+              d.height = w->image.rows;
+              d.channels = 3;
+              d.objects = std::move(w->objects);
+              w->objects.clear();
+              std::string top;
+              if (!d.objects.empty()) top = run.detections.CategoryName(d.objects.front().category_id);
+              run.timings.push_back({d.image_path, "read", w->read_ms, top});
+              run.timings.push_back({d.image_path, "preprocess", w->preprocess_ms, top});
+              run.timings.push_back({d.image_path, "forward", w->forward_ms, top});
+              run.timings.push_back({d.image_path, "postprocess", w->postprocess_ms, top});
+              run.forward_s += w->forward_ms / 1000;
+            }
+            progress.Tick();
+            pool.push(w);
+          }));
+  run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  if (failure) return Fail(*failure);
+  if (skipped) {
+    // Skipped images carry no detections; they stay in the dataset so that image ids line up.
+    report.figures()["images_skipped"] = skipped;
+  }
+  return run;
+}
+
+Status ValidateOutput(const DetectionOutput& output) {
+  if (output.out.empty()) return Fail("no output given (--out)");
+  if (output.to == "coco-results" || output.to == "dota-task1") return {};
+  auto format = formats::ParseFormat(output.to);
+  if (!format) {
+    return Fail(fmt::format("--to '{}': not coco-results, dota-task1 or a dataset format ({})", output.to,
+                            format.error().message));
+  }
+  return {};
+}
+
+Status WriteDetections(const InferRun& run, const DetectionOutput& output, Report& report) {
+  if (auto valid = ValidateOutput(output); !valid) return valid;
+  const auto t = Clock::now();
+  // Outputs are staged beside their targets and renamed into place only when all are written.
+  std::optional<AtomicOutput> timings;
+  if (!output.timings.empty()) {
+    GRASPKIT_TRY(AtomicOutput staged, AtomicOutput::Create(output.timings, output.overwrite));
+    timings.emplace(std::move(staged));
+    std::string csv = "image,stage,milliseconds,class\n";
+    for (const TimingRow& row : run.timings) {
+      const bool quote = row.image.find_first_of(",\"") != std::string::npos;
+      std::string image = row.image;
+      if (quote) {
+        std::string q = "\"";
+        for (char c : image) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+        image = q + "\"";
+      }
+      csv += fmt::format("{},{},{:.4f},{}\n", image, row.stage, row.milliseconds, row.class_name);
+    }
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(timings->staging(), csv));
+  }
+  if (output.to == "coco-results" || output.to == "dota-task1") {
+    GRASPKIT_TRY(AtomicOutput out, AtomicOutput::Create(output.out, output.overwrite));
+    if (output.to == "coco-results") {
+      GRASPKIT_RETURN_IF_ERROR(formats::WriteCocoResults(run.detections, out.staging(), report));
+    } else {
+      GRASPKIT_RETURN_IF_ERROR(out.MakeDirectory());
+      GRASPKIT_RETURN_IF_ERROR(formats::WriteDotaTask1(run.detections, out.staging(), report));
+    }
+    GRASPKIT_RETURN_IF_ERROR(out.Commit());
+  } else {
+    formats::WriteOptions write;
+    GRASPKIT_TRY(write.format, formats::ParseFormat(output.to));
+    write.images = formats::ImageMode::kNone;
+    write.overwrite = output.overwrite;
+    GRASPKIT_RETURN_IF_ERROR(formats::Write(run.detections, output.out, write, report));
+  }
+  if (timings) GRASPKIT_RETURN_IF_ERROR(timings->Commit());
+  report.figures()["write_s"] = std::chrono::duration<double>(Clock::now() - t).count();
+  return {};
+}
+
+void ReportInferRun(const InferRun& run, const Model& model, Report& report) {
+  auto& figures = report.figures();
+  figures["model"] = model.facts().head;
+  int64_t detections = 0, images = 0;
+  for (const Sample& s : run.detections.samples) {
+    detections += static_cast<int64_t>(s.objects.size());
+    images += s.width > 0 ? 1 : 0;
+  }
+  figures["images"] = images;
+  figures["detections"] = detections;
+  figures["wall_s"] = run.wall_s;
+  figures["images_per_s"] = run.wall_s > 0 ? images / run.wall_s : 0;
+  figures["forward_share"] = run.wall_s > 0 ? run.forward_s / run.wall_s : 0;
+  report.text() += fmt::format("{} images, {} detections in {:.2f} s ({:.1f} images/s; forward passes {:.0f} % of the wall time)\n",
+                               images, detections, run.wall_s, run.wall_s > 0 ? images / run.wall_s : 0,
+                               run.wall_s > 0 ? 100 * run.forward_s / run.wall_s : 0);
+  if (run.timings.empty()) return;
+  Report latency;
+  ReportLatency(SummariseLatency(run.timings), latency);
+  report.text() += latency.text();
+  figures["latency"] = latency.figures()["rows"];
+}
+
+}  // namespace graspkit::infer

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+// `graspkit infer`: a network run over a dataset's images, in the dataset's order, into
+// scored detections that line up with its truth; written as detection files or as labels
+// of any dataset format; per-image, per-stage timings.
+//
+// Post-processing is each family's reference: confidence = the best class score (YOLOv5:
+// objectness x class), kept when > conf; at most 30000 candidates; class-wise NMS
+// (torchvision's, IoU > iou suppresses; OBB: Ultralytics' probiou Fast NMS); at most
+// max_det; boxes mapped back to the photo and clipped to it (Ultralytics scale_boxes);
+// OBB boxes regularised as Ultralytics does, then in graspkit's le90 convention; masks
+// as infer/mask_assembly.h says, run-length encoded at the photo's size.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/dataset.h"
+#include "core/error.h"
+#include "core/files.h"
+#include "core/report.h"
+#include "formats/format.h"
+#include "infer/latency_eval.h"
+#include "infer/model.h"
+
+namespace graspkit::infer {
+
+struct InferOptions {
+  ModelOptions model;
+  std::filesystem::path images;            // a dataset (any format formats::Read knows), an image folder or a .txt list
+  std::optional<formats::Format> images_format;  // detected when empty
+  std::vector<std::string> dataset_classes;       // class list for sources with class indices (YOLO)
+  float conf = 0.25f;   // in [0, 1]: kept when confidence > conf (Ultralytics predict's default)
+  float iou = 0.7f;     // in [0, 1]: NMS threshold (Ultralytics 0.7; YOLOv5's detect.py uses 0.45)
+  int max_det = 300;    // >= 1, per image
+  bool agnostic = false;  // NMS across classes
+  int threads = 0;      // images decoded and post-processed at once, >= 0; 0 = one per core
+  bool lenient = false; // an image that fails to decode is skipped and counted
+  bool progress = false;  // a progress bar on stderr
+
+  Status Validate() const;
+};
+
+// The images to run on: the dataset at `path`, or a folder of images (jpg, jpeg, png,
+// bmp, tif, tiff, webp; sorted by name), or a text file listing image paths (relative to
+// its folder). Fails naming the path when it is none of these or holds no image.
+Result<Dataset> ReadImageSource(const InferOptions& options, Report& report);
+
+struct InferRun {
+  Dataset detections;               // shaped like the source: its root, categories, samples
+  std::vector<TimingRow> timings;   // per image: read, preprocess, forward, postprocess
+  double wall_s = 0;
+  double forward_s = 0;             // sum of the forward passes
+};
+
+// Runs `model` over `source`'s images. Categories: the source's, matched to the model's
+// class names by name; names it lacks are added.
+Result<InferRun> RunInference(const InferOptions& options, Model& model, const Dataset& source, Report& report);
+
+// Output kinds of `--to`: coco-results (default), dota-task1, or a dataset format name
+// (coco, labelme, voc, rolabelimg, dota, yolo, yolo-seg, yolo-obb: labels with scores
+// where the format holds them, for model-assisted labelling).
+struct DetectionOutput {
+  std::string to = "coco-results";
+  std::filesystem::path out;
+  Overwrite overwrite = Overwrite::kNo;
+  std::filesystem::path timings;  // CSV image,stage,milliseconds,class (eval --metric latency reads it); empty: none
+};
+Status ValidateOutput(const DetectionOutput& output);
+Status WriteDetections(const InferRun& run, const DetectionOutput& output, Report& report);
+
+// The per-stage latency table and the throughput figures in `report`.
+void ReportInferRun(const InferRun& run, const Model& model, Report& report);
+
+}  // namespace graspkit::infer

@@ -1,0 +1,158 @@
+# SPDX-License-Identifier: MIT
+"""Makes the tiny per-family ONNX models of graspkit's infer tests and their expected outputs.
+
+    /usr/bin/python3 tools/models/make_test_models.py tests/infer/models
+
+For each family a seeded network with random weights (yolo_nets.Net) is exported as the
+stock Ultralytics graph (opset 12, and for detect also opset 17), and as raw per-level
+maps. Its own PyTorch decode and Ultralytics' post-processing on the tabletop sample
+photos is the reference: `<model>.expected.json` holds, per image, every kept detection
+in image pixels (boxes xyxy, rotated boxes xywhr in radians, masks as pixel counts and
+their box), the thresholds used, and the model's input size. Deterministic: torch's seed
+is fixed; the files are committed and tests only read them.
+"""
+import json
+import os
+import sys
+
+import cv2
+import numpy as np
+import torch
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import yolo_nets as yn  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+IMAGES = [os.path.join(ROOT, "samples/tabletop/labelme", f"tabletop_{i:02d}.jpg") for i in (1, 2, 3, 4)]
+
+
+def spread_scores(net, head, nc, hw, conf, seed, target=150):
+    """Random heads give scores near 0.5 everywhere. Spread the class logits, then shift
+    their biases so that about `target` candidates of the first photo pass `conf`: NMS has
+    real work and the scores are well separated."""
+    g = torch.Generator().manual_seed(seed)
+    m = net.model[22]
+    if head == "yolov5":
+        convs, channels = list(m.m), [c for a in range(m.na) for c in range(a * m.no + 4, (a + 1) * m.no)]
+    else:
+        convs, channels = [seq[-1] for seq in m.cv3], None
+        for seq in m.cv2:
+            seq[-1].weight.data = torch.randn(seq[-1].weight.shape, generator=g) * 0.2
+    for conv in convs:
+        conv.weight.data = torch.randn(conv.weight.shape, generator=g) * 0.8
+    blob = yn.to_blob(yn.letterbox(cv2.imread(IMAGES[0]), hw)[0])
+    for _ in range(4):
+        m.mode = "stock"
+        with torch.no_grad():
+            out = net(blob)
+        out = out[0] if head == "seg" else out
+        if head == "yolov5":
+            scores = (out[0, :, 4:5] * out[0, :, 5:]).amax(1)
+        else:
+            scores = out[0, 4:4 + nc].amax(0)
+        s = scores.sort(descending=True).values[target].clamp(1e-6, 1 - 1e-6)
+        delta = float(torch.logit(torch.tensor(conf)) - torch.logit(s))
+        if head == "yolov5":
+            delta /= 2  # obj and cls both move
+        for conv in convs:
+            if channels is None:
+                conv.bias.data += delta
+            else:
+                conv.bias.data[channels] += delta
+
+
+def export(net, path, hw, opset, names):
+    with torch.no_grad():
+        net(torch.zeros(1, 3, *hw))  # the dry run that caches anchors, as Ultralytics' exporter does
+    torch.onnx.export(net, torch.zeros(1, 3, *hw), path, opset_version=opset, input_names=["images"],
+                      output_names=names, do_constant_folding=True)
+
+
+def reference(net, head, hw, nc, conf, iou):
+    images = []
+    for path in IMAGES:
+        img = cv2.imread(path)
+        lb, gain, pad = yn.letterbox(img, hw)
+        net.model[22].mode = "stock"
+        with torch.no_grad():
+            out = net(yn.to_blob(lb))
+        dets = []
+        if head == "yolov5":
+            x = yn.v5_non_max_suppression(out, conf, iou)
+            boxes = yn.scale_boxes(x[:, :4], gain, pad, img.shape[:2])
+            for b, row in zip(boxes, x):
+                dets.append({"class": int(row[5]), "score": float(row[4]), "box": [float(v) for v in b]})
+        elif head == "obb":
+            x = yn.non_max_suppression(out, nc, conf, iou, rotated=True)
+            rb = yn.regularize_rboxes(torch.cat([x[:, :4], x[:, -1:]], 1))
+            rb[:, :4] = yn.scale_boxes(rb[:, :4], gain, pad, img.shape[:2], xywh=True)
+            for r, row in zip(rb, x):
+                dets.append({"class": int(row[5]), "score": float(row[4]), "rbox": [float(v) for v in r]})
+        else:
+            pred, protos = out if head == "seg" else (out, None)
+            x = yn.non_max_suppression(pred, nc, conf, iou)
+            boxes = yn.scale_boxes(x[:, :4], gain, pad, img.shape[:2])
+            masks = None
+            if head == "seg" and len(x):
+                m = yn.process_mask(protos[0], x[:, 6:], x[:, :4], hw)
+                masks = yn.masks_to_image(m, gain, pad, img.shape[:2])
+            for k, (b, row) in enumerate(zip(boxes, x)):
+                d = {"class": int(row[5]), "score": float(row[4]), "box": [float(v) for v in b]}
+                if masks is not None:
+                    ys, xs = np.nonzero(masks[k])
+                    d["mask_pixels"] = int(len(xs))
+                    d["mask_rle"] = rle(masks[k])
+                dets.append(d)
+        images.append({"image": os.path.relpath(path, ROOT), "detections": dets})
+    return images
+
+
+def rle(mask):
+    """Column-major run lengths starting with a 0-run (COCO's uncompressed counts)."""
+    flat = mask.astype(np.uint8).flatten(order="F")
+    counts, current, run = [], 0, 0
+    for v in flat:
+        if v != current:
+            counts.append(run)
+            current, run = v, 0
+        run += 1
+    counts.append(run)
+    return counts
+
+
+FAMILIES = [
+    # name, head, nc, input (h, w), seed, conf, iou
+    ("yolov8-detect", "detect", 3, (320, 320), 1, 0.25, 0.7),
+    ("yolov8-detect-256x320", "detect", 3, (256, 320), 2, 0.25, 0.7),
+    ("yolov8-obb", "obb", 2, (320, 320), 3, 0.25, 0.7),
+    ("yolov8-seg", "seg", 2, (320, 320), 4, 0.25, 0.7),
+    ("yolov5-detect", "yolov5", 3, (320, 320), 5, 0.25, 0.45),
+]
+
+
+def main(out):
+    os.makedirs(out, exist_ok=True)
+    for name, head, nc, hw, seed, conf, iou in FAMILIES:
+        torch.manual_seed(seed)
+        net = yn.Net(head, nc, width=(8, 16, 24, 32, 48), head_c=(32, 24)).eval()
+        spread_scores(net, head, nc, hw, conf, seed)
+        if head == "yolov5":
+            export(net, os.path.join(out, f"{name}.onnx"), hw, 12, ["output0"])
+        else:
+            names = ["output0", "output1"] if head == "seg" else ["output0"]
+            net.model[22].mode = "stock"
+            export(net, os.path.join(out, f"{name}.onnx"), hw, 12, names)
+            if name == "yolov8-detect":
+                export(net, os.path.join(out, f"{name}-opset17.onnx"), hw, 17, names)
+                net.model[22].mode = "raw"
+                export(net, os.path.join(out, f"{name}-raw.onnx"), hw, 12, ["p3", "p4", "p5"])
+        expected = {"model": f"{name}.onnx", "family": head, "classes": nc, "input_hw": list(hw), "conf": conf,
+                    "iou": iou, "images": reference(net, head, hw, nc, conf, iou)}
+        with open(os.path.join(out, f"{name}.expected.json"), "w") as f:
+            json.dump(expected, f, indent=1)
+        counts = [len(i["detections"]) for i in expected["images"]]
+        print(f"{name}: detections per image {counts}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "tests/infer/models"))
