@@ -69,10 +69,19 @@ Status ModelOptions::Validate() const {
   return {};
 }
 
-std::string TryImport(const std::string& bytes) {
+std::string TryImport(const std::string& bytes, int width, int height) {
   auto net = Import(bytes, "");
   if (!net) return net.error().message;
-  return "imports";
+  try {
+    QuietOpenCv quiet;
+    const int sizes[] = {1, 3, height, width};
+    net->setInput(cv::Mat(4, sizes, CV_32F, cv::Scalar(0.5)));
+    std::vector<cv::Mat> outputs;
+    net->forward(outputs, net->getUnconnectedOutLayersNames());
+  } catch (const cv::Exception& e) {
+    return "imports, but its forward pass fails: " + LastLine(e.what());
+  }
+  return "runs";
 }
 
 Result<Model> Model::Open(const ModelOptions& options, Report& report) {
@@ -114,7 +123,7 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
   if (options.std) model.input_.std = *options.std;
 
   facts.identities_folded = graph->FoldIdentityInitializers();
-  facts.import_as_is = TryImport(graph->Serialize());
+  facts.import_as_is = TryImport(graph->Serialize(), model.input_.width, model.input_.height);
   if (const auto cut = graph->FindRawHead()) {
     std::vector<std::string> outputs = cut->levels;
     outputs.insert(outputs.end(), cut->extras.begin(), cut->extras.end());

@@ -40,7 +40,7 @@ struct ModelFacts {
   std::string input_name;
   std::vector<int64_t> input_shape;
   std::vector<std::string> output_texts;  // "output0 [1, 84, 8400]"
-  std::string import_as_is;               // OpenCV's own verdict on the file unchanged: "imports" or its error
+  std::string import_as_is;               // OpenCV on the file unchanged: "runs", or where it fails
   int identities_folded = 0;
   std::vector<std::string> cut_at;        // raw head tensors the graph was cut at; empty = not cut
   std::string head;                       // the recognised family
@@ -75,8 +75,8 @@ class Model {
 // ModelFacts as text lines ("producer: pytorch 1.13.0", ...).
 std::string FactsText(const ModelFacts& facts);
 
-// Whether OpenCV DNN imports `bytes` unchanged ("imports") or why not (its message,
-// with its log silenced).
-std::string TryImport(const std::string& bytes);
+// Whether OpenCV DNN imports `bytes` unchanged and runs a forward pass at width x height
+// ("runs"), or where it fails (its message, with its log silenced).
+std::string TryImport(const std::string& bytes, int width, int height);
 
 }  // namespace graspkit::infer

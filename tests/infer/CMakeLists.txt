@@ -6,11 +6,12 @@ graspkit_add_test(infer
     eval_set_test.cc
     fscore_test.cc
     grasp_eval_test.cc
+    infer_reference_test.cc
     latency_eval_test.cc
     prediction_eval_test.cc
     shape_iou_models_test.cc
     voc_eval_test.cc
-  LINK_LIBS graspkit_infer opencv_imgcodecs
+  LINK_LIBS graspkit_infer opencv_imgcodecs fmt::fmt
 )
 
 graspkit_add_test(infer_cli

@@ -26,10 +26,25 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 IMAGES = [os.path.join(ROOT, "samples/tabletop/labelme", f"tabletop_{i:02d}.jpg") for i in (1, 2, 3, 4)]
 
 
+def class_logits(net, head, nc, blob):
+    """The class (and YOLOv5 objectness) logits of every anchor of one photo, bias excluded."""
+    m = net.model[22]
+    with torch.no_grad():
+        if head == "yolov5":
+            m.mode = "stock"
+            out = net(blob)
+            return torch.logit(out[0, :, 4:].clamp(1e-6, 1 - 1e-6)).flatten()
+        m.mode = "raw"
+        levels = net(blob)[:m.nl]
+        m.mode = "stock"
+        return torch.cat([lv[0, -nc:].flatten() for lv in levels])
+
+
 def spread_scores(net, head, nc, hw, conf, seed, target=150):
-    """Random heads give scores near 0.5 everywhere. Spread the class logits, then shift
-    their biases so that about `target` candidates of the first photo pass `conf`: NMS has
-    real work and the scores are well separated."""
+    """Random heads give near-constant scores (a random backbone's features vary little),
+    which would leave the kept set to ties. Scale the class convolutions until their
+    logits spread with a standard deviation of 2 over the anchors of the first photo, then
+    shift their biases so that about `target` candidates pass `conf`."""
     g = torch.Generator().manual_seed(seed)
     m = net.model[22]
     if head == "yolov5":
@@ -38,9 +53,21 @@ def spread_scores(net, head, nc, hw, conf, seed, target=150):
         convs, channels = [seq[-1] for seq in m.cv3], None
         for seq in m.cv2:
             seq[-1].weight.data = torch.randn(seq[-1].weight.shape, generator=g) * 0.2
-    for conv in convs:
-        conv.weight.data = torch.randn(conv.weight.shape, generator=g) * 0.8
     blob = yn.to_blob(yn.letterbox(cv2.imread(IMAGES[0]), hw)[0])
+    for conv in convs:
+        if channels is None:
+            conv.weight.data = torch.randn(conv.weight.shape, generator=g)
+        else:
+            conv.weight.data[channels] = torch.randn(conv.weight.data[channels].shape, generator=g)
+    for _ in range(3):
+        spread = float(class_logits(net, head, nc, blob).std())
+        for conv in convs:
+            if channels is None:
+                conv.weight.data *= 2.0 / spread
+                conv.bias.data *= 2.0 / spread
+            else:
+                conv.weight.data[channels] *= 2.0 / spread
+                conv.bias.data[channels] *= 2.0 / spread
     for _ in range(4):
         m.mode = "stock"
         with torch.no_grad():
@@ -135,7 +162,7 @@ def main(out):
     for name, head, nc, hw, seed, conf, iou in FAMILIES:
         torch.manual_seed(seed)
         net = yn.Net(head, nc, width=(8, 16, 24, 32, 48), head_c=(32, 24)).eval()
-        spread_scores(net, head, nc, hw, conf, seed)
+        spread_scores(net, head, nc, hw, conf, seed, target=40 if head == "yolov5" else 150)
         if head == "yolov5":
             export(net, os.path.join(out, f"{name}.onnx"), hw, 12, ["output0"])
         else:

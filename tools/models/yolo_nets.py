@@ -280,9 +280,16 @@ def batch_probiou(obb1, obb2, eps=1e-7):
     return 1 - hd
 
 
+def stable_order(scores):
+    """Descending scores, exact ties in candidate (anchor) order: torchvision's nms sorts
+    stably; Ultralytics' argsort calls leave ties to torch's unstable sort, which differs
+    between runs and builds, so graspkit and this reference both take them in anchor order."""
+    return torch.sort(scores, descending=True, stable=True).indices
+
+
 def nms_rotated(boxes, scores, threshold):
     """Ultralytics' rotated NMS: Fast NMS on probiou (a suppressed box still suppresses)."""
-    order = torch.argsort(scores, descending=True)
+    order = stable_order(scores)
     ious = batch_probiou(boxes[order], boxes[order]).triu_(diagonal=1)
     pick = torch.nonzero((ious >= threshold).sum(0) <= 0).squeeze_(-1)
     return order[pick]
@@ -299,7 +306,7 @@ def non_max_suppression(pred, nc, conf=0.25, iou=0.7, max_det=300, agnostic=Fals
     score, j = cls.max(1, keepdim=True)
     x = torch.cat((box, score, j.float(), extra), 1)[score.view(-1) > conf]
     if x.shape[0] > max_nms:
-        x = x[x[:, 4].argsort(descending=True)[:max_nms]]
+        x = x[stable_order(x[:, 4])[:max_nms]]
     c = x[:, 5:6] * (0 if agnostic else max_wh)
     if rotated:
         keep = nms_rotated(torch.cat((x[:, :2] + c, x[:, 2:4], x[:, -1:]), -1), x[:, 4], iou)
@@ -316,7 +323,7 @@ def v5_non_max_suppression(pred, conf=0.25, iou=0.45, max_det=300, max_wh=7680):
     box = xywh2xyxy(x[:, :4])
     score, j = x[:, 5:].max(1, keepdim=True)
     x = torch.cat((box, score, j.float()), 1)[score.view(-1) > conf]
-    x = x[x[:, 4].argsort(descending=True)[:30000]]
+    x = x[stable_order(x[:, 4])[:30000]]
     keep = torchvision.ops.nms(x[:, :4] + x[:, 5:6] * max_wh, x[:, 4], iou)
     return x[keep[:max_det]]
 
