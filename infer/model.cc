@@ -36,11 +36,19 @@ class QuietOpenCv {
   cv::utils::logging::LogLevel level_;
 };
 
-std::string LastLine(const std::string& message) {
-  std::string m = message;
-  while (!m.empty() && (m.back() == '\n' || m.back() == ' ')) m.pop_back();
-  const size_t at = m.rfind('\n');
-  return at == std::string::npos ? m : m.substr(at + 1);
+// OpenCV's message without its source locations: "Node [Add@ai.onnx]:(onnx_node!/model.22/Add)
+// parse error: (-215:Assertion failed) blob_0.size == blob_1.size in function 'parseBias'".
+std::string OpenCvMessage(const std::string& what) {
+  std::string m = what;
+  const size_t node = m.find("Node [");
+  if (node != std::string::npos) m = m.substr(node);
+  static const std::regex location(R"(OpenCV\([0-9.]+\) [^ ]+:[0-9]+: error: )");
+  m = std::regex_replace(m, location, "");
+  for (char& c : m) {
+    if (c == '\n') c = ' ';
+  }
+  while (!m.empty() && (m.back() == ' ' || m.back() == '>')) m.pop_back();
+  return m;
 }
 
 Result<cv::dnn::Net> Import(const std::string& bytes, const std::string& path) {
@@ -50,7 +58,7 @@ Result<cv::dnn::Net> Import(const std::string& bytes, const std::string& path) {
     if (net.empty()) return Fail("OpenCV DNN imported an empty network", path);
     return net;
   } catch (const cv::Exception& e) {
-    return Fail("OpenCV DNN cannot import the model: " + LastLine(e.what()), path);
+    return Fail("OpenCV DNN cannot import the model: " + OpenCvMessage(e.what()), path);
   }
 }
 
@@ -79,7 +87,7 @@ std::string TryImport(const std::string& bytes, int width, int height) {
     std::vector<cv::Mat> outputs;
     net->forward(outputs, net->getUnconnectedOutLayersNames());
   } catch (const cv::Exception& e) {
-    return "imports, but its forward pass fails: " + LastLine(e.what());
+    return "imports, but its forward pass fails: " + OpenCvMessage(e.what());
   }
   return "runs";
 }
@@ -131,7 +139,8 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
     if (auto status = graph->CutAt(outputs); !status) return Fail(status.error().message, path);
     facts.cut_at = outputs;
   }
-  auto net = Import(graph->Serialize(), path);
+  model.prepared_onnx_ = graph->Serialize();
+  auto net = Import(model.prepared_onnx_, path);
   if (!net) return Fail(net.error());
   model.net_ = std::move(*net);
   model.net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
@@ -147,7 +156,7 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
     model.Forward(blob, outputs);
   } catch (const cv::Exception& e) {
     return Fail(fmt::format("OpenCV DNN imports the model but its forward pass fails at {}x{}: {}", model.input_.width,
-                            model.input_.height, LastLine(e.what())), path);
+                            model.input_.height, OpenCvMessage(e.what())), path);
   }
   report.Count("warm-up forward passes (not timed)");
   const auto metadata = graph->Metadata();

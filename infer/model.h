@@ -60,6 +60,9 @@ class Model {
   const HeadLayout& layout() const { return layout_; }
   const std::vector<std::string>& class_names() const { return class_names_; }
   const ModelFacts& facts() const { return facts_; }
+  // The graph as OpenCV imported it (repaired and cut): what `infer --check --export-cut`
+  // writes for other OpenCV-based runners.
+  const std::string& prepared_onnx() const { return prepared_onnx_; }
 
  private:
   Model() = default;
@@ -70,6 +73,7 @@ class Model {
   HeadLayout layout_;
   std::vector<std::string> class_names_;
   ModelFacts facts_;
+  std::string prepared_onnx_;
 };
 
 // ModelFacts as text lines ("producer: pytorch 1.13.0", ...).

@@ -291,6 +291,12 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
 
 Status ValidateOutput(const DetectionOutput& output) {
   if (output.out.empty()) return Fail("no output given (--out)");
+  std::error_code ec;
+  for (const fs::path& p : {output.out, output.timings}) {
+    if (!p.empty() && output.overwrite == Overwrite::kNo && fs::exists(p, ec)) {
+      return Fail("exists; give --overwrite to replace it", p);
+    }
+  }
   if (output.to == "coco-results" || output.to == "dota-task1") return {};
   auto format = formats::ParseFormat(output.to);
   if (!format) {

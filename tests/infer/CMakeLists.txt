@@ -17,6 +17,7 @@ graspkit_add_test(infer
 graspkit_add_test(infer_cli
   SRCS
     eval_cli_test.cc
+    infer_cli_test.cc
   LINK_LIBS opencv_imgcodecs
   LABELS cli
 )

@@ -7,6 +7,9 @@
     build/cli/graspkit composite ... --count 200 --out /tmp/gk-val --seed 12
     /usr/bin/python3 tools/models/train_detector.py /tmp/gk-train /tmp/gk-val samples/models
 
+writes samples/models/tabletop-yolov8.{pt,onnx,names}; `train_detector.py export
+samples/models` makes the ONNX file again from the weights.
+
 The network is yolo_nets.Net with the YOLOv8 Detect head (strides 8/16/32, DFL with 16
 bins), exported with the stock head at opset 12: the graph OpenCV 4.6 cannot import and
 graspkit runs by cutting it. Training (CPU, a few minutes on 2 cores): each ground-truth
@@ -172,6 +175,39 @@ def average_precision_50(net, images, targets, conf=0.001):
     return float(np.mean(aps))
 
 
+def make_net():
+    return yn.Net("detect", len(CLASSES), width=(16, 32, 48, 64, 96), head_c=(32, 48))
+
+
+def export(out_dir):
+    """tabletop-yolov8.pt -> tabletop-yolov8.onnx (stock head, opset 12) and .names."""
+    net = make_net()
+    net.load_state_dict(torch.load(os.path.join(out_dir, "tabletop-yolov8.pt")))
+    net.eval()
+    net.model[22].mode = "stock"
+    with torch.no_grad():
+        net(torch.zeros(1, 3, *IMGSZ))  # caches the anchors, as Ultralytics' exporter's dry run does
+    path = os.path.join(out_dir, "tabletop-yolov8.onnx")
+    torch.onnx.export(net, torch.zeros(1, 3, *IMGSZ), path, opset_version=12, input_names=["images"],
+                      output_names=["output0"])
+    add_metadata(path)
+    with open(os.path.join(out_dir, "tabletop-yolov8.names"), "w") as f:
+        f.write("\n".join(CLASSES) + "\n")
+
+
+def add_metadata(path):
+    """The metadata Ultralytics' exporter writes (names as a Python dict, imgsz, task,
+    stride), which graspkit reads its class names from."""
+    import onnx
+    model = onnx.load(path)
+    for key, value in {"names": str(dict(enumerate(CLASSES))), "imgsz": str(list(IMGSZ)), "task": "detect",
+                       "stride": "32", "description": "graspkit tabletop detector (tools/models/train_detector.py)"
+                       }.items():
+        entry = model.metadata_props.add()
+        entry.key, entry.value = key, value
+    onnx.save(model, path)
+
+
 def main(train_dir, val_dir, out_dir, minutes=float(os.environ.get("TRAIN_MINUTES", "14"))):
     torch.manual_seed(0)
     torch.set_num_threads(2)
@@ -180,7 +216,7 @@ def main(train_dir, val_dir, out_dir, minutes=float(os.environ.get("TRAIN_MINUTE
     val_images, val_targets = load_coco(val_dir)
     print(f"loaded {len(images)} training and {len(val_images)} validation scenes in {time.time() - t0:.0f} s",
           flush=True)
-    net = yn.Net("detect", len(CLASSES), width=(16, 32, 48, 64, 96), head_c=(32, 48))
+    net = make_net()
     head = net.model[22]
     head.mode = "train"
     points, strides = anchor_grid(head)
@@ -224,18 +260,13 @@ def main(train_dir, val_dir, out_dir, minutes=float(os.environ.get("TRAIN_MINUTE
         if ap > best:
             best = ap
             torch.save(net.state_dict(), os.path.join(out_dir, "tabletop-yolov8.pt"))
-    net.load_state_dict(torch.load(os.path.join(out_dir, "tabletop-yolov8.pt")))
-    os.remove(os.path.join(out_dir, "tabletop-yolov8.pt"))
-    net.eval()
-    head.mode = "stock"
-    with torch.no_grad():
-        net(torch.zeros(1, 3, *IMGSZ))
-    torch.onnx.export(net, torch.zeros(1, 3, *IMGSZ), os.path.join(out_dir, "tabletop-yolov8.onnx"), opset_version=12,
-                      input_names=["images"], output_names=["output0"])
-    with open(os.path.join(out_dir, "tabletop-yolov8.names"), "w") as f:
-        f.write("\n".join(CLASSES) + "\n")
+    # The weights stay beside the export: bench/infer runs PyTorch's forward of the same network.
+    export(out_dir)
     print(f"best validation mAP@0.5 {best:.3f}; wrote {out_dir}/tabletop-yolov8.onnx", flush=True)
 
 
 if __name__ == "__main__":
-    main(*sys.argv[1:4])
+    if sys.argv[1] == "export":  # train_detector.py export samples/models: the ONNX file again from the .pt
+        export(sys.argv[2])
+    else:
+        main(*sys.argv[1:4])

@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: MIT
+// `graspkit infer` and `graspkit eval --model` end to end: outputs, the timing log that
+// eval --metric latency reads, model-assisted labels, and bad input (corrupt models,
+// images that do not decode, wrong sizes and class lists) refused with nothing written.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tests/kit/test_kit.h"
+
+namespace graspkit {
+namespace {
+
+using testing::ReadText;
+using testing::RunGraspkit;
+using testing::SourceDir;
+using testing::TempDir;
+using testing::WriteText;
+namespace fs = std::filesystem;
+
+std::string TestModel(const std::string& name) { return (SourceDir() / "tests/infer/models" / name).string(); }
+std::string Tabletop() { return (SourceDir() / "samples/tabletop/labelme").string(); }
+
+TEST(InferCli, CheckSaysWhatItFoundAndDid) {
+  const auto r = RunGraspkit({"infer", "--check", TestModel("yolov8-seg.onnx")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("OpenCV DNN on the file as it is: OpenCV DNN cannot import the model"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("cut the graph at the raw head"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("recognised: yolov8-seg raw per-level maps, 2 classes"), std::string::npos) << r.out;
+}
+
+TEST(InferCli, DatasetToCocoResultsWithTimingsThatEvalReads) {
+  TempDir dir;
+  const auto r = RunGraspkit({"infer", "--model", TestModel("yolov8-detect.onnx"), "--images", Tabletop(), "--out",
+                              (dir / "det.json").string(), "--timings", (dir / "t.csv").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto results = nlohmann::json::parse(ReadText(dir / "det.json"));
+  ASSERT_TRUE(results.is_array());
+  ASSERT_GT(results.size(), 10u);
+  EXPECT_TRUE(results[0].contains("image_id") && results[0].contains("bbox") && results[0].contains("score"));
+  const auto latency = RunGraspkit({"eval", "--metric", "latency", "--det", (dir / "t.csv").string(), "--json"});
+  ASSERT_EQ(latency.exit_code, 0) << latency.err;
+  const auto rows = nlohmann::json::parse(latency.out)["result"]["rows"];
+  ASSERT_GE(rows.size(), 5u);
+  EXPECT_EQ(rows[0]["stage"], "read");
+  EXPECT_EQ(rows[0]["count"], 10);  // the ten tabletop photos
+}
+
+TEST(InferCli, LabelsForALabellingToolCarryScores) {
+  TempDir dir;
+  const auto r = RunGraspkit({"infer", "--model", TestModel("yolov8-obb.onnx"), "--images", Tabletop(), "--out",
+                              (dir / "pred").string(), "--to", "labelme", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto label = nlohmann::json::parse(ReadText(dir / "pred" / "tabletop_01.json"));
+  ASSERT_FALSE(label["shapes"].empty());
+  EXPECT_EQ(label["imageWidth"], 640);
+}
+
+TEST(InferCli, FolderOfImagesToDotaTask1) {
+  TempDir dir;
+  fs::create_directories(dir / "photos");
+  fs::copy_file(SourceDir() / "samples/tabletop/labelme/tabletop_01.jpg", dir / "photos" / "a.jpg");
+  const auto r = RunGraspkit({"infer", "--model", TestModel("yolov8-obb.onnx"), "--images", (dir / "photos").string(),
+                              "--out", (dir / "task1").string(), "--to", "dota-task1", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "task1" / "Task1_class0.txt") || fs::exists(dir / "task1" / "Task1_class1.txt"));
+}
+
+TEST(InferCli, TruncatedModelIsRefusedAndNothingWritten) {
+  TempDir dir;
+  const std::string bytes = ReadText(TestModel("yolov8-detect.onnx"));
+  WriteText(dir / "cut.onnx", bytes.substr(0, bytes.size() / 3));
+  const auto r = RunGraspkit({"infer", "--model", (dir / "cut.onnx").string(), "--images", Tabletop(), "--out",
+                              (dir / "det.json").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cut.onnx: not an ONNX model"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "det.json"));
+}
+
+TEST(InferCli, FileThatIsNoModelIsRefused) {
+  TempDir dir;
+  WriteText(dir / "model.onnx", "this is a text file\n");
+  const auto r = RunGraspkit({"infer", "--check", (dir / "model.onnx").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("model.onnx: not an ONNX model"), std::string::npos) << r.err;
+}
+
+TEST(InferCli, ImageThatDoesNotDecodeStopsTheRunOrIsSkippedWhenLenient) {
+  TempDir dir;
+  fs::create_directories(dir / "photos");
+  fs::copy_file(SourceDir() / "samples/tabletop/labelme/tabletop_01.jpg", dir / "photos" / "a.jpg");
+  WriteText(dir / "photos" / "b.jpg", "not a jpeg");
+  const std::vector<std::string> base = {"infer", "--model", TestModel("yolov8-detect.onnx"), "--images",
+                                         (dir / "photos").string(), "--quiet"};
+  auto strict = base;
+  strict.insert(strict.end(), {"--out", (dir / "strict.json").string()});
+  const auto r = RunGraspkit(strict);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("b.jpg: the image does not decode"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "strict.json"));
+  auto lenient = base;
+  lenient.insert(lenient.end(), {"--out", (dir / "lenient.json").string(), "--lenient"});
+  const auto l = RunGraspkit(lenient);
+  ASSERT_EQ(l.exit_code, 0) << l.err;
+  EXPECT_NE(l.out.find("1 images skipped (unreadable or not decodable)"), std::string::npos) << l.out;
+  EXPECT_TRUE(fs::exists(dir / "lenient.json"));
+}
+
+TEST(InferCli, WrongInputSizeAndClassCountAreRefused) {
+  TempDir dir;
+  const auto size = RunGraspkit({"infer", "--model", TestModel("yolov8-detect.onnx"), "--images", Tabletop(), "--out",
+                                 (dir / "d.json").string(), "--imgsz", "640"});
+  EXPECT_EQ(size.exit_code, 1);
+  EXPECT_NE(size.err.find("--imgsz 640x640 is not the export's input size 320x320"), std::string::npos) << size.err;
+  WriteText(dir / "names.txt", "a\nb\n");
+  const auto classes = RunGraspkit({"infer", "--model", TestModel("yolov8-detect.onnx"), "--images", Tabletop(),
+                                    "--out", (dir / "d.json").string(), "--classes", (dir / "names.txt").string()});
+  EXPECT_EQ(classes.exit_code, 1);
+  EXPECT_NE(classes.err.find("--classes lists 2 names but the model has 3 classes"), std::string::npos) << classes.err;
+  EXPECT_FALSE(fs::exists(dir / "d.json"));
+}
+
+TEST(InferCli, UnknownOutputKindIsRefusedBeforeRunning) {
+  TempDir dir;
+  const auto r = RunGraspkit({"infer", "--model", TestModel("yolov8-detect.onnx"), "--images", Tabletop(), "--out",
+                              (dir / "d").string(), "--to", "pascal"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--to 'pascal'"), std::string::npos) << r.err;
+}
+
+TEST(InferCli, ExistingOutputIsKeptWithoutOverwrite) {
+  TempDir dir;
+  WriteText(dir / "det.json", "[]");
+  const auto r = RunGraspkit({"infer", "--model", TestModel("yolov8-detect.onnx"), "--images", Tabletop(), "--out",
+                              (dir / "det.json").string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(ReadText(dir / "det.json"), "[]");
+}
+
+// The bundled detector on composite scenes it was not trained on (training used seeds 11
+// and 12): mAP@0.5 of at least 0.8, and eval --model gives the figures of infer + eval.
+TEST(InferCli, BundledModelScoresOnUnseenScenesAndEvalModelEqualsInferThenEval) {
+  TempDir dir;
+  const auto scenes = RunGraspkit({"composite", "--objects", Tabletop(), "--backgrounds",
+                                   (SourceDir() / "samples/synthesis/backgrounds").string(), "--count", "40", "--out",
+                                   (dir / "scenes").string(), "--to", "coco", "--config",
+                                   (SourceDir() / "samples/synthesis/composite.yaml").string(), "--seed", "2024",
+                                   "--quiet"});
+  ASSERT_EQ(scenes.exit_code, 0) << scenes.err;
+  const std::string model = (SourceDir() / "samples/models/tabletop-yolov8.onnx").string();
+  const auto in_one = RunGraspkit({"eval", "--model", model, "--gt", (dir / "scenes").string(), "--metric", "coco",
+                                   "--json", "--quiet"});
+  ASSERT_EQ(in_one.exit_code, 0) << in_one.err;
+  const auto one = nlohmann::json::parse(in_one.out)["result"]["stats"];
+  EXPECT_GE(one["AP50"].get<double>(), 0.8) << in_one.out;
+  const auto infer = RunGraspkit({"infer", "--model", model, "--images", (dir / "scenes").string(), "--out",
+                                  (dir / "det.json").string(), "--conf", "0.001", "--quiet"});
+  ASSERT_EQ(infer.exit_code, 0) << infer.err;
+  const auto separate = RunGraspkit({"eval", "--det", (dir / "det.json").string(), "--gt", (dir / "scenes").string(),
+                                     "--metric", "coco", "--json"});
+  ASSERT_EQ(separate.exit_code, 0) << separate.err;
+  const auto two = nlohmann::json::parse(separate.out)["result"]["stats"];
+  for (const char* key : {"AP", "AP50", "AP75", "AR100"}) {
+    EXPECT_NEAR(one[key].get<double>(), two[key].get<double>(), 1e-9) << key;
+  }
+}
+
+}  // namespace
+}  // namespace graspkit
