@@ -104,7 +104,7 @@ void AddModelFlags(CLI::App& command, ModelFlags& flags) {
 
 struct InferFlags {
   ModelFlags model;
-  std::string images, out, to = "coco-results", from, check, dataset_classes;
+  std::string images, out, to = "coco-results", from, check, dataset_classes, export_cut;
   bool overwrite = false;
   OutputFlags output;
 };
@@ -123,6 +123,12 @@ void RunInfer(InferFlags& flags) {
     report.figures()["cut_at"] = model->facts().cut_at;
     report.figures()["identities_folded"] = model->facts().identities_folded;
     report.figures()["classes"] = model->class_names();
+    if (!flags.export_cut.empty()) {
+      auto staged = OrDie(AtomicOutput::Create(flags.export_cut, flags.overwrite ? Overwrite::kYes : Overwrite::kNo));
+      OrDie(WriteFile(staged.staging(), model->prepared_onnx()));
+      OrDie(staged.Commit());
+      report.text() += "wrote the graph OpenCV runs to " + flags.export_cut + "\n";
+    }
     PrintReport(report, flags.output);
     return;
   }
@@ -210,6 +216,9 @@ void RegisterInferCommand(CLI::App& app) {
   cmd->add_option("--check", flags->check,
                   "Say what MODEL is (inputs, outputs, opset), whether OpenCV imports it as it is, what graspkit does "
                   "to run it and which family it recognised; runs nothing else");
+  cmd->add_option("--export-cut", flags->export_cut,
+                  "With --check: write the graph as OpenCV runs it (Identity initializers folded, decode cut off) to "
+                  "this .onnx file, for other OpenCV-based runners; its outputs are the raw head maps");
   cmd->add_flag("--overwrite", flags->overwrite, "Replace existing outputs");
   AddModelFlags(*cmd, flags->model);
   cmd->get_option("--model")->required(false);
