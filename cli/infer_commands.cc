@@ -19,10 +19,14 @@ namespace {
 
 // The flags `infer` and `eval --model` share: the model and its post-processing.
 struct ModelFlags {
-  std::string model, head = "auto", imgsz, classes, resize = "letterbox";
+  std::string model, head = "auto", imgsz, classes, resize;
   std::vector<float> mean, std;
   infer::InferOptions options;
   std::string timings;
+  // Thresholds as typed; set in `options` only when given, so that each family keeps its defaults.
+  float conf = 0, iou = 0;
+  int max_det = 0;
+  CLI::Option *conf_flag = nullptr, *iou_flag = nullptr, *max_det_flag = nullptr;
 };
 
 // --imgsz 640 or 640x480 (W x H).
@@ -62,8 +66,13 @@ infer::InferOptions ResolveModelFlags(ModelFlags& flags, bool quiet) {
   o.model.head = OrDie(infer::ParseHead(flags.head));
   ParseImageSize(flags.imgsz, o.model.width, o.model.height);
   o.model.class_names = ReadModelClasses(flags.classes);
-  if (flags.resize != "letterbox" && flags.resize != "stretch") Die("--resize must be letterbox or stretch", 2);
-  o.model.resize = flags.resize == "stretch" ? infer::Resize::kStretch : infer::Resize::kLetterbox;
+  if (!flags.resize.empty()) {
+    if (flags.resize != "letterbox" && flags.resize != "stretch") Die("--resize must be letterbox or stretch", 2);
+    o.model.resize = flags.resize == "stretch" ? infer::Resize::kStretch : infer::Resize::kLetterbox;
+  }
+  if (flags.conf_flag && flags.conf_flag->count()) o.conf = flags.conf;
+  if (flags.iou_flag && flags.iou_flag->count()) o.iou = flags.iou;
+  if (flags.max_det_flag && flags.max_det_flag->count()) o.max_det = flags.max_det;
   if (!flags.mean.empty()) o.model.mean = Triple(flags.mean, "--mean");
   if (!flags.std.empty()) o.model.std = Triple(flags.std, "--std");
   o.model.threads = o.threads;
@@ -75,21 +84,23 @@ void AddModelFlags(CLI::App& command, ModelFlags& flags) {
   command.add_option("--model", flags.model, "The network: an ONNX file exported at a fixed input size")->required();
   command.add_option("--head", flags.head,
                      "Output family: auto (from the output shapes; says what it found) | yolov8 | yolov8-obb | "
-                     "yolov8-seg | yolov5 (yolo11* = yolov8*)")
+                     "yolov8-seg | yolov5 | yolact (yolo11* = yolov8*)")
       ->capture_default_str();
   command.add_option("--imgsz", flags.imgsz, "Input size N or WxH; must equal the export's (default: the export's)");
   command.add_option("--classes", flags.classes,
                      "The model's class names in index order: names.txt or data.yaml (default: the model's metadata "
                      "names, else class0..)");
-  command.add_option("--conf", flags.options.conf, "Confidence threshold: kept when > conf")->capture_default_str();
-  command.add_option("--iou", flags.options.iou,
-                     "NMS IoU threshold (Ultralytics 0.7; YOLOv5's detect.py 0.45); OBB: probabilistic IoU")
-      ->capture_default_str();
-  command.add_option("--max-det", flags.options.max_det, "Detections kept per image")->capture_default_str();
+  flags.conf_flag = command.add_option("--conf", flags.conf,
+                                       "Confidence threshold: kept when > conf (default: Ultralytics 0.25, YOLACT 0.05)");
+  flags.iou_flag = command.add_option("--iou", flags.iou,
+                                      "NMS IoU threshold (default: Ultralytics 0.7, YOLACT 0.5; YOLOv5's detect.py "
+                                      "uses 0.45); OBB: probabilistic IoU");
+  flags.max_det_flag =
+      command.add_option("--max-det", flags.max_det, "Detections kept per image (default: Ultralytics 300, YOLACT 100)");
   command.add_flag("--agnostic-nms", flags.options.agnostic, "NMS across classes");
   command.add_option("--resize", flags.resize,
-                     "letterbox (Ultralytics: gain min(W/w, H/h), centred, padding 114) | stretch")
-      ->capture_default_str();
+                     "letterbox (Ultralytics: gain min(W/w, H/h), centred, padding 114) | stretch (default: the "
+                     "family's; YOLACT stretches)");
   command.add_option("--mean", flags.mean, "Per-channel mean subtracted, in pixel units (default 0)")->expected(1, 3);
   command.add_option("--std", flags.std, "Per-channel divisor, in pixel units (default 255)")->expected(1, 3);
   command.add_option("--threads", flags.options.threads,
@@ -231,7 +242,7 @@ void RegisterInferCommand(CLI::App& app) {
 void RegisterInferCommands(CLI::App& app) {
   RegisterInferCommand(app);
   auto flags = std::make_shared<EvalFlags>();
-  flags->model.options.conf = 0.001f;  // Ultralytics' val: every candidate counts towards AP
+  flags->model.options.conf = 0.001f;  // Ultralytics' val: every candidate counts towards AP (--det-conf overrides)
   CLI::App* eval = app.add_subcommand(
       "eval",
       "Score detections against ground truth: COCO, VOC07, VOC, DOTA AP, F-score, grasp success, "
@@ -284,11 +295,11 @@ void RegisterInferCommands(CLI::App& app) {
   eval->add_option("--head", flags->model.head, "eval --model: as infer --head")->capture_default_str();
   eval->add_option("--imgsz", flags->model.imgsz, "eval --model: as infer --imgsz");
   eval->add_option("--model-classes", flags->model.classes, "eval --model: as infer --classes");
-  eval->add_option("--det-conf", flags->model.options.conf,
-                   "eval --model: the network's confidence threshold (as infer --conf; mAP wants it low)")
-      ->capture_default_str();
-  eval->add_option("--nms-iou", flags->model.options.iou, "eval --model: as infer --iou")->capture_default_str();
-  eval->add_option("--max-det", flags->model.options.max_det, "eval --model: as infer --max-det")->capture_default_str();
+  flags->model.conf_flag = eval->add_option("--det-conf", flags->model.conf,
+                                            "eval --model: the network's confidence threshold (as infer --conf; "
+                                            "default 0.001: AP wants every candidate)");
+  flags->model.iou_flag = eval->add_option("--nms-iou", flags->model.iou, "eval --model: as infer --iou");
+  flags->model.max_det_flag = eval->add_option("--max-det", flags->model.max_det, "eval --model: as infer --max-det");
   eval->add_flag("--agnostic-nms", flags->model.options.agnostic, "eval --model: as infer --agnostic-nms");
   eval->add_option("--timings", flags->model.timings, "eval --model: as infer --timings");
   eval->add_option("--save", flags->save, "eval --model: keep the detections here too");

@@ -26,6 +26,7 @@ graspkit_add_library(infer
     run_inference.cc
     shape_iou_models.cc
     voc_eval.cc
+    yolact.cc
     yolo_decode.cc
   PUBLIC_LINK_LIBS
     graspkit_core

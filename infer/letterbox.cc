@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -49,8 +50,72 @@ LetterboxMap PlanLetterbox(int photo_width, int photo_height, const InputSpec& s
   return map;
 }
 
+namespace {
+
+// Source index and weights of torch's upsample_bilinear2d (align_corners=False) along one
+// axis, in float32 as its CPU kernel computes them.
+struct Taps {
+  std::vector<int> i0, i1;
+  std::vector<float> w0, w1;
+};
+Taps TorchTaps(int in, int out) {
+  Taps t;
+  const float scale = static_cast<float>(in) / static_cast<float>(out);
+  for (int d = 0; d < out; ++d) {
+    float real = scale * (static_cast<float>(d) + 0.5f) - 0.5f;
+    if (real < 0) real = 0;
+    const int i0 = static_cast<int>(real);
+    const float l1 = std::min(std::max(real - static_cast<float>(i0), 0.f), 1.f);
+    t.i0.push_back(i0);
+    t.i1.push_back(i0 + (i0 < in - 1 ? 1 : 0));
+    t.w0.push_back(1.f - l1);
+    t.w1.push_back(l1);
+  }
+  return t;
+}
+
+// YOLACT's FastBaseTransform: float BGR resized as torch's F.interpolate(bilinear) does
+// (OpenCV's float resize differs by up to 0.003 grey levels), normalised, to RGB.
+void MakeFloatBlob(const cv::Mat& bgr, const InputSpec& spec, cv::Mat& blob, cv::Mat& scratch) {
+  const Taps xs = TorchTaps(bgr.cols, spec.width), ys = TorchTaps(bgr.rows, spec.height);
+  scratch.create(spec.height, spec.width, CV_32FC3);
+  for (int y = 0; y < spec.height; ++y) {
+    const uint8_t* r0 = bgr.ptr<uint8_t>(ys.i0[y]);
+    const uint8_t* r1 = bgr.ptr<uint8_t>(ys.i1[y]);
+    float* out = scratch.ptr<float>(y);
+    for (int x = 0; x < spec.width; ++x) {
+      const int a = 3 * xs.i0[x], b = 3 * xs.i1[x];
+      for (int c = 0; c < 3; ++c) {
+        const float t0 = static_cast<float>(r0[a + c]) * xs.w0[x] + static_cast<float>(r0[b + c]) * xs.w1[x];
+        const float t1 = static_cast<float>(r1[a + c]) * xs.w0[x] + static_cast<float>(r1[b + c]) * xs.w1[x];
+        out[3 * x + c] = t0 * ys.w0[y] + t1 * ys.w1[y];
+      }
+    }
+  }
+  const size_t plane = static_cast<size_t>(spec.height) * spec.width;
+  for (int y = 0; y < spec.height; ++y) {
+    const float* row = scratch.ptr<float>(y);
+    for (int c = 0; c < 3; ++c) {
+      const int network = spec.swap_rb ? 2 - c : c;  // photo channel c lands in this network channel
+      float* out = blob.ptr<float>() + network * plane + static_cast<size_t>(y) * spec.width;
+      const float mean = spec.mean[network], std = spec.std[network];
+      for (int x = 0; x < spec.width; ++x) out[x] = (row[3 * x + c] - mean) / std;
+    }
+  }
+}
+
+}  // namespace
+
 LetterboxMap MakeBlob(const cv::Mat& bgr, const InputSpec& spec, cv::Mat& blob, cv::Mat& scratch) {
   const LetterboxMap map = PlanLetterbox(bgr.cols, bgr.rows, spec);
+  const int sizes[] = {1, 3, spec.height, spec.width};
+  if (blob.dims != 4 || blob.size[2] != spec.height || blob.size[3] != spec.width || blob.type() != CV_32F) {
+    blob.create(4, sizes, CV_32F);
+  }
+  if (spec.float_resize) {
+    MakeFloatBlob(bgr, spec, blob, scratch);
+    return map;
+  }
   scratch.create(spec.height, spec.width, CV_8UC3);
   if (spec.resize == Resize::kLetterbox) scratch.setTo(cv::Scalar::all(spec.pad_value));
   cv::Mat inner = scratch(cv::Rect(map.pad_left, map.pad_top, map.resized_width, map.resized_height));
@@ -58,10 +123,6 @@ LetterboxMap MakeBlob(const cv::Mat& bgr, const InputSpec& spec, cv::Mat& blob, 
     bgr.copyTo(inner);
   } else {
     cv::resize(bgr, inner, inner.size(), 0, 0, cv::INTER_LINEAR);
-  }
-  const int sizes[] = {1, 3, spec.height, spec.width};
-  if (blob.dims != 4 || blob.size[2] != spec.height || blob.size[3] != spec.width || blob.type() != CV_32F) {
-    blob.create(4, sizes, CV_32F);
   }
   // One table per channel: (v - mean) / std, computed as torch does on float32 (v / 255.0
   // for Ultralytics) so that the input is bit-identical to the reference's.

@@ -7,7 +7,8 @@
 // round(h * gain) (Python's round: half to even) and centred on a W x H canvas of value
 // 114, the padding split as round(d - 0.1) before and round(d + 0.1) after. Stretch:
 // resized to W x H, no padding (gain differs per axis). Blob: RGB, (pixel - mean) / std per
-// channel (Ultralytics: mean 0, std 255), NCHW float32.
+// channel (Ultralytics: mean 0, std 255; YOLACT: its ImageNet means and deviations),
+// NCHW float32.
 #pragma once
 
 #include <array>
@@ -27,6 +28,9 @@ struct InputSpec {
   std::array<float, 3> mean{0, 0, 0};       // RGB order, in pixel units
   std::array<float, 3> std{255, 255, 255};  // RGB order, > 0
   bool swap_rb = true;                      // BGR photo -> RGB network
+  // Resize the photo as float (torch's F.interpolate, as YOLACT's FastBaseTransform does)
+  // instead of as 8-bit pixels (cv2.resize, as Ultralytics' letterbox does).
+  bool float_resize = false;
 };
 
 // Photo <-> network input coordinates: input = photo * gain + pad.

@@ -126,7 +126,7 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
   }
   model.input_.width = options.width ? options.width : export_w;
   model.input_.height = options.height ? options.height : export_h;
-  model.input_.resize = options.resize;
+  model.input_.resize = options.resize.value_or(Resize::kLetterbox);
   if (options.mean) model.input_.mean = *options.mean;
   if (options.std) model.input_.std = *options.std;
 
@@ -166,6 +166,23 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
   if (!layout) return Fail(layout.error().message, path);
   model.layout_ = std::move(*layout);
   facts.head = model.layout_.description;
+  if (model.layout_.head == Head::kYolact) {
+    // YOLACT's FastBaseTransform: stretched (no letterbox) in float, its ImageNet
+    // statistics (given in BGR there; RGB here, the network's order).
+    if (model.input_.width != model.input_.height) {
+      return Fail(fmt::format("YOLACT runs square inputs; this one is {}x{}", model.input_.width, model.input_.height),
+                  path);
+    }
+    if (!options.resize) model.input_.resize = Resize::kStretch, model.input_.float_resize = true;
+    if (!options.mean) model.input_.mean = {123.68f, 116.78f, 103.94f};
+    if (!options.std) model.input_.std = {58.40f, 57.12f, 57.38f};
+    model.priors_ = YolactPriors(model.input_.width);
+    const int priors = outputs[static_cast<size_t>(model.layout_.loc)].size[1];
+    if (model.priors_.size() != 4 * static_cast<size_t>(priors)) {
+      return Fail(fmt::format("YOLACT outputs {} priors, but yolact_base_config's priors at {}x{} are {}", priors,
+                              model.input_.width, model.input_.height, model.priors_.size() / 4), path);
+    }
+  }
 
   const int nc = model.layout_.classes;
   const auto names = metadata.find("names");

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/report.h"
 #include "infer/letterbox.h"
+#include "infer/yolact.h"
 #include "infer/yolo_decode.h"
 
 namespace graspkit::infer {
@@ -25,8 +26,8 @@ struct ModelOptions {
   Head head = Head::kAuto;
   int width = 0, height = 0;              // --imgsz; 0 = the export's (must equal it when given)
   std::vector<std::string> class_names;   // --classes; empty = the model's metadata or class0..
-  Resize resize = Resize::kLetterbox;
-  std::optional<std::array<float, 3>> mean, std;  // network channel order; default 0 / 255
+  std::optional<Resize> resize;           // default: the family's (letterbox; YOLACT stretch)
+  std::optional<std::array<float, 3>> mean, std;  // network channel order; default: the family's (0 / 255)
   int threads = 0;                        // OpenCV's threads for the forward pass; 0 = one per core
 
   Status Validate() const;
@@ -58,6 +59,7 @@ class Model {
 
   const InputSpec& input() const { return input_; }
   const HeadLayout& layout() const { return layout_; }
+  const std::vector<float>& yolact_priors() const { return priors_; }  // YOLACT only
   const std::vector<std::string>& class_names() const { return class_names_; }
   const ModelFacts& facts() const { return facts_; }
   // The graph as OpenCV imported it (repaired and cut): what `infer --check --export-cut`
@@ -74,6 +76,7 @@ class Model {
   std::vector<std::string> class_names_;
   ModelFacts facts_;
   std::string prepared_onnx_;
+  std::vector<float> priors_;
 };
 
 // ModelFacts as text lines ("producer: pytorch 1.13.0", ...).

@@ -52,16 +52,30 @@ void Regularize(Candidate& c) {
   c.angle_rad = c.angle_rad - (pi / 2) * std::floor(c.angle_rad / (pi / 2));
 }
 
+// The thresholds in force: the user's, else the family's defaults.
+struct Thresholds {
+  float conf, iou;
+  int max_det;
+};
+Thresholds ThresholdsFor(const InferOptions& options, const HeadLayout& layout) {
+  const bool yolact = layout.head == Head::kYolact;
+  return {options.conf.value_or(yolact ? 0.05f : 0.25f), options.iou.value_or(yolact ? 0.5f : 0.7f),
+          options.max_det.value_or(yolact ? 100 : 300)};
+}
+
 std::vector<Object> PostProcess(const InferOptions& options, const Model& model, Work& w,
                                 const std::vector<int>& category_ids) {
   const HeadLayout& layout = model.layout();
   const InputSpec& in = model.input();
-  std::vector<Candidate> candidates = DecodeCandidates(layout, w.outputs, in.width, in.height, options.conf,
-                                                       w.coefficients);
+  const Thresholds t = ThresholdsFor(options, layout);
+  if (layout.head == Head::kYolact) {
+    return YolactDetect(layout, w.outputs, model.yolact_priors(), YolactSettings{t.conf, t.iou, 200, t.max_det},
+                        w.image.cols, w.image.rows, category_ids);
+  }
+  std::vector<Candidate> candidates = DecodeCandidates(layout, w.outputs, in.width, in.height, t.conf, w.coefficients);
   const HeadKind kind = layout.kind();
-  const std::vector<int> kept = kind == HeadKind::kObb
-                                    ? RotatedFastNms(candidates, options.iou, options.agnostic, options.max_det)
-                                    : ClassNms(candidates, options.iou, options.agnostic, options.max_det);
+  const std::vector<int> kept = kind == HeadKind::kObb ? RotatedFastNms(candidates, t.iou, options.agnostic, t.max_det)
+                                                       : ClassNms(candidates, t.iou, options.agnostic, t.max_det);
   std::vector<Object> objects;
   objects.reserve(kept.size());
   for (int k : kept) {
@@ -107,9 +121,9 @@ std::vector<int> CategoryIds(Dataset& dataset, const std::vector<std::string>& n
 Status InferOptions::Validate() const {
   if (auto m = model.Validate(); !m) return m;
   if (images.empty()) return Fail("InferOptions.images: no images given (--images)");
-  if (!(conf >= 0 && conf <= 1)) return Fail(fmt::format("InferOptions.conf: {} is not in [0, 1]", conf));
-  if (!(iou >= 0 && iou <= 1)) return Fail(fmt::format("InferOptions.iou: {} is not in [0, 1]", iou));
-  if (max_det < 1) return Fail(fmt::format("InferOptions.max_det: {} must be >= 1", max_det));
+  if (conf && !(*conf >= 0 && *conf <= 1)) return Fail(fmt::format("InferOptions.conf: {} is not in [0, 1]", *conf));
+  if (iou && !(*iou >= 0 && *iou <= 1)) return Fail(fmt::format("InferOptions.iou: {} is not in [0, 1]", *iou));
+  if (max_det && *max_det < 1) return Fail(fmt::format("InferOptions.max_det: {} must be >= 1", *max_det));
   if (threads < 0) return Fail(fmt::format("InferOptions.threads: {} must be >= 0", threads));
   return {};
 }

@@ -31,9 +31,11 @@ struct InferOptions {
   std::filesystem::path images;            // a dataset (any format formats::Read knows), an image folder or a .txt list
   std::optional<formats::Format> images_format;  // detected when empty
   std::vector<std::string> dataset_classes;       // class list for sources with class indices (YOLO)
-  float conf = 0.25f;   // in [0, 1]: kept when confidence > conf (Ultralytics predict's default)
-  float iou = 0.7f;     // in [0, 1]: NMS threshold (Ultralytics 0.7; YOLOv5's detect.py uses 0.45)
-  int max_det = 300;    // >= 1, per image
+  // Post-processing; unset = the family's default (Ultralytics predict: 0.25, 0.7, 300;
+  // YOLACT's eval: 0.05, 0.5, 100). conf and iou in [0, 1], max_det >= 1.
+  std::optional<float> conf;  // kept when confidence > conf
+  std::optional<float> iou;   // NMS threshold (YOLOv5's detect.py uses 0.45)
+  std::optional<int> max_det; // per image
   bool agnostic = false;  // NMS across classes
   int threads = 0;      // images decoded and post-processed at once, >= 0; 0 = one per core
   bool lenient = false; // an image that fails to decode is skipped and counted

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -171,6 +172,67 @@ void DecodeYolov5(const HeadLayout& layout, const cv::Mat& flat, float conf, std
   }
 }
 
+// YOLACT cut before Detect: three [1, P, k] outputs sharing P (loc with k = 4, conf, mask
+// coefficients) and channels-last prototypes [1, h, w, nm] with nm = the coefficients' k.
+// loc and conf can both have k = 4 (three classes): the names tell them apart when they
+// are YOLACT's own (loc, conf), else the one whose rows are probabilities (sum 1) is conf.
+std::optional<HeadLayout> RecognizeYolact(const std::vector<cv::Mat>& outputs, const std::vector<std::string>& names) {
+  std::vector<int> flat, protos;
+  for (size_t i = 0; i < outputs.size(); ++i) (outputs[i].dims == 3 ? flat : protos).push_back(static_cast<int>(i));
+  if (flat.size() != 3 || protos.size() != 1) return std::nullopt;
+  const int p = outputs[static_cast<size_t>(flat[0])].size[1];
+  for (int i : flat) {
+    if (outputs[static_cast<size_t>(i)].size[1] != p) return std::nullopt;
+  }
+  const cv::Mat& proto = outputs[static_cast<size_t>(protos[0])];
+  const int nm = proto.size[3];
+  HeadLayout layout;
+  layout.head = Head::kYolact;
+  layout.prototypes = protos[0];
+  const auto name_of = [&](int i) { return static_cast<size_t>(i) < names.size() ? names[static_cast<size_t>(i)] : ""; };
+  const auto rows_sum_to_one = [&](int i) {
+    const cv::Mat& m = outputs[static_cast<size_t>(i)];
+    const int k = m.size[2];
+    const float* d = m.ptr<float>();
+    for (int r = 0; r < std::min(p, 64); ++r) {
+      float sum = 0;
+      for (int c = 0; c < k; ++c) {
+        if (d[r * k + c] < 0) return false;
+        sum += d[r * k + c];
+      }
+      if (std::abs(sum - 1.f) > 1e-3f) return false;
+    }
+    return true;
+  };
+  const auto k_of = [&](int i) { return outputs[static_cast<size_t>(i)].size[2]; };
+  std::vector<int> rest;
+  for (int i : flat) {
+    if (name_of(i) == "loc") layout.loc = i;
+    else if (name_of(i) == "conf") layout.conf = i;
+    else if (name_of(i) == "mask") layout.mask = i;
+    else rest.push_back(i);
+  }
+  if (layout.mask < 0) {
+    auto it = std::find_if(rest.begin(), rest.end(), [&](int i) { return k_of(i) == nm && k_of(i) != 4; });
+    if (it != rest.end()) layout.mask = *it, rest.erase(it);
+  }
+  if (layout.conf < 0) {
+    auto it = std::find_if(rest.begin(), rest.end(), rows_sum_to_one);
+    if (it == rest.end()) it = std::find_if(rest.begin(), rest.end(), [&](int i) { return k_of(i) != 4; });
+    if (it != rest.end()) layout.conf = *it, rest.erase(it);
+  }
+  if (layout.loc < 0 && rest.size() == 1) layout.loc = rest[0];
+  if (layout.loc < 0 || layout.conf < 0 || layout.mask < 0) return std::nullopt;
+  if (outputs[static_cast<size_t>(layout.loc)].size[2] != 4 || outputs[static_cast<size_t>(layout.mask)].size[2] != nm) {
+    return std::nullopt;
+  }
+  layout.classes = outputs[static_cast<size_t>(layout.conf)].size[2] - 1;
+  layout.extra_channels = nm;
+  layout.conf_softmax = rows_sum_to_one(layout.conf);
+  if (layout.classes < 1) return std::nullopt;
+  return layout;
+}
+
 // Raw per-level maps: every output 4-D. Levels share a spatial size with their extra map;
 // the prototypes are the one output twice as fine as the finest level.
 Result<HeadLayout> RecognizeRaw(const std::vector<cv::Mat>& outputs, Head requested, int classes_hint,
@@ -229,21 +291,23 @@ const char* HeadName(Head head) {
     case Head::kYolov8Obb: return "yolov8-obb";
     case Head::kYolov8Seg: return "yolov8-seg";
     case Head::kYolov5: return "yolov5";
+    case Head::kYolact: return "yolact";
   }
   return "?";
 }
 
 Result<Head> ParseHead(const std::string& name) {
-  for (Head h : {Head::kAuto, Head::kYolov8, Head::kYolov8Obb, Head::kYolov8Seg, Head::kYolov5}) {
+  for (Head h : {Head::kAuto, Head::kYolov8, Head::kYolov8Obb, Head::kYolov8Seg, Head::kYolov5, Head::kYolact}) {
     if (name == HeadName(h)) return h;
   }
   if (name == "yolo11") return Head::kYolov8;
   if (name == "yolo11-obb") return Head::kYolov8Obb;
   if (name == "yolo11-seg") return Head::kYolov8Seg;
-  return Fail("unknown --head '" + name + "' (auto, yolov8, yolov8-obb, yolov8-seg, yolov5; yolo11* = yolov8*)");
+  return Fail("unknown --head '" + name + "' (auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolact; yolo11* = yolov8*)");
 }
 
 HeadKind HeadLayout::kind() const {
+  if (head == Head::kYolact) return HeadKind::kYolact;
   if (head == Head::kYolov8Obb) return HeadKind::kObb;
   if (head == Head::kYolov8Seg) return HeadKind::kSegment;
   return HeadKind::kDetect;
@@ -255,7 +319,7 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
   const auto no_family = [&](const std::string& why) {
     return Fail(fmt::format("the model's outputs match no family graspkit decodes: {} ({}; tried yolov8 / yolo11 "
                             "detect, obb and seg, decoded [1, 4+nc(+extra), N] or raw per-level maps [1, 64+nc, H, W], "
-                            "and yolov5 [1, N, 5+nc])",
+                            "yolov5 [1, N, 5+nc], and yolact loc / conf / mask / prototypes)",
                             why, found));
   };
   if (outputs.empty()) return no_family("no outputs");
@@ -264,6 +328,18 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
     if (m.dims < 3 || m.size[0] != 1) return no_family("outputs must be batch-1 tensors of 3 or 4 dimensions");
   }
   HeadLayout layout;
+  if (requested == Head::kAuto || requested == Head::kYolact) {
+    if (auto yolact = RecognizeYolact(outputs, names)) {
+      yolact->description = fmt::format("yolact, {} classes, {} priors{} ({})", yolact->classes,
+                                        outputs[static_cast<size_t>(yolact->loc)].size[1],
+                                        yolact->conf_softmax ? "" : ", conf logits softmaxed here", found);
+      return *yolact;
+    }
+    if (requested == Head::kYolact) {
+      return Fail("--head yolact, but the outputs are not loc [1, P, 4], conf [1, P, 1+nc], mask [1, P, nm] and "
+                  "prototypes [1, h, w, nm] (" + found + ")");
+    }
+  }
   const bool all_4d = std::all_of(outputs.begin(), outputs.end(), [](const cv::Mat& m) { return m.dims == 4; });
   if (all_4d && outputs.size() >= 3) {
     auto raw = RecognizeRaw(outputs, requested, classes_hint, found);

@@ -3,7 +3,8 @@
 // candidates, as each family's reference decode computes them (float32, same order of
 // operations): YOLOv8 / YOLO11 detect, OBB and segment, decoded ([1, 4+nc(+extra), N]) or
 // raw per-level maps ([1, 4*16+nc, H, W] with the DFL bins; graspkit's cut gives these),
-// and YOLOv5 ([1, N, 5+nc], objectness x class).
+// and YOLOv5 ([1, N, 5+nc], objectness x class). YOLACT is recognised here and decoded
+// in infer/yolact.h.
 #pragma once
 
 #include <string>
@@ -16,12 +17,12 @@
 
 namespace graspkit::infer {
 
-enum class Head { kAuto, kYolov8, kYolov8Obb, kYolov8Seg, kYolov5 };
-// auto, yolov8, yolov8-obb, yolov8-seg, yolov5
+enum class Head { kAuto, kYolov8, kYolov8Obb, kYolov8Seg, kYolov5, kYolact };
+// auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolact
 const char* HeadName(Head head);
 Result<Head> ParseHead(const std::string& name);
 
-enum class HeadKind { kDetect, kObb, kSegment };
+enum class HeadKind { kDetect, kObb, kSegment, kYolact };
 
 // What the network's outputs are, once recognised.
 struct HeadLayout {
@@ -33,7 +34,9 @@ struct HeadLayout {
   std::vector<int> levels;    // raw: output index per level, finest first
   std::vector<int> extras;    // raw: angle / coefficient map per level
   int decoded = -1;           // decoded: the output index of [1, C, N] or [1, N, C]
-  int prototypes = -1;        // segment: [1, nm, H/4, W/4]
+  int prototypes = -1;        // segment: [1, nm, H/4, W/4]; YOLACT: [1, H/4, W/4, nm]
+  int loc = -1, conf = -1, mask = -1;  // YOLACT: [1, P, 4], [1, P, 1+nc], [1, P, nm]
+  bool conf_softmax = true;   // YOLACT: conf holds probabilities (else logits, softmaxed here)
   std::string description;    // what was recognised, for --check and the report
 
   HeadKind kind() const;

@@ -159,6 +159,23 @@ TEST(InferReference, Yolov8SegMasks) { ExpectSameDetections("yolov8-seg", "yolov
 
 TEST(InferReference, Yolov5ObjectnessTimesClass) { ExpectSameDetections("yolov5-detect", "yolov5-detect.onnx"); }
 
+// YOLACT's boxes are whole pixels (it truncates them): the same integers are expected.
+TEST(InferReference, YolactFastNmsAndMasks) { ExpectSameDetections("yolact", "yolact.onnx"); }
+
+TEST(InferModel, YolactConfAndLocOfTheSameWidthToldApart) {
+  Report report;
+  ModelOptions m;
+  m.model = ModelDir() / "yolact.onnx";
+  auto model = Model::Open(m, report);
+  ASSERT_TRUE(model) << model.error().ToString();
+  const HeadLayout& layout = model->layout();
+  EXPECT_EQ(layout.head, Head::kYolact);
+  EXPECT_EQ(layout.classes, 3);  // conf is [1, P, 4] like loc
+  EXPECT_TRUE(layout.conf_softmax);
+  EXPECT_EQ(model->yolact_priors().size(), 4u * 19248);
+  EXPECT_EQ(model->input().resize, Resize::kStretch);
+}
+
 TEST(InferModel, StockExportFailsInOpenCvAndIsCut) {
   Report report;
   ModelOptions m;

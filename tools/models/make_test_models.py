@@ -20,6 +20,7 @@ import numpy as np
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import yolact_net as yl  # noqa: E402
 import yolo_nets as yn  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -157,6 +158,49 @@ FAMILIES = [
 ]
 
 
+def make_yolact(out, size=550, nc=3, seed=6, conf=0.05, target=60):
+    """YOLACT cut before Detect: conf logits spread (std 2 over the priors of the first
+    photo), then the background bias raised until about `target` priors pass `conf`."""
+    torch.manual_seed(seed)
+    net = yl.Yolact(nc).eval()
+    blob = yl.preprocess(cv2.imread(IMAGES[0]), size)
+    for _ in range(3):
+        with torch.no_grad():
+            f = net.stem(blob)
+            logits = net.conf(f)
+        spread = float(logits.std())
+        net.conf.weight.data *= 2.0 / spread
+        net.conf.bias.data *= 2.0 / spread
+    background = [a * (nc + 1) for a in range(3)]
+    for _ in range(6):
+        with torch.no_grad():
+            conf_out = net(blob)[1]
+        best = conf_out[0, :, 1:].max(1).values.sort(descending=True).values[target]
+        # Raising the background logit by d scales every class probability by about exp(-d).
+        net.conf.bias.data[background] += float(torch.log(best / conf))
+    priors = yl.make_priors(size)
+    torch.onnx.export(net, torch.zeros(1, 3, size, size), os.path.join(out, "yolact.onnx"), opset_version=12,
+                      input_names=["input"], output_names=["loc", "conf", "mask", "proto"])
+    images = []
+    for path in IMAGES:
+        img = cv2.imread(path)
+        with torch.no_grad():
+            loc, conf_out, mask, proto = net(yl.preprocess(img, size))
+        boxes, coeffs, classes, scores = yl.detect(loc, conf_out, mask, priors, conf_thresh=conf)
+        dets = []
+        if len(scores):
+            ints, masks = yl.postprocess(boxes, coeffs, proto, img.shape[1], img.shape[0])
+            for k in range(len(scores)):
+                dets.append({"class": int(classes[k]), "score": float(scores[k]), "box": [float(v) for v in ints[k]],
+                             "mask_rle": rle(masks[k].numpy())})
+        images.append({"image": os.path.relpath(path, ROOT), "detections": dets})
+    expected = {"model": "yolact.onnx", "family": "yolact", "classes": nc, "input_hw": [size, size], "conf": conf,
+                "iou": 0.5, "images": images}
+    with open(os.path.join(out, "yolact.expected.json"), "w") as f:
+        json.dump(expected, f, indent=1)
+    print(f"yolact: detections per image {[len(i['detections']) for i in images]}")
+
+
 def main(out):
     os.makedirs(out, exist_ok=True)
     for name, head, nc, hw, seed, conf, iou in FAMILIES:
@@ -179,6 +223,7 @@ def main(out):
             json.dump(expected, f, indent=1)
         counts = [len(i["detections"]) for i in expected["images"]]
         print(f"{name}: detections per image {counts}")
+    make_yolact(out)
 
 
 if __name__ == "__main__":
