@@ -10,6 +10,7 @@
 #include "formats/io.h"
 #include "formats/read_support.h"
 #include "formats/yolo_yaml.h"
+#include "infer/detection_writer.h"
 #include "infer/eval_model.h"
 #include "infer/evaluate.h"
 #include "infer/run_inference.h"
@@ -154,8 +155,9 @@ void RunInfer(InferFlags& flags) {
   Report report;
   auto model = OrDie(infer::Model::Open(o.model, report));
   const Dataset source = OrDie(infer::ReadImageSource(o, report));
-  const infer::InferRun run = OrDie(infer::RunInference(o, model, source, report));
-  OrDie(infer::WriteDetections(run, out, report));
+  auto writer = OrDie(infer::DetectionWriter::Open(out, source));
+  const infer::InferRun run = OrDie(infer::RunInference(o, model, source, report, writer->Stream(report)));
+  OrDie(writer->Finish(run, report));
   infer::ReportInferRun(run, model, report);
   report.text() = "model: " + model.facts().head + "\n" +
                   (model.facts().cut_at.empty() ? std::string()

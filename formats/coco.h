@@ -104,6 +104,9 @@ Result<DetectionTable> ParseCocoDetections(std::string_view json_text, const std
 // and keypoints when present. Objects without a score are counted and left out.
 Status WriteCocoResults(const Dataset& detections, const std::filesystem::path& json_file, Report& report);
 Result<std::string> FormatCocoResults(const Dataset& detections, Report& report);
+// One sample's records of that list, appended to `out` (comma-separated; `first` says
+// whether a record came before), for writers that stream: "[" + records + "]\n" is the file.
+void AppendCocoResults(const Sample& sample, int64_t image_id, std::string& out, bool& first, Report& report);
 
 // Registry entry (formats/registry.h). Layout read and written:
 //   <root>/annotations/instances_<split>.json  one file per split ("default" when none)

@@ -156,36 +156,38 @@ Result<Dataset> ReadCocoResults(const std::filesystem::path& json_file, const Da
   return table.ToDataset(truth);
 }
 
+void AppendCocoResults(const Sample& sample, int64_t image_id, std::string& out, bool& first, Report& report) {
+  for (const Object& object : sample.objects) {
+    if (!object.score) {
+      report.Count("objects without a score left out of the COCO results");
+      continue;
+    }
+    nlohmann::ordered_json item;
+    item["image_id"] = image_id;
+    item["category_id"] = object.category_id;
+    item["bbox"] = coco::BoxJson(object.bbox ? *object.bbox : BoundingBox(object.geometry));
+    item["score"] = *object.score;
+    if (const auto* mask = std::get_if<Mask>(&object.geometry)) item["segmentation"] = coco::RleJson(*mask, true);
+    else if (const auto* polygon = std::get_if<Polygon>(&object.geometry))
+      item["segmentation"] = coco::PolygonJson(*polygon);
+    if (object.area) item["area"] = *object.area;
+    std::vector<double> scores;
+    if (auto it = object.attributes.find("keypoint_scores"); it != object.attributes.end() && it->second.is_array())
+      scores = it->second.get<std::vector<double>>();
+    if (object.keypoints) item["keypoints"] = coco::KeypointsJson(*object.keypoints, scores.empty() ? nullptr : &scores);
+    for (const auto& [key, value] : object.attributes)
+      if (key != "keypoint_scores" && !item.contains(key)) item[key] = value;
+    if (!first) out += ",";
+    first = false;
+    out += item.dump();
+  }
+}
+
 Result<std::string> FormatCocoResults(const Dataset& detections, Report& report) {
   const std::vector<int64_t> ids = CocoImageIds(detections);
   std::string out = "[";
   bool first = true;
-  for (size_t s = 0; s < detections.samples.size(); ++s) {
-    for (const Object& object : detections.samples[s].objects) {
-      if (!object.score) {
-        report.Count("objects without a score left out of the COCO results");
-        continue;
-      }
-      nlohmann::ordered_json item;
-      item["image_id"] = ids[s];
-      item["category_id"] = object.category_id;
-      item["bbox"] = coco::BoxJson(object.bbox ? *object.bbox : BoundingBox(object.geometry));
-      item["score"] = *object.score;
-      if (const auto* mask = std::get_if<Mask>(&object.geometry)) item["segmentation"] = coco::RleJson(*mask, true);
-      else if (const auto* polygon = std::get_if<Polygon>(&object.geometry))
-        item["segmentation"] = coco::PolygonJson(*polygon);
-      if (object.area) item["area"] = *object.area;
-      std::vector<double> scores;
-      if (auto it = object.attributes.find("keypoint_scores"); it != object.attributes.end() && it->second.is_array())
-        scores = it->second.get<std::vector<double>>();
-      if (object.keypoints) item["keypoints"] = coco::KeypointsJson(*object.keypoints, scores.empty() ? nullptr : &scores);
-      for (const auto& [key, value] : object.attributes)
-        if (key != "keypoint_scores" && !item.contains(key)) item[key] = value;
-      if (!first) out += ",";
-      first = false;
-      out += item.dump();
-    }
-  }
+  for (size_t s = 0; s < detections.samples.size(); ++s) AppendCocoResults(detections.samples[s], ids[s], out, first, report);
   out += "]\n";
   return out;
 }

@@ -5,6 +5,7 @@ graspkit_add_library(infer
     box_iou_model.cc
     coco_eval.cc
     csv_table.cc
+    detection_writer.cc
     dota_poly_iou.cc
     eval_model.cc
     eval_plots.cc

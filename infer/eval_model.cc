@@ -25,8 +25,12 @@ Status EvaluateModel(const EvalModelOptions& options, Report& report) {
   InferOptions infer = options.infer;
   infer.images = eval.truth;
   GRASPKIT_TRY(Model model, Model::Open(infer.model, report));
+  std::unique_ptr<DetectionWriter> keep;
+  if (!options.keep.out.empty()) {
+    GRASPKIT_TRY(keep, DetectionWriter::Open(options.keep, truth));
+  }
   GRASPKIT_TRY(const InferRun run, RunInference(infer, model, truth, report));
-  if (!options.keep.out.empty()) GRASPKIT_RETURN_IF_ERROR(WriteDetections(run, options.keep, report));
+  if (keep) GRASPKIT_RETURN_IF_ERROR(keep->Finish(run, report));
   EvalSetOptions set_options;
   set_options.detections_path = eval.detections.string();
   set_options.lenient = eval.lenient;

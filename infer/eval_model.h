@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/report.h"
 #include "infer/evaluate.h"
+#include "infer/detection_writer.h"
 #include "infer/run_inference.h"
 
 namespace graspkit::infer {

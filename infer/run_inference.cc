@@ -15,9 +15,6 @@
 #include "core/angle_conventions.h"
 #include "core/image_codecs.h"
 #include "core/progress.h"
-#include "formats/coco.h"
-#include "formats/dota.h"
-#include "formats/io.h"
 #include "infer/eval_report.h"
 #include "infer/mask_assembly.h"
 
@@ -41,6 +38,7 @@ struct Work {
   std::vector<float> coefficients;
   std::vector<Object> objects;
   double read_ms = 0, preprocess_ms = 0, forward_ms = 0, postprocess_ms = 0;
+  int64_t empty_boxes = 0;  // dropped: clipped to no area
   std::optional<Error> error;
 };
 
@@ -109,6 +107,19 @@ std::vector<Object> PostProcess(const InferOptions& options, const Model& model,
   return objects;
 }
 
+// A box clipped to the photo can have no area left (a candidate beyond the edge): it can
+// match nothing, and COCO-style evaluators refuse it.
+void DropEmptyBoxes(Work& w) {
+  const auto empty = [](const Object& o) {
+    if (const auto* r = std::get_if<RotatedBox>(&o.geometry)) return !(r->w > 0 && r->h > 0);
+    const Box b = o.bbox ? *o.bbox : std::get_if<Box>(&o.geometry) ? std::get<Box>(o.geometry) : Box{0, 0, 1, 1};
+    return !(b.x1 > b.x0 && b.y1 > b.y0);
+  };
+  const size_t before = w.objects.size();
+  w.objects.erase(std::remove_if(w.objects.begin(), w.objects.end(), empty), w.objects.end());
+  w.empty_boxes = static_cast<int64_t>(before - w.objects.size());
+}
+
 // The source's category id of each model class, by name; names it lacks are added.
 std::vector<int> CategoryIds(Dataset& dataset, const std::vector<std::string>& names) {
   std::vector<int> ids;
@@ -174,7 +185,8 @@ Result<Dataset> ReadImageSource(const InferOptions& options, Report& report) {
   return dataset;
 }
 
-Result<InferRun> RunInference(const InferOptions& options, Model& model, const Dataset& source, Report& report) {
+Result<InferRun> RunInference(const InferOptions& options, Model& model, const Dataset& source, Report& report,
+                              const DetectionStream& stream) {
   if (auto valid = options.Validate(); !valid) return Fail(valid.error());
   InferRun run;
   run.detections.root = source.root;
@@ -264,6 +276,7 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
                                            if (w->error) return w;
                                            const auto t = Clock::now();
                                            w->objects = PostProcess(options, model, *w, category_ids);
+                                           DropEmptyBoxes(*w);
                                            w->postprocess_ms = MsSince(t);
                                            return w;
                                          }) &
@@ -283,6 +296,7 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
               d.channels = 3;
               d.objects = std::move(w->objects);
               w->objects.clear();
+              if (w->empty_boxes) report.Count("detections dropped: box clipped to no area at the photo's edge", w->empty_boxes);
               std::string top;
               if (!d.objects.empty()) top = run.detections.CategoryName(d.objects.front().category_id);
               run.timings.push_back({d.image_path, "read", w->read_ms, top});
@@ -290,6 +304,11 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
               run.timings.push_back({d.image_path, "forward", w->forward_ms, top});
               run.timings.push_back({d.image_path, "postprocess", w->postprocess_ms, top});
               run.forward_s += w->forward_ms / 1000;
+              if (stream && !failure) {
+                if (auto status = stream(w->index, d); !status) failure = status.error();
+                d.objects.clear();
+                d.objects.shrink_to_fit();
+              }
             }
             progress.Tick();
             pool.push(w);
@@ -301,65 +320,6 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
     report.figures()["images_skipped"] = skipped;
   }
   return run;
-}
-
-Status ValidateOutput(const DetectionOutput& output) {
-  if (output.out.empty()) return Fail("no output given (--out)");
-  std::error_code ec;
-  for (const fs::path& p : {output.out, output.timings}) {
-    if (!p.empty() && output.overwrite == Overwrite::kNo && fs::exists(p, ec)) {
-      return Fail("exists; give --overwrite to replace it", p);
-    }
-  }
-  if (output.to == "coco-results" || output.to == "dota-task1") return {};
-  auto format = formats::ParseFormat(output.to);
-  if (!format) {
-    return Fail(fmt::format("--to '{}': not coco-results, dota-task1 or a dataset format ({})", output.to,
-                            format.error().message));
-  }
-  return {};
-}
-
-Status WriteDetections(const InferRun& run, const DetectionOutput& output, Report& report) {
-  if (auto valid = ValidateOutput(output); !valid) return valid;
-  const auto t = Clock::now();
-  // Outputs are staged beside their targets and renamed into place only when all are written.
-  std::optional<AtomicOutput> timings;
-  if (!output.timings.empty()) {
-    GRASPKIT_TRY(AtomicOutput staged, AtomicOutput::Create(output.timings, output.overwrite));
-    timings.emplace(std::move(staged));
-    std::string csv = "image,stage,milliseconds,class\n";
-    for (const TimingRow& row : run.timings) {
-      const bool quote = row.image.find_first_of(",\"") != std::string::npos;
-      std::string image = row.image;
-      if (quote) {
-        std::string q = "\"";
-        for (char c : image) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-        image = q + "\"";
-      }
-      csv += fmt::format("{},{},{:.4f},{}\n", image, row.stage, row.milliseconds, row.class_name);
-    }
-    GRASPKIT_RETURN_IF_ERROR(WriteFile(timings->staging(), csv));
-  }
-  if (output.to == "coco-results" || output.to == "dota-task1") {
-    GRASPKIT_TRY(AtomicOutput out, AtomicOutput::Create(output.out, output.overwrite));
-    if (output.to == "coco-results") {
-      GRASPKIT_RETURN_IF_ERROR(formats::WriteCocoResults(run.detections, out.staging(), report));
-    } else {
-      GRASPKIT_RETURN_IF_ERROR(out.MakeDirectory());
-      GRASPKIT_RETURN_IF_ERROR(formats::WriteDotaTask1(run.detections, out.staging(), report));
-    }
-    GRASPKIT_RETURN_IF_ERROR(out.Commit());
-  } else {
-    formats::WriteOptions write;
-    GRASPKIT_TRY(write.format, formats::ParseFormat(output.to));
-    write.images = formats::ImageMode::kNone;
-    write.overwrite = output.overwrite;
-    GRASPKIT_RETURN_IF_ERROR(formats::Write(run.detections, output.out, write, report));
-  }
-  if (timings) GRASPKIT_RETURN_IF_ERROR(timings->Commit());
-  report.figures()["write_s"] = std::chrono::duration<double>(Clock::now() - t).count();
-  return {};
 }
 
 void ReportInferRun(const InferRun& run, const Model& model, Report& report) {

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,21 +57,15 @@ struct InferRun {
   double forward_s = 0;             // sum of the forward passes
 };
 
-// Runs `model` over `source`'s images. Categories: the source's, matched to the model's
-// class names by name; names it lacks are added.
-Result<InferRun> RunInference(const InferOptions& options, Model& model, const Dataset& source, Report& report);
+// Called once per image, in image order, from one thread, with the image's detections;
+// when given, RunInference does not keep the objects, so memory stays flat.
+using DetectionStream = std::function<Status(size_t index, const Sample& detections)>;
 
-// Output kinds of `--to`: coco-results (default), dota-task1, or a dataset format name
-// (coco, labelme, voc, rolabelimg, dota, yolo, yolo-seg, yolo-obb: labels with scores
-// where the format holds them, for model-assisted labelling).
-struct DetectionOutput {
-  std::string to = "coco-results";
-  std::filesystem::path out;
-  Overwrite overwrite = Overwrite::kNo;
-  std::filesystem::path timings;  // CSV image,stage,milliseconds,class (eval --metric latency reads it); empty: none
-};
-Status ValidateOutput(const DetectionOutput& output);
-Status WriteDetections(const InferRun& run, const DetectionOutput& output, Report& report);
+// Runs `model` over `source`'s images. Categories: the source's, matched to the model's
+// class names by name; names it lacks are added. Detections whose box, clipped to the
+// photo, has no area are dropped and counted (they can match nothing).
+Result<InferRun> RunInference(const InferOptions& options, Model& model, const Dataset& source, Report& report,
+                              const DetectionStream& stream = {});
 
 // The per-stage latency table and the throughput figures in `report`.
 void ReportInferRun(const InferRun& run, const Model& model, Report& report);

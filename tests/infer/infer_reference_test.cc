@@ -4,7 +4,9 @@
 // made by tools/models/make_test_models.py): the same kept set, boxes within 1e-3 px,
 // scores within 1e-5, masks of IoU >= 0.99. Detections whose score is within 1e-4 of
 // the threshold are left out on both sides: 1e-7 between the two engines' forward passes
-// decides those, and being the lowest scored they suppress nothing.
+// decides those, and being the lowest scored they suppress nothing. So are the
+// reference's boxes clipped to no area, which graspkit drops (after NMS: they suppressed
+// what they suppressed).
 #include <cmath>
 #include <numbers>
 
@@ -104,6 +106,11 @@ void ExpectSameDetections(const std::string& reference, const std::string& model
     size_t expected_count = 0;
     for (const auto& d : ref.json["images"][i]["detections"]) {
       if (d["score"].get<double>() <= conf + margin) continue;
+      // graspkit drops boxes clipped to no area (the reference keeps them): they match nothing.
+      if (d.contains("box") && !(d["box"][2].get<double>() > d["box"][0].get<double>() &&
+                                 d["box"][3].get<double>() > d["box"][1].get<double>())) {
+        continue;
+      }
       ++expected_count;
       const std::string category = "class" + std::to_string(d["class"].get<int>());
       double best = INFINITY, best_iou = 0;
