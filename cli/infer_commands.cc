@@ -76,7 +76,6 @@ infer::InferOptions ResolveModelFlags(ModelFlags& flags, bool quiet) {
   if (flags.max_det_flag && flags.max_det_flag->count()) o.max_det = flags.max_det;
   if (!flags.mean.empty()) o.model.mean = Triple(flags.mean, "--mean");
   if (!flags.std.empty()) o.model.std = Triple(flags.std, "--std");
-  o.model.threads = o.threads;
   o.progress = !quiet;
   return o;
 }
@@ -107,6 +106,10 @@ void AddModelFlags(CLI::App& command, ModelFlags& flags) {
   command.add_option("--threads", flags.options.threads,
                      "Threads: images decoded and post-processed at once, and OpenCV's for the forward pass (0 = one "
                      "per core)")
+      ->capture_default_str();
+  command.add_option("--streams", flags.options.streams,
+                     "Forward passes at once, each on threads / streams of OpenCV's threads (0 = one per thread, at most "
+                     "4: the fastest split measured here, bench/infer/RESULTS_engine.md)")
       ->capture_default_str();
   command.add_option("--timings", flags.timings,
                      "Write per-image stage times as CSV image,stage,milliseconds,class (eval --metric latency reads "

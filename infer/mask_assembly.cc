@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "infer/mask_assembly.h"
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "core/rle.h"
@@ -8,7 +10,8 @@
 namespace graspkit::infer {
 
 Mask AssembleMask(const cv::Mat& prototypes, const float* coefficients, const Candidate& box, int input_width,
-                  int input_height, const LetterboxMap& map) {
+                  int input_height, const LetterboxMap& map, MaskActivation activation) {
+  const bool sigmoid = activation == MaskActivation::kSigmoidFirst;
   const int nm = prototypes.size[1], mh = prototypes.size[2], mw = prototypes.size[3];
   const size_t plane = static_cast<size_t>(mh) * mw;
   // The box at prototype scale, in float32 as the reference scales its tensor.
@@ -27,12 +30,12 @@ Mask AssembleMask(const cv::Mat& prototypes, const float* coefficients, const Ca
       const size_t cell = static_cast<size_t>(r) * mw + c;
       float sum = 0;
       for (int k = 0; k < nm; ++k) sum += coefficients[k] * protos[k * plane + cell];
-      out[c] = sum;
+      out[c] = sigmoid ? 1.f / (1.f + std::exp(-sum)) : sum;
     }
   }
   cv::Mat upsampled;
   cv::resize(logits, upsampled, cv::Size(input_width, input_height), 0, 0, cv::INTER_LINEAR);
-  cv::Mat binary = upsampled > 0;  // 255 / 0
+  cv::Mat binary = upsampled > (sigmoid ? 0.5f : 0.f);  // 255 / 0
   cv::Mat inside = binary(cv::Rect(map.pad_left, map.pad_top, map.resized_width, map.resized_height));
   cv::Mat unit, photo;
   inside.convertTo(unit, CV_32F, 1.0 / 255.0);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "infer/model.h"
 
+#include <condition_variable>
+#include <mutex>
 #include <regex>
 
 #include <fmt/format.h>
@@ -64,11 +66,61 @@ Result<cv::dnn::Net> Import(const std::string& bytes, const std::string& path) {
 
 }  // namespace
 
+// Copies of the network, each with the buffers its outputs land in; a call to Forward
+// takes a free one.
+struct NetPool {
+  struct Copy {
+    cv::dnn::Net net;
+    std::vector<cv::Mat> outputs;
+  };
+  std::vector<std::unique_ptr<Copy>> copies;
+  std::vector<Copy*> free;
+  std::mutex mutex;
+  std::condition_variable freed;
+
+  void Add(cv::dnn::Net net) {
+    net.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
+    net.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
+    copies.push_back(std::make_unique<Copy>(Copy{std::move(net), {}}));
+    free.push_back(copies.back().get());
+  }
+  Copy* Take() {
+    std::unique_lock lock(mutex);
+    freed.wait(lock, [&] { return !free.empty(); });
+    Copy* c = free.back();
+    free.pop_back();
+    return c;
+  }
+  void Give(Copy* c) {
+    {
+      std::lock_guard lock(mutex);
+      free.push_back(c);
+    }
+    freed.notify_one();
+  }
+};
+
+Model::Model() : nets_(std::make_unique<NetPool>()) {}
+Model::Model(Model&&) noexcept = default;
+Model& Model::operator=(Model&&) noexcept = default;
+Model::~Model() = default;
+
+Status Model::SetStreams(int streams) {
+  if (streams < 1) return Fail(fmt::format("streams: {} must be >= 1", streams));
+  while (static_cast<int>(nets_->copies.size()) < streams) {
+    auto net = Import(prepared_onnx_, facts_.input_name);
+    if (!net) return Fail(net.error());
+    nets_->Add(std::move(*net));
+  }
+  return {};
+}
+
+int Model::streams() const { return static_cast<int>(nets_->copies.size()); }
+
 Status ModelOptions::Validate() const {
   if (model.empty()) return Fail("ModelOptions.model: no model file given");
   if (width < 0 || height < 0) return Fail(fmt::format("ModelOptions.imgsz: {}x{} must be positive", width, height));
   if ((width == 0) != (height == 0)) return Fail("ModelOptions.imgsz: give both width and height or neither");
-  if (threads < 0) return Fail(fmt::format("ModelOptions.threads: {} must be >= 0", threads));
   if (std) {
     for (float s : *std) {
       if (!(s > 0)) return Fail(fmt::format("ModelOptions.std: {} must be > 0", s));
@@ -142,10 +194,8 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
   model.prepared_onnx_ = graph->Serialize();
   auto net = Import(model.prepared_onnx_, path);
   if (!net) return Fail(net.error());
-  model.net_ = std::move(*net);
-  model.net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
-  model.net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
-  for (const auto& name : model.net_.getUnconnectedOutLayersNames()) model.output_names_.push_back(name);
+  for (const auto& name : net->getUnconnectedOutLayersNames()) model.output_names_.push_back(name);
+  model.nets_->Add(std::move(*net));
 
   // One forward pass on a grey image: the output shapes tell the family, and it warms up.
   cv::Mat blob, scratch;
@@ -204,11 +254,18 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
 }
 
 void Model::Forward(const cv::Mat& blob, std::vector<cv::Mat>& outputs) {
-  net_.setInput(blob);
-  net_.forward(scratch_, output_names_);
-  // The net reuses its output buffers on the next pass: hand out copies.
-  outputs.resize(scratch_.size());
-  for (size_t i = 0; i < scratch_.size(); ++i) scratch_[i].copyTo(outputs[i]);
+  NetPool::Copy* copy = nets_->Take();
+  try {
+    copy->net.setInput(blob);
+    copy->net.forward(copy->outputs, output_names_);
+    // The net reuses its output buffers on the next pass: hand out copies.
+    outputs.resize(copy->outputs.size());
+    for (size_t i = 0; i < copy->outputs.size(); ++i) copy->outputs[i].copyTo(outputs[i]);
+  } catch (...) {
+    nets_->Give(copy);
+    throw;
+  }
+  nets_->Give(copy);
 }
 
 std::string FactsText(const ModelFacts& facts) {

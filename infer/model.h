@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,7 +29,6 @@ struct ModelOptions {
   std::vector<std::string> class_names;   // --classes; empty = the model's metadata or class0..
   std::optional<Resize> resize;           // default: the family's (letterbox; YOLACT stretch)
   std::optional<std::array<float, 3>> mean, std;  // network channel order; default: the family's (0 / 255)
-  int threads = 0;                        // OpenCV's threads for the forward pass; 0 = one per core
 
   Status Validate() const;
 };
@@ -50,12 +50,20 @@ struct ModelFacts {
 
 class Model {
  public:
+  Model(Model&&) noexcept;
+  Model& operator=(Model&&) noexcept;
+  ~Model();
   // Fails with the file named on an unreadable or corrupt ONNX file, an input size that
   // is not the export's, outputs of no known family, a class list of the wrong length.
   static Result<Model> Open(const ModelOptions& options, Report& report);
 
   // Forward pass on `blob` (1 x 3 x H x W); `outputs` receives copies the caller owns.
+  // Thread-safe: each call takes a free copy of the network (see SetStreams) or waits.
   void Forward(const cv::Mat& blob, std::vector<cv::Mat>& outputs);
+  // Keeps `streams` (>= 1) copies of the network, so that as many forward passes can run
+  // at once (each on fewer of OpenCV's threads). Fails if OpenCV cannot import a copy.
+  Status SetStreams(int streams);
+  int streams() const;
 
   const InputSpec& input() const { return input_; }
   const HeadLayout& layout() const { return layout_; }
@@ -67,10 +75,9 @@ class Model {
   const std::string& prepared_onnx() const { return prepared_onnx_; }
 
  private:
-  Model() = default;
-  cv::dnn::Net net_;
+  Model();
+  std::unique_ptr<struct NetPool> nets_;
   std::vector<std::string> output_names_;
-  std::vector<cv::Mat> scratch_;
   InputSpec input_;
   HeadLayout layout_;
   std::vector<std::string> class_names_;

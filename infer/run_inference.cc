@@ -96,7 +96,8 @@ std::vector<Object> PostProcess(const InferOptions& options, const Model& model,
       if (kind == HeadKind::kSegment) {
         const float* coefficients = w.coefficients.data() + static_cast<size_t>(c.anchor) * layout.extra_channels;
         o.geometry = AssembleMask(w.outputs[static_cast<size_t>(layout.prototypes)], coefficients, c, in.width,
-                                  in.height, w.map);
+                                  in.height, w.map,
+                                  layout.head == Head::kYolov5Seg ? MaskActivation::kSigmoidFirst : MaskActivation::kLogits);
         o.bbox = box;
       } else {
         o.geometry = box;
@@ -136,6 +137,7 @@ Status InferOptions::Validate() const {
   if (iou && !(*iou >= 0 && *iou <= 1)) return Fail(fmt::format("InferOptions.iou: {} is not in [0, 1]", *iou));
   if (max_det && *max_det < 1) return Fail(fmt::format("InferOptions.max_det: {} must be >= 1", *max_det));
   if (threads < 0) return Fail(fmt::format("InferOptions.threads: {} must be >= 0", threads));
+  if (streams < 0) return Fail(fmt::format("InferOptions.streams: {} must be >= 0", streams));
   return {};
 }
 
@@ -204,7 +206,11 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
   }
   const size_t n = source.samples.size();
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  cv::setNumThreads(options.model.threads > 0 ? options.model.threads : threads);
+  // One single-threaded forward pass per core ran 1.7x faster here than one pass on all
+  // cores (OpenCV DNN's small convolutions scale poorly with threads); capped at 4 copies.
+  const int streams = options.streams > 0 ? std::min(options.streams, threads) : std::min(threads, 4);
+  GRASPKIT_RETURN_IF_ERROR(model.SetStreams(streams));
+  cv::setNumThreads(std::max(1, threads / streams));
   const ThreadLimit limit(threads);
   ProgressBar progress("images", static_cast<int64_t>(n), options.progress);
 
@@ -263,7 +269,7 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
                 w->preprocess_ms = MsSince(t);
                 return w;
               }) &
-          tbb::make_filter<Work*, Work*>(tbb::filter_mode::serial_in_order,
+          tbb::make_filter<Work*, Work*>(streams > 1 ? tbb::filter_mode::parallel : tbb::filter_mode::serial_in_order,
                                          [&](Work* w) {
                                            if (w->error) return w;
                                            const auto t = Clock::now();
@@ -314,6 +320,7 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
             pool.push(w);
           }));
   run.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  run.streams = streams;
   if (failure) return Fail(*failure);
   if (skipped) {
     // Skipped images carry no detections; they stay in the dataset so that image ids line up.
@@ -334,10 +341,15 @@ void ReportInferRun(const InferRun& run, const Model& model, Report& report) {
   figures["detections"] = detections;
   figures["wall_s"] = run.wall_s;
   figures["images_per_s"] = run.wall_s > 0 ? images / run.wall_s : 0;
-  figures["forward_share"] = run.wall_s > 0 ? run.forward_s / run.wall_s : 0;
-  report.text() += fmt::format("{} images, {} detections in {:.2f} s ({:.1f} images/s; forward passes {:.0f} % of the wall time)\n",
-                               images, detections, run.wall_s, run.wall_s > 0 ? images / run.wall_s : 0,
-                               run.wall_s > 0 ? 100 * run.forward_s / run.wall_s : 0);
+  // The share of the forward slots' time spent in Net::forward: the rest is what reading,
+  // pre- and post-processing cost the throughput.
+  const double busy = run.wall_s > 0 ? run.forward_s / (run.streams * run.wall_s) : 0;
+  figures["streams"] = run.streams;
+  figures["forward_busy"] = busy;
+  report.text() += fmt::format(
+      "{} images, {} detections in {:.2f} s ({:.1f} images/s; {} forward stream{} busy {:.1f} % of the wall time)\n",
+      images, detections, run.wall_s, run.wall_s > 0 ? images / run.wall_s : 0, run.streams,
+      run.streams > 1 ? "s" : "", 100 * busy);
   if (run.timings.empty()) return;
   Report latency;
   ReportLatency(SummariseLatency(run.timings), latency);

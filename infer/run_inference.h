@@ -39,6 +39,9 @@ struct InferOptions {
   std::optional<int> max_det; // per image
   bool agnostic = false;  // NMS across classes
   int threads = 0;      // images decoded and post-processed at once, >= 0; 0 = one per core
+  // Forward passes at once, >= 0, each on threads / streams of OpenCV's threads; 0 = one
+  // per thread, at most 4 (the fastest split measured here: bench/infer/RESULTS_engine.md).
+  int streams = 0;
   bool lenient = false; // an image that fails to decode is skipped and counted
   bool progress = false;  // a progress bar on stderr
 
@@ -55,6 +58,7 @@ struct InferRun {
   std::vector<TimingRow> timings;   // per image: read, preprocess, forward, postprocess
   double wall_s = 0;
   double forward_s = 0;             // sum of the forward passes
+  int streams = 1;                  // forward passes that ran at once
 };
 
 // Called once per image, in image order, from one thread, with the image's detections;

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "infer/onnx_graph.h"
+
 namespace graspkit::infer {
 namespace {
 
@@ -26,17 +28,11 @@ std::vector<int64_t> Dims(const cv::Mat& m) {
   return d;
 }
 
-std::string DimsText(const std::vector<int64_t>& d) {
-  std::string s = "[";
-  for (size_t i = 0; i < d.size(); ++i) s += (i ? ", " : "") + std::to_string(d[i]);
-  return s + "]";
-}
-
 std::string OutputsText(const std::vector<cv::Mat>& outputs, const std::vector<std::string>& names) {
   std::string s;
   for (size_t i = 0; i < outputs.size(); ++i) {
-    s += fmt::format("{}{} {}", i ? ", " : "", i < names.size() ? names[i] : "#" + std::to_string(i),
-                     DimsText(Dims(outputs[i])));
+    s += fmt::format("{}{} {}", i ? ", " : "", i < names.size() ? names[i] : fmt::format("#{}", i),
+                     ShapeText(Dims(outputs[i])));
   }
   return s;
 }
@@ -150,7 +146,8 @@ void DecodeYolov8(const HeadLayout& layout, const cv::Mat& flat, float conf, std
   }
 }
 
-void DecodeYolov5(const HeadLayout& layout, const cv::Mat& flat, float conf, std::vector<Candidate>& out) {
+void DecodeYolov5(const HeadLayout& layout, const cv::Mat& flat, float conf, std::vector<Candidate>& out,
+                  std::vector<float>& coefficients) {
   const int n = flat.size[1], row = flat.size[2];
   const float* data = flat.ptr<float>();
   for (int a = 0; a < n; ++a) {
@@ -168,6 +165,10 @@ void DecodeYolov5(const HeadLayout& layout, const cv::Mat& flat, float conf, std
     c.category = best;
     c.anchor = a;
     SetXyxy(c, r[0], r[1], r[2], r[3]);
+    if (layout.extra_channels) {
+      c.anchor = static_cast<int>(out.size());
+      coefficients.insert(coefficients.end(), r + 5 + layout.classes, r + 5 + layout.classes + layout.extra_channels);
+    }
     out.push_back(c);
   }
 }
@@ -291,25 +292,27 @@ const char* HeadName(Head head) {
     case Head::kYolov8Obb: return "yolov8-obb";
     case Head::kYolov8Seg: return "yolov8-seg";
     case Head::kYolov5: return "yolov5";
+    case Head::kYolov5Seg: return "yolov5-seg";
     case Head::kYolact: return "yolact";
   }
   return "?";
 }
 
 Result<Head> ParseHead(const std::string& name) {
-  for (Head h : {Head::kAuto, Head::kYolov8, Head::kYolov8Obb, Head::kYolov8Seg, Head::kYolov5, Head::kYolact}) {
+  for (Head h : {Head::kAuto, Head::kYolov8, Head::kYolov8Obb, Head::kYolov8Seg, Head::kYolov5, Head::kYolov5Seg,
+                 Head::kYolact}) {
     if (name == HeadName(h)) return h;
   }
   if (name == "yolo11") return Head::kYolov8;
   if (name == "yolo11-obb") return Head::kYolov8Obb;
   if (name == "yolo11-seg") return Head::kYolov8Seg;
-  return Fail("unknown --head '" + name + "' (auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolact; yolo11* = yolov8*)");
+  return Fail("unknown --head '" + name + "' (auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolov5-seg, yolact; yolo11* = yolov8*)");
 }
 
 HeadKind HeadLayout::kind() const {
   if (head == Head::kYolact) return HeadKind::kYolact;
   if (head == Head::kYolov8Obb) return HeadKind::kObb;
-  if (head == Head::kYolov8Seg) return HeadKind::kSegment;
+  if (head == Head::kYolov8Seg || head == Head::kYolov5Seg) return HeadKind::kSegment;
   return HeadKind::kDetect;
 }
 
@@ -356,11 +359,11 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
     layout.decoded = flat;
     layout.prototypes = protos;
     const int rows = outputs[static_cast<size_t>(flat)].size[1], cols = outputs[static_cast<size_t>(flat)].size[2];
-    const bool v5 = requested == Head::kYolov5 || (requested == Head::kAuto && rows > cols);
+    const bool v5 = requested == Head::kYolov5 || requested == Head::kYolov5Seg || (requested == Head::kAuto && rows > cols);
     if (v5) {
-      if (protos >= 0) return no_family("yolov5 with prototypes (yolov5-seg) is not decoded yet");
-      layout.head = Head::kYolov5;
-      layout.classes = cols - 5;
+      layout.head = protos >= 0 ? Head::kYolov5Seg : Head::kYolov5;
+      layout.extra_channels = protos >= 0 ? outputs[static_cast<size_t>(protos)].size[1] : 0;
+      layout.classes = cols - 5 - layout.extra_channels;
     } else if (protos >= 0) {
       layout.head = Head::kYolov8Seg;
       layout.extra_channels = outputs[static_cast<size_t>(protos)].size[1];
@@ -377,7 +380,7 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
     }
     if (layout.classes < 1) return no_family(fmt::format("{} rows leave no class scores", v5 ? cols : rows));
   }
-  if (layout.head == Head::kYolov8Seg) {
+  if (layout.kind() == HeadKind::kSegment) {
     const cv::Mat& p = outputs[static_cast<size_t>(layout.prototypes)];
     if (p.size[1] != layout.extra_channels) {
       return no_family(fmt::format("{} mask coefficients but {} prototypes", layout.extra_channels, p.size[1]));
@@ -395,8 +398,8 @@ std::vector<Candidate> DecodeCandidates(const HeadLayout& layout, const std::vec
   coefficients.clear();
   if (layout.raw) {
     DecodeRawLevels(layout, outputs, input_height, conf, out, coefficients);
-  } else if (layout.head == Head::kYolov5) {
-    DecodeYolov5(layout, outputs[static_cast<size_t>(layout.decoded)], conf, out);
+  } else if (layout.head == Head::kYolov5 || layout.head == Head::kYolov5Seg) {
+    DecodeYolov5(layout, outputs[static_cast<size_t>(layout.decoded)], conf, out, coefficients);
   } else {
     DecodeYolov8(layout, outputs[static_cast<size_t>(layout.decoded)], conf, out, coefficients);
   }

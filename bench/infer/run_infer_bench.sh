@@ -28,13 +28,20 @@ echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for r in $(seq "$repeats"); do
   /usr/bin/time -f "graspkit: %e s wall, %M KB peak" $gk infer --model "$model" --images "$work/scenes-$n" \
     --out "$work/det.json" --overwrite --threads 2 --quiet --json > "$work/gk.json"
-  /usr/bin/python3 -c "import json; r=json.load(open('$work/gk.json'))['result']; print(f\"graspkit infer: {r['images']} images in {r['wall_s']:.2f} s ({r['images_per_s']:.1f} images/s; forward {100*r['forward_share']:.1f} % of the wall time)\")"
+  /usr/bin/python3 -c "import json; r=json.load(open('$work/gk.json'))['result']; print(f\"graspkit infer: {r['images']} images in {r['wall_s']:.2f} s ({r['images_per_s']:.1f} images/s; {r['streams']} forward streams busy {100*r['forward_busy']:.1f} % of the wall time)\")"
   /usr/bin/time -f "cv2 runner: %e s wall, %M KB peak" /usr/bin/python3 bench/infer/cv2_runner.py "$work/cut.onnx" "$images" \
     "$work/cv2.json" 2
 done
-echo "== memory: 10,000 images"
-/usr/bin/time -f "graspkit 10000: %e s wall, %M KB peak" $gk infer --model "$model" --images "$work/scenes-10000" \
-  --out "$work/det10k.json" --overwrite --threads 2 --quiet >/dev/null
+echo "== memory: 1,000 and 10,000 images, from an image folder and from the COCO dataset"
+for count in "$n" 10000; do
+  /usr/bin/time -f "graspkit folder $count: %e s wall, %M KB peak" $gk infer --model "$model" \
+    --images "$work/scenes-$count/images/default" --out "$work/det-f$count.json" --overwrite --threads 2 --quiet >/dev/null
+  /usr/bin/time -f "graspkit coco $count: %e s wall, %M KB peak" $gk infer --model "$model" --images "$work/scenes-$count" \
+    --out "$work/det-c$count.json" --overwrite --threads 2 --quiet >/dev/null
+done
+echo "== one forward stream on both cores (--streams 1) against the default (one per core)"
+$gk infer --model "$model" --images "$work/scenes-$n" --out "$work/det1.json" --overwrite --threads 2 --streams 1 --quiet \
+  --json | /usr/bin/python3 -c "import json,sys; r=json.load(sys.stdin)['result']; print(f\"--streams 1: {r['images_per_s']:.1f} images/s, forward busy {100*r['forward_busy']:.1f} %\")"
 echo "== eval --model against infer + eval"
 /usr/bin/time -f "eval --model: %e s wall" $gk eval --model "$model" --gt "$work/scenes-$n" --metric coco --quiet \
   > "$work/evalmodel.txt"

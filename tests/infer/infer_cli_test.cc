@@ -47,6 +47,21 @@ TEST(InferCli, DatasetToCocoResultsWithTimingsThatEvalReads) {
   EXPECT_EQ(rows[0]["count"], 10);  // the ten tabletop photos
 }
 
+// One image at a time or two forward streams at once: the same bytes.
+TEST(InferCli, OutputDoesNotDependOnThreadsOrStreams) {
+  TempDir dir;
+  std::string first;
+  for (const char* threads : {"1", "2"}) {
+    const auto out = (dir / (std::string("det") + threads + ".json")).string();
+    const auto r = RunGraspkit({"infer", "--model", TestModel("yolov8-seg.onnx"), "--images", Tabletop(), "--out", out,
+                                "--threads", threads, "--streams", threads, "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    if (first.empty()) first = ReadText(out);
+    else EXPECT_EQ(ReadText(out), first);
+  }
+  EXPECT_GT(first.size(), 1000u);
+}
+
 TEST(InferCli, LabelsForALabellingToolCarryScores) {
   TempDir dir;
   const auto r = RunGraspkit({"infer", "--model", TestModel("yolov8-obb.onnx"), "--images", Tabletop(), "--out",

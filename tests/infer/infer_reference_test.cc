@@ -9,6 +9,7 @@
 // what they suppressed).
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -46,13 +47,14 @@ Reference LoadReference(const std::string& name) {
   return r;
 }
 
-InferRun Run(const std::string& model_file, const Reference& ref, Head head = Head::kAuto) {
+std::optional<InferRun> Run(const std::string& model_file, const Reference& ref, Head head = Head::kAuto) {
   Report report;
   ModelOptions m;
   m.model = ModelDir() / model_file;
   m.head = head;
   auto model = Model::Open(m, report);
   EXPECT_TRUE(model) << model.error().ToString();
+  if (!model) return std::nullopt;
   InferOptions o;
   o.model = m;
   o.images = ModelDir();
@@ -60,6 +62,7 @@ InferRun Run(const std::string& model_file, const Reference& ref, Head head = He
   o.iou = ref.json["iou"].get<float>();
   auto run = RunInference(o, *model, ref.photos, report);
   EXPECT_TRUE(run) << run.error().ToString();
+  if (!run) return std::nullopt;
   return std::move(*run);
 }
 
@@ -94,7 +97,9 @@ double GeometryGap(const nlohmann::json& ref, const Object& o, double& mask_iou)
 
 void ExpectSameDetections(const std::string& reference, const std::string& model_file, Head head = Head::kAuto) {
   const Reference ref = LoadReference(reference);
-  const InferRun run = Run(model_file, ref, head);
+  const std::optional<InferRun> ran = Run(model_file, ref, head);
+  ASSERT_TRUE(ran);
+  const InferRun& run = *ran;
   const double conf = ref.json["conf"].get<double>(), margin = 1e-4;
   size_t compared = 0;
   for (size_t i = 0; i < ref.photos.samples.size(); ++i) {
@@ -165,6 +170,8 @@ TEST(InferReference, Yolov8ObbProbIouNms) { ExpectSameDetections("yolov8-obb", "
 TEST(InferReference, Yolov8SegMasks) { ExpectSameDetections("yolov8-seg", "yolov8-seg.onnx"); }
 
 TEST(InferReference, Yolov5ObjectnessTimesClass) { ExpectSameDetections("yolov5-detect", "yolov5-detect.onnx"); }
+
+TEST(InferReference, Yolov5SegSigmoidBeforeUpsampling) { ExpectSameDetections("yolov5-seg", "yolov5-seg.onnx"); }
 
 // YOLACT's boxes are whole pixels (it truncates them): the same integers are expected.
 TEST(InferReference, YolactFastNmsAndMasks) { ExpectSameDetections("yolact", "yolact.onnx"); }

@@ -31,10 +31,10 @@ def class_logits(net, head, nc, blob):
     """The class (and YOLOv5 objectness) logits of every anchor of one photo, bias excluded."""
     m = net.model[22]
     with torch.no_grad():
-        if head == "yolov5":
-            m.mode = "stock"
+        if head in ("yolov5", "yolov5-seg"):
             out = net(blob)
-            return torch.logit(out[0, :, 4:].clamp(1e-6, 1 - 1e-6)).flatten()
+            out = out[0] if head == "yolov5-seg" else out
+            return torch.logit(out[0, :, 4:5 + m.nc].clamp(1e-6, 1 - 1e-6)).flatten()
         m.mode = "raw"
         levels = net(blob)[:m.nl]
         m.mode = "stock"
@@ -48,8 +48,9 @@ def spread_scores(net, head, nc, hw, conf, seed, target=150):
     shift their biases so that about `target` candidates pass `conf`."""
     g = torch.Generator().manual_seed(seed)
     m = net.model[22]
-    if head == "yolov5":
-        convs, channels = list(m.m), [c for a in range(m.na) for c in range(a * m.no + 4, (a + 1) * m.no)]
+    if head in ("yolov5", "yolov5-seg"):
+        convs = list(m.m)
+        channels = [c for a in range(m.na) for c in range(a * m.no + 4, a * m.no + 5 + m.nc)]
     else:
         convs, channels = [seq[-1] for seq in m.cv3], None
         for seq in m.cv2:
@@ -73,14 +74,14 @@ def spread_scores(net, head, nc, hw, conf, seed, target=150):
         m.mode = "stock"
         with torch.no_grad():
             out = net(blob)
-        out = out[0] if head == "seg" else out
-        if head == "yolov5":
-            scores = (out[0, :, 4:5] * out[0, :, 5:]).amax(1)
+        out = out[0] if head in ("seg", "yolov5-seg") else out
+        if head in ("yolov5", "yolov5-seg"):
+            scores = (out[0, :, 4:5] * out[0, :, 5:5 + m.nc]).amax(1)
         else:
             scores = out[0, 4:4 + nc].amax(0)
         s = scores.sort(descending=True).values[target].clamp(1e-6, 1 - 1e-6)
         delta = float(torch.logit(torch.tensor(conf)) - torch.logit(s))
-        if head == "yolov5":
+        if head in ("yolov5", "yolov5-seg"):
             delta /= 2  # obj and cls both move
         for conv in convs:
             if channels is None:
@@ -105,11 +106,19 @@ def reference(net, head, hw, nc, conf, iou):
         with torch.no_grad():
             out = net(yn.to_blob(lb))
         dets = []
-        if head == "yolov5":
-            x = yn.v5_non_max_suppression(out, conf, iou)
+        if head in ("yolov5", "yolov5-seg"):
+            pred, protos = out if head == "yolov5-seg" else (out, None)
+            x = yn.v5_non_max_suppression(pred, conf, iou, nm=32 if protos is not None else 0)
             boxes = yn.scale_boxes(x[:, :4], gain, pad, img.shape[:2])
-            for b, row in zip(boxes, x):
-                dets.append({"class": int(row[5]), "score": float(row[4]), "box": [float(v) for v in b]})
+            masks = None
+            if protos is not None and len(x):
+                m = yn.process_mask(protos[0], x[:, 6:], x[:, :4], hw, sigmoid=True)
+                masks = yn.masks_to_image(m, gain, pad, img.shape[:2])
+            for k, (b, row) in enumerate(zip(boxes, x)):
+                d = {"class": int(row[5]), "score": float(row[4]), "box": [float(v) for v in b]}
+                if masks is not None:
+                    d["mask_rle"] = rle(masks[k])
+                dets.append(d)
         elif head == "obb":
             x = yn.non_max_suppression(out, nc, conf, iou, rotated=True)
             rb = yn.regularize_rboxes(torch.cat([x[:, :4], x[:, -1:]], 1))
@@ -155,6 +164,7 @@ FAMILIES = [
     ("yolov8-obb", "obb", 2, (320, 320), 3, 0.25, 0.7),
     ("yolov8-seg", "seg", 2, (320, 320), 4, 0.25, 0.7),
     ("yolov5-detect", "yolov5", 3, (320, 320), 5, 0.25, 0.45),
+    ("yolov5-seg", "yolov5-seg", 2, (320, 320), 7, 0.25, 0.45),
 ]
 
 
@@ -206,9 +216,10 @@ def main(out):
     for name, head, nc, hw, seed, conf, iou in FAMILIES:
         torch.manual_seed(seed)
         net = yn.Net(head, nc, width=(8, 16, 24, 32, 48), head_c=(32, 24)).eval()
-        spread_scores(net, head, nc, hw, conf, seed, target=40 if head == "yolov5" else 150)
-        if head == "yolov5":
-            export(net, os.path.join(out, f"{name}.onnx"), hw, 12, ["output0"])
+        spread_scores(net, head, nc, hw, conf, seed, target=40 if head.startswith("yolov5") else 150)
+        if head.startswith("yolov5"):
+            export(net, os.path.join(out, f"{name}.onnx"), hw, 12,
+                   ["output0", "output1"] if head == "yolov5-seg" else ["output0"])
         else:
             names = ["output0", "output1"] if head == "seg" else ["output0"]
             net.model[22].mode = "stock"

@@ -166,11 +166,13 @@ class Segment(Detect):
 
 
 class V5Detect(nn.Module):
-    """YOLOv5 v7.0 Detect as exported: [1, N, 5+nc], xywh in input pixels, sigmoid scores."""
+    """YOLOv5 v7.0 Detect as exported: [1, N, 5+nc], xywh in input pixels, sigmoid scores;
+    with nm > 0 its Segment: [1, N, 5+nc+nm] (coefficients not activated) and prototypes."""
 
-    def __init__(self, nc, ch, strides, anchors):
+    def __init__(self, nc, ch, strides, anchors, nm=0):
         super().__init__()
-        self.nc, self.no, self.nl, self.na = nc, nc + 5, len(ch), len(anchors[0]) // 2
+        self.nc, self.nm, self.no, self.nl, self.na = nc, nm, nc + 5 + nm, len(ch), len(anchors[0]) // 2
+        self.proto = Proto(ch[0], 32, nm) if nm else None
         self.stride = strides
         self.register_buffer("anchors", torch.tensor(anchors, dtype=torch.float).view(self.nl, -1, 2))
         self.m = nn.ModuleList(nn.Conv2d(x, self.no * self.na, 1) for x in ch)
@@ -178,6 +180,12 @@ class V5Detect(nn.Module):
         self.anchor_grid = [torch.empty(0)] * self.nl
 
     def forward(self, x):
+        if self.proto is not None:
+            p = self.proto(x[0])
+            return self.detect(x), p
+        return self.detect(x)
+
+    def detect(self, x):
         z = []
         for i in range(self.nl):
             x[i] = self.m[i](x[i])
@@ -188,10 +196,15 @@ class V5Detect(nn.Module):
                                         indexing="ij")
                 self.grid[i] = torch.stack((xv, yv), 2).expand(1, self.na, ny, nx, 2).clone() - 0.5
                 self.anchor_grid[i] = self.anchors[i].view(1, self.na, 1, 1, 2).expand(1, self.na, ny, nx, 2).clone()
-            xy, wh, conf = x[i].sigmoid().split((2, 2, self.nc + 1), 4)
-            xy = (xy * 2 + self.grid[i]) * self.stride[i]
-            wh = (wh * 2) ** 2 * self.anchor_grid[i]
-            z.append(torch.cat((xy, wh, conf), 4).view(bs, self.na * nx * ny, self.no))
+            if self.nm:  # Segment: the coefficients pass unactivated
+                xy, wh, conf, mask = x[i].split((2, 2, self.nc + 1, self.nm), 4)
+                xy = (xy.sigmoid() * 2 + self.grid[i]) * self.stride[i]
+                wh = (wh.sigmoid() * 2) ** 2 * self.anchor_grid[i]
+                y = torch.cat((xy, wh, conf.sigmoid(), mask), 4)
+            else:
+                xy, wh, conf = x[i].sigmoid().split((2, 2, self.nc + 1), 4)
+                y = torch.cat(((xy * 2 + self.grid[i]) * self.stride[i], (wh * 2) ** 2 * self.anchor_grid[i], conf), 4)
+            z.append(y.view(bs, self.na * nx * ny, self.no))
         return torch.cat(z, 1)
 
 
@@ -212,9 +225,10 @@ class Net(nn.Module):
             layers.append(OBB(nc, ch, strides, **kw))
         elif head == "seg":
             layers.append(Segment(nc, ch, strides, **kw))
-        elif head == "yolov5":
+        elif head in ("yolov5", "yolov5-seg"):
             layers.append(V5Detect(nc, ch, (8, 16, 32), v5_anchors or
-                                   [[10, 13, 16, 30, 33, 23], [30, 61, 62, 45, 59, 119], [116, 90, 156, 198, 373, 326]]))
+                                   [[10, 13, 16, 30, 33, 23], [30, 61, 62, 45, 59, 119], [116, 90, 156, 198, 373, 326]],
+                                   nm=32 if head == "yolov5-seg" else 0))
         else:
             raise ValueError(head)
         self.model = nn.ModuleList(layers)
@@ -315,14 +329,15 @@ def non_max_suppression(pred, nc, conf=0.25, iou=0.7, max_det=300, agnostic=Fals
     return x[keep[:max_det]]
 
 
-def v5_non_max_suppression(pred, conf=0.25, iou=0.45, max_det=300, max_wh=7680):
-    """YOLOv5 utils/general.py non_max_suppression (best class only) for one image of [1, N, 5+nc]."""
+def v5_non_max_suppression(pred, conf=0.25, iou=0.45, max_det=300, max_wh=7680, nm=0):
+    """YOLOv5 utils/general.py non_max_suppression (best class only) for one image of [1, N, 5+nc+nm]."""
     x = pred[0].clone()
     x = x[x[:, 4] > conf]
-    x[:, 5:] *= x[:, 4:5]
+    mi = x.shape[1] - nm
+    x[:, 5:mi] *= x[:, 4:5]
     box = xywh2xyxy(x[:, :4])
-    score, j = x[:, 5:].max(1, keepdim=True)
-    x = torch.cat((box, score, j.float()), 1)[score.view(-1) > conf]
+    score, j = x[:, 5:mi].max(1, keepdim=True)
+    x = torch.cat((box, score, j.float(), x[:, mi:]), 1)[score.view(-1) > conf]
     x = x[stable_order(x[:, 4])[:30000]]
     keep = torchvision.ops.nms(x[:, :4] + x[:, 5:6] * max_wh, x[:, 4], iou)
     return x[keep[:max_det]]
@@ -360,10 +375,13 @@ def crop_mask(masks, boxes):
     return masks * ((r >= x1) * (r < x2) * (c >= y1) * (c < y2))
 
 
-def process_mask(protos, coeffs, boxes_xyxy, input_hw):
-    """Ultralytics process_mask(upsample=True): logits cropped at prototype scale, upsampled, > 0."""
+def process_mask(protos, coeffs, boxes_xyxy, input_hw, sigmoid=False):
+    """Ultralytics process_mask(upsample=True): logits cropped at prototype scale, upsampled, > 0.
+    YOLOv5's (sigmoid=True): the sigmoid taken before the crop and the upsampling, > 0.5."""
     c, mh, mw = protos.shape
     masks = (coeffs @ protos.float().view(c, -1)).view(-1, mh, mw)
+    if sigmoid:
+        masks = masks.sigmoid()
     b = boxes_xyxy.clone()
     b[:, 0] *= mw / input_hw[1]
     b[:, 2] *= mw / input_hw[1]
@@ -371,7 +389,7 @@ def process_mask(protos, coeffs, boxes_xyxy, input_hw):
     b[:, 3] *= mh / input_hw[0]
     masks = crop_mask(masks, b)
     masks = F.interpolate(masks[None], input_hw, mode="bilinear", align_corners=False)[0]
-    return masks.gt_(0.0)
+    return masks.gt_(0.5 if sigmoid else 0.0)
 
 
 def masks_to_image(masks, gain, pad, shape_hw):
