@@ -151,7 +151,16 @@ Result<Dataset> ReadImageSource(const InferOptions& options, Report& report) {
     read.format = options.images_format;
     read.class_names = options.dataset_classes;
     read.lenient = options.lenient;
-    if (options.images_format || formats::Detect(path)) return formats::Read(path, read, report);
+    if (options.images_format || formats::Detect(path)) {
+      // Only the images are needed: the labels are let go at once, so that they do not stay
+      // in memory for the whole run.
+      GRASPKIT_TRY(Dataset dataset, formats::Read(path, read, report));
+      for (Sample& s : dataset.samples) {
+        std::vector<Object>().swap(s.objects);
+        s.attributes.clear();
+      }
+      return dataset;
+    }
   }
   Dataset dataset;
   if (list) {

@@ -50,7 +50,8 @@ struct InferOptions {
 
 // The images to run on: the dataset at `path`, or a folder of images (jpg, jpeg, png,
 // bmp, tif, tiff, webp; sorted by name), or a text file listing image paths (relative to
-// its folder). Fails naming the path when it is none of these or holds no image.
+// its folder). Fails naming the path when it is none of these or holds no image. The
+// samples carry no labels (a dataset's are dropped once read).
 Result<Dataset> ReadImageSource(const InferOptions& options, Report& report);
 
 struct InferRun {
