@@ -215,9 +215,11 @@ void RegisterInferCommand(CLI::App& app) {
       "infer",
       "Run an exported detection network (ONNX, through OpenCV DNN) over a dataset's images and write scored "
       "detections. Families: YOLOv8 / YOLO11 detect, OBB, seg (stock exports too: graspkit cuts the decode OpenCV 4.6 "
-      "cannot import and decodes the raw head in C++), YOLOv5. Pre- and post-processing as Ultralytics' predict: "
-      "letterbox, confidence > conf, class-wise NMS, boxes mapped back and clipped to the photo. Pixel frame: origin "
-      "at the top-left image corner; rotated boxes in radians, clockwise on screen, w >= h, angle in [-pi/2, pi/2).");
+      "cannot import and decodes the raw head in C++), YOLOv5 detect and seg, YOLACT cut before Detect. Pre- and "
+      "post-processing as each family's own code: Ultralytics' letterbox, confidence > conf, class-wise NMS (OBB: "
+      "probiou Fast NMS), boxes mapped back and clipped to the photo; YOLACT's resize, priors and Fast NMS. Pixel "
+      "frame: origin at the top-left image corner; rotated boxes in radians, clockwise on screen, w >= h, angle in "
+      "[-pi/2, pi/2). docs/infer.md says every convention.");
   cmd->add_option("--images", flags->images,
                   "A dataset in any format graspkit reads (its images in its order, so that detections line up with "
                   "its truth), a folder of images or a .txt list of image paths");

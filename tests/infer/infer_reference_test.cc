@@ -30,6 +30,14 @@ using testing::SourceDir;
 
 fs::path ModelDir() { return SourceDir() / "tests/infer/models"; }
 
+Result<Model> OpenTestModel(const std::string& file, Head head = Head::kAuto) {
+  Report report;
+  ModelOptions m;
+  m.model = ModelDir() / file;
+  m.head = head;
+  return Model::Open(m, report);
+}
+
 struct Reference {
   nlohmann::json json;
   Dataset photos;
@@ -177,10 +185,7 @@ TEST(InferReference, Yolov5SegSigmoidBeforeUpsampling) { ExpectSameDetections("y
 TEST(InferReference, YolactFastNmsAndMasks) { ExpectSameDetections("yolact", "yolact.onnx"); }
 
 TEST(InferModel, YolactConfAndLocOfTheSameWidthToldApart) {
-  Report report;
-  ModelOptions m;
-  m.model = ModelDir() / "yolact.onnx";
-  auto model = Model::Open(m, report);
+  auto model = OpenTestModel("yolact.onnx");
   ASSERT_TRUE(model) << model.error().ToString();
   const HeadLayout& layout = model->layout();
   EXPECT_EQ(layout.head, Head::kYolact);
@@ -191,10 +196,7 @@ TEST(InferModel, YolactConfAndLocOfTheSameWidthToldApart) {
 }
 
 TEST(InferModel, StockExportFailsInOpenCvAndIsCut) {
-  Report report;
-  ModelOptions m;
-  m.model = ModelDir() / "yolov8-obb.onnx";
-  auto model = Model::Open(m, report);
+  auto model = OpenTestModel("yolov8-obb.onnx");
   ASSERT_TRUE(model) << model.error().ToString();
   EXPECT_NE(model->facts().import_as_is.find("forward pass fails"), std::string::npos) << model->facts().import_as_is;
   EXPECT_EQ(model->facts().cut_at.size(), 6u);  // three levels, three angle maps
@@ -204,10 +206,7 @@ TEST(InferModel, StockExportFailsInOpenCvAndIsCut) {
 }
 
 TEST(InferModel, RawExportImportsAsItIs) {
-  Report report;
-  ModelOptions m;
-  m.model = ModelDir() / "yolov8-detect-raw.onnx";
-  auto model = Model::Open(m, report);
+  auto model = OpenTestModel("yolov8-detect-raw.onnx");
   ASSERT_TRUE(model) << model.error().ToString();
   EXPECT_EQ(model->facts().import_as_is, "runs");
   EXPECT_TRUE(model->facts().cut_at.empty());
@@ -215,11 +214,7 @@ TEST(InferModel, RawExportImportsAsItIs) {
 }
 
 TEST(InferModel, HeadThatDoesNotFitIsRefused) {
-  Report report;
-  ModelOptions m;
-  m.model = ModelDir() / "yolov5-detect.onnx";
-  m.head = Head::kYolov8Seg;
-  auto model = Model::Open(m, report);
+  auto model = OpenTestModel("yolov5-detect.onnx", Head::kYolov8Seg);
   ASSERT_FALSE(model);
   EXPECT_NE(model.error().message.find("does not fit"), std::string::npos) << model.error().message;
 }
