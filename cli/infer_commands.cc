@@ -20,7 +20,7 @@ namespace {
 
 // The flags `infer` and `eval --model` share: the model and its post-processing.
 struct ModelFlags {
-  std::string model, head = "auto", imgsz, classes, resize;
+  std::string model, config, head = "auto", imgsz, classes, resize;
   std::vector<float> mean, std;
   infer::InferOptions options;
   std::string timings;
@@ -64,6 +64,7 @@ std::array<float, 3> Triple(const std::vector<float>& v, const char* flag) {
 infer::InferOptions ResolveModelFlags(ModelFlags& flags, bool quiet) {
   infer::InferOptions o = flags.options;
   o.model.model = flags.model;
+  o.model.config = flags.config;
   o.model.head = OrDie(infer::ParseHead(flags.head));
   ParseImageSize(flags.imgsz, o.model.width, o.model.height);
   o.model.class_names = ReadModelClasses(flags.classes);
@@ -81,17 +82,22 @@ infer::InferOptions ResolveModelFlags(ModelFlags& flags, bool quiet) {
 }
 
 void AddModelFlags(CLI::App& command, ModelFlags& flags) {
-  command.add_option("--model", flags.model, "The network: an ONNX file exported at a fixed input size")->required();
+  command.add_option("--model", flags.model,
+                     "The network: an ONNX file exported at a fixed input size, or any file OpenCV's readNet reads "
+                     "(Caffe .caffemodel, TensorFlow .pb: give --config and --imgsz)")
+      ->required();
+  command.add_option("--config", flags.config, "readNet's second file for non-ONNX models (.prototxt, .pbtxt)");
   command.add_option("--head", flags.head,
                      "Output family: auto (from the output shapes; says what it found) | yolov8 | yolov8-obb | "
-                     "yolov8-seg | yolov5 | yolact (yolo11* = yolov8*)")
+                     "yolov8-seg | yolov5 | yolov5-seg | yolact | ssd (DetectionOutput [1, 1, N, 7]: needs --classes) "
+                     "(yolo11* = yolov8*)")
       ->capture_default_str();
   command.add_option("--imgsz", flags.imgsz, "Input size N or WxH; must equal the export's (default: the export's)");
   command.add_option("--classes", flags.classes,
                      "The model's class names in index order: names.txt or data.yaml (default: the model's metadata "
                      "names, else class0..)");
   flags.conf_flag = command.add_option("--conf", flags.conf,
-                                       "Confidence threshold: kept when > conf (default: Ultralytics 0.25, YOLACT 0.05)");
+                                       "Confidence threshold: kept when > conf (default: Ultralytics 0.25, YOLACT 0.05, SSD 0.5)");
   flags.iou_flag = command.add_option("--iou", flags.iou,
                                       "NMS IoU threshold (default: Ultralytics 0.7, YOLACT 0.5; YOLOv5's detect.py "
                                       "uses 0.45); OBB: probabilistic IoU");

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <opencv2/core/utils/logger.hpp>
 
+#include "core/files.h"
 #include "infer/onnx_graph.h"
 
 namespace graspkit::infer {
@@ -108,7 +109,7 @@ Model::~Model() = default;
 Status Model::SetStreams(int streams) {
   if (streams < 1) return Fail(fmt::format("streams: {} must be >= 1", streams));
   while (static_cast<int>(nets_->copies.size()) < streams) {
-    auto net = Import(prepared_onnx_, facts_.input_name);
+    auto net = import_copy_();
     if (!net) return Fail(net.error());
     nets_->Add(std::move(*net));
   }
@@ -146,11 +147,19 @@ std::string TryImport(const std::string& bytes, int width, int height) {
 
 Result<Model> Model::Open(const ModelOptions& options, Report& report) {
   if (auto valid = options.Validate(); !valid) return Fail(valid.error());
+  Model model;
+  const bool onnx = LowerExtension(options.model) == ".onnx";
+  GRASPKIT_RETURN_IF_ERROR(onnx ? model.ImportOnnx(options) : model.ImportWithReadNet(options));
+  GRASPKIT_RETURN_IF_ERROR(model.Recognize(options, report));
+  return model;
+}
+
+Status Model::ImportOnnx(const ModelOptions& options) {
   const std::string path = options.model.string();
   auto graph = OnnxGraph::Load(options.model);
   if (!graph) return Fail(graph.error());
-  Model model;
-  ModelFacts& facts = model.facts_;
+  metadata_ = graph->Metadata();
+  ModelFacts& facts = facts_;
   facts.producer = graph->Producer();
   facts.opset = graph->Opset();
   facts.nodes = graph->NodeCount();
@@ -176,14 +185,11 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
     return Fail(fmt::format("--imgsz {}x{} is not the export's input size {}x{} (W x H); a network exported at a "
                             "fixed size runs only at that size", options.width, options.height, export_w, export_h), path);
   }
-  model.input_.width = options.width ? options.width : export_w;
-  model.input_.height = options.height ? options.height : export_h;
-  model.input_.resize = options.resize.value_or(Resize::kLetterbox);
-  if (options.mean) model.input_.mean = *options.mean;
-  if (options.std) model.input_.std = *options.std;
+  input_.width = options.width ? options.width : export_w;
+  input_.height = options.height ? options.height : export_h;
 
   facts.identities_folded = graph->FoldIdentityInitializers();
-  facts.import_as_is = TryImport(graph->Serialize(), model.input_.width, model.input_.height);
+  facts.import_as_is = TryImport(graph->Serialize(), input_.width, input_.height);
   if (const auto cut = graph->FindRawHead()) {
     std::vector<std::string> outputs = cut->levels;
     outputs.insert(outputs.end(), cut->extras.begin(), cut->extras.end());
@@ -191,66 +197,111 @@ Result<Model> Model::Open(const ModelOptions& options, Report& report) {
     if (auto status = graph->CutAt(outputs); !status) return Fail(status.error().message, path);
     facts.cut_at = outputs;
   }
-  model.prepared_onnx_ = graph->Serialize();
-  auto net = Import(model.prepared_onnx_, path);
+  prepared_onnx_ = graph->Serialize();
+  auto net = Import(prepared_onnx_, path);
   if (!net) return Fail(net.error());
-  for (const auto& name : net->getUnconnectedOutLayersNames()) model.output_names_.push_back(name);
-  model.nets_->Add(std::move(*net));
+  for (const auto& name : net->getUnconnectedOutLayersNames()) output_names_.push_back(name);
+  nets_->Add(std::move(*net));
 
+  import_copy_ = [bytes = prepared_onnx_, path]() { return Import(bytes, path); };
+  return {};
+}
+
+// Caffe (.caffemodel + --config .prototxt), TensorFlow (.pb + --config .pbtxt) and the
+// other files cv::dnn::readNet knows: no graph to read or repair here, and no input shape:
+// --imgsz gives it.
+Status Model::ImportWithReadNet(const ModelOptions& options) {
+  const std::string path = options.model.string(), config = options.config.string();
+  if (options.width == 0) {
+    return Fail("a model that is not ONNX carries no input size graspkit can read: give --imgsz", path);
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(options.model, ec)) return Fail("no such model file", path);
+  const auto read = [path, config]() -> Result<cv::dnn::Net> {
+    try {
+      QuietOpenCv quiet;
+      cv::dnn::Net net = cv::dnn::readNet(path, config);
+      if (net.empty()) return Fail("OpenCV DNN read an empty network", path);
+      return net;
+    } catch (const cv::Exception& e) {
+      return Fail("OpenCV DNN cannot read the model: " + OpenCvMessage(e.what()), path);
+    }
+  };
+  GRASPKIT_TRY(cv::dnn::Net net, read());
+  facts_.producer = "cv::dnn::readNet (" + LowerExtension(options.model) + (config.empty() ? "" : " + " + config) + ")";
+  facts_.import_as_is = "runs";
+  input_.width = options.width;
+  input_.height = options.height;
+  for (const auto& name : net.getUnconnectedOutLayersNames()) output_names_.push_back(name);
+  nets_->Add(std::move(net));
+  import_copy_ = read;
+  return {};
+}
+
+Status Model::Recognize(const ModelOptions& options, Report& report) {
+  const std::string path = options.model.string();
+  input_.resize = options.resize.value_or(Resize::kLetterbox);
+  if (options.mean) input_.mean = *options.mean;
+  if (options.std) input_.std = *options.std;
   // One forward pass on a grey image: the output shapes tell the family, and it warms up.
   cv::Mat blob, scratch;
-  MakeBlob(cv::Mat(model.input_.height, model.input_.width, CV_8UC3, cv::Scalar::all(114)), model.input_, blob, scratch);
+  MakeBlob(cv::Mat(input_.height, input_.width, CV_8UC3, cv::Scalar::all(114)), input_, blob, scratch);
   std::vector<cv::Mat> outputs;
   try {
     QuietOpenCv quiet;
-    model.Forward(blob, outputs);
+    Forward(blob, outputs);
   } catch (const cv::Exception& e) {
-    return Fail(fmt::format("OpenCV DNN imports the model but its forward pass fails at {}x{}: {}", model.input_.width,
-                            model.input_.height, OpenCvMessage(e.what())), path);
+    return Fail(fmt::format("OpenCV DNN imports the model but its forward pass fails at {}x{}: {}", input_.width,
+                            input_.height, OpenCvMessage(e.what())), path);
   }
   report.Count("warm-up forward passes (not timed)");
-  const auto metadata = graph->Metadata();
+  const auto& metadata = metadata_;
   const auto task = metadata.find("task");
   const int hint = static_cast<int>(options.class_names.size());
-  auto layout = RecognizeHead(outputs, model.output_names_, options.head, hint, task == metadata.end() ? "" : task->second);
+  auto layout = RecognizeHead(outputs, output_names_, options.head, hint, task == metadata.end() ? "" : task->second);
   if (!layout) return Fail(layout.error().message, path);
-  model.layout_ = std::move(*layout);
-  facts.head = model.layout_.description;
-  if (model.layout_.head == Head::kYolact) {
+  layout_ = std::move(*layout);
+  facts_.head = layout_.description;
+  if (layout_.head == Head::kSsd) {
+    // As OpenCV's SSD and Faster R-CNN samples feed them: stretched, RGB, raw pixel values.
+    if (!options.resize) input_.resize = Resize::kStretch;
+    if (!options.std) input_.std = {1.f, 1.f, 1.f};
+  }
+  if (layout_.head == Head::kYolact) {
     // YOLACT's FastBaseTransform: stretched (no letterbox) in float, its ImageNet
     // statistics (given in BGR there; RGB here, the network's order).
-    if (model.input_.width != model.input_.height) {
-      return Fail(fmt::format("YOLACT runs square inputs; this one is {}x{}", model.input_.width, model.input_.height),
+    if (input_.width != input_.height) {
+      return Fail(fmt::format("YOLACT runs square inputs; this one is {}x{}", input_.width, input_.height),
                   path);
     }
-    if (!options.resize) model.input_.resize = Resize::kStretch, model.input_.float_resize = true;
-    if (!options.mean) model.input_.mean = {123.68f, 116.78f, 103.94f};
-    if (!options.std) model.input_.std = {58.40f, 57.12f, 57.38f};
-    model.priors_ = YolactPriors(model.input_.width);
-    const int priors = outputs[static_cast<size_t>(model.layout_.loc)].size[1];
-    if (model.priors_.size() != 4 * static_cast<size_t>(priors)) {
+    if (!options.resize) input_.resize = Resize::kStretch, input_.float_resize = true;
+    if (!options.mean) input_.mean = {123.68f, 116.78f, 103.94f};
+    if (!options.std) input_.std = {58.40f, 57.12f, 57.38f};
+    priors_ = YolactPriors(input_.width);
+    const int priors = outputs[static_cast<size_t>(layout_.loc)].size[1];
+    if (priors_.size() != 4 * static_cast<size_t>(priors)) {
       return Fail(fmt::format("YOLACT outputs {} priors, but yolact_base_config's priors at {}x{} are {}", priors,
-                              model.input_.width, model.input_.height, model.priors_.size() / 4), path);
+                              input_.width, input_.height, priors_.size() / 4), path);
     }
   }
 
-  const int nc = model.layout_.classes;
+  const int nc = layout_.classes;
   const auto names = metadata.find("names");
   if (!options.class_names.empty()) {
     if (static_cast<int>(options.class_names.size()) != nc) {
       return Fail(fmt::format("--classes lists {} names but the model has {} classes", options.class_names.size(), nc),
                   path);
     }
-    model.class_names_ = options.class_names;
-    facts.class_source = "--classes";
+    class_names_ = options.class_names;
+    facts_.class_source = "--classes";
   } else if (names != metadata.end() && static_cast<int>(NamesFromMetadata(names->second).size()) == nc) {
-    model.class_names_ = NamesFromMetadata(names->second);
-    facts.class_source = "the model's metadata (names)";
+    class_names_ = NamesFromMetadata(names->second);
+    facts_.class_source = "the model's metadata (names)";
   } else {
-    for (int k = 0; k < nc; ++k) model.class_names_.push_back("class" + std::to_string(k));
-    facts.class_source = "none given: class0 .. class" + std::to_string(nc - 1);
+    for (int k = 0; k < nc; ++k) class_names_.push_back("class" + std::to_string(k));
+    facts_.class_source = "none given: class0 .. class" + std::to_string(nc - 1);
   }
-  return model;
+  return {};
 }
 
 void Model::Forward(const cv::Mat& blob, std::vector<cv::Mat>& outputs) {

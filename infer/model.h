@@ -7,6 +7,8 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,7 +25,8 @@
 namespace graspkit::infer {
 
 struct ModelOptions {
-  std::filesystem::path model;            // .onnx
+  std::filesystem::path model;            // .onnx, or any file cv::dnn::readNet reads (Caffe, TensorFlow, ...)
+  std::filesystem::path config;           // readNet's second file (.prototxt, .pbtxt); not for ONNX
   Head head = Head::kAuto;
   int width = 0, height = 0;              // --imgsz; 0 = the export's (must equal it when given)
   std::vector<std::string> class_names;   // --classes; empty = the model's metadata or class0..
@@ -84,6 +87,13 @@ class Model {
   ModelFacts facts_;
   std::string prepared_onnx_;
   std::vector<float> priors_;
+  std::map<std::string, std::string> metadata_;
+  std::function<Result<cv::dnn::Net>()> import_copy_;  // another copy of the network, for SetStreams
+
+  Status ImportOnnx(const ModelOptions& options);
+  Status ImportWithReadNet(const ModelOptions& options);
+  // One warm-up forward pass; the family, the input defaults and the class names.
+  Status Recognize(const ModelOptions& options, Report& report);
 };
 
 // ModelFacts as text lines ("producer: pytorch 1.13.0", ...).

@@ -39,6 +39,7 @@ struct Work {
   std::vector<Object> objects;
   double read_ms = 0, preprocess_ms = 0, forward_ms = 0, postprocess_ms = 0;
   int64_t empty_boxes = 0;  // dropped: clipped to no area
+  int64_t unknown_labels = 0;  // DetectionOutput rows whose label is not in the class list
   std::optional<Error> error;
 };
 
@@ -56,9 +57,44 @@ struct Thresholds {
   int max_det;
 };
 Thresholds ThresholdsFor(const InferOptions& options, const HeadLayout& layout) {
-  const bool yolact = layout.head == Head::kYolact;
-  return {options.conf.value_or(yolact ? 0.05f : 0.25f), options.iou.value_or(yolact ? 0.5f : 0.7f),
+  const bool yolact = layout.head == Head::kYolact, ssd = layout.head == Head::kSsd;
+  return {options.conf.value_or(yolact ? 0.05f : ssd ? 0.5f : 0.25f), options.iou.value_or(yolact ? 0.5f : 0.7f),
           options.max_det.value_or(yolact ? 100 : 300)};
+}
+
+// OpenCV's DetectionOutput rows (image id, label, confidence, x0, y0, x1, y1 in [0, 1]),
+// already suppressed by the graph: rows up to the first negative image id, confidence >
+// conf, label L as model class L - 1 (0 is the background; labels past the class list
+// are counted and left out), boxes times the photo's size, clipped; the best max_det.
+std::vector<Object> DetectionOutputObjects(const cv::Mat& rows, const Thresholds& t, int classes, int photo_width,
+                                           int photo_height, const std::vector<int>& category_ids,
+                                           int64_t& unknown_labels) {
+  const int n = rows.size[2];
+  const float* r = rows.ptr<float>();
+  std::vector<std::pair<float, Object>> found;
+  for (int k = 0; k < n; ++k, r += 7) {
+    if (r[0] < 0) break;
+    if (!(r[2] > t.conf)) continue;
+    const int label = static_cast<int>(std::lround(r[1]));
+    if (label < 1 || label > classes) {
+      ++unknown_labels;
+      continue;
+    }
+    const auto clip = [](float v) { return std::clamp(v, 0.f, 1.f); };
+    Object o;
+    o.category_id = category_ids[static_cast<size_t>(label - 1)];
+    o.score = r[2];
+    o.geometry = Box{clip(r[3]) * static_cast<float>(photo_width), clip(r[4]) * static_cast<float>(photo_height),
+                     clip(r[5]) * static_cast<float>(photo_width), clip(r[6]) * static_cast<float>(photo_height)};
+    found.emplace_back(r[2], std::move(o));
+  }
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<Object> objects;
+  for (auto& [score, o] : found) {
+    if (static_cast<int>(objects.size()) >= t.max_det) break;
+    objects.push_back(std::move(o));
+  }
+  return objects;
 }
 
 std::vector<Object> PostProcess(const InferOptions& options, const Model& model, Work& w,
@@ -66,6 +102,10 @@ std::vector<Object> PostProcess(const InferOptions& options, const Model& model,
   const HeadLayout& layout = model.layout();
   const InputSpec& in = model.input();
   const Thresholds t = ThresholdsFor(options, layout);
+  if (layout.head == Head::kSsd) {
+    return DetectionOutputObjects(w.outputs[0], t, layout.classes, w.image.cols, w.image.rows, category_ids,
+                                  w.unknown_labels);
+  }
   if (layout.head == Head::kYolact) {
     return YolactDetect(layout, w.outputs, model.yolact_priors(), YolactSettings{t.conf, t.iou, 200, t.max_det},
                         w.image.cols, w.image.rows, category_ids);
@@ -290,6 +330,7 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
                                          [&](Work* w) {
                                            if (w->error) return w;
                                            const auto t = Clock::now();
+                                           w->unknown_labels = 0;
                                            w->objects = PostProcess(options, model, *w, category_ids);
                                            DropEmptyBoxes(*w);
                                            w->postprocess_ms = MsSince(t);
@@ -312,6 +353,7 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
               d.objects = std::move(w->objects);
               w->objects.clear();
               if (w->empty_boxes) report.Count("detections dropped: box clipped to no area at the photo's edge", w->empty_boxes);
+              if (w->unknown_labels) report.Count("detections left out: label not in the class list", w->unknown_labels);
               std::string top;
               if (!d.objects.empty()) top = run.detections.CategoryName(d.objects.front().category_id);
               run.timings.push_back({d.image_path, "read", w->read_ms, top});

@@ -294,19 +294,20 @@ const char* HeadName(Head head) {
     case Head::kYolov5: return "yolov5";
     case Head::kYolov5Seg: return "yolov5-seg";
     case Head::kYolact: return "yolact";
+    case Head::kSsd: return "ssd";
   }
   return "?";
 }
 
 Result<Head> ParseHead(const std::string& name) {
   for (Head h : {Head::kAuto, Head::kYolov8, Head::kYolov8Obb, Head::kYolov8Seg, Head::kYolov5, Head::kYolov5Seg,
-                 Head::kYolact}) {
+                 Head::kYolact, Head::kSsd}) {
     if (name == HeadName(h)) return h;
   }
   if (name == "yolo11") return Head::kYolov8;
   if (name == "yolo11-obb") return Head::kYolov8Obb;
   if (name == "yolo11-seg") return Head::kYolov8Seg;
-  return Fail("unknown --head '" + name + "' (auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolov5-seg, yolact; yolo11* = yolov8*)");
+  return Fail("unknown --head '" + name + "' (auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolov5-seg, yolact, ssd; yolo11* = yolov8*)");
 }
 
 HeadKind HeadLayout::kind() const {
@@ -322,7 +323,7 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
   const auto no_family = [&](const std::string& why) {
     return Fail(fmt::format("the model's outputs match no family graspkit decodes: {} ({}; tried yolov8 / yolo11 "
                             "detect, obb and seg, decoded [1, 4+nc(+extra), N] or raw per-level maps [1, 64+nc, H, W], "
-                            "yolov5 [1, N, 5+nc], and yolact loc / conf / mask / prototypes)",
+                            "yolov5 [1, N, 5+nc], yolact loc / conf / mask / prototypes, and ssd [1, 1, N, 7])",
                             why, found));
   };
   if (outputs.empty()) return no_family("no outputs");
@@ -331,6 +332,21 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
     if (m.dims < 3 || m.size[0] != 1) return no_family("outputs must be batch-1 tensors of 3 or 4 dimensions");
   }
   HeadLayout layout;
+  const bool detection_output = outputs.size() == 1 && outputs[0].dims == 4 && outputs[0].size[1] == 1 &&
+                                outputs[0].size[3] == 7;
+  if (detection_output && (requested == Head::kAuto || requested == Head::kSsd)) {
+    if (classes_hint < 1) {
+      return Fail("an SSD / DetectionOutput model [1, 1, N, 7] does not carry its class count: give --classes (one "
+                  "name per label 1 .. N; label 0 is the background) (" + found + ")");
+    }
+    layout.head = Head::kSsd;
+    layout.decoded = 0;
+    layout.classes = classes_hint;
+    layout.description = fmt::format("ssd DetectionOutput rows (image, label, confidence, box), {} classes ({})",
+                                     classes_hint, found);
+    return layout;
+  }
+  if (requested == Head::kSsd) return Fail("--head ssd, but the outputs are not one [1, 1, N, 7] tensor (" + found + ")");
   if (requested == Head::kAuto || requested == Head::kYolact) {
     if (auto yolact = RecognizeYolact(outputs, names)) {
       yolact->description = fmt::format("yolact, {} classes, {} priors{} ({})", yolact->classes,

@@ -3,7 +3,8 @@
 // candidates, as each family's reference decode computes them (float32, same order of
 // operations): YOLOv8 / YOLO11 detect, OBB and segment, decoded ([1, 4+nc(+extra), N]) or
 // raw per-level maps ([1, 4*16+nc, H, W] with the DFL bins; graspkit's cut gives these),
-// and YOLOv5 ([1, N, 5+nc], objectness x class; seg: 32 coefficients after, and prototypes). YOLACT is recognised here and decoded
+// and YOLOv5 ([1, N, 5+nc], objectness x class; seg: 32 coefficients after, and prototypes),
+// and OpenCV's DetectionOutput layout [1, 1, N, 7] (SSD, Faster R-CNN: already suppressed). YOLACT is recognised here and decoded
 // in infer/yolact.h.
 #pragma once
 
@@ -17,8 +18,8 @@
 
 namespace graspkit::infer {
 
-enum class Head { kAuto, kYolov8, kYolov8Obb, kYolov8Seg, kYolov5, kYolov5Seg, kYolact };
-// auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolov5-seg, yolact
+enum class Head { kAuto, kYolov8, kYolov8Obb, kYolov8Seg, kYolov5, kYolov5Seg, kYolact, kSsd };
+// auto, yolov8, yolov8-obb, yolov8-seg, yolov5, yolov5-seg, yolact, ssd
 const char* HeadName(Head head);
 Result<Head> ParseHead(const std::string& name);
 

@@ -55,11 +55,13 @@ Reference LoadReference(const std::string& name) {
   return r;
 }
 
-std::optional<InferRun> Run(const std::string& model_file, const Reference& ref, Head head = Head::kAuto) {
+std::optional<InferRun> Run(const std::string& model_file, const Reference& ref, Head head,
+                            const std::vector<std::string>& classes) {
   Report report;
   ModelOptions m;
   m.model = ModelDir() / model_file;
   m.head = head;
+  m.class_names = classes;
   auto model = Model::Open(m, report);
   EXPECT_TRUE(model) << model.error().ToString();
   if (!model) return std::nullopt;
@@ -103,9 +105,10 @@ double GeometryGap(const nlohmann::json& ref, const Object& o, double& mask_iou)
   return gap;
 }
 
-void ExpectSameDetections(const std::string& reference, const std::string& model_file, Head head = Head::kAuto) {
+void ExpectSameDetections(const std::string& reference, const std::string& model_file, Head head = Head::kAuto,
+                          const std::vector<std::string>& classes = {}) {
   const Reference ref = LoadReference(reference);
-  const std::optional<InferRun> ran = Run(model_file, ref, head);
+  const std::optional<InferRun> ran = Run(model_file, ref, head, classes);
   ASSERT_TRUE(ran);
   const InferRun& run = *ran;
   const double conf = ref.json["conf"].get<double>(), margin = 1e-4;
@@ -156,7 +159,7 @@ void ExpectSameDetections(const std::string& reference, const std::string& model
     }
     EXPECT_EQ(got.size(), expected_count) << reference << " image " << i << ": graspkit kept other detections";
   }
-  EXPECT_GT(compared, 20u) << "too few detections above the threshold to compare";
+  EXPECT_GT(compared, reference == "detection-output" ? 10u : 20u) << "too few detections above the threshold to compare";
 }
 
 TEST(InferReference, Yolov8StockExportCutAtTheRawHead) {
@@ -183,6 +186,42 @@ TEST(InferReference, Yolov5SegSigmoidBeforeUpsampling) { ExpectSameDetections("y
 
 // YOLACT's boxes are whole pixels (it truncates them): the same integers are expected.
 TEST(InferReference, YolactFastNmsAndMasks) { ExpectSameDetections("yolact", "yolact.onnx"); }
+
+// DetectionOutput rows (SSD, Faster R-CNN graphs): the graph has suppressed already.
+TEST(InferReference, DetectionOutputRows) {
+  ExpectSameDetections("detection-output", "detection-output.onnx", Head::kAuto, {"class0", "class1", "class2"});
+}
+
+TEST(InferModel, DetectionOutputWithoutAClassListIsRefused) {
+  auto model = OpenTestModel("detection-output.onnx");
+  ASSERT_FALSE(model);
+  EXPECT_NE(model.error().message.find("does not carry its class count: give --classes"), std::string::npos)
+      << model.error().message;
+}
+
+TEST(InferModel, OutputsOfNoFamilyAreRefusedListingThem) {
+  auto model = OpenTestModel("odd-outputs.onnx");
+  ASSERT_FALSE(model);
+  EXPECT_NE(model.error().message.find("match no family graspkit decodes"), std::string::npos) << model.error().message;
+  EXPECT_NE(model.error().message.find("scores [1, 10]"), std::string::npos) << model.error().message;
+  EXPECT_NE(model.error().message.find("tried yolov8"), std::string::npos) << model.error().message;
+}
+
+TEST(InferModel, ModelsOtherThanOnnxNeedAnInputSizeAndAReadableFile) {
+  testing::TempDir dir;
+  testing::WriteText(dir / "frozen.pb", "not a TensorFlow graph");
+  Report report;
+  ModelOptions m;
+  m.model = dir / "frozen.pb";
+  auto no_size = Model::Open(m, report);
+  ASSERT_FALSE(no_size);
+  EXPECT_NE(no_size.error().message.find("give --imgsz"), std::string::npos) << no_size.error().message;
+  m.width = m.height = 300;
+  auto corrupt = Model::Open(m, report);
+  ASSERT_FALSE(corrupt);
+  EXPECT_NE(corrupt.error().message.find("OpenCV DNN cannot read the model"), std::string::npos)
+      << corrupt.error().message;
+}
 
 TEST(InferModel, YolactConfAndLocOfTheSameWidthToldApart) {
   auto model = OpenTestModel("yolact.onnx");

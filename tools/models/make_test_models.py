@@ -211,6 +211,41 @@ def make_yolact(out, size=550, nc=3, seed=6, conf=0.05, target=60):
     print(f"yolact: detections per image {[len(i['detections']) for i in images]}")
 
 
+def make_detection_output(out, size=300, seed=8, conf=0.3):
+    """The DetectionOutput layout [1, 1, N, 7] of SSD / Faster R-CNN graphs: graspkit keeps
+    rows with image id >= 0 and confidence > conf, label L as class L - 1 (0 is the
+    background), boxes times the photo's size, clipped."""
+    torch.manual_seed(seed)
+    net = yn.DetectionOutputNet().eval()
+    torch.onnx.export(net, torch.zeros(1, 3, size, size), os.path.join(out, "detection-output.onnx"), opset_version=12,
+                      input_names=["image"], output_names=["detection_out"])
+    images = []
+    for path in IMAGES:
+        img = cv2.imread(path)
+        h, w = img.shape[:2]
+        blob = torch.from_numpy(cv2.resize(img, (size, size), interpolation=cv2.INTER_LINEAR)[:, :, ::-1].copy())
+        blob = blob.permute(2, 0, 1).float()[None]
+        with torch.no_grad():
+            rows = net(blob)[0, 0]
+        dets = []
+        for r in rows:
+            if r[0] < 0:
+                break
+            if r[2] > conf:
+                box = [float(min(max(float(r[3]), 0), 1) * w), float(min(max(float(r[4]), 0), 1) * h),
+                       float(min(max(float(r[5]), 0), 1) * w), float(min(max(float(r[6]), 0), 1) * h)]
+                dets.append({"class": int(r[1]) - 1, "score": float(r[2]), "box": box})
+        dets.sort(key=lambda d: -d["score"])
+        images.append({"image": os.path.relpath(path, ROOT), "detections": dets})
+    expected = {"model": "detection-output.onnx", "family": "ssd", "classes": 3, "input_hw": [size, size],
+                "conf": conf, "iou": 0, "images": images}
+    with open(os.path.join(out, "detection-output.expected.json"), "w") as f:
+        json.dump(expected, f, indent=1)
+    print(f"detection-output: detections per image {[len(i['detections']) for i in images]}")
+    torch.onnx.export(yn.OddOutputs().eval(), torch.zeros(1, 3, 64, 64), os.path.join(out, "odd-outputs.onnx"),
+                      opset_version=12, input_names=["image"], output_names=["scores"])
+
+
 def main(out):
     os.makedirs(out, exist_ok=True)
     for name, head, nc, hw, seed, conf, iou in FAMILIES:
@@ -235,6 +270,7 @@ def main(out):
         counts = [len(i["detections"]) for i in expected["images"]]
         print(f"{name}: detections per image {counts}")
     make_yolact(out)
+    make_detection_output(out)
 
 
 if __name__ == "__main__":

@@ -401,3 +401,44 @@ def masks_to_image(masks, gain, pad, shape_hw):
         m = m[pad[1]:pad[1] + new_h, pad[0]:pad[0] + new_w]
         out.append(cv2.resize(m, (w, h), interpolation=cv2.INTER_LINEAR) > 0.5)
     return out
+
+
+class DetectionOutputNet(nn.Module):
+    """A network whose output has the layout of OpenCV's DetectionOutput layer, as the Caffe
+    and TensorFlow SSD / Faster R-CNN graphs give it: [1, 1, N, 7] rows of (image id,
+    label, confidence, x0, y0, x1, y1), coordinates in [0, 1] of the input; image id -1
+    ends the list. Labels are fixed per row (1..nc, 0 = background never appears), the
+    confidences and boxes follow the photo."""
+
+    def __init__(self, rows=12, nc=3):
+        super().__init__()
+        self.rows = rows
+        self.features = nn.Sequential(nn.Conv2d(3, 8, 3, 4, 1), nn.ReLU(), nn.Conv2d(8, 8, 3, 4, 1), nn.ReLU(),
+                                      nn.AdaptiveAvgPool2d(1))
+        self.fc = nn.Linear(8, rows * 5)
+        labels = torch.tensor([1 + k % nc for k in range(rows)], dtype=torch.float).view(1, 1, rows, 1)
+        ids = torch.zeros(1, 1, rows, 1)
+        ids[0, 0, -1, 0] = -1  # the end marker
+        self.register_buffer("labels", labels)
+        self.register_buffer("ids", ids)
+
+    def forward(self, x):
+        v = self.fc(self.features(x).flatten(1)).view(1, 1, self.rows, 5)
+        conf = torch.sigmoid(v[..., 0:1] * 4)
+        x0 = torch.sigmoid(v[..., 1:2]) * 0.6
+        y0 = torch.sigmoid(v[..., 2:3]) * 0.6
+        x1 = x0 + torch.sigmoid(v[..., 3:4]) * 0.6
+        y1 = y0 + torch.sigmoid(v[..., 4:5]) * 0.6
+        return torch.cat([self.ids, self.labels, conf, x0, y0, x1, y1], 3)
+
+
+class OddOutputs(nn.Module):
+    """A network whose output matches no detection family: [1, 10] scores."""
+
+    def __init__(self):
+        super().__init__()
+        self.conv = nn.Conv2d(3, 10, 3, 4, 1)
+        self.pool = nn.AdaptiveAvgPool2d(1)
+
+    def forward(self, x):
+        return self.pool(self.conv(x)).flatten(1)
