@@ -231,7 +231,8 @@ void RegisterInferCommand(CLI::App& app) {
                   "its truth), a folder of images or a .txt list of image paths");
   cmd->add_option("--out", flags->out, "Output file or folder (atomic)");
   cmd->add_option("--to", flags->to,
-                  "coco-results (a COCO results list; image and category ids those of the dataset) | dota-task1 | a "
+                  "coco-results (a COCO results list; image and category ids those of the dataset) | dota-task1 | "
+                  "voc-det (comp4_det_test_<class>.txt, 1-based like VOC XML) | a "
                   "dataset format (coco, labelme, voc, rolabelimg, dota, yolo, yolo-seg, yolo-obb: labels with scores "
                   "where the format holds them, to open and correct in a labelling tool)")
       ->capture_default_str();

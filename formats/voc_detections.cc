@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "formats/voc_detections.h"
 
+#include <map>
+#include <unordered_set>
+
 #include <fmt/format.h>
 
 #include "core/files.h"
+#include "core/geometry_ops.h"
 #include "formats/read_support.h"
 #include "formats/text_numbers.h"
 
@@ -82,6 +86,44 @@ Result<DetectionTable> ReadVocDetections(const fs::path& path, const Dataset& tr
                                          Report& report) {
   GRASPKIT_TRY(const std::vector<fs::path> files, DetectionFiles(path));
   return ReadDetectionFiles(files, truth, options, report, ReadFileLines);
+}
+
+Status WriteVocDetections(const Dataset& detections, const fs::path& folder, VocOffset offset, Report& report) {
+  const double shift = offset == VocOffset::kOneBased ? 1 : 0;
+  std::map<int, std::string> lines;
+  std::unordered_set<std::string> stems;
+  int64_t unscored = 0;
+  for (const Sample& sample : detections.samples) {
+    const std::string stem = sample.Stem();
+    if (!stems.insert(stem).second) {
+      return Fail(fmt::format("two images share the stem '{}': VOC detection files name images by stem", stem),
+                  sample.image_path);
+    }
+    for (const Object& o : sample.objects) {
+      if (!o.score) {
+        ++unscored;
+        continue;
+      }
+      const Box b = o.bbox ? *o.bbox : BoundingBox(o.geometry);
+      std::string& out = lines[o.category_id];
+      out += stem;
+      AppendNumber(out, *o.score, ' ');
+      AppendNumber(out, b.x0 + shift, ' ');
+      AppendNumber(out, b.y0 + shift, ' ');
+      AppendNumber(out, b.x1, ' ');
+      AppendNumber(out, b.y1, ' ');
+      out += '\n';
+    }
+  }
+  if (unscored) report.Count("objects without a score left out of the VOC detection files", unscored);
+  for (const auto& [id, text] : lines) {
+    const std::string name = detections.CategoryName(id);
+    if (name.empty() || name.find_first_of("/\\ \t\n") != std::string::npos) {
+      return Fail(fmt::format("class name '{}' cannot name a VOC detection file", name), folder);
+    }
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(folder / ("comp4_det_test_" + name + ".txt"), text));
+  }
+  return {};
 }
 
 }  // namespace graspkit::formats

@@ -33,4 +33,13 @@ bool LooksLikeVocDetections(const std::filesystem::path& path, const Dataset& tr
 Result<DetectionTable> ReadVocDetections(const std::filesystem::path& path, const Dataset& truth,
                                          const ReadOptions& options, Report& report);
 
+// Writes the scored objects of `detections` as comp4_det_test_<class>.txt files in
+// `folder` (one per class that has detections; lines in sample order), coordinates
+// shifted back as ReadVocDetections shifts them in (VocOffset::kOneBased: xmin = x0 + 1,
+// xmax = x1), numbers in their shortest exact form. The image id is each image's stem.
+// Fails on a class name that cannot name a file (blank, '/', whitespace) or two images
+// of the same stem; objects without a score are counted and left out.
+Status WriteVocDetections(const Dataset& detections, const std::filesystem::path& folder, VocOffset offset,
+                          Report& report);
+
 }  // namespace graspkit::formats

@@ -6,6 +6,7 @@
 #include "formats/coco.h"
 #include "formats/dota.h"
 #include "formats/io.h"
+#include "formats/voc_detections.h"
 
 namespace graspkit::infer {
 namespace fs = std::filesystem;
@@ -36,10 +37,10 @@ Status ValidateOutput(const DetectionOutput& output) {
       return Fail("exists; give --overwrite to replace it", p);
     }
   }
-  if (output.to == "coco-results" || output.to == "dota-task1") return {};
+  if (output.to == "coco-results" || output.to == "dota-task1" || output.to == "voc-det") return {};
   auto format = formats::ParseFormat(output.to);
   if (!format) {
-    return Fail(fmt::format("--to '{}': not coco-results, dota-task1 or a dataset format ({})", output.to,
+    return Fail(fmt::format("--to '{}': not coco-results, dota-task1, voc-det or a dataset format ({})", output.to,
                             format.error().message));
   }
   return {};
@@ -98,10 +99,13 @@ Status DetectionWriter::Finish(const InferRun& run, Report& report) {
     file_ = nullptr;
     if (!written || !closed) return Fail("writing failed (disk full?)", streamed_->staging());
     GRASPKIT_RETURN_IF_ERROR(streamed_->Commit());
-  } else if (output_.to == "dota-task1") {
+  } else if (output_.to == "dota-task1" || output_.to == "voc-det") {
     GRASPKIT_TRY(AtomicOutput out, AtomicOutput::Create(output_.out, output_.overwrite));
     GRASPKIT_RETURN_IF_ERROR(out.MakeDirectory());
-    GRASPKIT_RETURN_IF_ERROR(formats::WriteDotaTask1(run.detections, out.staging(), report));
+    GRASPKIT_RETURN_IF_ERROR(output_.to == "voc-det"
+                                 ? formats::WriteVocDetections(run.detections, out.staging(),
+                                                               formats::VocOffset::kOneBased, report)
+                                 : formats::WriteDotaTask1(run.detections, out.staging(), report));
     GRASPKIT_RETURN_IF_ERROR(out.Commit());
   } else {
     formats::WriteOptions write;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Where `graspkit infer` puts its detections: `--to` coco-results (default; written image
-// by image as the run goes, so memory stays flat), dota-task1, or a dataset format name
+// by image as the run goes, so memory stays flat), dota-task1, voc-det (VOC per-class
+// comp4_det_test_<class>.txt files, 1-based like VOC XML), or a dataset format name
 // (coco, labelme, voc, rolabelimg, dota, yolo, yolo-seg, yolo-obb: labels with scores where
 // the format holds them, for model-assisted labelling), and the timing log. Every output
 // is staged beside its target and renamed into place only when all are complete.

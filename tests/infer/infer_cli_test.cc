@@ -82,6 +82,27 @@ TEST(InferCli, FolderOfImagesToDotaTask1) {
   EXPECT_TRUE(fs::exists(dir / "task1" / "Task1_class0.txt") || fs::exists(dir / "task1" / "Task1_class1.txt"));
 }
 
+// VOC per-class files as the devkit reads them: read back by eval, the same mAP as the
+// detections scored in memory by eval --model.
+TEST(InferCli, VocDetectionFilesScoreAsTheInMemoryDetections) {
+  TempDir dir;
+  const std::string model = (SourceDir() / "samples/models/tabletop-yolov8.onnx").string();
+  const auto r = RunGraspkit({"infer", "--model", model, "--images", Tabletop(), "--out", (dir / "voc").string(), "--to",
+                              "voc-det", "--conf", "0.001", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "voc" / "comp4_det_test_bottle.txt"));
+  const auto files = RunGraspkit({"eval", "--det", (dir / "voc").string(), "--gt", Tabletop(), "--metric", "voc",
+                                  "--json"});
+  ASSERT_EQ(files.exit_code, 0) << files.err;
+  const auto in_memory = RunGraspkit({"eval", "--model", model, "--gt", Tabletop(), "--metric", "voc", "--json",
+                                      "--quiet"});
+  ASSERT_EQ(in_memory.exit_code, 0) << in_memory.err;
+  const double a = nlohmann::json::parse(files.out)["result"]["mAP"].get<double>();
+  const double b = nlohmann::json::parse(in_memory.out)["result"]["mAP"].get<double>();
+  EXPECT_NEAR(a, b, 1e-12);
+  EXPECT_GT(a, 0.0);
+}
+
 TEST(InferCli, TruncatedModelIsRefusedAndNothingWritten) {
   TempDir dir;
   const std::string bytes = ReadText(TestModel("yolov8-detect.onnx"));
