@@ -64,7 +64,7 @@ std::vector<std::string> JoinedLevels(const onnx::GraphProto& g, const GraphInde
   if (join.op_type() != "Concat" || IntAttribute(join, "axis", 0) != 2 || join.input_size() < 2) return {};
   for (const auto& in : join.input()) {
     const onnx::NodeProto* reshape = index.Producer(g, in);
-    if (!reshape || reshape->op_type() != "Reshape") return {};
+    if (!reshape || reshape->op_type() != "Reshape" || reshape->input_size() < 1) return {};
     if (!accept(index.Producer(g, reshape->input(0)))) return {};
     levels.push_back(reshape->input(0));
   }
@@ -152,8 +152,9 @@ int OnnxGraph::FoldIdentityInitializers() {
   int folded = 0;
   google::protobuf::RepeatedPtrField<onnx::NodeProto> kept;
   for (const auto& node : g->node()) {
-    auto it = node.op_type() == "Identity" && node.input_size() == 1 ? initializer.find(node.input(0))
-                                                                      : initializer.end();
+    auto it = node.op_type() == "Identity" && node.input_size() == 1 && node.output_size() == 1
+                  ? initializer.find(node.input(0))
+                  : initializer.end();
     if (it == initializer.end() || outputs.count(node.output(0))) {
       *kept.Add() = node;
       continue;
@@ -180,7 +181,7 @@ std::optional<RawHeadCut> OnnxGraph::FindRawHead() const {
              index.ConvChannels(index.Producer(g, n->input(1))) > 0;
     });
     if (levels.empty()) continue;
-    const onnx::NodeProto* first = index.Producer(g, levels[0]);
+    const onnx::NodeProto* first = index.Producer(g, levels[0]);  // a Concat of two inputs (checked above)
     cut.box_channels = index.ConvChannels(index.Producer(g, first->input(0)));
     cut.classes = index.ConvChannels(index.Producer(g, first->input(1)));
     if (cut.box_channels % 4 != 0) continue;

@@ -322,7 +322,13 @@ Result<InferRun> RunInference(const InferOptions& options, Model& model, const D
                                          [&](Work* w) {
                                            if (w->error) return w;
                                            const auto t = Clock::now();
-                                           model.Forward(w->blob, w->outputs);
+                                           try {
+                                             model.Forward(w->blob, w->outputs);
+                                           } catch (const cv::Exception& e) {
+                                             // The warm-up pass ran; a failure here is the image's.
+                                             w->error = Error{fmt::format("the forward pass failed: {}", e.what()),
+                                                              source.samples[w->index].image_path, ""};
+                                           }
                                            w->forward_ms = MsSince(t);
                                            return w;
                                          }) &
