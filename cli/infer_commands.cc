@@ -176,7 +176,8 @@ void RunInfer(InferFlags& flags) {
 }
 
 struct EvalFlags {
-  std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format, voc_offset = "one";
+  std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format, voc_offset = "one",
+              det_area = "pycocotools";
   std::optional<double> iou;
   bool overwrite = false;
   infer::EvalOptions options;
@@ -198,6 +199,9 @@ void RunEval(EvalFlags& flags) {
   if (!flags.truth_format.empty()) o.truth_format = OrDie(formats::ParseFormat(flags.truth_format));
   if (!flags.detections_format.empty()) o.detections_format = OrDie(formats::ParseFormat(flags.detections_format));
   o.voc_offset = OrDie(formats::ParseVocOffset(flags.voc_offset));
+  if (flags.det_area != "pycocotools" && flags.det_area != "shape") Die("--det-area must be pycocotools or shape", 2);
+  o.detection_area = flags.det_area == "shape" ? infer::EvalSetOptions::DetectionArea::kShape
+                                               : infer::EvalSetOptions::DetectionArea::kPycocotools;
   Report report;
   if (!flags.model.model.empty()) {
     if (!o.detections.empty()) Die("give --det (detections made elsewhere) or --model (run the network), not both", 2);
@@ -288,6 +292,11 @@ void RegisterInferCommands(CLI::App& app) {
                    "grasp: largest angle gap in degrees (180-degree symmetric) for a correct grasp")
       ->capture_default_str();
   eval->add_option("--cm-per-px", flags->options.cm_per_px, "prediction: scale for centimetre figures (0 = none)")
+      ->capture_default_str();
+  eval->add_option("--det-area", flags->det_area,
+                   "coco, segm: the detections' area for the area ranges: pycocotools (its loadRes: bbox[2] * "
+                   "bbox[3] whenever the first result has a bbox, the mask's area otherwise) | shape (the mask's or "
+                   "polygon's own area: a deliberate deviation)")
       ->capture_default_str();
   eval->add_option("--gt-format", flags->truth_format, "Format of --gt when detection is ambiguous");
   eval->add_option("--det-format", flags->detections_format, "Format of --det when detection is ambiguous");

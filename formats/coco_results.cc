@@ -108,6 +108,7 @@ class ResultsReader {
       }
     }
     if (!box && !shape) return values_.Fail(path, "no \"bbox\", \"segmentation\" or \"keypoints\"");
+    if (first_) table_.first_has_bbox = box.has_value(), first_ = false;
     const int category_index = static_cast<int>(category);
     if (!extras.empty()) table_.extras.emplace_back(static_cast<uint32_t>(table_.size()), std::move(extras));
     if (shape) table_.Add(sample_it->second, category_index, confidence, box ? *box : BoundingBox(*shape), std::move(*shape));
@@ -120,6 +121,7 @@ class ResultsReader {
   const ReadOptions& options_;
   Report& report_;
   DetectionTable table_;
+  bool first_ = true;
   std::unordered_map<int64_t, uint32_t> sample_of_id_;
   std::unordered_set<int> category_ids_;
 };

@@ -36,6 +36,9 @@ struct DetectionTable {
   // What few detections carry besides (COCO extra keys, "area", "keypoint_scores"):
   // (detection index, attributes), in index order.
   std::vector<std::pair<uint32_t, Attributes>> extras;
+  // Whether the file's first detection carried a box: pycocotools' loadRes then takes
+  // every detection's area as bbox[2] * bbox[3], even for segmentations (COCO results).
+  bool first_has_bbox = false;
 
   size_t size() const { return score.size(); }
   void Reserve(size_t n);

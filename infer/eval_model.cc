@@ -34,6 +34,7 @@ Status EvaluateModel(const EvalModelOptions& options, Report& report) {
   EvalSetOptions set_options;
   set_options.detections_path = eval.detections.string();
   set_options.lenient = eval.lenient;
+  set_options.detection_area = eval.detection_area;
   GRASPKIT_TRY(const EvalSet set, BuildEvalSet(truth, run.detections, set_options, report));
   Report inference;
   ReportInferRun(run, model, inference);

@@ -237,9 +237,11 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
         ++(score_bad ? skipped.score : skipped.geometry);
         continue;
       }
+      if (set.detections.empty()) set.detection_area_from_box = o.bbox.has_value() || KindOf(o.geometry) == GeometryKind::kBox;
       set.detections.push_back(Entry(o, image, *category, next_index[image]++, *score));
     }
   }
+  if (options.detection_area == EvalSetOptions::DetectionArea::kShape) set.detection_area_from_box = false;
   SortByImage(set.detections);
   skipped.CountInto(report);
   return set;
@@ -287,6 +289,8 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable
     set.detections.push_back(EvalObject{nullptr, shape, box, image, category->second,
                                         next_index[image]++, detections.score[d]});
   }
+  set.detection_area_from_box =
+      detections.first_has_bbox && options.detection_area == EvalSetOptions::DetectionArea::kPycocotools;
   SortByImage(set.detections);
   skipped.CountInto(report);
   return set;

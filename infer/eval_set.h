@@ -32,6 +32,9 @@ struct EvalSet {
   std::vector<int> class_ids;         // their ground-truth category ids
   std::vector<EvalObject> truths;     // sorted by (image, file order)
   std::vector<EvalObject> detections; // sorted by (image, file order)
+  // Area-range area of the detections: their box's (pycocotools' loadRes when the first
+  // result has a bbox, segmentations included), else their geometry's.
+  bool detection_area_from_box = false;
 };
 
 // The geometry of `o`: *o.geometry, or o.box held in `scratch`.
@@ -48,6 +51,9 @@ struct EvalSetOptions {
   // score gets this one (predicted-grasp files such as Jacquard's carry none).
   bool class_agnostic = false;
   std::optional<double> unscored;
+  // kPycocotools: a detection's area-range area is its box's when the first detection has
+  // a box (loadRes' rule); kShape: its mask's or polygon's own area (a deliberate deviation).
+  enum class DetectionArea { kPycocotools, kShape } detection_area = DetectionArea::kPycocotools;
 };
 
 // Image order: by COCO image id when every ground-truth sample has one (COCOeval's

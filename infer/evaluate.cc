@@ -63,6 +63,7 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& repo
   EvalSetOptions set_options;
   set_options.detections_path = options.detections.string();
   set_options.lenient = options.lenient;
+  set_options.detection_area = options.detection_area;
   if (options.metric == Metric::kGrasp) {
     // The rectangle metric is class-agnostic, and predicted-grasp files carry no scores
     // (an image's first grasp is then its top-1).

@@ -38,6 +38,9 @@ struct EvalOptions {
   double beta = 1;                       // fscore, > 0
   double max_angle_deg = 30;             // grasp, in [0, 90]
   double cm_per_px = 0;                  // prediction, >= 0 (0 = no centimetres)
+  // coco with segm / polygon IoU: the detections' area-range area (kPycocotools: the box's
+  // when the first result has a bbox, as loadRes; kShape: the mask's own).
+  EvalSetOptions::DetectionArea detection_area = EvalSetOptions::DetectionArea::kPycocotools;
   bool lenient = false;
   int threads = 0;  // worker threads, >= 0; 0 = one per core (results do not depend on it)
   // coco, voc07, voc, dota: per-class precision-recall curves; fscore: the confusion

@@ -33,13 +33,20 @@ class ShapeIouModel : public IouModel {
       truth_area_.push_back(o.area ? *o.area : truths_[g].area);
       crowd_.push_back(o.iscrowd);
     }
+    if (set.detection_area_from_box) {
+      box_area_.reserve(set.detections.size());
+      for (const EvalObject& d : set.detections) box_area_.push_back(d.box.Width() * d.box.Height());
+    }
   }
   double TruthArea(int truth) const override { return truth_area_[truth]; }
-  double DetectionArea(int detection) const override { return detections_[detection].area; }
+  double DetectionArea(int detection) const override {
+    return box_area_.empty() ? detections_[detection].area : box_area_[detection];
+  }
 
  protected:
   std::vector<Shape> truths_, detections_;
   std::vector<double> truth_area_;
+  std::vector<double> box_area_;  // the detections' box areas, when the set says they count
   std::vector<char> crowd_;
 };
 

@@ -223,5 +223,34 @@ TEST(EvalCliLatency, PrintsStagesAndTotal) {
       << r.out;
 }
 
+// pycocotools' loadRes takes a detection's area from its bbox whenever the first result has
+// one, segmentations included. One 30 x 30 truth (900 px², small); a hit and a
+// better-scored miss, both 30 x 30 polygons with 40 x 40 boxes (1,600 px², medium). By
+// hand: AP = 0.5 (the miss ranks first); APs = 1 with the boxes' areas (the miss lies
+// outside the small range and is ignored), 0.5 with the masks' (it counts).
+TEST(EvalCliCoco, SegmentationAreaRangesUseTheBoxAreaAsPycocotools) {
+  TempDir dir;
+  WriteText(dir / "gt.json",
+            R"({"images":[{"id":1,"file_name":"a.jpg","width":100,"height":100}],)"
+            R"("categories":[{"id":1,"name":"cup"}],)"
+            R"("annotations":[{"id":1,"image_id":1,"category_id":1,"iscrowd":0,"area":900,"bbox":[10,10,30,30],)"
+            R"("segmentation":[[10,10,40,10,40,40,10,40]]}]})");
+  WriteText(dir / "det.json",
+            R"([{"image_id":1,"category_id":1,"score":0.95,"bbox":[60,60,40,40],"segmentation":[[60,60,90,60,90,90,60,90]]},)"
+            R"({"image_id":1,"category_id":1,"score":0.9,"bbox":[10,10,40,40],"segmentation":[[10,10,40,10,40,40,10,40]]}])");
+  const auto stats = [&](const std::string& area) {
+    const auto r = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
+                                "--metric", "coco", "--iou-type", "segm", "--det-area", area, "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["result"]["stats"];
+  };
+  const auto pycocotools = stats("pycocotools"), shape = stats("shape");
+  EXPECT_NEAR(pycocotools["AP"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(pycocotools["APs"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(pycocotools["APm"].get<double>(), -1.0, 1e-12);
+  EXPECT_NEAR(shape["AP"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(shape["APs"].get<double>(), 0.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace graspkit
