@@ -2,6 +2,8 @@
 #include "infer/evaluate.h"
 
 #include <array>
+#include <cctype>
+#include <cstdio>
 #include <optional>
 
 #include <tbb/global_control.h>
@@ -53,6 +55,17 @@ struct Inputs {
   formats::DetectionTable table;
 };
 
+// Whether the JSON file's first non-blank character opens an object (read from its start only).
+bool JsonFileIsObject(const std::filesystem::path& file) {
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f) return false;
+  int c;
+  while ((c = std::fgetc(f)) != EOF && std::isspace(c)) {
+  }
+  std::fclose(f);
+  return c == '{';
+}
+
 Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& report) {
   formats::ReadOptions read;
   read.class_names = options.class_names;
@@ -76,18 +89,23 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& repo
   Result<formats::Format> truth_format =
       options.truth_format ? Result<formats::Format>(*options.truth_format) : formats::Detect(options.truth);
   const bool coco_truth = truth_format && *truth_format == formats::Format::kCoco;
-  bool per_class_files = false;
-  if (!options.detections_format && coco_truth && LowerExtension(options.detections) == ".json") {
+  // A COCO results list is a JSON array; a JSON object is a whole COCO dataset whose
+  // annotations carry scores (several tools export detections so), read as a dataset.
+  const bool results_list = !options.detections_format && coco_truth &&
+                            LowerExtension(options.detections) == ".json" && !JsonFileIsObject(options.detections);
+  bool table_read = false;
+  if (results_list) {
     GRASPKIT_TRY(in.table, formats::ReadCocoDetections(options.detections, in.truth, read, report));
+    table_read = true;
   } else if (!options.detections_format && IsTask1(options.detections)) {
     GRASPKIT_TRY(in.table, formats::ReadDotaTask1(options.detections, in.truth, read, report));
-    per_class_files = true;
+    table_read = true;
   } else if (!options.detections_format && formats::LooksLikeVocDetections(options.detections, in.truth)) {
     GRASPKIT_TRY(in.table, formats::ReadVocDetections(options.detections, in.truth, read, report));
-    per_class_files = true;
+    table_read = true;
   }
   if (in.table.size() > 0) return BuildEvalSet(in.truth, in.table, set_options, report);
-  if (coco_truth || per_class_files) return Fail("no detections", options.detections);
+  if (table_read) return Fail("no detections", options.detections);
   read.format = options.detections_format;
   // Detections name their classes like the truth does (YOLO class indices).
   if (read.class_names.empty())

@@ -252,5 +252,40 @@ TEST(EvalCliCoco, SegmentationAreaRangesUseTheBoxAreaAsPycocotools) {
   EXPECT_NEAR(shape["APs"].get<double>(), 0.5, 1e-12);
 }
 
+// Detections exported as a whole COCO dataset (images, annotations with score,
+// categories): read as such, automatically, for every metric, with the figures of the
+// same detections as a results list.
+TEST(EvalCliCoco, DetectionsAsACocoDatasetWithScores) {
+  TempDir dir;
+  const std::string images = R"("images":[{"id":1,"file_name":"a.jpg","width":100,"height":100}],)"
+                             R"("categories":[{"id":1,"name":"cup"}],)";
+  WriteText(dir / "gt.json", "{" + images +
+                                 R"("annotations":[{"id":1,"image_id":1,"category_id":1,"iscrowd":0,"area":900,)"
+                                 R"("bbox":[10,10,30,30]},{"id":2,"image_id":1,"category_id":1,"iscrowd":0,)"
+                                 R"("area":400,"bbox":[60,60,20,20]}]})");
+  WriteText(dir / "results.json", R"([{"image_id":1,"category_id":1,"score":0.9,"bbox":[11,10,30,30]},)"
+                                  R"({"image_id":1,"category_id":1,"score":0.8,"bbox":[50,50,20,20]}])");
+  WriteText(dir / "dataset.json", "{" + images +
+                                      R"("annotations":[{"id":1,"image_id":1,"category_id":1,"score":0.9,)"
+                                      R"("bbox":[11,10,30,30],"area":900,"iscrowd":0},{"id":2,"image_id":1,)"
+                                      R"("category_id":1,"score":0.8,"bbox":[50,50,20,20],"area":400,"iscrowd":0}]})");
+  for (const char* metric : {"coco", "voc"}) {
+    const auto figures = [&](const std::string& det) {
+      const auto r = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / det).string(),
+                                  "--metric", metric, "--json"});
+      EXPECT_EQ(r.exit_code, 0) << metric << " " << det << ": " << r.err;
+      return nlohmann::json::parse(r.out.empty() ? "{}" : r.out)["result"];
+    };
+    const auto list = figures("results.json"), dataset = figures("dataset.json");
+    if (std::string(metric) == "coco") {
+      EXPECT_EQ(dataset["stats_array"], list["stats_array"]);
+      // One hit of two truths, ranked first: precision 1 up to recall 0.5, 51 of the 101 points.
+      EXPECT_NEAR(list["stats"]["AP50"].get<double>(), 51.0 / 101, 1e-12);
+    } else {
+      EXPECT_EQ(dataset["mAP"], list["mAP"]);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace graspkit
