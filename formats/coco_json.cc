@@ -52,7 +52,8 @@ Result<Polygon> ReadPolygons(const ValueReader& doc, const json::array& rings, c
   return polygon;
 }
 
-Result<Mask> ReadRle(const ValueReader& doc, const json::object& fields, const Path& path, int width, int height) {
+Result<Mask> ReadRle(const ValueReader& doc, const json::object& fields, const Path& path, int width, int height,
+                     Report& report) {
   element counts_value, size_value;
   if (fields["counts"].get(counts_value)) return doc.Fail(path, "RLE segmentation without \"counts\"");
   if (fields["size"].get(size_value)) return doc.Fail(path, "RLE segmentation without \"size\"");
@@ -62,9 +63,11 @@ Result<Mask> ReadRle(const ValueReader& doc, const json::object& fields, const P
   GRASPKIT_TRY(const int64_t h, doc.Integer(size.at(0).value_unsafe(), size_path.Index(0)));
   GRASPKIT_TRY(const int64_t w, doc.Integer(size.at(1).value_unsafe(), size_path.Index(1)));
   if (h < 0 || w < 0 || h > (1 << 30) || w > (1 << 30)) return doc.Fail(size_path, fmt::format("bad mask size [{}, {}]", h, w));
+  // pycocotools keeps such a mask at its own size (its IoU with masks of another size is
+  // -1, never a match); so does graspkit, and says so.
   if (width > 0 && height > 0 && (h != height || w != width))
-    return doc.Fail(size_path, fmt::format("RLE size [{}, {}] differs from the image size [{}, {}] (height, width)", h, w,
-                                           height, width));
+    report.Count("RLE masks whose size differs from their image's (kept at their own size: IoU -1 against masks of "
+                 "another size, as pycocotools)");
   const Path counts_path = path.Key("counts");
   std::string_view compressed;
   if (!counts_value.get_string().get(compressed)) {
@@ -98,7 +101,7 @@ Result<std::optional<Geometry>> ReadSegmentation(const ValueReader& doc, const e
   }
   json::object fields;
   if (value.get_object().get(fields)) return doc.WrongType(value, path, "a list of polygons or an RLE object");
-  GRASPKIT_TRY(Mask mask, ReadRle(doc, fields, path, width, height));
+  GRASPKIT_TRY(Mask mask, ReadRle(doc, fields, path, width, height, report));
   return std::optional<Geometry>(std::move(mask));
 }
 

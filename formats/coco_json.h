@@ -30,8 +30,8 @@ Result<Box> ReadBox(const json::ValueReader& doc, const json::element& value, co
 
 // Polygons (a list of [x1, y1, ...] rings) or RLE ({"counts": string or integers,
 // "size": [h, w]}); nullopt for an empty list. `width`/`height` are the image's (0 when
-// unknown): an RLE of another size is an error. Rings of fewer than 3 points are kept and
-// counted in `report`.
+// unknown): an RLE of another size is kept at its own size and counted in `report`, as
+// are rings of fewer than 3 points.
 Result<std::optional<Geometry>> ReadSegmentation(const json::ValueReader& doc, const json::element& value,
                                                  const json::Path& path, int width, int height, Report& report);
 

@@ -377,6 +377,23 @@ TEST(CocoReadErrors, UnknownAndDuplicateIds) {
             "in.json:$.categories[1].id: duplicate category id 1");
 }
 
+// pycocotools evaluates a mask at its own size when it differs from its image's; so does
+// graspkit, counting it.
+TEST(CocoRead, RleOfAnotherSizeThanItsImageIsKeptAndCounted) {
+  Report report;
+  auto dataset = ParseCoco(
+      R"({"images": [{"id": 1, "file_name": "a.jpg", "width": 4, "height": 2}], "categories": [{"id": 1, "name": "a"}],
+      "annotations": [{"image_id": 1, "category_id": 1, "bbox": [0, 0, 1, 1], "segmentation": {"counts": [8], "size": [4, 2]}}]})",
+      "in.json", {}, report);
+  ASSERT_TRUE(dataset) << dataset.error().ToString();
+  const Mask& mask = std::get<Mask>(dataset->samples[0].objects[0].geometry);
+  EXPECT_EQ(mask.height, 4);
+  EXPECT_EQ(mask.width, 2);
+  EXPECT_EQ(report.CountOf("RLE masks whose size differs from their image's (kept at their own size: IoU -1 against "
+                           "masks of another size, as pycocotools)"),
+            1);
+}
+
 TEST(CocoReadErrors, BadPolygonsRleAndKeypoints) {
   const std::string head =
       R"({"images": [{"id": 1, "file_name": "a.jpg", "width": 4, "height": 2}], "categories": [{"id": 1, "name": "a"}],
@@ -384,9 +401,6 @@ TEST(CocoReadErrors, BadPolygonsRleAndKeypoints) {
   EXPECT_EQ(ParseError(head + R"("segmentation": [[1, 2, 3]]}]})"),
             "in.json:$.annotations[0].segmentation[0]: a polygon needs pairs of coordinates [x1, y1, ...], found 3 "
             "numbers");
-  EXPECT_EQ(ParseError(head + R"("segmentation": {"counts": [8], "size": [4, 2]}}]})"),
-            "in.json:$.annotations[0].segmentation.size: RLE size [4, 2] differs from the image size [2, 4] "
-            "(height, width)");
   EXPECT_EQ(ParseError(head + R"("segmentation": {"counts": [-1, 9], "size": [2, 4]}}]})"),
             "in.json:$.annotations[0].segmentation.counts[0]: bad run length -1");
   EXPECT_EQ(ParseError(head + R"("keypoints": [1, 2, 3]}]})"),

@@ -287,5 +287,30 @@ TEST(EvalCliCoco, DetectionsAsACocoDatasetWithScores) {
   }
 }
 
+// A truth mask whose RLE size is not its image's: evaluated at its own size as pycocotools
+// does (maskApi's rleIou gives -1 between masks of different sizes: never a match), so the
+// detection that covers it in the image's frame is a false positive and the truth a miss.
+TEST(EvalCliCoco, TruthMaskOfAnotherSizeNeverMatchesAsInPycocotools) {
+  TempDir dir;
+  WriteText(dir / "gt.json",
+            R"({"images":[{"id":1,"file_name":"a.jpg","width":20,"height":20}],"categories":[{"id":1,"name":"cup"}],)"
+            R"("annotations":[{"id":1,"image_id":1,"category_id":1,"iscrowd":0,"area":100,"bbox":[0,0,10,10],)"
+            R"("segmentation":{"size":[10,10],"counts":[0,100]}},)"
+            R"({"id":2,"image_id":1,"category_id":1,"iscrowd":0,"area":16,"bbox":[12,12,4,4],)"
+            R"("segmentation":[[12,12,16,12,16,16,12,16]]}]})");
+  WriteText(dir / "det.json", R"([{"image_id":1,"category_id":1,"score":0.9,"segmentation":[[0,0,10,0,10,10,0,10]]},)"
+                              R"({"image_id":1,"category_id":1,"score":0.8,"segmentation":[[12,12,16,12,16,16,12,16]]}])");
+  const auto r = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
+                              "--metric", "coco", "--iou-type", "segm", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto out = nlohmann::json::parse(r.out);
+  // Ranked: the 10 x 10 detection (unmatched: the truth is 10 x 10 pixels of a 10 x 10
+  // mask, IoU -1), then the 4 x 4 hit: precision 1/2 at recall 1/2, so 51 points of 0.5.
+  EXPECT_NEAR(out["result"]["stats"]["AP50"].get<double>(), 51 * 0.5 / 101, 1e-12) << r.out;
+  EXPECT_EQ(out["counts"]["RLE masks whose size differs from their image's (kept at their own size: IoU -1 against "
+                          "masks of another size, as pycocotools)"],
+            1);
+}
+
 }  // namespace
 }  // namespace graspkit
