@@ -177,7 +177,7 @@ void RunInfer(InferFlags& flags) {
 
 struct EvalFlags {
   std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format, voc_offset = "one",
-              det_area = "pycocotools";
+              det_area = "pycocotools", ties = "stable";
   std::optional<double> iou;
   bool overwrite = false;
   infer::EvalOptions options;
@@ -200,6 +200,8 @@ void RunEval(EvalFlags& flags) {
   if (!flags.detections_format.empty()) o.detections_format = OrDie(formats::ParseFormat(flags.detections_format));
   o.voc_offset = OrDie(formats::ParseVocOffset(flags.voc_offset));
   if (flags.det_area != "pycocotools" && flags.det_area != "shape") Die("--det-area must be pycocotools or shape", 2);
+  if (flags.ties != "stable" && flags.ties != "numpy") Die("--ties must be stable or numpy", 2);
+  o.ties = flags.ties == "numpy" ? infer::TieOrder::kNumpy : infer::TieOrder::kStable;
   o.detection_area = flags.det_area == "shape" ? infer::EvalSetOptions::DetectionArea::kShape
                                                : infer::EvalSetOptions::DetectionArea::kPycocotools;
   Report report;
@@ -292,6 +294,11 @@ void RegisterInferCommands(CLI::App& app) {
                    "grasp: largest angle gap in degrees (180-degree symmetric) for a correct grasp")
       ->capture_default_str();
   eval->add_option("--cm-per-px", flags->options.cm_per_px, "prediction: scale for centimetre figures (0 = none)")
+      ->capture_default_str();
+  eval->add_option("--ties", flags->ties,
+                   "voc07, voc, dota: order of equal scores: stable (input order, every machine alike) | numpy (as "
+                   "py-faster-rcnn and DOTA_devkit get it from np.argsort(-confidence) with numpy 1.24's quicksort; "
+                   "all-point AP can differ in the 6th decimal when scores are rounded)")
       ->capture_default_str();
   eval->add_option("--det-area", flags->det_area,
                    "coco, segm: the detections' area for the area ranges: pycocotools (its loadRes: bbox[2] * "

@@ -239,6 +239,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
       }
       if (set.detections.empty()) set.detection_area_from_box = o.bbox.has_value() || KindOf(o.geometry) == GeometryKind::kBox;
       set.detections.push_back(Entry(o, image, *category, next_index[image]++, *score));
+      set.detections.back().input = static_cast<int>(set.detections.size()) - 1;
     }
   }
   if (options.detection_area == EvalSetOptions::DetectionArea::kShape) set.detection_area_from_box = false;
@@ -287,7 +288,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable
     }
     const int image = image_of_sample[sample];
     set.detections.push_back(EvalObject{nullptr, shape, box, image, category->second,
-                                        next_index[image]++, detections.score[d]});
+                                        next_index[image]++, detections.score[d], static_cast<int>(d)});
   }
   set.detection_area_from_box =
       detections.first_has_bbox && options.detection_area == EvalSetOptions::DetectionArea::kPycocotools;

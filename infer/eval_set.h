@@ -24,6 +24,7 @@ struct EvalObject {
   int category = 0;  // index into EvalSet::classes
   int index = 0;     // position among the objects of its image (file order)
   double score = 1;  // detections only
+  int input = 0;     // detections: position in the detections' input (file order over all images)
 };
 
 struct EvalSet {

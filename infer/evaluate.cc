@@ -201,6 +201,7 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
       VocOptions voc;
       voc.iou_threshold = options.iou.value_or(0.5);
       voc.test = options.iou_test.value_or(IouTest::kGreater);
+      voc.ties = options.ties;
       voc.mode = options.metric == Metric::kVoc ? ApMode::kAllPoint : ApMode::kElevenPoint;
       voc.overlap = options.metric == Metric::kDota ? Overlap::kDotaPolygon : Overlap::kBox;
       VocEvaluation e = EvaluateVoc(set, voc);

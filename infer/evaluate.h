@@ -34,6 +34,7 @@ struct EvalOptions {
   IouType iou_type = IouType::kBbox;     // coco and fscore; voc/dota fix their own
   std::optional<double> iou;             // in [0, 1]; default 0.5 (grasp: 0.25); not coco
   std::optional<IouTest> iou_test;       // voc, voc07, dota: default > (their references)
+  TieOrder ties = TieOrder::kStable;     // voc, voc07, dota: order of equal scores
   double confidence = 0.5;               // fscore, in [0, 1]
   double beta = 1;                       // fscore, > 0
   double max_angle_deg = 30;             // grasp, in [0, 90]

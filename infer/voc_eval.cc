@@ -10,6 +10,7 @@
 
 #include "core/geometry_ops.h"
 #include "infer/dota_poly_iou.h"
+#include "infer/numpy_argsort.h"
 #include "infer/overlap.h"
 
 namespace graspkit::infer {
@@ -51,8 +52,18 @@ VocClassResult EvaluateClass(const EvalSet& set, const std::vector<Shape>& truth
                              std::vector<int> detections, const VocOptions& options) {
   VocClassResult out;
   for (int g : truths.ids) out.npos += !set.truths[g].object->difficult;
-  std::stable_sort(detections.begin(), detections.end(),
-                   [&](int a, int b) { return set.detections[a].score > set.detections[b].score; });
+  if (options.ties == TieOrder::kNumpy) {
+    std::sort(detections.begin(), detections.end(),
+              [&](int a, int b) { return set.detections[a].input < set.detections[b].input; });
+    std::vector<double> negated(detections.size());
+    for (size_t k = 0; k < detections.size(); ++k) negated[k] = -set.detections[detections[k]].score;
+    std::vector<int> sorted;
+    for (int k : NumpyArgsort(negated)) sorted.push_back(detections[static_cast<size_t>(k)]);
+    detections = std::move(sorted);
+  } else {
+    std::stable_sort(detections.begin(), detections.end(),
+                     [&](int a, int b) { return set.detections[a].score > set.detections[b].score; });
+  }
   std::vector<char> taken(truths.ids.size(), 0);
   double tp = 0, fp = 0;
   for (int d : detections) {

@@ -32,9 +32,16 @@ enum class Overlap {
   kDotaPolygon,
 };
 
+// The order of detections with equal scores. kStable: input order (graspkit's default,
+// the same on every machine). kNumpy: the order py-faster-rcnn's voc_eval and DOTA_devkit
+// get from np.argsort(-confidence) over the detections in input order, as numpy 1.24's
+// quicksort leaves it (infer/numpy_argsort.h).
+enum class TieOrder { kStable, kNumpy };
+
 struct VocOptions {
   double iou_threshold = 0.5;  // in [0, 1]
   IouTest test = IouTest::kGreater;
+  TieOrder ties = TieOrder::kStable;
   ApMode mode = ApMode::kElevenPoint;
   Overlap overlap = Overlap::kBox;
 };

@@ -9,6 +9,7 @@ graspkit_add_test(infer
     infer_reference_test.cc
     latency_eval_test.cc
     letterbox_nms_test.cc
+    numpy_argsort_test.cc
     onnx_graph_test.cc
     prediction_eval_test.cc
     shape_iou_models_test.cc

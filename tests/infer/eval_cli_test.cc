@@ -312,5 +312,27 @@ TEST(EvalCliCoco, TruthMaskOfAnotherSizeNeverMatchesAsInPycocotools) {
             1);
 }
 
+// Twenty detections of equal score, the second of them the only hit. Taken in input
+// order it ranks second: all-point AP 1/2. numpy's quicksort (py-faster-rcnn's
+// np.argsort(-confidence)) puts index 1 at rank 17 of 20 equal values: AP 1/18.
+TEST(EvalCliTies, NumpyOrderOfEqualScoresAsPyFasterRcnn) {
+  TempDir dir;
+  WriteVoc(dir / "gt", VocObject("cup", false, "", 1, 1, 100, 100));
+  std::string lines;
+  for (int k = 0; k < 20; ++k) {
+    const int x = k == 1 ? 1 : 150 + 10 * k;
+    lines += "a 0.5 " + std::to_string(x) + " 1 " + std::to_string(x + (k == 1 ? 99 : 5)) + " " + (k == 1 ? "100" : "5") + "\n";
+  }
+  WriteText(dir / "det" / "cup.txt", lines);
+  const auto map = [&](const std::string& ties) {
+    const auto r = RunGraspkit({"eval", "--gt", (dir / "gt").string(), "--det", (dir / "det").string(), "--metric",
+                                "voc", "--ties", ties, "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["result"]["mAP"].get<double>();
+  };
+  EXPECT_NEAR(map("stable"), 1.0 / 2, 1e-12);
+  EXPECT_NEAR(map("numpy"), 1.0 / 18, 1e-12);
+}
+
 }  // namespace
 }  // namespace graspkit
