@@ -177,7 +177,7 @@ void RunInfer(InferFlags& flags) {
 
 struct EvalFlags {
   std::string metric = "coco", iou_type = "bbox", iou_test, truth_format, detections_format, voc_offset = "one",
-              det_area = "pycocotools", ties = "stable";
+              det_area = "pycocotools", ties = "stable", area_ranges;
   std::optional<double> iou;
   bool overwrite = false;
   infer::EvalOptions options;
@@ -202,6 +202,7 @@ void RunEval(EvalFlags& flags) {
   if (flags.det_area != "pycocotools" && flags.det_area != "shape") Die("--det-area must be pycocotools or shape", 2);
   if (flags.ties != "stable" && flags.ties != "numpy") Die("--ties must be stable or numpy", 2);
   o.ties = flags.ties == "numpy" ? infer::TieOrder::kNumpy : infer::TieOrder::kStable;
+  if (!flags.area_ranges.empty()) o.area_ranges = OrDie(infer::ParseAreaRanges(flags.area_ranges));
   o.detection_area = flags.det_area == "shape" ? infer::EvalSetOptions::DetectionArea::kShape
                                                : infer::EvalSetOptions::DetectionArea::kPycocotools;
   Report report;
@@ -295,6 +296,10 @@ void RegisterInferCommands(CLI::App& app) {
       ->capture_default_str();
   eval->add_option("--cm-per-px", flags->options.cm_per_px, "prediction: scale for centimetre figures (0 = none)")
       ->capture_default_str();
+  eval->add_option("--area-ranges", flags->area_ranges,
+                   "coco: extra area ranges name:min:max,... in square pixels, both ends inclusive (max may be inf), "
+                   "each evaluated as COCOeval evaluates small / medium / large; rows of AP and AR100 beside the twelve "
+                   "stats, which stay as they are");
   eval->add_option("--ties", flags->ties,
                    "voc07, voc, dota: order of equal scores: stable (input order, every machine alike) | numpy (as "
                    "py-faster-rcnn and DOTA_devkit get it from np.argsort(-confidence) with numpy 1.24's quicksort; "

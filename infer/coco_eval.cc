@@ -17,12 +17,12 @@ constexpr int kT = kCocoIouThresholds, kR = kCocoRecallPoints, kA = 4, kM = 3;
 constexpr std::array<int, kM> kMaxDets = {1, 10, 100};
 // all, small, medium, large in square pixels; both ends inclusive (COCOeval's
 // `area < lo or area > hi` ignores).
-constexpr std::array<std::array<double, 2>, kA> kAreaRanges = {
-    {{0, 1e10}, {0, 32.0 * 32}, {32.0 * 32, 96.0 * 96}, {96.0 * 96, 1e10}}};
 constexpr std::array<const char*, kA> kAreaNames = {"all", "small", "medium", "large"};
 constexpr double kEps = std::numeric_limits<double>::epsilon();  // np.spacing(1)
 
-bool OutOfRange(double area, int a) { return area < kAreaRanges[a][0] || area > kAreaRanges[a][1]; }
+bool OutOfRange(double area, const CocoAreaRanges& ranges, int a) {
+  return area < ranges[a][0] || area > ranges[a][1];
+}
 
 // Per detection, what evaluateImg decided for each area range: bit t of the low half is
 // "matched at threshold t", bit t of the high half "ignored at threshold t". rank is the
@@ -35,8 +35,9 @@ struct Outcome {
 // evaluateImg for one (image, class) at every area range and threshold.
 class ImageMatcher {
  public:
-  ImageMatcher(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds)
-      : set_(set), model_(model), thresholds_(thresholds) {}
+  ImageMatcher(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds,
+               const CocoAreaRanges& ranges)
+      : set_(set), model_(model), thresholds_(thresholds), ranges_(ranges) {}
 
   void Match(std::vector<int>& detections, const std::vector<int>& truths, std::vector<Outcome>& outcomes) {
     // Score order, stable (COCOeval's mergesort), cut to maxDets[-1] before any IoU.
@@ -55,7 +56,7 @@ class ImageMatcher {
       ignored_.assign(G, 0);
       for (int g = 0; g < G; ++g) {
         const int t = truths[g];
-        ignored_[g] = set_.truths[t].object->iscrowd || OutOfRange(model_.TruthArea(t), a);
+        ignored_[g] = set_.truths[t].object->iscrowd || OutOfRange(model_.TruthArea(t), ranges_, a);
       }
       for (int pass = 0; pass < 2; ++pass)
         for (int g = 0; g < G; ++g)
@@ -85,7 +86,7 @@ class ImageMatcher {
       }
       // Unmatched detections outside the area range are ignored.
       for (int d = 0; d < D; ++d) {
-        if (OutOfRange(model_.DetectionArea(detections[d]), a)) {
+        if (OutOfRange(model_.DetectionArea(detections[d]), ranges_, a)) {
           const uint32_t unmatched = ~flags[d] & ((1u << kT) - 1);
           flags[d] |= unmatched << 16;
         }
@@ -98,6 +99,7 @@ class ImageMatcher {
   const EvalSet& set_;
   const IouModel& model_;
   const std::array<double, kT>& thresholds_;
+  const CocoAreaRanges& ranges_;
   std::vector<double> ious_;
   std::vector<int> order_;
   std::vector<char> ignored_, taken_;
@@ -112,11 +114,11 @@ void GroupByClass(const std::vector<EvalObject>& objects, int begin, int end, st
 }
 
 void EvaluateImages(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds,
-                    std::vector<Outcome>& outcomes) {
+                    const CocoAreaRanges& ranges, std::vector<Outcome>& outcomes) {
   const std::vector<int> truth_at = ImageOffsets(set.truths, set.images.size());
   const std::vector<int> detection_at = ImageOffsets(set.detections, set.images.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, set.images.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
-    ImageMatcher matcher(set, model, thresholds);
+    ImageMatcher matcher(set, model, thresholds, ranges);
     std::vector<int> truths, detections, group_truths, group_detections;
     for (size_t i = range.begin(); i != range.end(); ++i) {
       GroupByClass(set.truths, truth_at[i], truth_at[i + 1], truths);
@@ -266,20 +268,20 @@ std::array<double, kCocoRecallPoints> CocoRecallPoints() {
   return r;
 }
 
-CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model) {
+CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoAreaRanges& ranges) {
   const auto thresholds = CocoIouThresholds();
   const auto recall_points = CocoRecallPoints();
   const int K = int(set.classes.size());
 
   std::vector<Outcome> outcomes(set.detections.size());
-  EvaluateImages(set, model, thresholds, outcomes);
+  EvaluateImages(set, model, thresholds, ranges, outcomes);
 
   std::vector<std::array<int, kA>> truths_not_ignored(K, std::array<int, kA>{});
   for (int g = 0; g < int(set.truths.size()); ++g) {
     const EvalObject& t = set.truths[g];
     if (t.object->iscrowd) continue;
     for (int a = 0; a < kA; ++a)
-      if (!OutOfRange(model.TruthArea(g), a)) ++truths_not_ignored[t.category][a];
+      if (!OutOfRange(model.TruthArea(g), ranges, a)) ++truths_not_ignored[t.category][a];
   }
   std::vector<std::vector<int>> kept(K);
   for (int d = 0; d < int(set.detections.size()); ++d)

@@ -44,9 +44,16 @@ struct CocoEvaluation {
 std::array<double, kCocoIouThresholds> CocoIouThresholds();
 std::array<double, kCocoRecallPoints> CocoRecallPoints();
 
+// Area ranges in square pixels, both ends inclusive: all, then the three whose figures are
+// stats[3..5] and [9..11] (COCO's small, medium, large).
+using CocoAreaRanges = std::array<std::array<double, 2>, 4>;
+inline constexpr CocoAreaRanges kCocoAreaRanges = {
+    {{0, 1e10}, {0, 32.0 * 32}, {32.0 * 32, 96.0 * 96}, {96.0 * 96, 1e10}}};
+
 // Runs COCOeval's evaluate, accumulate and summarize over `set` with overlaps from
-// `model` (built for the same set). Parallel over images, then over classes.
-CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model);
+// `model` (built for the same set). Parallel over images, then over classes. `ranges`
+// replaces COCOeval's areaRng (each range is evaluated on its own, as COCOeval does).
+CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoAreaRanges& ranges = kCocoAreaRanges);
 
 // The twelve lines COCOeval.summarize() prints, e.g.
 // " Average Precision  (AP) @[ IoU=0.50:0.95 | area=   all | maxDets=100 ] = 0.505".

@@ -3,7 +3,9 @@
 
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include <tbb/global_control.h>
@@ -155,6 +157,67 @@ Status EvalOptions::Validate() const {
   return {};
 }
 
+Result<std::vector<AreaRange>> ParseAreaRanges(const std::string& text) {
+  std::vector<AreaRange> ranges;
+  size_t at = 0;
+  while (at <= text.size() && !text.empty()) {
+    size_t end = text.find(',', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(at, end - at);
+    at = end + 1;
+    const size_t c1 = item.find(':'), c2 = c1 == std::string::npos ? c1 : item.find(':', c1 + 1);
+    if (c2 == std::string::npos || c1 == 0) {
+      return Fail(fmt::format("--area-ranges: '{}' is not name:min:max (square pixels)", item));
+    }
+    AreaRange r;
+    r.name = item.substr(0, c1);
+    const std::string lo = item.substr(c1 + 1, c2 - c1 - 1), hi = item.substr(c2 + 1);
+    char* rest = nullptr;
+    r.min_px2 = std::strtod(lo.c_str(), &rest);
+    if (lo.empty() || *rest) return Fail(fmt::format("--area-ranges: '{}': min '{}' is not a number", item, lo));
+    r.max_px2 = hi == "inf" ? 1e10 : std::strtod(hi.c_str(), &rest);
+    if (hi.empty() || (hi != "inf" && *rest)) {
+      return Fail(fmt::format("--area-ranges: '{}': max '{}' is not a number (or inf)", item, hi));
+    }
+    if (!(r.min_px2 >= 0 && r.min_px2 <= r.max_px2) || !std::isfinite(r.max_px2)) {
+      return Fail(fmt::format("--area-ranges: '{}': needs 0 <= min <= max", item));
+    }
+    for (const AreaRange& other : ranges) {
+      if (other.name == r.name) return Fail(fmt::format("--area-ranges: '{}' named twice", r.name));
+    }
+    ranges.push_back(r);
+    if (end == text.size()) break;
+  }
+  return ranges;
+}
+
+namespace {
+
+// COCOeval with each custom range in one of the three ranged slots; the rows are that
+// slot's AP and AR100.
+void ReportAreaRanges(const EvalSet& set, const IouModel& model, const std::vector<AreaRange>& ranges, Report& report) {
+  auto& rows = report.figures()["area_ranges"] = nlohmann::ordered_json::array();
+  report.text() += fmt::format("\n{:<16} {:>12} {:>12} {:>8} {:>8}\n", "area range", "min px2", "max px2", "AP", "AR100");
+  for (size_t first = 0; first < ranges.size(); first += 3) {
+    CocoAreaRanges slots = kCocoAreaRanges;
+    for (int s = 0; s < 3; ++s) {
+      const size_t k = first + s;
+      slots[1 + s] = k < ranges.size() ? std::array<double, 2>{ranges[k].min_px2, ranges[k].max_px2}
+                                       : std::array<double, 2>{1, 0};  // holds nothing
+    }
+    const CocoEvaluation e = EvaluateCoco(set, model, slots);
+    for (int s = 0; s < 3 && first + s < ranges.size(); ++s) {
+      const AreaRange& r = ranges[first + s];
+      rows.push_back({{"name", r.name}, {"min_px2", r.min_px2}, {"max_px2", r.max_px2}, {"AP", e.stats[3 + s]},
+                      {"AR100", e.stats[9 + s]}});
+      report.text() += fmt::format("{:<16} {:>12g} {:>12g} {:>8.4f} {:>8.4f}\n", r.name, r.min_px2, r.max_px2,
+                                   e.stats[3 + s], e.stats[9 + s]);
+    }
+  }
+}
+
+}  // namespace
+
 Status Evaluate(const EvalOptions& options, Report& report) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());
   std::optional<tbb::global_control> thread_limit;
@@ -185,6 +248,7 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
       GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type));
       CocoEvaluation e = EvaluateCoco(set, *model);
       ReportCoco(e, report);
+      if (!options.area_ranges.empty()) ReportAreaRanges(set, *model, options.area_ranges, report);
       const auto recall = CocoRecallPoints();
       for (const CocoClassFigures& c : e.classes) {
         if (c.ap50 < 0) continue;  // no truths

@@ -24,6 +24,15 @@ const char* MetricName(Metric metric);
 Result<Metric> ParseMetric(const std::string& name);
 Result<IouType> ParseIouType(const std::string& name);
 
+// A custom area range for coco (faster-coco-eval's custom areaRng): square pixels, both
+// ends inclusive.
+struct AreaRange {
+  std::string name;
+  double min_px2 = 0, max_px2 = 0;  // 0 <= min <= max
+};
+// "name:min:max,..." (max may be "inf").
+Result<std::vector<AreaRange>> ParseAreaRanges(const std::string& text);
+
 struct EvalOptions {
   Metric metric = Metric::kCoco;
   std::filesystem::path truth;       // dataset (prediction: sequences .json/.csv; latency: unused)
@@ -35,6 +44,7 @@ struct EvalOptions {
   std::optional<double> iou;             // in [0, 1]; default 0.5 (grasp: 0.25); not coco
   std::optional<IouTest> iou_test;       // voc, voc07, dota: default > (their references)
   TieOrder ties = TieOrder::kStable;     // voc, voc07, dota: order of equal scores
+  std::vector<AreaRange> area_ranges;    // coco: extra rows (AP, AR100) beside the twelve stats
   double confidence = 0.5;               // fscore, in [0, 1]
   double beta = 1;                       // fscore, > 0
   double max_angle_deg = 30;             // grasp, in [0, 90]

@@ -334,5 +334,40 @@ TEST(EvalCliTies, NumpyOrderOfEqualScoresAsPyFasterRcnn) {
   EXPECT_NEAR(map("numpy"), 1.0 / 18, 1e-12);
 }
 
+// Custom area ranges. Truths of 900 px² (hit at IoU 0.9355) and 400 px² (missed; a false
+// detection of 400 px² nearby). By hand: mid (500-1000) holds the hit: AP = AR100 = 0.9 (9
+// of the 10 IoU thresholds); tiny (0-500) holds the miss and the false detection: 0. COCO's
+// own three ranges given as custom ones give the twelve stats' ranged figures.
+TEST(EvalCliCoco, CustomAreaRangesAreEvaluatedAsCocoEvaluatesItsOwn) {
+  TempDir dir;
+  WriteText(dir / "gt.json",
+            R"({"images":[{"id":1,"file_name":"a.jpg","width":100,"height":100}],"categories":[{"id":1,"name":"cup"}],)"
+            R"("annotations":[{"id":1,"image_id":1,"category_id":1,"iscrowd":0,"area":900,"bbox":[10,10,30,30]},)"
+            R"({"id":2,"image_id":1,"category_id":1,"iscrowd":0,"area":400,"bbox":[60,60,20,20]}]})");
+  WriteText(dir / "det.json", R"([{"image_id":1,"category_id":1,"score":0.9,"bbox":[11,10,30,30]},)"
+                              R"({"image_id":1,"category_id":1,"score":0.8,"bbox":[40,75,20,20]}])");
+  const auto eval = [&](const std::string& ranges) {
+    const auto r = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
+                                "--metric", "coco", "--area-ranges", ranges, "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out)["result"];
+  };
+  const auto custom = eval("tiny:0:500,mid:500:1000");
+  ASSERT_EQ(custom["area_ranges"].size(), 2u);
+  EXPECT_EQ(custom["area_ranges"][0]["name"], "tiny");
+  EXPECT_NEAR(custom["area_ranges"][0]["AP"].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(custom["area_ranges"][1]["AP"].get<double>(), 0.9, 1e-12);
+  EXPECT_NEAR(custom["area_ranges"][1]["AR100"].get<double>(), 0.9, 1e-12);
+  const auto standard = eval("s:0:1024,m:1024:9216,l:9216:inf");
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(standard["area_ranges"][k]["AP"], standard["stats_array"][3 + k]);
+    EXPECT_EQ(standard["area_ranges"][k]["AR100"], standard["stats_array"][9 + k]);
+  }
+  const auto bad = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
+                                "--metric", "coco", "--area-ranges", "tiny:500:0"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--area-ranges: 'tiny:500:0': needs 0 <= min <= max"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace graspkit
