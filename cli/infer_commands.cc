@@ -296,6 +296,9 @@ void RegisterInferCommands(CLI::App& app) {
       ->capture_default_str();
   eval->add_option("--cm-per-px", flags->options.cm_per_px, "prediction: scale for centimetre figures (0 = none)")
       ->capture_default_str();
+  eval->add_option("--per-image", flags->options.per_image_iou,
+                   "coco: per-image true and false positives and misses at this IoU (0.5, 0.55, ... 0.95; all areas, "
+                   "100 detections per class) in --json's per_image");
   eval->add_option("--area-ranges", flags->area_ranges,
                    "coco: extra area ranges name:min:max,... in square pixels, both ends inclusive (max may be inf), "
                    "each evaluated as COCOeval evaluates small / medium / large; rows of AP and AR100 beside the twelve "

@@ -332,6 +332,17 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
     out.classes.push_back(std::move(c));
   }
   for (int i = 0; i < 12; ++i) out.stats[i] = stats[i].Value();
+  out.images.resize(set.images.size());
+  for (const EvalObject& t : set.truths) out.images[t.image].truths += !t.object->iscrowd;
+  for (int d = 0; d < int(set.detections.size()); ++d) {
+    if (outcomes[d].rank < 0) continue;
+    const uint32_t flags = outcomes[d].flags[0];
+    CocoImageCounts& counts = out.images[set.detections[d].image];
+    for (int t = 0; t < kT; ++t) {
+      if (flags & (1u << (16 + t))) continue;  // ignored
+      ++((flags & (1u << t)) ? counts.true_positives[t] : counts.false_positives[t]);
+    }
+  }
   return out;
 }
 

@@ -35,9 +35,18 @@ struct CocoClassFigures {
   std::array<double, kCocoRecallPoints> precision50{};
 };
 
+// One image's outcome at each IoU threshold, all areas, COCOeval's 100 detections per
+// class: true positives, false positives (crowd and ignored matches count as neither),
+// and the regular truths.
+struct CocoImageCounts {
+  std::array<int, kCocoIouThresholds> true_positives{}, false_positives{};
+  int truths = 0;  // not crowd; missed = truths - true positives
+};
+
 struct CocoEvaluation {
   std::array<double, 12> stats{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
   std::vector<CocoClassFigures> classes;
+  std::vector<CocoImageCounts> images;  // in EvalSet::images order
 };
 
 // The IoU thresholds and recall points exactly as COCOeval's np.linspace makes them.

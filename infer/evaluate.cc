@@ -16,6 +16,7 @@
 #include "formats/coco.h"
 #include "formats/dota.h"
 #include "formats/voc_detections.h"
+#include "infer/coco_eval.h"
 #include "infer/eval_plots.h"
 #include "infer/eval_report.h"
 
@@ -147,6 +148,15 @@ Status EvalOptions::Validate() const {
   if (!(cm_per_px >= 0)) return Fail(fmt::format("EvalOptions.cm_per_px = {} must be >= 0", cm_per_px));
   if (metric == Metric::kCoco && iou)
     return Fail("EvalOptions.iou is set for metric coco, which always uses 0.50:0.05:0.95");
+  if (per_image_iou) {
+    if (metric != Metric::kCoco) return Fail("EvalOptions.per_image_iou is for metric coco");
+    bool found = false;
+    for (double t : CocoIouThresholds()) found |= std::abs(t - *per_image_iou) < 1e-9;
+    if (!found) {
+      return Fail(fmt::format("EvalOptions.per_image_iou = {} is not one of COCOeval's thresholds 0.50:0.05:0.95",
+                              *per_image_iou));
+    }
+  }
   if (metric != Metric::kLatency && truth.empty()) return Fail("EvalOptions.truth is empty (--gt is required)");
   if (detections.empty()) return Fail("EvalOptions.detections is empty (--det is required)");
   if (!plots.empty() && (metric == Metric::kGrasp || metric == Metric::kPrediction || metric == Metric::kLatency))
@@ -216,6 +226,29 @@ void ReportAreaRanges(const EvalSet& set, const IouModel& model, const std::vect
   }
 }
 
+// Per image at one IoU threshold: what error analysis and the report page read.
+void ReportPerImage(const EvalSet& set, const CocoEvaluation& e, double iou, Report& report) {
+  const auto thresholds = CocoIouThresholds();
+  int t = 0;
+  for (int k = 0; k < kCocoIouThresholds; ++k) {
+    if (std::abs(thresholds[k] - iou) < std::abs(thresholds[t] - iou)) t = k;
+  }
+  auto& rows = report.figures()["per_image"] = nlohmann::ordered_json::object();
+  rows["iou"] = thresholds[t];
+  rows["images"] = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < set.images.size(); ++i) {
+    const CocoImageCounts& c = e.images[i];
+    nlohmann::ordered_json row;
+    row["image"] = set.images[i]->image_path;
+    if (set.images[i]->source_id) row["image_id"] = *set.images[i]->source_id;
+    row["true_positives"] = c.true_positives[t];
+    row["false_positives"] = c.false_positives[t];
+    row["missed"] = c.truths - c.true_positives[t];
+    row["truths"] = c.truths;
+    rows["images"].push_back(std::move(row));
+  }
+}
+
 }  // namespace
 
 Status Evaluate(const EvalOptions& options, Report& report) {
@@ -249,6 +282,7 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
       CocoEvaluation e = EvaluateCoco(set, *model);
       ReportCoco(e, report);
       if (!options.area_ranges.empty()) ReportAreaRanges(set, *model, options.area_ranges, report);
+      if (options.per_image_iou) ReportPerImage(set, e, *options.per_image_iou, report);
       const auto recall = CocoRecallPoints();
       for (const CocoClassFigures& c : e.classes) {
         if (c.ap50 < 0) continue;  // no truths

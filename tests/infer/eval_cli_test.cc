@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `graspkit eval` end to end on small VOC folders written here.
+#include <tuple>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -362,6 +364,18 @@ TEST(EvalCliCoco, CustomAreaRangesAreEvaluatedAsCocoEvaluatesItsOwn) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(standard["area_ranges"][k]["AP"], standard["stats_array"][3 + k]);
     EXPECT_EQ(standard["area_ranges"][k]["AR100"], standard["stats_array"][9 + k]);
+  }
+  // Per image at IoU 0.5: the hit, the false one, the missed truth; at 0.95 the hit is
+  // not one (IoU 0.9355).
+  for (const auto& [iou, tp, fp] : {std::tuple{"0.5", 1, 1}, std::tuple{"0.95", 0, 2}}) {
+    const auto r = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
+                                "--metric", "coco", "--per-image", iou, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto row = nlohmann::json::parse(r.out)["result"]["per_image"]["images"][0];
+    EXPECT_EQ(row["image"], "a.jpg");
+    EXPECT_EQ(row["true_positives"], tp) << iou;
+    EXPECT_EQ(row["false_positives"], fp) << iou;
+    EXPECT_EQ(row["missed"], 2 - tp) << iou;
   }
   const auto bad = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
                                 "--metric", "coco", "--area-ranges", "tiny:500:0"});
