@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// `graspkit eval` end to end on small VOC folders written here.
+// `graspkit eval` end to end on small VOC folders and COCO files written here.
 #include <tuple>
 
 #include <gtest/gtest.h>
