@@ -184,6 +184,7 @@ struct EvalFlags {
   OutputFlags output;
   ModelFlags model;
   std::string save, save_to = "coco-results";
+  std::vector<double> kpt_sigmas;
 };
 
 void RunEval(EvalFlags& flags) {
@@ -203,6 +204,7 @@ void RunEval(EvalFlags& flags) {
   if (flags.ties != "stable" && flags.ties != "numpy") Die("--ties must be stable or numpy", 2);
   o.ties = flags.ties == "numpy" ? infer::TieOrder::kNumpy : infer::TieOrder::kStable;
   if (!flags.area_ranges.empty()) o.area_ranges = OrDie(infer::ParseAreaRanges(flags.area_ranges));
+  o.kpt_sigmas = flags.kpt_sigmas;
   o.detection_area = flags.det_area == "shape" ? infer::EvalSetOptions::DetectionArea::kShape
                                                : infer::EvalSetOptions::DetectionArea::kPycocotools;
   Report report;
@@ -280,8 +282,9 @@ void RegisterInferCommands(CLI::App& app) {
   eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency")
       ->capture_default_str();
   eval->add_option("--iou-type", flags->iou_type,
-                   "Overlap for coco and fscore: bbox (pycocotools' box IoU, no +1) | rbox | polygon (exact "
-                   "polygon IoU; fscore only for now)")
+                   "Overlap for coco and fscore: bbox (pycocotools' box IoU, no +1) | segm | rbox | polygon (exact "
+                   "polygon IoU) | keypoints (coco: pycocotools' OKS, maxDets 20, areas all / medium / large, ten "
+                   "stats)")
       ->capture_default_str();
   eval->add_option("--iou", flags->iou,
                    "IoU threshold in [0, 1]: default 0.5 (grasp: 0.25, compared with >); coco always uses 0.50:0.05:0.95");
@@ -296,6 +299,10 @@ void RegisterInferCommands(CLI::App& app) {
       ->capture_default_str();
   eval->add_option("--cm-per-px", flags->options.cm_per_px, "prediction: scale for centimetre figures (0 = none)")
       ->capture_default_str();
+  eval->add_option("--kpt-sigmas", flags->kpt_sigmas,
+                   "coco --iou-type keypoints: the OKS sigma of each keypoint, in order (default: COCO's 17 person "
+                   "sigmas)")
+      ->delimiter(',');
   eval->add_option("--per-image", flags->options.per_image_iou,
                    "coco: per-image true and false positives and misses at this IoU (0.5, 0.55, ... 0.95; all areas, "
                    "100 detections per class) in --json's per_image");

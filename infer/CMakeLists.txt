@@ -20,6 +20,7 @@ graspkit_add_library(infer
     mask_assembly.cc
     model.cc
     nms.cc
+    oks_iou_model.cc
     numpy_argsort.cc
     onnx_graph.cc
     overlap.cc

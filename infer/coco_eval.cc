@@ -14,7 +14,6 @@ namespace graspkit::infer {
 namespace {
 
 constexpr int kT = kCocoIouThresholds, kR = kCocoRecallPoints, kA = 4, kM = 3;
-constexpr std::array<int, kM> kMaxDets = {1, 10, 100};
 // all, small, medium, large in square pixels; both ends inclusive (COCOeval's
 // `area < lo or area > hi` ignores).
 constexpr std::array<const char*, kA> kAreaNames = {"all", "small", "medium", "large"};
@@ -36,15 +35,15 @@ struct Outcome {
 class ImageMatcher {
  public:
   ImageMatcher(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds,
-               const CocoAreaRanges& ranges)
-      : set_(set), model_(model), thresholds_(thresholds), ranges_(ranges) {}
+               const CocoParams& params)
+      : set_(set), model_(model), thresholds_(thresholds), ranges_(params.ranges), max_dets_(params.max_dets.back()) {}
 
   void Match(std::vector<int>& detections, const std::vector<int>& truths, std::vector<Outcome>& outcomes) {
     // Score order, stable (COCOeval's mergesort), cut to maxDets[-1] before any IoU.
     std::stable_sort(detections.begin(), detections.end(), [&](int a, int b) {
       return set_.detections[a].score > set_.detections[b].score;
     });
-    if (detections.size() > size_t(kMaxDets.back())) detections.resize(kMaxDets.back());
+    if (detections.size() > size_t(max_dets_)) detections.resize(max_dets_);
     const int D = int(detections.size()), G = int(truths.size());
     for (int r = 0; r < D; ++r) outcomes[detections[r]].rank = r;
     ious_.resize(size_t(D) * G);
@@ -56,7 +55,7 @@ class ImageMatcher {
       ignored_.assign(G, 0);
       for (int g = 0; g < G; ++g) {
         const int t = truths[g];
-        ignored_[g] = set_.truths[t].object->iscrowd || OutOfRange(model_.TruthArea(t), ranges_, a);
+        ignored_[g] = set_.truths[t].object->iscrowd || model_.TruthIgnored(t) || OutOfRange(model_.TruthArea(t), ranges_, a);
       }
       for (int pass = 0; pass < 2; ++pass)
         for (int g = 0; g < G; ++g)
@@ -100,6 +99,7 @@ class ImageMatcher {
   const IouModel& model_;
   const std::array<double, kT>& thresholds_;
   const CocoAreaRanges& ranges_;
+  const int max_dets_;
   std::vector<double> ious_;
   std::vector<int> order_;
   std::vector<char> ignored_, taken_;
@@ -114,11 +114,11 @@ void GroupByClass(const std::vector<EvalObject>& objects, int begin, int end, st
 }
 
 void EvaluateImages(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds,
-                    const CocoAreaRanges& ranges, std::vector<Outcome>& outcomes) {
+                    const CocoParams& params, std::vector<Outcome>& outcomes) {
   const std::vector<int> truth_at = ImageOffsets(set.truths, set.images.size());
   const std::vector<int> detection_at = ImageOffsets(set.detections, set.images.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, set.images.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
-    ImageMatcher matcher(set, model, thresholds, ranges);
+    ImageMatcher matcher(set, model, thresholds, params);
     std::vector<int> truths, detections, group_truths, group_detections;
     for (size_t i = range.begin(); i != range.end(); ++i) {
       GroupByClass(set.truths, truth_at[i], truth_at[i + 1], truths);
@@ -159,7 +159,7 @@ std::array<int, kR> TruePositivesNeeded(int npig, const std::array<double, kR>& 
 
 void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, const std::vector<int>& detections,
                      const std::array<int, kA>& truths_not_ignored, const std::array<double, kR>& recall_points,
-                     ClassCurves& curves) {
+                     const std::array<int, kM>& max_dets, ClassCurves& curves) {
   // COCOeval concatenates the images' score-sorted lists in image order and mergesorts
   // by score: ties keep (image, rank) order.
   struct Key {
@@ -184,7 +184,7 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
   // as the next larger one, which are copied.
   std::array<size_t, kM> kept_at{};
   for (int m = kM; m-- > 0;) {
-    for (const Key& k : keys) kept_at[m] += k.rank < kMaxDets[m];
+    for (const Key& k : keys) kept_at[m] += k.rank < max_dets[m];
     if (m + 1 < kM && kept_at[m] == kept_at[m + 1]) {
       for (int t = 0; t < kT; ++t)
         for (int a = 0; a < kA; ++a) {
@@ -200,7 +200,7 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
       if (npig == 0) continue;
       flags.clear();
       for (const Key& k : keys)
-        if (k.rank < kMaxDets[m]) flags.push_back(k.flags[a]);
+        if (k.rank < max_dets[m]) flags.push_back(k.flags[a]);
       const std::array<int, kR> needed = TruePositivesNeeded(npig, recall_points);
       fp_at.resize(flags.size() + 1);
       for (int t = 0; t < kT; ++t) {
@@ -268,18 +268,19 @@ std::array<double, kCocoRecallPoints> CocoRecallPoints() {
   return r;
 }
 
-CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoAreaRanges& ranges) {
+CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoParams& params) {
+  const CocoAreaRanges& ranges = params.ranges;
   const auto thresholds = CocoIouThresholds();
   const auto recall_points = CocoRecallPoints();
   const int K = int(set.classes.size());
 
   std::vector<Outcome> outcomes(set.detections.size());
-  EvaluateImages(set, model, thresholds, ranges, outcomes);
+  EvaluateImages(set, model, thresholds, params, outcomes);
 
   std::vector<std::array<int, kA>> truths_not_ignored(K, std::array<int, kA>{});
   for (int g = 0; g < int(set.truths.size()); ++g) {
     const EvalObject& t = set.truths[g];
-    if (t.object->iscrowd) continue;
+    if (t.object->iscrowd || model.TruthIgnored(g)) continue;
     for (int a = 0; a < kA; ++a)
       if (!OutOfRange(model.TruthArea(g), ranges, a)) ++truths_not_ignored[t.category][a];
   }
@@ -289,7 +290,7 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
 
   std::vector<ClassCurves> curves(K);
   tbb::parallel_for(0, K, [&](int k) {
-    AccumulateClass(set, outcomes, kept[k], truths_not_ignored[k], recall_points, curves[k]);
+    AccumulateClass(set, outcomes, kept[k], truths_not_ignored[k], recall_points, params.max_dets, curves[k]);
   });
 
   // Means over the entries > -1 (COCOeval's _summarize), overall and per class. IoU 0.50
@@ -306,8 +307,11 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
     for (int t = 0; t < kT; ++t) mean.Add(curves[k].recall[(t * kA + a) * kM + m]);
   };
   std::array<MeanAboveMinusOne, 12> stats;
+  MeanAboveMinusOne ar50, ar75;  // all areas, the last maxDets (the keypoint summary's)
   CocoEvaluation out;
   for (int k = 0; k < K; ++k) {
+    ar50.Add(curves[k].recall[(0 * kA + 0) * kM + 2]);
+    ar75.Add(curves[k].recall[(5 * kA + 0) * kM + 2]);
     add_precision(stats[0], k, -1, 0);
     add_precision(stats[1], k, 0, 0);
     add_precision(stats[2], k, 5, 0);
@@ -332,8 +336,12 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
     out.classes.push_back(std::move(c));
   }
   for (int i = 0; i < 12; ++i) out.stats[i] = stats[i].Value();
+  out.ar50 = ar50.Value();
+  out.ar75 = ar75.Value();
   out.images.resize(set.images.size());
-  for (const EvalObject& t : set.truths) out.images[t.image].truths += !t.object->iscrowd;
+  for (int g = 0; g < int(set.truths.size()); ++g) {
+    out.images[set.truths[g].image].truths += !set.truths[g].object->iscrowd && !model.TruthIgnored(g);
+  }
   for (int d = 0; d < int(set.detections.size()); ++d) {
     if (outcomes[d].rank < 0) continue;
     const uint32_t flags = outcomes[d].flags[0];
@@ -344,6 +352,45 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
     }
   }
   return out;
+}
+
+CocoParams CocoKeypointParams() {
+  CocoParams p;
+  p.ranges = {{{0, 1e10}, {32.0 * 32, 96.0 * 96}, {96.0 * 96, 1e10}, {1, 0}}};  // the last holds nothing
+  p.max_dets = {1, 10, 20};
+  return p;
+}
+
+std::array<double, 10> CocoKeypointStats(const CocoEvaluation& e) {
+  const auto& s = e.stats;  // run with CocoKeypointParams: slot 1 medium, slot 2 large, maxDets 20 last
+  return {s[0], s[1], s[2], s[3], s[4], s[8], e.ar50, e.ar75, s[9], s[10]};
+}
+
+std::string CocoKeypointSummaryText(const CocoEvaluation& evaluation) {
+  struct Line {
+    bool ap;
+    const char* iou;
+    const char* area;
+  };
+  static constexpr std::array<Line, 10> kLines = {{{true, "0.50:0.95", "all"},
+                                                   {true, "0.50", "all"},
+                                                   {true, "0.75", "all"},
+                                                   {true, "0.50:0.95", "medium"},
+                                                   {true, "0.50:0.95", "large"},
+                                                   {false, "0.50:0.95", "all"},
+                                                   {false, "0.50", "all"},
+                                                   {false, "0.75", "all"},
+                                                   {false, "0.50:0.95", "medium"},
+                                                   {false, "0.50:0.95", "large"}}};
+  const auto stats = CocoKeypointStats(evaluation);
+  std::string text;
+  for (size_t i = 0; i < kLines.size(); ++i) {
+    const Line& l = kLines[i];
+    text += fmt::format(" {:<18} {} @[ IoU={:<9} | area={:>6} | maxDets={:>3} ] = {:0.3f}\n",
+                        l.ap ? "Average Precision" : "Average Recall", l.ap ? "(AP)" : "(AR)", l.iou, l.area, 20,
+                        stats[i]);
+  }
+  return text;
 }
 
 std::string CocoSummaryText(const CocoEvaluation& evaluation) {

@@ -47,6 +47,7 @@ struct CocoEvaluation {
   std::array<double, 12> stats{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
   std::vector<CocoClassFigures> classes;
   std::vector<CocoImageCounts> images;  // in EvalSet::images order
+  double ar50 = -1, ar75 = -1;  // recall at IoU 0.50 and 0.75, all areas, the last maxDets
 };
 
 // The IoU thresholds and recall points exactly as COCOeval's np.linspace makes them.
@@ -59,10 +60,25 @@ using CocoAreaRanges = std::array<std::array<double, 2>, 4>;
 inline constexpr CocoAreaRanges kCocoAreaRanges = {
     {{0, 1e10}, {0, 32.0 * 32}, {32.0 * 32, 96.0 * 96}, {96.0 * 96, 1e10}}};
 
+// COCOeval's params that graspkit lets change: areaRng (each range evaluated on its own)
+// and maxDets (per image and class; detections past the last are cut before matching).
+struct CocoParams {
+  CocoAreaRanges ranges = kCocoAreaRanges;
+  std::array<int, 3> max_dets{1, 10, 100};
+};
+
 // Runs COCOeval's evaluate, accumulate and summarize over `set` with overlaps from
-// `model` (built for the same set). Parallel over images, then over classes. `ranges`
-// replaces COCOeval's areaRng (each range is evaluated on its own, as COCOeval does).
-CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoAreaRanges& ranges = kCocoAreaRanges);
+// `model` (built for the same set). Parallel over images, then over classes.
+CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoParams& params = {});
+
+// iouType 'keypoints': COCOeval's params (maxDets 20; areas all, medium, large) and its
+// ten stats (AP, AP50, AP75, APm, APl, AR, AR50, AR75, ARm, ARl) from an evaluation run
+// with them, and the ten lines _summarizeKps prints.
+CocoParams CocoKeypointParams();
+inline constexpr std::array<const char*, 10> kCocoKeypointStatNames = {"AP",  "AP50", "AP75", "APm",  "APl",
+                                                                      "AR",  "AR50", "AR75", "ARm",  "ARl"};
+std::array<double, 10> CocoKeypointStats(const CocoEvaluation& evaluation);
+std::string CocoKeypointSummaryText(const CocoEvaluation& evaluation);
 
 // The twelve lines COCOeval.summarize() prints, e.g.
 // " Average Precision  (AP) @[ IoU=0.50:0.95 | area=   all | maxDets=100 ] = 0.505".

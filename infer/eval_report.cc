@@ -13,17 +13,27 @@ nlohmann::ordered_json Figure(double v) { return std::isnan(v) ? nlohmann::order
 
 }  // namespace
 
-void ReportCoco(const CocoEvaluation& e, Report& report) {
+void ReportCoco(const CocoEvaluation& e, Report& report, bool keypoints) {
   std::string& text = report.text();
-  text += CocoSummaryText(e);
-  text += "stats:";
-  for (double s : e.stats) text += fmt::format(" {:.10f}", s);
-  text += "\n\n";
-  text += fmt::format("{:<24} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7}\n", "class", "AP", "AP50", "AP75", "AR100", "truths", "dets");
   auto& figures = report.figures();
   figures["metric"] = "coco";
-  for (size_t i = 0; i < e.stats.size(); ++i) figures["stats"][kCocoStatNames[i]] = e.stats[i];
-  figures["stats_array"] = e.stats;
+  if (keypoints) {
+    const auto stats = CocoKeypointStats(e);
+    text += CocoKeypointSummaryText(e);
+    text += "stats:";
+    for (double s : stats) text += fmt::format(" {:.10f}", s);
+    for (size_t i = 0; i < stats.size(); ++i) figures["stats"][kCocoKeypointStatNames[i]] = stats[i];
+    figures["stats_array"] = stats;
+  } else {
+    text += CocoSummaryText(e);
+    text += "stats:";
+    for (double s : e.stats) text += fmt::format(" {:.10f}", s);
+    for (size_t i = 0; i < e.stats.size(); ++i) figures["stats"][kCocoStatNames[i]] = e.stats[i];
+    figures["stats_array"] = e.stats;
+  }
+  text += "\n\n";
+  text += fmt::format("{:<24} {:>8} {:>8} {:>8} {:>8} {:>7} {:>7}\n", "class", "AP", "AP50", "AP75",
+                      keypoints ? "AR20" : "AR100", "truths", "dets");
   figures["classes"] = nlohmann::ordered_json::array();
   for (const CocoClassFigures& c : e.classes) {
     text += fmt::format("{:<24} {:>8.4f} {:>8.4f} {:>8.4f} {:>8.4f} {:>7} {:>7}\n", c.name, c.ap, c.ap50, c.ap75, c.ar100,

@@ -13,7 +13,8 @@
 
 namespace graspkit::infer {
 
-void ReportCoco(const CocoEvaluation& e, Report& report);
+// keypoints: the ten stats of iouType keypoints (an evaluation run with CocoKeypointParams).
+void ReportCoco(const CocoEvaluation& e, Report& report, bool keypoints = false);
 void ReportVoc(const VocEvaluation& e, const char* metric, Report& report);
 void ReportFScore(const FScoreEvaluation& e, const std::vector<std::string>& classes, Report& report);
 void ReportGrasps(const GraspEvaluation& e, Report& report);

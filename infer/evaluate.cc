@@ -133,9 +133,9 @@ Result<Metric> ParseMetric(const std::string& name) {
 }
 
 Result<IouType> ParseIouType(const std::string& name) {
-  for (IouType t : {IouType::kBbox, IouType::kSegm, IouType::kRbox, IouType::kPolygon})
+  for (IouType t : {IouType::kBbox, IouType::kSegm, IouType::kRbox, IouType::kPolygon, IouType::kKeypoints})
     if (name == IouTypeName(t)) return t;
-  return Fail(fmt::format("unknown IoU type '{}' (bbox, segm, rbox, polygon)", name));
+  return Fail(fmt::format("unknown IoU type '{}' (bbox, segm, rbox, polygon, keypoints)", name));
 }
 
 Status EvalOptions::Validate() const {
@@ -162,6 +162,10 @@ Status EvalOptions::Validate() const {
   if (!plots.empty() && (metric == Metric::kGrasp || metric == Metric::kPrediction || metric == Metric::kLatency))
     return Fail(fmt::format("EvalOptions.plots is set for metric {}, which has no plots (coco, voc07, voc, dota, fscore)",
                             MetricName(metric)));
+  if (iou_type == IouType::kKeypoints && metric != Metric::kCoco)
+    return Fail("EvalOptions.iou_type = keypoints is for metric coco (OKS)");
+  for (double s : kpt_sigmas)
+    if (!(s > 0)) return Fail(fmt::format("EvalOptions.kpt_sigmas: {} must be > 0", s));
   if (metric == Metric::kFScore && iou_type == IouType::kSegm)
     return Fail("EvalOptions.iou_type = segm is not supported for fscore (bbox, rbox, polygon)");
   return {};
@@ -205,17 +209,18 @@ namespace {
 
 // COCOeval with each custom range in one of the three ranged slots; the rows are that
 // slot's AP and AR100.
-void ReportAreaRanges(const EvalSet& set, const IouModel& model, const std::vector<AreaRange>& ranges, Report& report) {
+void ReportAreaRanges(const EvalSet& set, const IouModel& model, const std::vector<AreaRange>& ranges,
+                      const CocoParams& base, Report& report) {
   auto& rows = report.figures()["area_ranges"] = nlohmann::ordered_json::array();
   report.text() += fmt::format("\n{:<16} {:>12} {:>12} {:>8} {:>8}\n", "area range", "min px2", "max px2", "AP", "AR100");
   for (size_t first = 0; first < ranges.size(); first += 3) {
-    CocoAreaRanges slots = kCocoAreaRanges;
+    CocoParams params = base;
     for (int s = 0; s < 3; ++s) {
       const size_t k = first + s;
-      slots[1 + s] = k < ranges.size() ? std::array<double, 2>{ranges[k].min_px2, ranges[k].max_px2}
-                                       : std::array<double, 2>{1, 0};  // holds nothing
+      params.ranges[1 + s] = k < ranges.size() ? std::array<double, 2>{ranges[k].min_px2, ranges[k].max_px2}
+                                               : std::array<double, 2>{1, 0};  // holds nothing
     }
-    const CocoEvaluation e = EvaluateCoco(set, model, slots);
+    const CocoEvaluation e = EvaluateCoco(set, model, params);
     for (int s = 0; s < 3 && first + s < ranges.size(); ++s) {
       const AreaRange& r = ranges[first + s];
       rows.push_back({{"name", r.name}, {"min_px2", r.min_px2}, {"max_px2", r.max_px2}, {"AP", e.stats[3 + s]},
@@ -278,10 +283,12 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
   std::vector<std::pair<std::string, PlotCanvas>> plots;
   switch (options.metric) {
     case Metric::kCoco: {
-      GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type));
-      CocoEvaluation e = EvaluateCoco(set, *model);
-      ReportCoco(e, report);
-      if (!options.area_ranges.empty()) ReportAreaRanges(set, *model, options.area_ranges, report);
+      GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type, options.kpt_sigmas));
+      const bool keypoints = options.iou_type == IouType::kKeypoints;
+      const CocoParams params = keypoints ? CocoKeypointParams() : CocoParams{};
+      CocoEvaluation e = EvaluateCoco(set, *model, params);
+      ReportCoco(e, report, keypoints);
+      if (!options.area_ranges.empty()) ReportAreaRanges(set, *model, options.area_ranges, params, report);
       if (options.per_image_iou) ReportPerImage(set, e, *options.per_image_iou, report);
       const auto recall = CocoRecallPoints();
       for (const CocoClassFigures& c : e.classes) {

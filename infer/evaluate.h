@@ -45,6 +45,7 @@ struct EvalOptions {
   std::optional<IouTest> iou_test;       // voc, voc07, dota: default > (their references)
   TieOrder ties = TieOrder::kStable;     // voc, voc07, dota: order of equal scores
   std::vector<AreaRange> area_ranges;    // coco: extra rows (AP, AR100) beside the twelve stats
+  std::vector<double> kpt_sigmas;        // coco, keypoints: one per keypoint; empty = COCO's 17 person sigmas
   // coco: per-image true and false positives and misses at this IoU threshold (one of
   // COCOeval's ten, 0.50:0.05:0.95) in the figures; unset: none.
   std::optional<double> per_image_iou;

@@ -9,6 +9,7 @@ const char* IouTypeName(IouType type) {
     case IouType::kSegm: return "segm";
     case IouType::kRbox: return "rbox";
     case IouType::kPolygon: return "polygon";
+    case IouType::kKeypoints: return "keypoints";
   }
   return "unknown";
 }

@@ -6,14 +6,15 @@
 
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "core/error.h"
 #include "infer/eval_set.h"
 
 namespace graspkit::infer {
 
-enum class IouType { kBbox, kSegm, kRbox, kPolygon };
-const char* IouTypeName(IouType type);  // "bbox", "segm", "rbox", "polygon"
+enum class IouType { kBbox, kSegm, kRbox, kPolygon, kKeypoints };
+const char* IouTypeName(IouType type);  // "bbox", "segm", "rbox", "polygon", "keypoints"
 
 class IouModel {
  public:
@@ -23,6 +24,9 @@ class IouModel {
   // model (pycocotools loadRes: w * h for boxes, the pixel count for masks).
   virtual double TruthArea(int truth) const = 0;
   virtual double DetectionArea(int detection) const = 0;
+  // Truths the matcher treats as ignored beyond crowds and area ranges (keypoints: a truth
+  // without labelled keypoints, as pycocotools' num_keypoints == 0).
+  virtual bool TruthIgnored(int /*truth*/) const { return false; }
   // out[d * truths.size() + g] = IoU of detections[d] with truths[g] (indices into the
   // EvalSet); for a crowd truth, intersection over the detection's area.
   virtual void Compute(std::span<const int> detections, std::span<const int> truths, double* out) const = 0;
@@ -43,7 +47,16 @@ Result<std::unique_ptr<IouModel>> MakeMaskIouModel(const EvalSet& set);
 // polygons without rasterising.
 std::unique_ptr<IouModel> MakePolygonIouModel(const EvalSet& set);
 
-// The model for `type`.
-Result<std::unique_ptr<IouModel>> MakeIouModel(const EvalSet& set, IouType type);
+// Object keypoint similarity exactly as pycocotools' computeOks: per labelled keypoint
+// exp(-d^2 / (2 s^2 (area + eps))) with s = 2 sigma, averaged; a truth without labelled
+// keypoints measures the distance outside its box enlarged by its size on each side and
+// is ignored by the matcher (num_keypoints == 0). `sigmas`: one per keypoint; empty = the
+// 17 of COCO's person. Fails on a keypoint count other than the sigmas'.
+Result<std::unique_ptr<IouModel>> MakeOksIouModel(const EvalSet& set, const std::vector<double>& sigmas);
+const std::vector<double>& CocoPersonSigmas();
+
+// The model for `type` (kKeypoints: MakeOksIouModel with COCO's person sigmas).
+Result<std::unique_ptr<IouModel>> MakeIouModel(const EvalSet& set, IouType type,
+                                               const std::vector<double>& sigmas = {});
 
 }  // namespace graspkit::infer

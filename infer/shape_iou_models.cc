@@ -119,8 +119,9 @@ std::unique_ptr<IouModel> MakePolygonIouModel(const EvalSet& set) {
                                            BuildShapes<Outline>(set.detections, OutlineEntry));
 }
 
-Result<std::unique_ptr<IouModel>> MakeIouModel(const EvalSet& set, IouType type) {
+Result<std::unique_ptr<IouModel>> MakeIouModel(const EvalSet& set, IouType type, const std::vector<double>& sigmas) {
   switch (type) {
+    case IouType::kKeypoints: return MakeOksIouModel(set, sigmas);
     case IouType::kBbox: return MakeBoxIouModel(set);
     case IouType::kSegm: return MakeMaskIouModel(set);
     case IouType::kRbox:

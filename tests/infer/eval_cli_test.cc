@@ -383,5 +383,34 @@ TEST(EvalCliCoco, CustomAreaRangesAreEvaluatedAsCocoEvaluatesItsOwn) {
   EXPECT_NE(bad.err.find("--area-ranges: 'tiny:500:0': needs 0 <= min <= max"), std::string::npos) << bad.err;
 }
 
+// COCO keypoints (pycocotools' iouType 'keypoints'), two keypoints, sigmas 0.1. By hand:
+// the detection is off by (6, 0) and (0, 8) px on a truth of area 2000, so OKS =
+// (exp(-36 / 0.04 / 2000 / 2) + exp(-64 / 0.04 / 2000 / 2)) / 2 = 0.7344: a match at the
+// thresholds 0.50 .. 0.70, five of ten. AP = AR = 0.5, AP50 = AR50 = 1, AP75 = AR75 = 0;
+// the truth is medium (APm = ARm = 0.5, large -1). A second truth without labelled
+// keypoints (num_keypoints 0) is ignored, not missed.
+TEST(EvalCliCoco, KeypointsOksAsPycocotools) {
+  TempDir dir;
+  WriteText(dir / "gt.json",
+            R"({"images":[{"id":1,"file_name":"a.jpg","width":100,"height":100}],)"
+            R"("categories":[{"id":1,"name":"person","keypoints":["a","b"]}],)"
+            R"("annotations":[{"id":1,"image_id":1,"category_id":1,"iscrowd":0,"area":2000,"bbox":[10,10,40,50],)"
+            R"("num_keypoints":2,"keypoints":[10,10,2,20,20,2]},)"
+            R"({"id":2,"image_id":1,"category_id":1,"iscrowd":0,"area":500,"bbox":[60,60,20,25],)"
+            R"("num_keypoints":0,"keypoints":[0,0,0,0,0,0]}]})");
+  WriteText(dir / "det.json", R"([{"image_id":1,"category_id":1,"score":0.9,"keypoints":[16,10,1,20,28,1]}])");
+  const auto r = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
+                              "--metric", "coco", "--iou-type", "keypoints", "--kpt-sigmas", "0.1,0.1", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto stats = nlohmann::json::parse(r.out)["result"]["stats_array"].get<std::vector<double>>();
+  const std::vector<double> expected = {0.5, 1, 0, 0.5, -1, 0.5, 1, 0, 0.5, -1};
+  ASSERT_EQ(stats.size(), expected.size()) << r.out;
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(stats[i], expected[i], 1e-12) << "stat " << i;
+  const auto wrong = RunGraspkit({"eval", "--gt", (dir / "gt.json").string(), "--det", (dir / "det.json").string(),
+                                  "--metric", "coco", "--iou-type", "keypoints"});
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.err.find("has 2 keypoints but there are 17 sigmas"), std::string::npos) << wrong.err;
+}
+
 }  // namespace
 }  // namespace graspkit
