@@ -133,7 +133,6 @@ struct InferFlags {
 void RunInfer(InferFlags& flags) {
   if (!flags.check.empty()) {
     Report report;
-    infer::ModelOptions m;
     flags.model.model = flags.check;
     infer::InferOptions o = ResolveModelFlags(flags.model, true);
     auto model = infer::Model::Open(o.model, report);

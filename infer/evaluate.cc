@@ -173,8 +173,8 @@ Status EvalOptions::Validate() const {
 
 Result<std::vector<AreaRange>> ParseAreaRanges(const std::string& text) {
   std::vector<AreaRange> ranges;
-  size_t at = 0;
-  while (at <= text.size() && !text.empty()) {
+  if (text.empty()) return ranges;
+  for (size_t at = 0; at <= text.size();) {
     size_t end = text.find(',', at);
     if (end == std::string::npos) end = text.size();
     const std::string item = text.substr(at, end - at);
@@ -200,7 +200,6 @@ Result<std::vector<AreaRange>> ParseAreaRanges(const std::string& text) {
       if (other.name == r.name) return Fail(fmt::format("--area-ranges: '{}' named twice", r.name));
     }
     ranges.push_back(r);
-    if (end == text.size()) break;
   }
   return ranges;
 }

@@ -76,30 +76,22 @@ Taps TorchTaps(int in, int out) {
 
 // YOLACT's FastBaseTransform: float BGR resized as torch's F.interpolate(bilinear) does
 // (OpenCV's float resize differs by up to 0.003 grey levels), normalised, to RGB.
-void MakeFloatBlob(const cv::Mat& bgr, const InputSpec& spec, cv::Mat& blob, cv::Mat& scratch) {
+void MakeFloatBlob(const cv::Mat& bgr, const InputSpec& spec, cv::Mat& blob) {
   const Taps xs = TorchTaps(bgr.cols, spec.width), ys = TorchTaps(bgr.rows, spec.height);
-  scratch.create(spec.height, spec.width, CV_32FC3);
+  const size_t plane = static_cast<size_t>(spec.height) * spec.width;
   for (int y = 0; y < spec.height; ++y) {
     const uint8_t* r0 = bgr.ptr<uint8_t>(ys.i0[y]);
     const uint8_t* r1 = bgr.ptr<uint8_t>(ys.i1[y]);
-    float* out = scratch.ptr<float>(y);
-    for (int x = 0; x < spec.width; ++x) {
-      const int a = 3 * xs.i0[x], b = 3 * xs.i1[x];
-      for (int c = 0; c < 3; ++c) {
-        const float t0 = static_cast<float>(r0[a + c]) * xs.w0[x] + static_cast<float>(r0[b + c]) * xs.w1[x];
-        const float t1 = static_cast<float>(r1[a + c]) * xs.w0[x] + static_cast<float>(r1[b + c]) * xs.w1[x];
-        out[3 * x + c] = t0 * ys.w0[y] + t1 * ys.w1[y];
-      }
-    }
-  }
-  const size_t plane = static_cast<size_t>(spec.height) * spec.width;
-  for (int y = 0; y < spec.height; ++y) {
-    const float* row = scratch.ptr<float>(y);
     for (int c = 0; c < 3; ++c) {
       const int network = spec.swap_rb ? 2 - c : c;  // photo channel c lands in this network channel
       float* out = blob.ptr<float>() + network * plane + static_cast<size_t>(y) * spec.width;
       const float mean = spec.mean[network], std = spec.std[network];
-      for (int x = 0; x < spec.width; ++x) out[x] = (row[3 * x + c] - mean) / std;
+      for (int x = 0; x < spec.width; ++x) {
+        const int a = 3 * xs.i0[x] + c, b = 3 * xs.i1[x] + c;
+        const float t0 = static_cast<float>(r0[a]) * xs.w0[x] + static_cast<float>(r0[b]) * xs.w1[x];
+        const float t1 = static_cast<float>(r1[a]) * xs.w0[x] + static_cast<float>(r1[b]) * xs.w1[x];
+        out[x] = (t0 * ys.w0[y] + t1 * ys.w1[y] - mean) / std;
+      }
     }
   }
 }
@@ -113,7 +105,7 @@ LetterboxMap MakeBlob(const cv::Mat& bgr, const InputSpec& spec, cv::Mat& blob, 
     blob.create(4, sizes, CV_32F);
   }
   if (spec.float_resize) {
-    MakeFloatBlob(bgr, spec, blob, scratch);
+    MakeFloatBlob(bgr, spec, blob);
     return map;
   }
   scratch.create(spec.height, spec.width, CV_8UC3);

@@ -130,20 +130,23 @@ Status ModelOptions::Validate() const {
   return {};
 }
 
-std::string TryImport(const std::string& bytes, int width, int height) {
-  auto net = Import(bytes, "");
-  if (!net) return net.error().message;
+namespace {
+
+// "runs" when one forward pass at width x height goes through, else where it fails.
+std::string ForwardVerdict(cv::dnn::Net& net, int width, int height) {
   try {
     QuietOpenCv quiet;
     const int sizes[] = {1, 3, height, width};
-    net->setInput(cv::Mat(4, sizes, CV_32F, cv::Scalar(0.5)));
+    net.setInput(cv::Mat(4, sizes, CV_32F, cv::Scalar(0.5)));
     std::vector<cv::Mat> outputs;
-    net->forward(outputs, net->getUnconnectedOutLayersNames());
+    net.forward(outputs, net.getUnconnectedOutLayersNames());
   } catch (const cv::Exception& e) {
     return "imports, but its forward pass fails: " + OpenCvMessage(e.what());
   }
   return "runs";
 }
+
+}  // namespace
 
 Result<Model> Model::Open(const ModelOptions& options, Report& report) {
   if (auto valid = options.Validate(); !valid) return Fail(valid.error());
@@ -189,16 +192,19 @@ Status Model::ImportOnnx(const ModelOptions& options) {
   input_.height = options.height ? options.height : export_h;
 
   facts.identities_folded = graph->FoldIdentityInitializers();
-  facts.import_as_is = TryImport(graph->Serialize(), input_.width, input_.height);
+  prepared_onnx_ = graph->Serialize();
+  auto net = Import(prepared_onnx_, path);
+  facts.import_as_is = net ? ForwardVerdict(*net, input_.width, input_.height) : net.error().message;
   if (const auto cut = graph->FindRawHead()) {
     std::vector<std::string> outputs = cut->levels;
     outputs.insert(outputs.end(), cut->extras.begin(), cut->extras.end());
     if (!cut->prototypes.empty()) outputs.push_back(cut->prototypes);
     if (auto status = graph->CutAt(outputs); !status) return Fail(status.error().message, path);
     facts.cut_at = outputs;
+    prepared_onnx_ = graph->Serialize();
+    net = Import(prepared_onnx_, path);
   }
-  prepared_onnx_ = graph->Serialize();
-  auto net = Import(prepared_onnx_, path);
+  // Without a cut, the network imported to judge the file as it is is the one that runs.
   if (!net) return Fail(net.error());
   for (const auto& name : net->getUnconnectedOutLayersNames()) output_names_.push_back(name);
   nets_->Add(std::move(*net));
@@ -229,7 +235,7 @@ Status Model::ImportWithReadNet(const ModelOptions& options) {
   };
   GRASPKIT_TRY(cv::dnn::Net net, read());
   facts_.producer = "cv::dnn::readNet (" + LowerExtension(options.model) + (config.empty() ? "" : " + " + config) + ")";
-  facts_.import_as_is = "runs";
+  facts_.import_as_is = "read by cv::dnn::readNet as it is (graspkit repairs only ONNX graphs)";
   input_.width = options.width;
   input_.height = options.height;
   for (const auto& name : net.getUnconnectedOutLayersNames()) output_names_.push_back(name);
@@ -294,8 +300,9 @@ Status Model::Recognize(const ModelOptions& options, Report& report) {
     }
     class_names_ = options.class_names;
     facts_.class_source = "--classes";
-  } else if (names != metadata.end() && static_cast<int>(NamesFromMetadata(names->second).size()) == nc) {
-    class_names_ = NamesFromMetadata(names->second);
+  } else if (auto from_metadata = names == metadata.end() ? std::vector<std::string>() : NamesFromMetadata(names->second);
+             static_cast<int>(from_metadata.size()) == nc) {
+    class_names_ = std::move(from_metadata);
     facts_.class_source = "the model's metadata (names)";
   } else {
     for (int k = 0; k < nc; ++k) class_names_.push_back("class" + std::to_string(k));

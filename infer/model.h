@@ -99,8 +99,4 @@ class Model {
 // ModelFacts as text lines ("producer: pytorch 1.13.0", ...).
 std::string FactsText(const ModelFacts& facts);
 
-// Whether OpenCV DNN imports `bytes` unchanged and runs a forward pass at width x height
-// ("runs"), or where it fails (its message, with its log silenced).
-std::string TryImport(const std::string& bytes, int width, int height);
-
 }  // namespace graspkit::infer

@@ -130,14 +130,13 @@ class OksIouModel final : public IouModel {
 }  // namespace
 
 const std::vector<double>& CocoPersonSigmas() {
-  static const std::vector<double> sigmas = {.26, .25, .25, .35, .35, .79, .79, .72, .72,
-                                             .62, .62, 1.07, 1.07, .87, .87, .89, .89};
-  static const std::vector<double> tenths = [] {
-    std::vector<double> s;
-    for (double v : sigmas) s.push_back(v / 10.0);
+  // pycocotools: np.array([.26, .25, ...]) / 10.0, divided the same way.
+  static const std::vector<double> sigmas = [] {
+    std::vector<double> s = {.26, .25, .25, .35, .35, .79, .79, .72, .72, .62, .62, 1.07, 1.07, .87, .87, .89, .89};
+    for (double& v : s) v /= 10.0;
     return s;
   }();
-  return tenths;
+  return sigmas;
 }
 
 Result<std::unique_ptr<IouModel>> MakeOksIouModel(const EvalSet& set, const std::vector<double>& sigmas) {

@@ -29,16 +29,14 @@ int64_t IntAttribute(const onnx::NodeProto& node, const std::string& name, int64
   return fallback;
 }
 
-// Producer node of each tensor, consumers of each tensor, and the initializers by name.
+// Producer node of each tensor and the initializers by name.
 struct GraphIndex {
   std::unordered_map<std::string, int> producer;
-  std::unordered_map<std::string, std::vector<int>> consumers;
   std::unordered_map<std::string, const onnx::TensorProto*> initializers;
 
   explicit GraphIndex(const onnx::GraphProto& g) {
     for (int i = 0; i < g.node_size(); ++i) {
       for (const auto& out : g.node(i).output()) producer[out] = i;
-      for (const auto& in : g.node(i).input()) consumers[in].push_back(i);
     }
     for (const auto& t : g.initializer()) initializers[t.name()] = &t;
   }

@@ -110,7 +110,7 @@ std::vector<Object> PostProcess(const InferOptions& options, const Model& model,
     return YolactDetect(layout, w.outputs, model.yolact_priors(), YolactSettings{t.conf, t.iou, 200, t.max_det},
                         w.image.cols, w.image.rows, category_ids);
   }
-  std::vector<Candidate> candidates = DecodeCandidates(layout, w.outputs, in.width, in.height, t.conf, w.coefficients);
+  std::vector<Candidate> candidates = DecodeCandidates(layout, w.outputs, in.height, t.conf, w.coefficients);
   const HeadKind kind = layout.kind();
   const std::vector<int> kept = kind == HeadKind::kObb ? RotatedFastNms(candidates, t.iou, options.agnostic, t.max_det)
                                                        : ClassNms(candidates, t.iou, options.agnostic, t.max_det);
@@ -206,13 +206,12 @@ Result<Dataset> ReadImageSource(const InferOptions& options, Report& report) {
   if (list) {
     dataset.root = path.parent_path();
     GRASPKIT_TRY(const std::string text, ReadFile(path));
-    size_t line = 0, at = 0;
+    size_t at = 0;
     while (at < text.size()) {
       size_t end = text.find('\n', at);
       if (end == std::string::npos) end = text.size();
       std::string entry = text.substr(at, end - at);
       at = end + 1;
-      ++line;
       while (!entry.empty() && (entry.back() == '\r' || entry.back() == ' ')) entry.pop_back();
       if (entry.empty() || entry[0] == '#') continue;
       Sample s;
@@ -221,14 +220,12 @@ Result<Dataset> ReadImageSource(const InferOptions& options, Report& report) {
     }
   } else if (fs::is_directory(path, ec)) {
     dataset.root = path;
-    GRASPKIT_TRY(const auto names, ListNames(path, kImageExtensions));
+    GRASPKIT_TRY(const auto names, ListNames(path, kImageExtensions));  // sorted by name
     for (const std::string& name : names) {
       Sample s;
       s.image_path = name;
       dataset.samples.push_back(std::move(s));
     }
-    std::sort(dataset.samples.begin(), dataset.samples.end(),
-              [](const Sample& a, const Sample& b) { return a.image_path < b.image_path; });
   } else {
     return Fail("not a dataset graspkit reads, an image folder or a .txt list of images", path);
   }

@@ -236,8 +236,7 @@ std::optional<HeadLayout> RecognizeYolact(const std::vector<cv::Mat>& outputs, c
 
 // Raw per-level maps: every output 4-D. Levels share a spatial size with their extra map;
 // the prototypes are the one output twice as fine as the finest level.
-Result<HeadLayout> RecognizeRaw(const std::vector<cv::Mat>& outputs, Head requested, int classes_hint,
-                                const std::string& found) {
+Result<HeadLayout> RecognizeRaw(const std::vector<cv::Mat>& outputs, Head requested, const std::string& found) {
   std::map<std::pair<int, int>, std::vector<int>, std::greater<>> by_size;
   for (size_t i = 0; i < outputs.size(); ++i) by_size[{outputs[i].size[2], outputs[i].size[3]}].push_back(int(i));
   HeadLayout layout;
@@ -279,7 +278,6 @@ Result<HeadLayout> RecognizeRaw(const std::vector<cv::Mat>& outputs, Head reques
   if (requested != Head::kAuto && requested != layout.head) {
     return Fail(fmt::format("--head {}, but the raw maps are those of {} ({})", HeadName(requested), HeadName(layout.head), found));
   }
-  (void)classes_hint;
   return layout;
 }
 
@@ -361,7 +359,7 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
   }
   const bool all_4d = std::all_of(outputs.begin(), outputs.end(), [](const cv::Mat& m) { return m.dims == 4; });
   if (all_4d && outputs.size() >= 3) {
-    auto raw = RecognizeRaw(outputs, requested, classes_hint, found);
+    auto raw = RecognizeRaw(outputs, requested, found);
     if (!raw) return no_family(raw.error().message);
     layout = *raw;
   } else {
@@ -407,9 +405,8 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
   return layout;
 }
 
-std::vector<Candidate> DecodeCandidates(const HeadLayout& layout, const std::vector<cv::Mat>& outputs, int input_width,
-                                        int input_height, float conf, std::vector<float>& coefficients) {
-  (void)input_width;
+std::vector<Candidate> DecodeCandidates(const HeadLayout& layout, const std::vector<cv::Mat>& outputs, int input_height,
+                                        float conf, std::vector<float>& coefficients) {
   std::vector<Candidate> out;
   coefficients.clear();
   if (layout.raw) {

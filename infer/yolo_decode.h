@@ -53,8 +53,9 @@ Result<HeadLayout> RecognizeHead(const std::vector<cv::Mat>& outputs, const std:
 // The candidates of one image whose confidence exceeds `conf` (Ultralytics: max class
 // score > conf; YOLOv5: objectness > conf and objectness x class > conf), in network-input
 // pixels (axis-aligned boxes x0 y0 x1 y1; OBB centre, size, angle). Segment: the mask
-// coefficients of candidate k are coefficients[k * extra_channels ...].
-std::vector<Candidate> DecodeCandidates(const HeadLayout& layout, const std::vector<cv::Mat>& outputs, int input_width,
-                                        int input_height, float conf, std::vector<float>& coefficients);
+// coefficients of candidate k are coefficients[k * extra_channels ...]. A raw level's
+// stride is input_height over its map's height.
+std::vector<Candidate> DecodeCandidates(const HeadLayout& layout, const std::vector<cv::Mat>& outputs, int input_height,
+                                        float conf, std::vector<float>& coefficients);
 
 }  // namespace graspkit::infer
