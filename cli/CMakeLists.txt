@@ -1,6 +1,6 @@
 # The one binary links every library that exists; each command file uses its own.
 set(graspkit_cli_libs graspkit_core)
-foreach(lib formats annotate augment calib infer)
+foreach(lib formats annotate augment calib depth infer)
   if(TARGET graspkit_${lib})
     list(APPEND graspkit_cli_libs graspkit_${lib})
   endif()
@@ -13,6 +13,7 @@ graspkit_add_executable(graspkit
     annotate_commands.cc
     augment_commands.cc
     calib_commands.cc
+    depth_commands.cc
     formats_commands.cc
     infer_commands.cc
     synth_commands.cc

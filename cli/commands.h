@@ -12,6 +12,7 @@ void RegisterAnnotateCommands(CLI::App& app);  // lint, split, draw, grasps
 void RegisterAugmentCommands(CLI::App& app);   // augment, composite, sequences
 void RegisterSynthCommands(CLI::App& app);     // composite, sequences (called by RegisterAugmentCommands)
 void RegisterCalibCommands(CLI::App& app);     // calib ...
+void RegisterDepthCommands(CLI::App& app);     // scenes, grasp
 void RegisterInferCommands(CLI::App& app);     // eval, ...
 
 }  // namespace graspkit::cli

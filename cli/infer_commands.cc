@@ -7,6 +7,7 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "depth/grasp3d_eval.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
 #include "formats/yolo_yaml.h"
@@ -184,9 +185,26 @@ struct EvalFlags {
   ModelFlags model;
   std::string save, save_to = "coco-results";
   std::vector<double> kpt_sigmas;
+  double tolerance_mm = 4, order_margin_mm = 10;  // grasp3d
 };
 
+void RunGrasp3dEval(const EvalFlags& flags) {
+  if (!flags.model.model.empty()) Die("--metric grasp3d scores grasps.json (graspkit grasp), not a model", 2);
+  if (flags.options.truth.empty() || flags.options.detections.empty())
+    Die("--metric grasp3d needs --gt TRUTH.json (graspkit scenes) and --det GRASPS.json (graspkit grasp)", 2);
+  depth::Grasp3dOptions g;
+  g.truth = flags.options.truth;
+  g.grasps = flags.options.detections;
+  g.tolerance_m = flags.tolerance_mm / 1000;
+  g.order_margin_m = flags.order_margin_mm / 1000;
+  if (flags.iou) g.match_iou = *flags.iou;
+  Report report;
+  OrDie(depth::EvaluateGrasp3d(g, report));
+  PrintReport(report, flags.output);
+}
+
 void RunEval(EvalFlags& flags) {
+  if (flags.metric == "grasp3d") return RunGrasp3dEval(flags);
   infer::EvalOptions& o = flags.options;
   o.metric = OrDie(infer::ParseMetric(flags.metric));
   o.iou_type = OrDie(infer::ParseIouType(flags.iou_type));
@@ -278,7 +296,7 @@ void RegisterInferCommands(CLI::App& app) {
                    "files (<class>.txt or comp4_det_test_<class>.txt: image score xmin ymin xmax ymax, 1-based like "
                    "VOC XML), YOLO txt with a confidence column (prediction: sequences; latency: the timing CSV image,stage,milliseconds[,class])")
       ;
-  eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency")
+  eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency | grasp3d")
       ->capture_default_str();
   eval->add_option("--iou-type", flags->iou_type,
                    "Overlap for coco and fscore: bbox (pycocotools' box IoU, no +1) | segm | rbox | polygon (exact "
@@ -319,6 +337,11 @@ void RegisterInferCommands(CLI::App& app) {
                    "bbox[3] whenever the first result has a bbox, the mask's area otherwise) | shape (the mask's or "
                    "polygon's own area: a deliberate deviation)")
       ->capture_default_str();
+  eval->add_option("--tolerance-mm", flags->tolerance_mm,
+                   "grasp3d: a grasp point within this distance of the truth succeeds (default 4: the thesis gripper's "
+                   "(5.5 - 4.7) / 2 cm)");
+  eval->add_option("--order-margin-mm", flags->order_margin_mm,
+                   "grasp3d: pick-order pairs count when their true tops differ by more than this (default 10)");
   eval->add_option("--gt-format", flags->truth_format, "Format of --gt when detection is ambiguous");
   eval->add_option("--det-format", flags->detections_format, "Format of --det when detection is ambiguous");
   eval->add_option("--voc-offset", flags->voc_offset,

@@ -29,6 +29,7 @@ int Run(int argc, char** argv) {
   graspkit::cli::RegisterAnnotateCommands(app);
   graspkit::cli::RegisterAugmentCommands(app);
   graspkit::cli::RegisterCalibCommands(app);
+  graspkit::cli::RegisterDepthCommands(app);
   graspkit::cli::RegisterInferCommands(app);
 
   help->callback([&] {

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// Pixels to rays and back for a depth camera, at the one place where the two pixel
+// frames meet. OpenCV and ROS intrinsics put the centre of pixel (i, j) at (i, j);
+// graspkit's continuous frame puts it at (i + 0.5, j + 0.5). Every function here takes
+// and gives graspkit pixel coordinates and converts exactly once (half a pixel is about
+// 0.6 mm at 0.75 m, a third of a gripper's tolerance).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/camera.h"
+
+namespace graspkit::depth {
+
+// A pinhole camera (with OpenCV's distortion, when the file has one) and the ray of the
+// centre of every pixel, as normalised coordinates (x / z, y / z) in the camera frame.
+class CameraRays {
+ public:
+  explicit CameraRays(const calib::Camera& camera);
+
+  const calib::Camera& camera() const { return camera_; }
+  int width() const { return camera_.width; }
+  int height() const { return camera_.height; }
+
+  // (x / z, y / z) of the centre of pixel (col, row).
+  Eigen::Vector2d Ray(int col, int row) const {
+    const size_t i = 2 * (static_cast<size_t>(row) * camera_.width + col);
+    return {rays_[i], rays_[i + 1]};
+  }
+  // The camera-frame point (metres) seen at the centre of pixel (col, row) at depth z.
+  Eigen::Vector3d Deproject(int col, int row, double z) const {
+    const Eigen::Vector2d r = Ray(col, row);
+    return {r.x() * z, r.y() * z, z};
+  }
+  // A camera-frame point in graspkit pixel coordinates (centre of the top-left pixel at
+  // (0.5, 0.5)). The point must be in front of the camera.
+  Eigen::Vector2d Project(const Eigen::Vector3d& p_in_camera) const;
+  // The ray (x / z, y / z) through any graspkit pixel coordinate.
+  Eigen::Vector2d RayAt(const Eigen::Vector2d& pixel) const;
+
+  const std::vector<double>& rays() const { return rays_; }  // interleaved x, y per pixel
+
+ private:
+  calib::Camera camera_;
+  bool distorted_ = false;
+  std::vector<double> rays_;
+};
+
+}  // namespace graspkit::depth
