@@ -26,6 +26,7 @@ struct Item {
   int order = 0;
   double top = 0;        // truth: top height
   bool free = true;      // truth: nothing rests on it
+  bool visible = true;   // truth: the camera sees the grasp point
   int id = 0;            // truth id
   std::vector<int> rests_on;  // truth ids
   double time_ms = 0;
@@ -80,6 +81,7 @@ Result<std::map<std::string, Image>> ReadTruth(const fs::path& path) {
       GRASPKIT_TRY(item.top, NumberFrom(o.value("top_height_m", J()), p, w + ".top_height_m"));
       item.id = o.value("id", 0);
       item.order = o.value("order", 0);
+      item.visible = o.value("grasp_visible", true);
       item.free = !o.contains("supports") || (o["supports"].is_array() && o["supports"].empty());
       if (o.contains("rests_on") && o["rests_on"].is_number_integer() && o["rests_on"].get<int>() > 0)
         item.rests_on.push_back(o["rests_on"].get<int>());
@@ -140,6 +142,8 @@ double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 struct Stats {
   std::vector<double> error_mm, approach_deg, normal_deg;
   int64_t truth = 0, found = 0, success = 0;
+  int64_t hidden = 0, hidden_found = 0;  // truth grasp points the camera cannot see
+  std::vector<double> hidden_error_mm;
 };
 
 J Summary(const std::vector<double>& v) {
@@ -161,7 +165,8 @@ J StatsJson(const Stats& s) {
            {"success_rate", s.truth ? Rounded(static_cast<double>(s.success) / s.truth, 1e-9) : 0.0},
            {"position_error_mm", Summary(s.error_mm)},
            {"approach_error_deg", Summary(s.approach_deg)},
-           {"normal_error_deg", Summary(s.normal_deg)}};
+           {"normal_error_deg", Summary(s.normal_deg)},
+           {"hidden_grasps", {{"truth_objects", s.hidden}, {"found", s.hidden_found}, {"position_error_mm", Summary(s.hidden_error_mm)}}}};
 }
 
 std::string Cell(const J& v, const char* format = "{:.2f}") {
@@ -210,8 +215,19 @@ Status EvaluateGrasp3d(const Grasp3dOptions& options, Report& report) {
     for (size_t t = 0; t < truth_image.items.size(); ++t) {
       const Item& truth_item = truth_image.items[t];
       Stats& cls = per_class[truth_item.class_name];
+      const bool found = match[t] >= 0 && preds[match[t]].found;
+      if (!truth_item.visible || !truth_item.free) {
+        // Out of view, under another object or carrying one: scored apart, it cannot be
+        // grasped now (the robot takes what rests on it first).
+        for (Stats* s : {&cls, &all}) {
+          ++s->hidden;
+          if (found) ++s->hidden_found, s->hidden_error_mm.push_back((preds[match[t]].point - truth_item.point).norm() * 1000);
+        }
+        if (found && preds[match[t]].order > 0) predicted_order[truth_item.id] = preds[match[t]].order;
+        continue;
+      }
       ++cls.truth, ++all.truth;
-      if (match[t] < 0 || !preds[match[t]].found) continue;
+      if (!found) continue;
       const Item& pred = preds[match[t]];
       ++cls.found, ++all.found;
       const double error_mm = (pred.point - truth_item.point).norm() * 1000;
@@ -277,7 +293,11 @@ Status EvaluateGrasp3d(const Grasp3dOptions& options, Report& report) {
   f["images_without_predictions"] = missing_images;
   if (missing_images) report.Warn(fmt::format("{} truth images have no entry in the grasps file (their objects count as not found)", missing_images));
 
-  std::string text = fmt::format("grasp3d: {} truth objects, tolerance {:.1f} mm\n", all.truth, options.tolerance_m * 1000);
+  std::string text = fmt::format("grasp3d: {} truth objects free to pick with a visible grasp point, tolerance {:.1f} mm "
+                                 "({} more carry another object or have their grasp point hidden or out of view: {} found, "
+                                 "error median {} mm)\n",
+                                 all.truth, options.tolerance_m * 1000, all.hidden, all.hidden_found,
+                                 Cell(Summary(all.hidden_error_mm)["median"]));
   text += fmt::format("{:<14} {:>6} {:>8} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10}\n", "class", "truth", "found%", "mean mm",
                       "median", "max mm", "success%", "approach°", "normal°");
   auto row = [&](const std::string& name, const Stats& s) {

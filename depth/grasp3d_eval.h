@@ -4,7 +4,9 @@
 // are matched to labelled truth objects of the same class by box IoU (greedy, highest
 // first); figures are in the camera frame, which both files always have:
 //
-// - grasp point position error (mean / median / max mm, per class and all),
+// - grasp point position error (mean / median / max mm, per class and all) of the truth
+//   objects free to pick now (nothing rests on them) whose grasp point the camera sees;
+//   the others (carrying an object, hidden, out of view) are counted and scored apart,
 // - approach and normal angle errors (degrees),
 // - success: the share of truth objects whose matched grasp is within the tolerance,
 // - grasp points found: the share of truth objects with a matched grasp,

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
 
 #include "depth/normals.h"
 
@@ -78,6 +79,25 @@ bool FitCircle(const std::vector<Vector2d>& uv, const std::vector<double>& w, Ve
   return true;
 }
 
+// The area centroid of the convex hull of `uv`; `fallback` when the hull has no area.
+Vector2d HullCentroid(const std::vector<Vector2d>& uv, const Vector2d& fallback) {
+  std::vector<cv::Point2f> points;
+  points.reserve(uv.size());
+  const Vector2d origin = uv.front();  // floats hold millimetre offsets exactly enough
+  for (const Vector2d& q : uv) points.emplace_back(static_cast<float>(q.x() - origin.x()), static_cast<float>(q.y() - origin.y()));
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(points, hull);
+  double area2 = 0, cx = 0, cy = 0;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const cv::Point2f& a = hull[i];
+    const cv::Point2f& b = hull[(i + 1) % hull.size()];
+    const double cross = static_cast<double>(a.x) * b.y - static_cast<double>(b.x) * a.y;
+    area2 += cross, cx += (a.x + b.x) * cross, cy += (a.y + b.y) * cross;
+  }
+  if (std::abs(area2) < 1e-12) return fallback;
+  return origin + Vector2d(cx / (3 * area2), cy / (3 * area2));
+}
+
 double NormaliseHalfTurn(double angle) {  // to [-pi/2, pi/2)
   angle = std::fmod(angle + M_PI / 2, M_PI);
   if (angle < 0) angle += M_PI;
@@ -89,15 +109,22 @@ double NormaliseHalfTurn(double angle) {  // to [-pi/2, pi/2)
 namespace {
 
 // The unit normal of the surface at pixel (col, row) from its four neighbours' points
-// (central differences), or zero where a neighbour has no reading.
+// (central differences), or zero where a neighbour has no reading or the surface bends
+// there (the one-sided slopes disagree: an edge, a step down to the table), so that
+// every edge loses its last pixel alike.
 Vector3d LocalNormal(const cv::Mat& depth, const CameraRays& rays, int col, int row) {
   if (col < 1 || row < 1 || col + 1 >= depth.cols || row + 1 >= depth.rows) return Vector3d::Zero();
+  const float z = depth.at<float>(row, col);
   const float zl = depth.at<float>(row, col - 1), zr = depth.at<float>(row, col + 1);
   const float zu = depth.at<float>(row - 1, col), zd = depth.at<float>(row + 1, col);
   if (!(zl > 0 && zr > 0 && zu > 0 && zd > 0)) return Vector3d::Zero();
-  const Vector3d dx = rays.Deproject(col + 1, row, zr) - rays.Deproject(col - 1, row, zl);
-  const Vector3d dy = rays.Deproject(col, row + 1, zd) - rays.Deproject(col, row - 1, zu);
-  const Vector3d n = dx.cross(dy);
+  const Vector3d p = rays.Deproject(col, row, z);
+  const Vector3d left = p - rays.Deproject(col - 1, row, zl), right = rays.Deproject(col + 1, row, zr) - p;
+  const Vector3d up = p - rays.Deproject(col, row - 1, zu), down = rays.Deproject(col, row + 1, zd) - p;
+  constexpr double kCosBend = 0.94;  // 20 degrees
+  if (left.dot(right) < kCosBend * left.norm() * right.norm() || up.dot(down) < kCosBend * up.norm() * down.norm())
+    return Vector3d::Zero();
+  const Vector3d n = (left + right).cross(up + down);
   const double norm = n.norm();
   return norm > 0 ? Vector3d(n / norm) : Vector3d::Zero();
 }
@@ -147,6 +174,34 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   for (size_t i = 0; i < all.size(); ++i) every[i] = i;
   double band_top = object_top;
   std::vector<size_t> band = band_of(every, band_top);
+  // The object's own upper surface height, for the pick order (a mug's handle is its
+  // grasp, its rim its top).
+  const double cos_facing = std::cos(35.0 * M_PI / 180);
+  auto facing_of = [&](const std::vector<size_t>& from, std::vector<size_t>& facing, std::vector<Vector3d>& normals) {
+    for (size_t i : from) {
+      const Vector3d n = LocalNormal(depth, rays, all.pixel[i].x, all.pixel[i].y);
+      if (std::abs(n.dot(table.up)) >= cos_facing) facing.push_back(i), normals.push_back(n);
+    }
+  };
+  auto surface_height = [&](const std::vector<size_t>& from, const std::vector<size_t>& facing, double top) {
+    double sum = 0;
+    int n = 0;
+    if (facing.size() >= std::max<size_t>(10, from.size() / 4)) {
+      for (size_t i : facing) sum += all.h[i], ++n;
+      return sum / n;
+    }
+    // A wall's points spread evenly over the band below the rim: the mean of the upper
+    // half of the band lies a quarter band below the rim.
+    for (size_t i : from)
+      if (all.h[i] >= top - rules.band_m / 2) sum += all.h[i], ++n;
+    return n > 0 ? sum / n + rules.band_m / 4 : top;
+  };
+  {
+    std::vector<size_t> object_facing;
+    std::vector<Vector3d> unused;
+    facing_of(band, object_facing, unused);
+    g.mean_height_m = surface_height(band, object_facing, object_top);
+  }
 
   // The handle: beyond the rim circle (the top band's circle), on the side it sticks out
   // to; its outer quarter of the object's extent along that direction.
@@ -195,11 +250,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   // into the band; a rim seen from above has none and stays a ring of wall points.
   std::vector<size_t> facing;
   std::vector<Vector3d> local;
-  const double cos_facing = std::cos(35.0 * M_PI / 180);
-  for (size_t i : band) {
-    const Vector3d n = LocalNormal(depth, rays, all.pixel[i].x, all.pixel[i].y);
-    if (std::abs(n.dot(table.up)) >= cos_facing) facing.push_back(i), local.push_back(n);
-  }
+  facing_of(band, facing, local);
   const bool ring = rule == GraspRuleKind::kRim || facing.size() < std::max<size_t>(10, band.size() / 4);
   const std::vector<size_t>& surface_index = ring ? band : facing;
   std::vector<Vector3d> surface;
@@ -223,7 +274,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   mean_h /= total, mean_z /= total;
   double spread = 0;
   for (size_t i = 0; i < surface.size(); ++i) spread += weights[i] * (surface_h[i] - mean_h) * (surface_h[i] - mean_h);
-  g.mean_height_m = mean_h, g.mean_depth_m = mean_z, g.height_spread_m = std::sqrt(spread / total);
+  g.mean_depth_m = mean_z, g.height_spread_m = std::sqrt(spread / total);
   g.top_height_m = object_top;
   g.low_height_m = Quantile(all.h, 0.05);
 
@@ -238,13 +289,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
       g.why_not = "the rim's points do not fit a circle";
       return g;
     }
-    // A wall's points spread evenly over the band below the rim: the mean of the upper
-    // half of the band lies a quarter band below the rim.
-    double upper = 0;
-    int upper_n = 0;
-    for (double h : surface_h)
-      if (h >= band_top - rules.band_m / 2) upper += h, ++upper_n;
-    height = upper_n > 0 ? upper / upper_n + rules.band_m / 4 : band_top;
+    height = surface_height(band, {}, band_top);
     if (rule == GraspRuleKind::kRim) {
       // The rim's edge: the outermost of its points (the wall below the rim curves in).
       std::vector<double> radial;
@@ -257,6 +302,10 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
       centre += radius * dir.normalized();
     }
   } else {
+    // The centre of the surface's outline (its convex hull in the table plane): neither
+    // the denser sampling of the near side of an oblique view nor an object resting on
+    // the middle of a box's top moves it.
+    centre = HullCentroid(surface_uv, centre);
     // Its height profile across the minor axis, fitted by a parabola, peaks at the top (a
     // lying cylinder's crest) or is flat (a face, where the fit is the mean and averages
     // the noise).

@@ -113,6 +113,12 @@ J SceneTruth(const Scene& scene, const SceneConfig& config, const RenderedScene&
   J objects = J::array();
   for (const SceneObject& o : scene.objects) {
     const Eigen::Vector3d grasp_camera = camera_from_base * o.grasp;
+    // Whether the camera sees the grasp point: inside the image and nothing in front of it
+    // (a box under another box, an object half out of view: it cannot be grasped now).
+    const Eigen::Vector2d grasp_pixel = rays.Project(grasp_camera);
+    const int gc = static_cast<int>(std::floor(grasp_pixel.x())), gr = static_cast<int>(std::floor(grasp_pixel.y()));
+    const bool grasp_visible = grasp_camera.z() > 0 && gc >= 0 && gr >= 0 && gc < rendered.depth.cols &&
+                               gr < rendered.depth.rows && rendered.depth.at<float>(gr, gc) >= grasp_camera.z() - 0.003;
     J supports = J::array();
     for (const SceneObject& q : scene.objects)
       if (q.support == o.id) supports.push_back(q.id);
@@ -128,7 +134,8 @@ J SceneTruth(const Scene& scene, const SceneConfig& config, const RenderedScene&
            {"rule", GraspRuleName(o.rule)},
            {"grasp_base_m", VectorJson(o.grasp)},
            {"grasp_camera_m", VectorJson(grasp_camera)},
-           {"grasp_pixel", PixelJson(rays.Project(grasp_camera))},
+           {"grasp_pixel", PixelJson(grasp_pixel)},
+           {"grasp_visible", grasp_visible},
            {"approach_base", VectorJson(o.approach)},
            {"approach_camera", VectorJson(camera_from_base.linear() * o.approach)},
            {"normal_base", VectorJson(o.normal)},
@@ -189,13 +196,14 @@ Status WriteScenes(const fs::path& out, const ScenesOptions& options, Report& re
       const Scene scene = MakeScene(config, name);
       RenderedScene r = RenderScene(scene, config, rays, base_from_camera, texture,
                                     config.noise.enabled ? config.noise.baseline_m : 0.0);
+      const std::string image = "images/" + name + colour_ext;
+      const std::string depth = "depth/" + name + DepthExtension(config.encoding);
+      const std::string mask = "masks/" + name + ".png";
+      truths[i] = SceneTruth(scene, config, r, rays, base_from_camera, image, depth, mask);  // on the clean depth
       if (config.noise.enabled) {
         RandomStream rng(config.seed, name, 1);
         ApplySensorNoise(r.depth, r.shadow, config.noise, config.camera.fx, rng);
       }
-      const std::string image = "images/" + name + colour_ext;
-      const std::string depth = "depth/" + name + DepthExtension(config.encoding);
-      const std::string mask = "masks/" + name + ".png";
       cv::Mat ids8;
       r.ids.convertTo(ids8, CV_8U);
       Status written = WriteBytes(stage / image, Encode(colour_ext, r.colour, colour_params));
@@ -210,7 +218,6 @@ Status WriteScenes(const fs::path& out, const ScenesOptions& options, Report& re
         return;
       }
       samples[i] = SceneSample(scene, r, config, header, image);
-      truths[i] = SceneTruth(scene, config, r, rays, base_from_camera, image, depth, mask);
       object_counts[i] = static_cast<int64_t>(samples[i].objects.size());
       for (const SceneObject& o : scene.objects) stacked_counts[i] += o.support != 0;
       bar.Tick();
