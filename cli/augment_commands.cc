@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // Commands of the augment library: augment.
-#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -109,12 +108,9 @@ void RegisterAugment(CLI::App& app) {
     options.preview = flags->preview;
     ProgressBar bar(!flags->output.quiet);
     options.progress = [&bar](size_t done, size_t total) { bar.Update(done, total); };
-    // Every image allocates and frees buffers of about a megabyte. By default glibc returns
-    // such memory to the kernel at once and faults it in again for the next image, which
-    // cost ~5 ms per 640x480 image on the benchmark machine (bench/augment/RESULTS.md);
-    // keeping it costs no more memory than the images in flight.
-    mallopt(M_MMAP_THRESHOLD, 64 << 20);
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    // Every image allocates and frees buffers of about a megabyte: ~5 ms per 640x480
+    // image when glibc returns them to the kernel (bench/augment/RESULTS.md).
+    KeepFreedMemory();
     Report report;
     Status status = augment::Augment(flags->source, flags->destination, options, report);
     bar.Finish();

@@ -62,6 +62,7 @@ void RegisterScenes(CLI::App& app) {
     options.threads = flags->threads;
     options.progress = !flags->output.quiet;
     options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    KeepFreedMemory();
     Report report;
     OrDie(depth::WriteScenes(flags->out, options, report));
     PrintReport(report, flags->output);
@@ -124,6 +125,7 @@ void RegisterGrasp(CLI::App& app) {
     options.threads = flags->threads;
     options.progress = !flags->output.quiet;
     options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    KeepFreedMemory();
     Report report;
     OrDie(depth::RunGrasp(flags->out, options, report));
     PrintReport(report, flags->output);

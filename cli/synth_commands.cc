@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // Commands of the augment library's synthesis: composite, sequences.
-#include <malloc.h>
 
 #include <memory>
 #include <optional>
@@ -46,13 +45,6 @@ constexpr const char* kSequencesFooter =
     "(labels, docs/synthesis.md) atomically, DST/png/ with --png, and the effective\n"
     "configuration to DST.graspkit.json. Deterministic with any --threads.";
 
-// Keeps freed image buffers for the next image instead of returning them to the kernel
-// and faulting them in again (the same tuning as `graspkit augment`, whose measurement is
-// in bench/augment/RESULTS.md).
-void KeepFreedMemory() {
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
-}
 
 struct ReadFlags {
   std::string from, classes;

@@ -67,22 +67,28 @@ bool SmallestEigenvector(const Eigen::Matrix3d& covariance, Eigen::Vector3d& nor
   return normal.squaredNorm() > 0;
 }
 
-PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
-                    const std::vector<double>* weights) {
+namespace {
+
+// The weighted moments of points(i) for i in [0, n), shifted by the first point (as PCL's
+// computeMeanAndCovarianceMatrix does) for precision; then the normal.
+template <typename PointAt, typename WeightAt>
+PcaResult Pca(size_t n, PointAt point, WeightAt weight, const Eigen::Vector3d& viewpoint) {
   PcaResult result;
-  if (points.size() < 3) return result;
-  // Shifted by the first point (as PCL's computeMeanAndCovarianceMatrix) for precision.
-  const Eigen::Vector3d k = points.front();
+  if (n < 3) return result;
+  const Eigen::Vector3d k = point(0);
   double total = 0;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < points.size(); ++i) {
-    const double w = weights ? (*weights)[i] : 1.0;
-    const Eigen::Vector3d d = points[i] - k;
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double w = weight(i);
+    const Eigen::Vector3d d = point(i) - k;
     total += w;
     sum += w * d;
-    outer.noalias() += w * d * d.transpose();
+    xx += w * d.x() * d.x(), xy += w * d.x() * d.y(), xz += w * d.x() * d.z();
+    yy += w * d.y() * d.y(), yz += w * d.y() * d.z(), zz += w * d.z() * d.z();
   }
+  Eigen::Matrix3d outer;
+  outer << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   if (!(total > 0)) return result;
   const Eigen::Vector3d mean = sum / total;
   const Eigen::Matrix3d covariance = outer / total - mean * mean.transpose();
@@ -98,6 +104,22 @@ PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const Eigen::Vec
   result.major_axis = EigenvectorOf(covariance / scale, lambda[2] / scale);
   result.valid = true;
   return result;
+}
+
+}  // namespace
+
+PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint,
+                    const std::vector<double>* weights) {
+  return Pca(
+      points.size(), [&](size_t i) -> const Eigen::Vector3d& { return points[i]; },
+      [&](size_t i) { return weights ? (*weights)[i] : 1.0; }, viewpoint);
+}
+
+PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const std::vector<size_t>& index,
+                    const Eigen::Vector3d& viewpoint) {
+  return Pca(
+      index.size(), [&](size_t i) -> const Eigen::Vector3d& { return points[index[i]]; }, [](size_t) { return 1.0; },
+      viewpoint);
 }
 
 cv::Mat PointCloud(const cv::Mat& depth_m, const std::vector<double>& rays) {

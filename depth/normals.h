@@ -26,6 +26,10 @@ struct PcaResult {
 PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero(),
                     const std::vector<double>* weights = nullptr);
 
+// The same for the points `index` of `points` (unweighted).
+PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const std::vector<size_t>& index,
+                    const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero());
+
 // From the 9 sums of a neighbourhood (count, sum of x, y, z, and of xx, xy, xz, yy, yz,
 // zz, all relative to the same shift): the smallest eigenvector of the covariance and the
 // curvature. Shared by PcaNormal and the organised path.

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+// Speed of the depth library's hot paths on rendered 640 x 480 scenes (RESULTS.md):
+//
+//   grasp: EstimateGrasp per object (everything after the depth image is read: pixels to
+//          points, upper surface, normal, rule, yaw, width), one core, per rule;
+//   normals: OrganizedNormals of a whole depth image (5 x 5), on every core; with PCL
+//          (when built with it) the same neighbourhoods through pcl::computePointNormal as
+//          the baseline, timed in the same run and compared normal by normal.
+//
+//   grasp_bench [--scenes N] [--repeats R] [--config scenes.yaml]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+
+#include "depth/camera_rays.h"
+#include "depth/grasp_estimate.h"
+#include "depth/normals.h"
+#include "depth/scene.h"
+#include "depth/scene_config.h"
+#include "depth/scene_render.h"
+#include "depth/scenes_run.h"
+#include "depth/table_plane.h"
+
+#ifdef GRASPKIT_BENCH_PCL
+#include <pcl/features/normal_3d.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#endif
+
+using namespace graspkit::depth;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double Ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+struct Prepared {
+  cv::Mat depth;
+  std::vector<ObjectRegion> regions;
+  std::vector<GraspRuleKind> rules;
+  TablePlane table;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int scenes = 200, repeats = 5;
+  std::string config_path;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--scenes") scenes = std::stoi(argv[i + 1]);
+    else if (flag == "--repeats") repeats = std::stoi(argv[i + 1]);
+    else if (flag == "--config") config_path = argv[i + 1];
+  }
+  auto config = config_path.empty() ? ParseSceneConfig("seed: 3\n", "(bench)") : ReadSceneConfig(config_path);
+  if (!config) {
+    std::fprintf(stderr, "%s\n", config.error().message.c_str());
+    return 1;
+  }
+  const CameraRays rays(config->camera);
+  const Eigen::Isometry3d base_from_camera = config->BaseFromCamera();
+  std::vector<Prepared> prepared;
+  for (int s = 0; s < scenes; ++s) {
+    const Scene scene = MakeScene(*config, SceneName(s));
+    const RenderedScene r = RenderScene(scene, *config, rays, base_from_camera, cv::Mat(), 0);
+    Prepared p;
+    p.depth = r.depth;
+    for (const SceneObject& o : scene.objects) {
+      ObjectRegion region;
+      for (int row = 0; row < r.ids.rows; ++row)
+        for (int col = 0; col < r.ids.cols; ++col)
+          if (r.ids.at<uint16_t>(row, col) == o.id) region.pixels.emplace_back(col, row);
+      if (region.pixels.size() < 30) continue;
+      p.regions.push_back(std::move(region));
+      p.rules.push_back(o.rule);
+    }
+    p.table = PlaneFromPose(base_from_camera, r.depth, rays, r.ids > 0);
+    prepared.push_back(std::move(p));
+  }
+
+  // Grasp estimation, one core, each object timed alone; the best of `repeats` per object.
+  RuleSet rules;
+  std::map<std::string, std::vector<double>> per_rule;
+  std::vector<double> every;
+  size_t pixels = 0;
+  for (const Prepared& p : prepared) {
+    for (size_t k = 0; k < p.regions.size(); ++k) {
+      double best = 1e9;
+      for (int r = 0; r < repeats; ++r) {
+        const auto start = Clock::now();
+        const GraspEstimate g = EstimateGrasp(p.depth, rays, p.regions[k], p.table, p.rules[k], rules, Eigen::Vector3d::Zero());
+        best = std::min(best, Ms(Clock::now() - start));
+        if (!g.found) std::fprintf(stderr, "no grasp: %s\n", g.why_not.c_str());
+      }
+      per_rule[GraspRuleName(p.rules[k])].push_back(best);
+      every.push_back(best);
+      pixels += p.regions[k].pixels.size();
+    }
+  }
+  std::printf("grasp estimation, one core, %zu objects of %d scenes (mean %.0f pixels each), best of %d:\n", every.size(),
+              scenes, static_cast<double>(pixels) / every.size(), repeats);
+  std::printf("| rule | objects | median ms | mean ms | max ms |\n|---|---|---|---|---|\n");
+  for (auto& [rule, times] : per_rule) {
+    double mean = 0;
+    for (double t : times) mean += t;
+    std::printf("| %s | %zu | %.4f | %.4f | %.4f |\n", rule.c_str(), times.size(), Median(times), mean / times.size(),
+                *std::max_element(times.begin(), times.end()));
+  }
+  std::printf("| all | %zu | %.4f | | |\n\n", every.size(), Median(every));
+
+  // Normals of whole images.
+  std::vector<double> normal_ms;
+  const cv::Mat cloud = PointCloud(prepared[0].depth, rays.rays());
+  cv::Mat normals;
+  for (int r = 0; r < 20; ++r) {
+    const auto start = Clock::now();
+    normals = OrganizedNormals(cloud, 2);
+    normal_ms.push_back(Ms(Clock::now() - start));
+  }
+  std::vector<double> one_core_ms;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    for (int r = 0; r < 10; ++r) {
+      const auto start = Clock::now();
+      normals = OrganizedNormals(cloud, 2);
+      one_core_ms.push_back(Ms(Clock::now() - start));
+    }
+  }
+  std::printf("normals of a 640 x 480 depth image (5 x 5 PCA): median %.2f ms on every core, %.2f ms on one\n",
+              Median(normal_ms), Median(one_core_ms));
+#ifdef GRASPKIT_BENCH_PCL
+  // The same neighbourhoods through PCL: computePointNormal + flipNormalTowardsViewpoint.
+  pcl::PointCloud<pcl::PointXYZ> pcl_cloud;
+  pcl_cloud.width = cloud.cols, pcl_cloud.height = cloud.rows;
+  pcl_cloud.points.resize(static_cast<size_t>(cloud.cols) * cloud.rows);
+  for (int r = 0; r < cloud.rows; ++r)
+    for (int c = 0; c < cloud.cols; ++c) {
+      const cv::Vec3f v = cloud.at<cv::Vec3f>(r, c);
+      pcl_cloud.points[r * cloud.cols + c] = pcl::PointXYZ(v[0], v[1], v[2]);
+    }
+  const auto start = Clock::now();
+  std::vector<Eigen::Vector4f> pcl_normals(pcl_cloud.points.size());
+  std::vector<float> pcl_curvature(pcl_cloud.points.size());
+  std::vector<int> indices;
+  indices.reserve(25);
+  for (int r = 0; r < cloud.rows; ++r)
+    for (int c = 0; c < cloud.cols; ++c) {
+      if (!(cloud.at<cv::Vec3f>(r, c)[2] > 0)) continue;
+      indices.clear();
+      for (int rr = std::max(0, r - 2); rr <= std::min(cloud.rows - 1, r + 2); ++rr)
+        for (int cc = std::max(0, c - 2); cc <= std::min(cloud.cols - 1, c + 2); ++cc)
+          if (cloud.at<cv::Vec3f>(rr, cc)[2] > 0) indices.push_back(rr * cloud.cols + cc);
+      Eigen::Vector4f plane;
+      float curvature;
+      pcl::computePointNormal(pcl_cloud, indices, plane, curvature);
+      const pcl::PointXYZ& q = pcl_cloud.points[r * cloud.cols + c];
+      pcl::flipNormalTowardsViewpoint(q, 0.f, 0.f, 0.f, plane);
+      pcl_normals[r * cloud.cols + c] = plane;
+      pcl_curvature[r * cloud.cols + c] = curvature;
+    }
+  const double pcl_ms = Ms(Clock::now() - start);
+  double worst = 0;
+  size_t over = 0, compared = 0;
+  for (int r = 0; r < cloud.rows; ++r)
+    for (int c = 0; c < cloud.cols; ++c) {
+      const cv::Vec4f n = normals.at<cv::Vec4f>(r, c);
+      if (std::isnan(n[0])) continue;
+      const Eigen::Vector4f& p = pcl_normals[r * cloud.cols + c];
+      const double d = std::max({std::abs(n[0] - p[0]), std::abs(n[1] - p[1]), std::abs(n[2] - p[2])});
+      worst = std::max(worst, d), over += d > 1e-6, ++compared;
+    }
+  std::printf("PCL computePointNormal on the same neighbourhoods, one core: %.1f ms (graspkit on one core %.1fx faster); "
+              "%zu normals compared, largest component difference %.2e, %zu over 1e-6\n",
+              pcl_ms, pcl_ms / Median(one_core_ms), compared, worst, over);
+#endif
+  return 0;
+}
