@@ -56,14 +56,91 @@ Eigen::Vector3d Eigenvalues(const Eigen::Matrix3d& a) {
 
 }  // namespace
 
+// The smallest eigenvalue of symmetric positive semi-definite `a` by Newton's method on
+// its characteristic polynomial p from below: p is convex and decreasing left of its
+// smallest root, so the steps rise to it without overshooting, in one or two steps when
+// that root is well apart from the next (a surface patch). False when a near-double root
+// makes it slow (an edge), for the closed form to take over.
+bool SmallestEigenvalueNewton(const Eigen::Matrix3d& a, double& lambda) {
+  const double c2 = a.trace();
+  const double c1 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1) + a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2) +
+                    a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
+  const double c0 = a(0, 0) * (a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2)) - a(0, 1) * (a(0, 1) * a(2, 2) - a(1, 2) * a(0, 2)) +
+                    a(0, 2) * (a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2));
+  double x = std::min(0.0, c0);  // at or left of the smallest root
+  for (int iteration = 0; iteration < 8; ++iteration) {
+    const double p = ((c2 - x) * x - c1) * x + c0;
+    const double dp = (2 * c2 - 3 * x) * x - c1;
+    if (!(dp < 0)) return false;
+    const double step = -p / dp;
+    x += step;
+    if (std::abs(step) <= 1e-15 * c2) {
+      lambda = x;
+      return true;
+    }
+  }
+  return false;
+}
+
+// SmallestEigenvector on the six entries of a covariance, in scalars (the organised path
+// runs it for every pixel): the same Newton step and cross products, without matrices.
+// The curvature is lambda0 / trace. False where Newton is slow (the caller falls back).
+inline bool FastNormal(double a00, double a01, double a02, double a11, double a12, double a22, double* n,
+                       double& curvature) {
+  const double scale = std::max({std::abs(a00), std::abs(a01), std::abs(a02), std::abs(a11), std::abs(a12), std::abs(a22)});
+  if (!(scale > 0) || !std::isfinite(scale)) return false;
+  const double inv = 1.0 / scale;
+  a00 *= inv, a01 *= inv, a02 *= inv, a11 *= inv, a12 *= inv, a22 *= inv;
+  const double c2 = a00 + a11 + a22;
+  const double m00 = a11 * a22 - a12 * a12, m01 = a01 * a22 - a12 * a02, m02 = a01 * a12 - a11 * a02;
+  const double c1 = m00 + a00 * a22 - a02 * a02 + a00 * a11 - a01 * a01;
+  const double c0 = a00 * m00 - a01 * m01 + a02 * m02;
+  double x = std::min(0.0, c0);
+  bool converged = false;
+  for (int iteration = 0; iteration < 8 && !converged; ++iteration) {
+    const double p = ((c2 - x) * x - c1) * x + c0;
+    const double dp = (2 * c2 - 3 * x) * x - c1;
+    if (!(dp < 0)) return false;
+    const double step = -p / dp;
+    x += step;
+    converged = std::abs(step) <= 1e-15 * c2;
+  }
+  if (!converged) return false;
+  // Rows of (a - x I); their longest cross product spans its null space.
+  const double r00 = a00 - x, r11 = a11 - x, r22 = a22 - x;
+  const double u0 = a01 * a12 - a02 * r11, u1 = a02 * a01 - r00 * a12, u2 = r00 * r11 - a01 * a01;  // r0 x r1
+  const double v0 = a01 * r22 - a02 * a12, v1 = a02 * a02 - r00 * r22, v2 = r00 * a12 - a01 * a02;  // r0 x r2
+  const double w0 = r11 * r22 - a12 * a12, w1 = a12 * a02 - a01 * r22, w2 = a01 * a12 - r11 * a02;  // r1 x r2
+  const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
+  double best = nu, b0 = u0, b1 = u1, b2 = u2;
+  if (nv > best) best = nv, b0 = v0, b1 = v1, b2 = v2;
+  if (nw > best) best = nw, b0 = w0, b1 = w1, b2 = w2;
+  if (!(best > 1e-24)) return false;
+  const double norm = 1.0 / std::sqrt(best);
+  n[0] = b0 * norm, n[1] = b1 * norm, n[2] = b2 * norm;
+  curvature = c2 > 0 ? x / c2 : 0;
+  return true;
+}
+
 bool SmallestEigenvector(const Eigen::Matrix3d& covariance, Eigen::Vector3d& normal, Eigen::Vector3d& eigenvalues) {
   // Scaled to unit size first, as PCL's eigen33 does, so tiny neighbourhoods keep precision.
   const double scale = covariance.cwiseAbs().maxCoeff();
   if (!(scale > 0) || !std::isfinite(scale)) return false;
-  const Eigen::Matrix3d a = covariance / scale;
-  const Eigen::Vector3d lambda = Eigenvalues(a);
-  normal = EigenvectorOf(a, lambda[0]);
-  eigenvalues = lambda * scale;
+  const Eigen::Matrix3d a = covariance * (1.0 / scale);
+  double smallest = 0;
+  if (SmallestEigenvalueNewton(a, smallest)) {
+    // The other two from the trace and the sum of the principal minors.
+    const double rest = a.trace() - smallest;
+    const double product = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1) + a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2) +
+                           a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2) - smallest * rest;
+    const double disc = std::sqrt(std::max(0.0, rest * rest - 4 * product));
+    eigenvalues = Eigen::Vector3d(smallest, (rest - disc) / 2, (rest + disc) / 2) * scale;
+  } else {
+    eigenvalues = Eigenvalues(a);
+    smallest = eigenvalues[0];
+    eigenvalues *= scale;
+  }
+  normal = EigenvectorOf(a, smallest);
   return normal.squaredNorm() > 0;
 }
 
@@ -152,42 +229,73 @@ cv::Mat OrganizedNormals(const cv::Mat& points, int radius) {
     }
   }
   if (valid > 0) shift /= static_cast<double>(valid);
-  std::vector<double> moments(static_cast<size_t>(rows) * cols * kChannels, 0.0);
-  tbb::parallel_for(0, rows, [&](int r) {
+  // The 10 moments of row `r`'s points, zero where there is no point.
+  auto row_moments = [&](int r, double* m) {
     const cv::Vec3f* p = points.ptr<cv::Vec3f>(r);
-    double* m = moments.data() + static_cast<size_t>(r) * cols * kChannels;
     for (int c = 0; c < cols; ++c, m += kChannels) {
-      if (!(p[c][2] > 0)) continue;
+      if (!(p[c][2] > 0)) {
+        std::fill(m, m + kChannels, 0.0);
+        continue;
+      }
       const double x = p[c][0] - shift.x(), y = p[c][1] - shift.y(), z = p[c][2] - shift.z();
       m[0] = 1, m[1] = x, m[2] = y, m[3] = z;
       m[4] = x * x, m[5] = x * y, m[6] = x * z, m[7] = y * y, m[8] = y * z, m[9] = z * z;
     }
-  });
+  };
   cv::Mat out(rows, cols, CV_32FC4);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  tbb::parallel_for(tbb::blocked_range<int>(0, rows, 16), [&](const tbb::blocked_range<int>& range) {
-    std::vector<double> column_sums(static_cast<size_t>(cols) * kChannels);
-    for (int r = range.begin(); r < range.end(); ++r) {
-      const int r0 = std::max(0, r - radius), r1 = std::min(rows - 1, r + radius);
-      std::fill(column_sums.begin(), column_sums.end(), 0.0);
-      for (int rr = r0; rr <= r1; ++rr) {
-        const double* m = moments.data() + static_cast<size_t>(rr) * cols * kChannels;
-        for (size_t i = 0; i < column_sums.size(); ++i) column_sums[i] += m[i];
+  const size_t stride = static_cast<size_t>(cols) * kChannels;
+  // Blocks of rows, each starting its window afresh: large enough that the restart is cheap.
+  const int grain = std::max(16, rows / 8);
+  tbb::parallel_for(tbb::blocked_range<int>(0, rows, grain), [&](const tbb::blocked_range<int>& range) {
+    // Sums over the window's rows, per column, slid down the block: a row in, a row out.
+    // The moments of a row are made when it enters the window and again when it leaves
+    // (cheaper than keeping every row's).
+    std::vector<double> column_sums(stride, 0.0), row(stride);
+    const int first = range.begin();
+    for (int rr = std::max(0, first - radius); rr <= std::min(rows - 1, first + radius); ++rr) {
+      row_moments(rr, row.data());
+      for (size_t i = 0; i < stride; ++i) column_sums[i] += row[i];
+    }
+    for (int r = first; r < range.end(); ++r) {
+      if (r > first) {
+        if (r + radius < rows) {
+          row_moments(r + radius, row.data());
+          for (size_t i = 0; i < stride; ++i) column_sums[i] += row[i];
+        }
+        if (r - radius - 1 >= 0) {
+          row_moments(r - radius - 1, row.data());
+          for (size_t i = 0; i < stride; ++i) column_sums[i] -= row[i];
+        }
       }
       const cv::Vec3f* p = points.ptr<cv::Vec3f>(r);
       cv::Vec4f* o = out.ptr<cv::Vec4f>(r);
+      // The window's sums slid along the row the same way.
+      double s[kChannels] = {};
+      for (int cc = 0; cc <= std::min(cols - 1, radius); ++cc)
+        for (int k = 0; k < kChannels; ++k) s[k] += column_sums[cc * kChannels + k];
       for (int c = 0; c < cols; ++c) {
+        if (c > 0) {
+          if (c + radius < cols)
+            for (int k = 0; k < kChannels; ++k) s[k] += column_sums[(c + radius) * kChannels + k];
+          if (c - radius - 1 >= 0)
+            for (int k = 0; k < kChannels; ++k) s[k] -= column_sums[(c - radius - 1) * kChannels + k];
+        }
         o[c] = cv::Vec4f(nan, nan, nan, nan);
         if (!(p[c][2] > 0)) continue;
-        double s[kChannels] = {};
-        const int c0 = std::max(0, c - radius), c1 = std::min(cols - 1, c + radius);
-        for (int cc = c0; cc <= c1; ++cc) {
-          const double* m = column_sums.data() + static_cast<size_t>(cc) * kChannels;
-          for (int k = 0; k < kChannels; ++k) s[k] += m[k];
+        const double n = std::round(s[0]);  // a count: exact despite the sliding
+        if (n < 3) continue;
+        const double inv_n = 1.0 / n;
+        const double mx = s[1] * inv_n, my = s[2] * inv_n, mz = s[3] * inv_n;
+        double fast[3], fast_curvature = 0;
+        if (FastNormal(s[4] * inv_n - mx * mx, s[5] * inv_n - mx * my, s[6] * inv_n - mx * mz, s[7] * inv_n - my * my,
+                       s[8] * inv_n - my * mz, s[9] * inv_n - mz * mz, fast, fast_curvature)) {
+          // Towards the camera centre (the viewpoint is the origin of the camera frame).
+          const double sign = fast[0] * p[c][0] + fast[1] * p[c][1] + fast[2] * p[c][2] > 0 ? -1.0 : 1.0;
+          o[c] = cv::Vec4f(static_cast<float>(sign * fast[0]), static_cast<float>(sign * fast[1]),
+                           static_cast<float>(sign * fast[2]), static_cast<float>(fast_curvature));
+          continue;
         }
-        if (s[0] < 3) continue;
-        const double n = s[0];
-        const double mx = s[1] / n, my = s[2] / n, mz = s[3] / n;
         Eigen::Matrix3d cov;
         cov(0, 0) = s[4] / n - mx * mx;
         cov(0, 1) = cov(1, 0) = s[5] / n - mx * my;

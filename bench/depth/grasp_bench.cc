@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -89,13 +90,14 @@ int main(int argc, char** argv) {
     prepared.push_back(std::move(p));
   }
 
+  const bool only_normals = std::getenv("GRASP_BENCH_ONLY_NORMALS") != nullptr;
   // Grasp estimation, one core, each object timed alone; the best of `repeats` per object.
   RuleSet rules;
   std::map<std::string, std::vector<double>> per_rule;
   std::vector<double> every;
   size_t pixels = 0;
   for (const Prepared& p : prepared) {
-    for (size_t k = 0; k < p.regions.size(); ++k) {
+    for (size_t k = 0; k < p.regions.size() && !only_normals; ++k) {
       double best = 1e9;
       for (int r = 0; r < repeats; ++r) {
         const auto start = Clock::now();
@@ -170,19 +172,76 @@ int main(int argc, char** argv) {
       pcl_curvature[r * cloud.cols + c] = curvature;
     }
   const double pcl_ms = Ms(Clock::now() - start);
-  double worst = 0;
-  size_t over = 0, compared = 0;
+  // PCL's own routines again in double: computeMeanAndCovarianceMatrix<double>, eigen33.
+  std::vector<Eigen::Vector3d> pcl_double(pcl_cloud.points.size(), Eigen::Vector3d::Zero());
+  for (int r = 0; r < cloud.rows; ++r)
+    for (int c = 0; c < cloud.cols; ++c) {
+      if (!(cloud.at<cv::Vec3f>(r, c)[2] > 0)) continue;
+      indices.clear();
+      for (int rr = std::max(0, r - 2); rr <= std::min(cloud.rows - 1, r + 2); ++rr)
+        for (int cc = std::max(0, c - 2); cc <= std::min(cloud.cols - 1, c + 2); ++cc)
+          if (cloud.at<cv::Vec3f>(rr, cc)[2] > 0) indices.push_back(rr * cloud.cols + cc);
+      Eigen::Matrix3d covariance;
+      Eigen::Vector4d centroid;
+      if (indices.size() < 3 || pcl::computeMeanAndCovarianceMatrix(pcl_cloud, indices, covariance, centroid) == 0) continue;
+      double eigenvalue;
+      Eigen::Vector3d eigenvector;
+      pcl::eigen33(covariance, eigenvalue, eigenvector);
+      const pcl::PointXYZ& q = pcl_cloud.points[r * cloud.cols + c];
+      if (eigenvector.dot(-Eigen::Vector3d(q.x, q.y, q.z)) < 0) eigenvector = -eigenvector;
+      pcl_double[r * cloud.cols + c] = eigenvector;
+    }
+  double worst_double = 0, worst_double_defined = 0;
+  size_t double_over = 0;
+  for (int r = 0; r < cloud.rows; ++r)
+    for (int c = 0; c < cloud.cols; ++c) {
+      const cv::Vec4f n = normals.at<cv::Vec4f>(r, c);
+      if (std::isnan(n[0])) continue;
+      const Eigen::Vector3d& p = pcl_double[r * cloud.cols + c];
+      const double d = (Eigen::Vector3d(n[0], n[1], n[2]) - p).cwiseAbs().maxCoeff();
+      worst_double = std::max(worst_double, d), double_over += d > 1e-6;
+    }
+  (void)worst_double_defined;
+  // Where the two differ by more than 1e-6, which is nearer the exact normal (the same
+  // neighbourhood in double)? And how well defined is the normal there (the gap
+  // between the two smallest eigenvalues, relative to the largest)?
+  double worst_defined = 0, worst_graspkit = 0, worst_pcl = 0;
+  size_t over = 0, compared = 0, defined = 0, pcl_nearer = 0;
   for (int r = 0; r < cloud.rows; ++r)
     for (int c = 0; c < cloud.cols; ++c) {
       const cv::Vec4f n = normals.at<cv::Vec4f>(r, c);
       if (std::isnan(n[0])) continue;
       const Eigen::Vector4f& p = pcl_normals[r * cloud.cols + c];
       const double d = std::max({std::abs(n[0] - p[0]), std::abs(n[1] - p[1]), std::abs(n[2] - p[2])});
-      worst = std::max(worst, d), over += d > 1e-6, ++compared;
+      ++compared;
+      std::vector<Eigen::Vector3d> hood;
+      for (int rr = std::max(0, r - 2); rr <= std::min(cloud.rows - 1, r + 2); ++rr)
+        for (int cc = std::max(0, c - 2); cc <= std::min(cloud.cols - 1, c + 2); ++cc) {
+          const cv::Vec3f v = cloud.at<cv::Vec3f>(rr, cc);
+          if (v[2] > 0) hood.emplace_back(v[0], v[1], v[2]);
+        }
+      const PcaResult exact = PcaNormal(hood);
+      const bool well = exact.eigenvalues[1] - exact.eigenvalues[0] >= 1e-3 * exact.eigenvalues[2];
+      const cv::Vec3f q = cloud.at<cv::Vec3f>(r, c);
+      Eigen::Vector3d e = exact.normal;
+      if (e.dot(Eigen::Vector3d(q[0], q[1], q[2])) > 0) e = -e;
+      if (well) ++defined, worst_defined = std::max(worst_defined, d);
+      if (d <= 1e-6) continue;
+      ++over;
+      const double dg = (Eigen::Vector3d(n[0], n[1], n[2]) - e).cwiseAbs().maxCoeff();
+      const double dp = (Eigen::Vector3d(p[0], p[1], p[2]) - e).cwiseAbs().maxCoeff();
+      worst_graspkit = std::max(worst_graspkit, dg), worst_pcl = std::max(worst_pcl, dp);
+      pcl_nearer += dp < dg;
     }
-  std::printf("PCL computePointNormal on the same neighbourhoods, one core: %.1f ms (graspkit on one core %.1fx faster); "
-              "%zu normals compared, largest component difference %.2e, %zu over 1e-6\n",
-              pcl_ms, pcl_ms / Median(one_core_ms), compared, worst, over);
+  std::printf("PCL computePointNormal on the same neighbourhoods, one core: %.1f ms (graspkit on one core %.1fx faster)\n",
+              pcl_ms, pcl_ms / Median(one_core_ms));
+  std::printf("PCL's routines in double (computeMeanAndCovarianceMatrix<double>, eigen33): largest component difference "
+              "%.2e, %zu normals over 1e-6\n",
+              worst_double, double_over);
+  std::printf("PCL as NormalEstimation runs it (float): %zu normals compared; %zu well defined (eigenvalue gap >= 1e-3 of the largest): largest difference %.2e; "
+              "%zu differ by more than 1e-6: from the exact normal graspkit is at most %.2e away, PCL (float) %.2e; PCL "
+              "nearer in %zu\n",
+              compared, defined, worst_defined, over, worst_graspkit, worst_pcl, pcl_nearer);
 #endif
   return 0;
 }
