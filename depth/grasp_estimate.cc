@@ -2,6 +2,7 @@
 #include "depth/grasp_estimate.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -88,6 +89,22 @@ bool FitCircle(const std::vector<Vector2d>& uv, const std::vector<size_t>& index
   return true;
 }
 
+// FitCircle, then again without the points more than `tolerance` off the circle (a
+// handle whose top reaches the rim's band, a neighbour's edge), twice.
+bool FitCircleRobust(const std::vector<Vector2d>& uv, std::vector<size_t> index, Vector2d& centre, double& radius,
+                     double tolerance = 0.003) {
+  if (index.size() < 3 || !FitCircle(uv, index, centre, radius)) return false;
+  for (int round = 0; round < 2; ++round) {
+    std::vector<size_t> kept;
+    for (size_t i : index)
+      if (std::abs((uv[i] - centre).norm() - radius) <= tolerance) kept.push_back(i);
+    if (kept.size() < 3 || kept.size() == index.size()) break;
+    index = std::move(kept);
+    if (!FitCircle(uv, index, centre, radius)) return false;
+  }
+  return true;
+}
+
 // The area centroid of the convex hull of the points `index`. Only each image row's
 // outermost points can be hull vertices (the image-to-plane map keeps convexity), so the
 // hull is taken over those.
@@ -120,6 +137,29 @@ Vector2d HullCentroid(const Points& points, const std::vector<size_t>& index, co
   }
   if (std::abs(area2) < 1e-14) return fallback;
   return origin + Vector2d(cx / (3 * area2), cy / (3 * area2));
+}
+
+// Whether the reading at `px` lies on a surface: at least three of its eight neighbours
+// read within `tolerance` of it. A flying pixel (a depth edge's mix of its two sides)
+// has none; deprojected, it lands outside the object, where a handle is looked for.
+bool OnSurface(const cv::Mat& depth, cv::Point px, double tolerance) {
+  const float z = depth.at<float>(px);
+  int near = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if ((dx == 0 && dy == 0) || px.x + dx < 0 || px.y + dy < 0 || px.x + dx >= depth.cols || px.y + dy >= depth.rows) continue;
+      const float n = depth.at<float>(px.y + dy, px.x + dx);
+      near += n > 0 && std::abs(n - z) <= tolerance;
+    }
+  return near >= 3;
+}
+
+std::vector<size_t> OnSurfaceOnly(const cv::Mat& depth, const Points& all, const std::vector<size_t>& index) {
+  std::vector<size_t> kept;
+  kept.reserve(index.size());
+  for (size_t i : index)
+    if (OnSurface(depth, all.pixel[i], 0.008)) kept.push_back(i);
+  return kept.size() >= 3 ? kept : index;
 }
 
 double NormaliseHalfTurn(double angle) {  // to [-pi/2, pi/2)
@@ -157,6 +197,9 @@ Face FindFace(const Points& all, const std::vector<size_t>& band, cv::Size image
   for (size_t i : band) mask.at<uchar>(all.pixel[i] - box.tl()) = 255;
   static const cv::Mat kernel =
       cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kInteriorErosionPx + 1, 2 * kInteriorErosionPx + 1));
+  // Closed first, so that missing readings inside a face do not eat its interior.
+  static const cv::Mat closing = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, closing, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::erode(mask, eroded, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   for (size_t i : band)
     if (eroded.at<uchar>(all.pixel[i] - box.tl())) face.interior.push_back(i);
@@ -254,26 +297,56 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     // along that direction.
     Vector2d body;
     double body_r = 0;
-    if (!FitCircle(all.uv, object_band, body, body_r)) {
+    if (!FitCircleRobust(all.uv, OnSurfaceOnly(depth, all, object_band), body, body_r)) {
       g.why_not = "the mug's rim does not fit a circle";
       return g;
     }
-    Vector2d out_sum = Vector2d::Zero();
-    int outside = 0;
-    for (size_t i = 0; i < all.size(); ++i)
-      if ((all.uv[i] - body).norm() > body_r + 0.003) out_sum += all.uv[i] - body, ++outside;
-    if (outside < 3 || out_sum.norm() == 0) {
+    // The handle: the densest direction of the points outside the rim (flying pixels
+    // and noise make a thin ring all round, dropped as such; the handle is one compact
+    // cluster).
+    constexpr int kSectors = 36;
+    std::array<int, kSectors> sector{};
+    std::vector<size_t> outside;
+    for (size_t i = 0; i < all.size(); ++i) {
+      const Vector2d d = all.uv[i] - body;
+      // Well clear of the wall (whose visible side, smeared by noise, would outvote a
+      // handle), which still leaves most of a handle at least 0.7 radius long.
+      if (d.norm() <= body_r * 1.25 || !OnSurface(depth, all.pixel[i], 0.008)) continue;
+      outside.push_back(i);
+      const int k = static_cast<int>(std::floor((std::atan2(d.y(), d.x()) + M_PI) / (2 * M_PI) * kSectors)) % kSectors;
+      ++sector[k];
+    }
+    int best_sector = 0, best_count = -1;
+    for (int k = 0; k < kSectors; ++k) {
+      const int count = sector[(k + kSectors - 1) % kSectors] + sector[k] + sector[(k + 1) % kSectors];
+      if (count > best_count) best_count = count, best_sector = k;
+    }
+    if (best_count < 3) {
       g.why_not = "no handle outside the mug's rim";
       return g;
     }
-    const Vector2d dir = out_sum.normalized();
-    double hi = -INFINITY, lo = INFINITY;
-    for (size_t i = 0; i < all.size(); ++i) {
-      const double s = dir.dot(all.uv[i] - body);
-      hi = std::max(hi, s), lo = std::min(lo, s);
+    const double sector_angle = (best_sector + 0.5) / kSectors * 2 * M_PI - M_PI;
+    Vector2d out_sum = Vector2d::Zero();
+    for (size_t i : outside) {
+      const Vector2d d = all.uv[i] - body;
+      const double off = std::remainder(std::atan2(d.y(), d.x()) - sector_angle, 2 * M_PI);
+      if (std::abs(off) <= 1.5 * 2 * M_PI / kSectors) out_sum += d.normalized();
     }
-    // The extreme pixel centres lie on average half a pixel inside the object's edges.
-    hi += pixel_m / 2, lo -= pixel_m / 2;
+    const Vector2d dir = out_sum.normalized();
+    // The object's extent along it: from the far side of the rim's circle to the
+    // handle's end (the points beside the handle's axis, robust to a few flying pixels).
+    std::vector<double> along_handle;
+    for (size_t i : outside) {
+      const Vector2d d = all.uv[i] - body;
+      const double s = dir.dot(d), lateral = std::abs(dir.x() * d.y() - dir.y() * d.x());
+      if (s > 0 && lateral < 0.5 * body_r) along_handle.push_back(s);
+    }
+    if (along_handle.size() < 3) {
+      g.why_not = "no handle outside the mug's rim";
+      return g;
+    }
+    // The extreme pixel centres lie on average half a pixel inside the handle's end.
+    const double hi = Quantile(along_handle, 0.995) + pixel_m / 2, lo = -body_r;
     const double start = hi - (hi - lo) / 4;
     std::vector<size_t> quarter;
     std::vector<double> quarter_h;
@@ -291,7 +364,21 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     g.why_not = "too few depth points on the upper surface";
     return g;
   }
+  if (rule == GraspRuleKind::kHandle && !face.valid) {
+    // A handle's top too thin or too holey for an interior: all its band is its face.
+    face.valid = true;
+    face.interior = face.points = band;
+    double mean = 0;
+    for (size_t i : band) mean += all.h[i];
+    face.profile = Vector3d(mean / static_cast<double>(band.size()), 0, 0);
+  }
   const bool ring = rule == GraspRuleKind::kRim || !face.valid;
+  // A rim is all depth edge: its flying pixels would pull the circle outwards.
+  if (ring) band = OnSurfaceOnly(depth, all, band);
+  if (band.size() < 3) {
+    g.why_not = "too few depth points on the rim";
+    return g;
+  }
   const std::vector<size_t>& surface = ring ? band : face.points;
   g.surface_points = static_cast<int>(surface.size());
   // Normal and curvature from the face's interior (no wall, no edge); a rim's from its ring.
@@ -318,7 +405,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     // A rim: its circle's centre (a partial arc from an oblique view still has the right
     // centre), at the rim's height.
     double radius = 0;
-    if (!FitCircle(all.uv, surface, centre, radius)) {
+    if (!FitCircleRobust(all.uv, surface, centre, radius)) {
       g.why_not = "the rim's points do not fit a circle";
       return g;
     }
@@ -344,6 +431,25 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
       const double vertex = -face.profile[1] / (2 * face.profile[2]);
       const double s = face.minor.dot(centre - face.origin);
       if (std::abs(vertex - s) < 0.01) height = face.profile[0] + vertex * (face.profile[1] + vertex * face.profile[2]);
+    }
+  }
+  // A curved face (a lying cylinder's crest: its profile drops by over a millimetre
+  // across the interior) has its normal at the grasp point, from the interior within
+  // 6 mm of it (wider on noisy depth: ten times the face's noise); a flat face keeps the
+  // normal of its whole interior (noise averaged).
+  if (!ring) {
+    double s_lo = INFINITY, s_hi = -INFINITY;
+    for (size_t i : face.interior) {
+      const double s = face.minor.dot(all.uv[i] - face.origin);
+      s_lo = std::min(s_lo, s), s_hi = std::max(s_hi, s);
+    }
+    const double half = (s_hi - s_lo) / 2;
+    if (std::abs(face.profile[2]) * half * half > 0.001) {
+      std::vector<size_t> patch;
+      for (size_t i : face.interior)
+        if ((all.uv[i] - centre).norm() <= std::max(0.006, 10 * face.noise)) patch.push_back(i);
+      const PcaResult local = PcaNormal(all.p, patch);
+      if (patch.size() >= 10 && local.valid) g.normal = local.normal, g.curvature = local.curvature;
     }
   }
   // The point above `centre` in the table plane, at `height`.
