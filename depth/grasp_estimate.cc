@@ -31,6 +31,34 @@ double Select(std::vector<double>& values, double q) {
 
 double Quantile(std::vector<double> values, double q) { return Select(values, q); }
 
+// Quantiles of an object's heights to a tenth of a millimetre from one counting pass
+// (sorting thousands of heights per object cost more than the rest of a grasp).
+class HeightHistogram {
+ public:
+  // The heights in [from, ...) of `heights` (NaN = none), whose range is [lo, hi].
+  HeightHistogram(const std::vector<float>& heights, double lo, double hi, double from) : lo_(lo) {
+    counts_.assign(static_cast<size_t>((hi - lo) * kPerBin) + 2, 0);
+    for (float h : heights)
+      if (h >= from) ++counts_[static_cast<size_t>(std::max(0.0, (h - lo_) * kPerBin))], ++total_;
+  }
+  // The centre of the bin holding the nearest-rank q-quantile.
+  double Quantile(double q) const {
+    const size_t rank = std::min(total_ - 1, static_cast<size_t>(q * static_cast<double>(total_ - 1) + 0.5));
+    size_t seen = 0;
+    for (size_t b = 0; b < counts_.size(); ++b) {
+      seen += counts_[b];
+      if (seen > rank) return lo_ + (static_cast<double>(b) + 0.5) / kPerBin;
+    }
+    return lo_ + static_cast<double>(counts_.size()) / kPerBin;
+  }
+
+ private:
+  static constexpr double kPerBin = 10000;  // bins of a tenth of a millimetre
+  double lo_ = 0;
+  size_t total_ = 0;
+  std::vector<uint32_t> counts_;
+};
+
 // Coordinates in the table plane: two unit vectors orthogonal to `up`.
 struct PlaneBasis {
   Vector3d e1, e2;
@@ -53,38 +81,38 @@ struct Points {
 
 // 2-D principal axes of the points `index` of `uv`: the centre and the major axis (unit).
 void Axes2d(const std::vector<Vector2d>& uv, const std::vector<size_t>& index, Vector2d& centre, Vector2d& major) {
-  centre.setZero();
-  for (size_t i : index) centre += uv[i];
-  centre /= static_cast<double>(index.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  // Shifted by the first point for precision, sums in scalars (this runs on every point).
+  const Vector2d k = uv[index.front()];
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
   for (size_t i : index) {
-    const Vector2d d = uv[i] - centre;
-    cov += d * d.transpose();
+    const double x = uv[i].x() - k.x(), y = uv[i].y() - k.y();
+    sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
   }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(cov);
-  major = solver.eigenvectors().col(1);
+  const double n = static_cast<double>(index.size());
+  const double mx = sx / n, my = sy / n;
+  const double cxx = sxx / n - mx * mx, cxy = sxy / n - mx * my, cyy = syy / n - my * my;
+  centre = k + Vector2d(mx, my);
+  const double angle = 0.5 * std::atan2(2 * cxy, cxx - cyy);  // the major axis of a 2 x 2 covariance
+  major = Vector2d(std::cos(angle), std::sin(angle));
 }
 
 // The circle through the points `index` of `uv` (Kasa's algebraic fit).
 bool FitCircle(const std::vector<Vector2d>& uv, const std::vector<size_t>& index, Vector2d& centre, double& radius) {
-  Vector2d mean = Vector2d::Zero();
-  for (size_t i : index) mean += uv[i];
-  mean /= static_cast<double>(index.size());  // centred for conditioning
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Vector3d b = Vector3d::Zero();
+  const Vector2d k = uv[index.front()];  // shifted for conditioning
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0, sz = 0;
   for (size_t i : index) {
-    const Vector2d d = uv[i] - mean;
-    const Vector3d row(d.x(), d.y(), 1.0);
-    a += row * row.transpose();
-    b += row * d.squaredNorm();
+    const double x = uv[i].x() - k.x(), y = uv[i].y() - k.y(), z = x * x + y * y;
+    sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y, sxz += x * z, syz += y * z, sz += z;
   }
-  const Vector3d x = a.ldlt().solve(b);
+  Eigen::Matrix3d a;
+  a << sxx, sxy, sx, sxy, syy, sy, sx, sy, static_cast<double>(index.size());
+  const Vector3d x = a.ldlt().solve(Vector3d(sxz, syz, sz));
   if (!x.allFinite()) return false;
-  // In centred coordinates |d|^2 = A dx + B dy + C: centre (A / 2, B / 2), r^2 = C + |centre|^2.
+  // |d|^2 = A dx + B dy + C: centre (A / 2, B / 2), r^2 = C + |centre|^2.
   const Vector2d cc(x[0] / 2, x[1] / 2);
   const double rr = x[2] + cc.squaredNorm();
   if (!(rr > 0)) return false;
-  centre = mean + cc;
+  centre = k + cc;
   radius = std::sqrt(rr);
   return true;
 }
@@ -174,7 +202,7 @@ double NormaliseHalfTurn(double angle) {  // to [-pi/2, pi/2)
 // crest); the band points on that profile, within the noise, are the face.
 struct Face {
   bool valid = false;
-  std::vector<size_t> interior, points;
+  std::vector<size_t> interior, points, sample;  // sample: a checkerboard half of the interior
   Vector2d minor = Vector2d::UnitX(), origin = Vector2d::Zero();
   Vector3d profile = Vector3d::Zero();  // h(s) = p0 + p1 s + p2 s^2, s along minor from origin
   double noise = 0;                     // RMS residual of the interior about the profile
@@ -205,25 +233,33 @@ Face FindFace(const Points& all, const std::vector<size_t>& band, cv::Size image
     if (eroded.at<uchar>(all.pixel[i] - box.tl())) face.interior.push_back(i);
   // A rim seen from above has no interior: its band is a ring of wall.
   if (face.interior.size() < std::max<size_t>(10, band.size() / 10)) return face;
+  // The statistics below average: half of the interior (a checkerboard) is as good.
+  std::vector<size_t> sample;
+  sample.reserve(face.interior.size() / 2 + 1);
+  for (size_t i : face.interior)
+    if (((all.pixel[i].x + all.pixel[i].y) & 1) == 0) sample.push_back(i);
+  if (sample.size() < 10) sample = face.interior;
   Vector2d major;
-  Axes2d(all.uv, face.interior, face.origin, major);
+  Axes2d(all.uv, sample, face.origin, major);
   face.minor = Vector2d(-major.y(), major.x());
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Vector3d b = Vector3d::Zero();
-  for (size_t i : face.interior) {
-    const double s = face.minor.dot(all.uv[i] - face.origin);
-    const Vector3d row(1.0, s, s * s);
-    a += row * row.transpose();
-    b += row * all.h[i];
+  // Least squares h = p0 + p1 s + p2 s^2 from the moments of s (scalars: every interior point).
+  double m1 = 0, m2 = 0, m3 = 0, m4 = 0, h0 = 0, h1 = 0, h2 = 0;
+  for (size_t i : sample) {
+    const Vector2d d = all.uv[i] - face.origin;
+    const double s = face.minor.x() * d.x() + face.minor.y() * d.y(), s2 = s * s, h = all.h[i];
+    m1 += s, m2 += s2, m3 += s2 * s, m4 += s2 * s2, h0 += h, h1 += s * h, h2 += s2 * h;
   }
-  face.profile = a.ldlt().solve(b);
+  Eigen::Matrix3d a;
+  a << static_cast<double>(sample.size()), m1, m2, m1, m2, m3, m2, m3, m4;
+  face.profile = a.ldlt().solve(Vector3d(h0, h1, h2));
   if (!face.profile.allFinite()) return face;
   double residual = 0;
-  for (size_t i : face.interior) {
+  for (size_t i : sample) {
     const double r = all.h[i] - face.HeightAt(all.uv[i]);
     residual += r * r;
   }
-  face.noise = std::sqrt(residual / static_cast<double>(face.interior.size()));
+  face.noise = std::sqrt(residual / static_cast<double>(sample.size()));
+  face.sample = std::move(sample);
   const double tolerance = std::max(0.0005, 2.5 * face.noise);
   for (size_t i : band)
     if (all.h[i] >= face.HeightAt(all.uv[i]) - tolerance) face.points.push_back(i);
@@ -246,25 +282,48 @@ double RimHeight(const Points& all, const std::vector<size_t>& band, double top,
 GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const ObjectRegion& region,
                             const TablePlane& table, GraspRuleKind rule, const RuleSet& rules, const Vector3d& toward) {
   GraspEstimate g;
-  g.heights.assign(region.pixels.size(), std::numeric_limits<double>::quiet_NaN());
+  const size_t count = region.pixels.size();
+  g.heights.resize(count);
   const PlaneBasis basis(table.up);
-  Points all;
-  all.p.reserve(region.pixels.size()), all.h.reserve(region.pixels.size());
-  all.uv.reserve(region.pixels.size()), all.pixel.reserve(region.pixels.size());
-  for (size_t i = 0; i < region.pixels.size(); ++i) {
+  // Heights of every pixel first (one dot product each); full points only for the pixels
+  // the rule looks at: the upper band, or, for a handle, the whole object.
+  const std::vector<double>& ray_table = rays.rays();
+  const int width = depth.cols;
+  double h_lo = INFINITY, h_hi = -INFINITY;
+  int above = 0;
+  for (size_t i = 0; i < count; ++i) {
     const cv::Point& px = region.pixels[i];
     const float z = depth.at<float>(px.y, px.x);
-    if (!(z > 0)) continue;
-    const Vector3d p = rays.Deproject(px.x, px.y, z);
-    const double h = table.Height(p);
-    g.heights[i] = h;
+    if (!(z > 0)) {
+      g.heights[i] = std::numeric_limits<float>::quiet_NaN();
+      continue;
+    }
+    const double* ray = ray_table.data() + 2 * (static_cast<size_t>(px.y) * width + px.x);
+    const double h = z * (table.up.x() * ray[0] + table.up.y() * ray[1] + table.up.z()) + table.offset;
+    g.heights[i] = static_cast<float>(h);
     if (h < kAboveTable) continue;
-    all.p.push_back(p), all.h.push_back(h), all.uv.push_back(basis.Of(p)), all.pixel.push_back(px);
+    ++above, h_lo = std::min(h_lo, h), h_hi = std::max(h_hi, h);
   }
-  g.points = static_cast<int>(all.size());
+  g.points = above;
   if (g.points < rules.min_points) {
     g.why_not = fmt::format("{} valid depth points above the table (at least {} needed)", g.points, rules.min_points);
     return g;
+  }
+  const HeightHistogram histogram(g.heights, h_lo, h_hi, kAboveTable);
+  const double object_top = histogram.Quantile(0.99);
+  g.low_height_m = histogram.Quantile(0.05);
+  const double keep_from = rule == GraspRuleKind::kHandle ? kAboveTable : object_top - rules.band_m;
+  Points all;
+  all.p.reserve(above), all.h.reserve(above), all.uv.reserve(above), all.pixel.reserve(above);
+  std::vector<size_t> object_band;
+  for (size_t i = 0; i < count; ++i) {
+    if (!(g.heights[i] >= keep_from - 1e-6)) continue;
+    const cv::Point& px = region.pixels[i];
+    const Vector3d p = rays.Deproject(px.x, px.y, depth.at<float>(px.y, px.x));
+    const double h = table.Height(p);
+    if (!(h >= keep_from)) continue;
+    if (h >= object_top - rules.band_m) object_band.push_back(all.size());
+    all.p.push_back(p), all.h.push_back(h), all.uv.push_back(basis.Of(p)), all.pixel.push_back(px);
   }
   const double pixel_m = all.p[0].z() / rays.camera().fx;  // about one pixel's footprint
   auto band_of = [&](const std::vector<size_t>& from, double top) {
@@ -273,12 +332,6 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
       if (all.h[i] >= top - rules.band_m) band.push_back(i);
     return band;
   };
-  std::vector<size_t> every(all.size());
-  for (size_t i = 0; i < all.size(); ++i) every[i] = i;
-  std::vector<double> sorted_h = all.h;  // partially ordered by the two selections below
-  const double object_top = Select(sorted_h, 0.99);
-  g.low_height_m = Select(sorted_h, 0.05);
-  const std::vector<size_t> object_band = band_of(every, object_top);
   const cv::Size image(depth.cols, depth.rows);
   const Face object_face = FindFace(all, object_band, image);
   // The object's own upper surface, for the pick order (a mug's handle is its grasp, its
@@ -367,7 +420,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   if (rule == GraspRuleKind::kHandle && !face.valid) {
     // A handle's top too thin or too holey for an interior: all its band is its face.
     face.valid = true;
-    face.interior = face.points = band;
+    face.interior = face.points = face.sample = band;
     double mean = 0;
     for (size_t i : band) mean += all.h[i];
     face.profile = Vector3d(mean / static_cast<double>(band.size()), 0, 0);
@@ -382,7 +435,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   const std::vector<size_t>& surface = ring ? band : face.points;
   g.surface_points = static_cast<int>(surface.size());
   // Normal and curvature from the face's interior (no wall, no edge); a rim's from its ring.
-  const PcaResult pca = PcaNormal(all.p, ring ? band : face.interior);
+  const PcaResult pca = PcaNormal(all.p, ring ? band : face.sample);
   g.normal = pca.valid ? pca.normal : table.up;
   g.curvature = pca.curvature;
   double mean_z = 0, spread = 0;
@@ -475,11 +528,17 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   }
   if (closing.norm() < 1e-12) closing = basis.e1;
   g.closing = closing.normalized();
+  // Over every pixel of the object: closing . p = z (closing . ray).
   const Vector2d grasp_uv = basis.Of(g.point);
   double narrow = INFINITY, wide = -INFINITY;
-  for (size_t i = 0; i < all.size(); ++i) {
-    if (rule == GraspRuleKind::kRim && (all.uv[i] - grasp_uv).norm() >= 0.01) continue;
-    const double a = g.closing.dot(all.p[i]);
+  for (size_t i = 0; i < count; ++i) {
+    if (!(g.heights[i] >= kAboveTable)) continue;
+    const cv::Point& px = region.pixels[i];
+    const double z = depth.at<float>(px.y, px.x);
+    const double* ray = ray_table.data() + 2 * (static_cast<size_t>(px.y) * width + px.x);
+    const Vector3d p(ray[0] * z, ray[1] * z, z);
+    if (rule == GraspRuleKind::kRim && (basis.Of(p) - grasp_uv).norm() >= 0.01) continue;
+    const double a = g.closing.dot(p);
     narrow = std::min(narrow, a), wide = std::max(wide, a);
   }
   // The outermost pixel centres lie half a pixel inside the silhouette on each side.

@@ -50,7 +50,7 @@ struct GraspEstimate {
   double mean_height_m = 0, height_spread_m = 0;  // of the upper surface, above the table
   double mean_depth_m = 0;                        // of the upper surface, camera z
   double low_height_m = 0;                        // 5th percentile of the object's heights
-  std::vector<double> heights;                    // per region pixel (NaN without a point), for support reasoning
+  std::vector<float> heights;                     // per region pixel (NaN without a point), for support reasoning
 };
 
 // `toward_camera` is the point the rim rule's nearest point is measured to (the robot

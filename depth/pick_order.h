@@ -20,7 +20,7 @@ struct PickCandidate {
   double low_height_m = 0;   // 5th percentile of the object's heights
   double prior_sigma_m = 0;
   const std::vector<cv::Point>* pixels = nullptr;
-  const std::vector<double>* heights = nullptr;  // per pixel, NaN without a point
+  const std::vector<float>* heights = nullptr;  // per pixel, NaN without a point
 };
 
 struct PickDecision {

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <malloc.h>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -56,6 +58,10 @@ struct Prepared {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As `graspkit grasp` runs (cli KeepFreedMemory): freed buffers are kept for the next
+  // object instead of being returned to the kernel and faulted in again.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   int scenes = 200, repeats = 5;
   std::string config_path;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -121,6 +127,7 @@ int main(int argc, char** argv) {
   }
   std::printf("| all | %zu | %.4f | | |\n\n", every.size(), Median(every));
 
+  if (std::getenv("GRASP_BENCH_ONLY_GRASP")) return 0;
   // Normals of whole images.
   std::vector<double> normal_ms;
   const cv::Mat cloud = PointCloud(prepared[0].depth, rays.rays());

@@ -9,14 +9,14 @@ namespace {
 // Two regions side by side on a 20 x 10 image: left (cols 0-9) and right (10-19).
 struct TwoRegions {
   std::vector<cv::Point> left, right;
-  std::vector<double> left_h, right_h;
+  std::vector<float> left_h, right_h;
   TwoRegions(double hl, double hr) {
     for (int r = 0; r < 10; ++r)
-      for (int c = 0; c < 20; ++c) (c < 10 ? left : right).emplace_back(c, r), (c < 10 ? left_h : right_h).push_back(c < 10 ? hl : hr);
+      for (int c = 0; c < 20; ++c) (c < 10 ? left : right).emplace_back(c, r), (c < 10 ? left_h : right_h).push_back(static_cast<float>(c < 10 ? hl : hr));
   }
 };
 
-PickCandidate Candidate(const std::vector<cv::Point>& pixels, const std::vector<double>& heights, double mean, double low,
+PickCandidate Candidate(const std::vector<cv::Point>& pixels, const std::vector<float>& heights, double mean, double low,
                         double top) {
   PickCandidate c;
   c.found = true, c.mean_height_m = mean, c.low_height_m = low, c.top_height_m = top;
