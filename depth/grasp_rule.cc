@@ -78,6 +78,7 @@ Result<RuleSet> ParseRules(const std::string& yaml, const std::string& path) {
       GRASPKIT_TRY(rules.fallback, ParseClassRule(value, key, path, rules.fallback));
     } else if (key == "classes") {
       if (!value.IsMap()) return Fail("must map class names to rules", path, Where(value, key));
+      rules.classes.clear();
       for (const auto& c : value) {
         const std::string name = c.first.as<std::string>();
         GRASPKIT_TRY(ClassRule rule, ParseClassRule(c.second, "classes." + name, path, rules.fallback));

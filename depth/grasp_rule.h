@@ -40,7 +40,9 @@ struct ClassRule {
 
 struct RuleSet {
   ClassRule fallback;
-  std::map<std::string, ClassRule> classes;
+  // Without a rules file: the fetch robot's rules, the handle of a mug and the rim of a
+  // bowl, the top of everything else. A rules file's `classes` replace these.
+  std::map<std::string, ClassRule> classes = {{"mug", {GraspRuleKind::kHandle, 0}}, {"bowl", {GraspRuleKind::kRim, 0}}};
   double band_m = 0.006;       // upper surface: points within this of the top height
   double prior_weight = 1.0;
   double min_points = 20;      // fewer valid depth points: no grasp for the object
