@@ -30,8 +30,22 @@ void DrawGrasps(cv::Mat& bgr, const std::vector<DrawnGrasp>& grasps) {
       cv::line(bgr, ToCv(jaw - along, kShift), ToCv(jaw + along, kShift), colour, 3, cv::LINE_AA, kShift);
     cv::line(bgr, ToCv(g.jaw_a, kShift), ToCv(g.jaw_b, kShift), colour, 1, cv::LINE_AA, kShift);
     cv::circle(bgr, ToCv(g.pixel, kShift), 4 << kShift, cv::Scalar(0, 255, 255), 2, cv::LINE_AA, kShift);
+  }
+  // Labels last, each moved down until it overlaps no earlier one (stacked objects share a place).
+  std::vector<cv::Rect> placed;
+  for (const DrawnGrasp& g : grasps) {
     const std::string text = (g.order > 0 ? std::to_string(g.order) + " " : std::string()) + g.label;
-    const cv::Point at(static_cast<int>(g.pixel.x()) + 8, static_cast<int>(g.pixel.y()) - 8);
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.5, 1, &baseline);
+    cv::Point at(static_cast<int>(g.pixel.x()) + 8, static_cast<int>(g.pixel.y()) - 8);
+    for (int tries = 0; tries < 6; ++tries) {
+      const cv::Rect box(at.x, at.y - size.height, size.width, size.height + baseline);
+      bool clear = true;
+      for (const cv::Rect& r : placed) clear &= (box & r).area() == 0;
+      if (clear) break;
+      at.y += size.height + baseline + 2;
+    }
+    placed.emplace_back(at.x, at.y - size.height, size.width, size.height + baseline);
     cv::putText(bgr, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
     cv::putText(bgr, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }

@@ -344,6 +344,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   double band_top = object_top;
   std::vector<size_t> band = object_band;
   Face face = object_face;
+  std::vector<size_t> handle_part;  // the handle's outer quarter
   if (rule == GraspRuleKind::kHandle) {
     // The body: the rim's circle. The handle: what lies outside it; its direction: the
     // mean of those points. The rule's part: the outer quarter of the object's extent
@@ -401,7 +402,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     // The extreme pixel centres lie on average half a pixel inside the handle's end.
     const double hi = Quantile(along_handle, 0.995) + pixel_m / 2, lo = -body_r;
     const double start = hi - (hi - lo) / 4;
-    std::vector<size_t> quarter;
+    std::vector<size_t>& quarter = handle_part;
     std::vector<double> quarter_h;
     for (size_t i = 0; i < all.size(); ++i)
       if (dir.dot(all.uv[i] - body) >= start) quarter.push_back(i), quarter_h.push_back(all.h[i]);
@@ -528,10 +529,15 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   }
   if (closing.norm() < 1e-12) closing = basis.e1;
   g.closing = closing.normalized();
-  // Over every pixel of the object: closing . p = z (closing . ray).
+  // Over every pixel of the object (closing . p = z (closing . ray)); a handle's over the
+  // handle's quarter.
   const Vector2d grasp_uv = basis.Of(g.point);
   double narrow = INFINITY, wide = -INFINITY;
-  for (size_t i = 0; i < count; ++i) {
+  for (size_t i : handle_part) {
+    const double a = g.closing.dot(all.p[i]);
+    narrow = std::min(narrow, a), wide = std::max(wide, a);
+  }
+  for (size_t i = 0; i < count && handle_part.empty(); ++i) {
     if (!(g.heights[i] >= kAboveTable)) continue;
     const cv::Point& px = region.pixels[i];
     const double z = depth.at<float>(px.y, px.x);

@@ -17,7 +17,7 @@ table:
   area_size_m: [0.36, 0.26]
   colour: [150, 140, 125]
 objects: [3, 6]
-stack_p: 0.4
+stack_p: 0.7
 min_visible_px: 30
 noise: clean          # or sensor: see noise.* in docs/depth.md
 depth_encoding: png16-mm
