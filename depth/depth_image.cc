@@ -64,7 +64,7 @@ Result<std::vector<unsigned char>> EncodeDepth(const cv::Mat& metres, DepthEncod
     const float* in = metres.ptr<float>(r);
     uint16_t* out = mm.ptr<uint16_t>(r);
     for (int c = 0; c < metres.cols; ++c) {
-      const double v = std::round(static_cast<double>(in[c]) * 1000.0);
+      const double v = std::floor(static_cast<double>(in[c]) * 1000.0 + 0.5);  // nearest millimetre
       out[c] = (v > 0 && v <= 65535) ? static_cast<uint16_t>(v) : 0;
     }
   }

@@ -19,7 +19,35 @@ struct Caster {
   double x0 = -INFINITY, x1 = INFINITY, y0 = -INFINITY, y1 = INFINITY;
   Vector3d sphere_centre;
   double sphere_radius = 0;
+  // The image bounds (normalised coordinates) of the points it can shadow: its own image
+  // and its shadow on the table, seen from the camera.
+  double sx0 = -INFINITY, sx1 = INFINITY, sy0 = -INFINITY, sy1 = INFINITY;
 };
+
+// Bounds the caster's possible shadow: its box's corners and their shadows on the table
+// plane (cast from the projector), in the camera image. Points it shadows lie on segments
+// from those corners' hull to the projector, between the table and the object.
+void BoundShadow(Caster& c, const Eigen::Isometry3d& base_from_camera, const Vector3d& projector, double table_z) {
+  Vector3d centre, half;
+  SolidBounds(c.object->shape, centre, half);
+  const Eigen::Isometry3d camera_from_base = base_from_camera.inverse();
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (int k = 0; k < 8; ++k) {
+    const Vector3d corner = c.object->base_from_object *
+                            (centre + Vector3d((k & 1) ? half.x() : -half.x(), (k & 2) ? half.y() : -half.y(),
+                                               (k & 4) ? half.z() : -half.z()));
+    const double dz = corner.z() - projector.z();
+    if (dz >= 0 || corner.z() < table_z - 1e-9) return;  // the projector not above it: no culling
+    const Vector3d on_table = projector + (table_z - projector.z()) / dz * (corner - projector);
+    for (const Vector3d& q : {corner, on_table}) {
+      const Vector3d p = camera_from_base * q;
+      if (p.z() <= 1e-6) return;
+      x0 = std::min(x0, p.x() / p.z()), x1 = std::max(x1, p.x() / p.z());
+      y0 = std::min(y0, p.y() / p.z()), y1 = std::max(y1, p.y() / p.z());
+    }
+  }
+  c.sx0 = x0, c.sx1 = x1, c.sy0 = y0, c.sy1 = y1;
+}
 
 Caster Prepare(const SceneObject& o, const Eigen::Isometry3d& base_from_camera) {
   Caster c;
@@ -44,11 +72,13 @@ Caster Prepare(const SceneObject& o, const Eigen::Isometry3d& base_from_camera) 
   return c;
 }
 
-// Whether the segment from `p` to `q` (base frame) passes through an object.
-bool Blocked(const std::vector<Caster>& casters, const Vector3d& p, const Vector3d& q) {
+// Whether the segment from `p` to `q` (base frame) passes through an object; `ray` is the
+// pixel's normalised coordinates, for the shadow bounds.
+bool Blocked(const std::vector<Caster>& casters, const Vector3d& p, const Vector3d& q, const Eigen::Vector2d& ray) {
   const Vector3d d = q - p;
   const double len2 = d.squaredNorm();
   for (const Caster& c : casters) {
+    if (ray.x() < c.sx0 || ray.x() > c.sx1 || ray.y() < c.sy0 || ray.y() > c.sy1) continue;
     // The segment's closest approach to the bounding sphere first.
     const double s = std::clamp((c.sphere_centre - p).dot(d) / len2, 0.0, 1.0);
     if ((p + s * d - c.sphere_centre).squaredNorm() > c.sphere_radius * c.sphere_radius) continue;
@@ -76,10 +106,13 @@ RenderedScene RenderScene(const Scene& scene, const SceneConfig& config, const C
   out.ids.create(h, w, CV_16U);
   if (baseline_m > 0) out.shadow = cv::Mat::zeros(h, w, CV_8U);
   std::vector<Caster> casters;
-  for (const SceneObject& o : scene.objects) casters.push_back(Prepare(o, base_from_camera));
+  const Vector3d projector = base_from_camera * Vector3d(baseline_m, 0, 0);
+  for (const SceneObject& o : scene.objects) {
+    casters.push_back(Prepare(o, base_from_camera));
+    if (baseline_m > 0) BoundShadow(casters.back(), base_from_camera, projector, config.table_z_m);
+  }
   const Eigen::Matrix3d rotation = base_from_camera.linear();
   const Vector3d camera = base_from_camera.translation();
-  const Vector3d projector = base_from_camera * Vector3d(baseline_m, 0, 0);
   const Vector3d light = Vector3d(0.3, 0.2, 1.0).normalized();
   const double table_shade = 0.45 + 0.55 * light.z();
   const cv::Vec3b flat_table = Shade(config.table_colour, table_shade);
@@ -129,7 +162,7 @@ RenderedScene RenderScene(const Scene& scene, const SceneConfig& config, const C
         depth[col] = 0;
         ids[col] = 0;
       }
-      if (baseline_m > 0 && t_hit > 0 && Blocked(casters, camera + t_hit * direction, projector))
+      if (baseline_m > 0 && t_hit > 0 && Blocked(casters, camera + t_hit * direction, projector, ray))
         out.shadow.at<uchar>(row, col) = 255;
     }
   }

@@ -48,18 +48,63 @@ J ShapeJson(const SolidShape& s) {
   return j;
 }
 
+// Each object's visible pixel count and box (pixel indices, inclusive), by id.
+struct Visible {
+  std::vector<int> count, x0, y0, x1, y1;
+  explicit Visible(const cv::Mat& ids, size_t objects)
+      : count(objects + 1, 0), x0(objects + 1, INT32_MAX), y0(objects + 1, INT32_MAX), x1(objects + 1, -1),
+        y1(objects + 1, -1) {
+    for (int r = 0; r < ids.rows; ++r) {
+      const uint16_t* row = ids.ptr<uint16_t>(r);
+      for (int c = 0; c < ids.cols; ++c) {
+        const uint16_t id = row[c];
+        if (id == 0) continue;
+        ++count[id];
+        x0[id] = std::min(x0[id], c), x1[id] = std::max(x1[id], c);
+        y0[id] = std::min(y0[id], r), y1[id] = std::max(y1[id], r);
+      }
+    }
+  }
+};
+
+// The COCO run lengths (column-major) of the pixels of `ids` equal to `id`, read only
+// inside its box: everything outside is background.
+Mask MaskOf(const cv::Mat& ids, uint16_t id, const Visible& v) {
+  Mask mask;
+  mask.height = ids.rows, mask.width = ids.cols;
+  uint32_t run = 0;
+  bool on = false;
+  auto flip = [&] {
+    mask.counts.push_back(run);
+    run = 0;
+    on = !on;
+  };
+  run = static_cast<uint32_t>(v.x0[id]) * ids.rows;  // the columns left of the box
+  for (int c = v.x0[id]; c <= v.x1[id]; ++c) {
+    for (int r = 0; r < ids.rows; ++r) {
+      const bool inside = r >= v.y0[id] && r <= v.y1[id] && ids.at<uint16_t>(r, c) == id;
+      if (inside != on) flip();
+      ++run;
+    }
+  }
+  if (on) flip();
+  run += static_cast<uint32_t>(ids.cols - 1 - v.x1[id]) * ids.rows;
+  mask.counts.push_back(run);
+  return mask;
+}
+
 // One scene's labels: a sample whose objects are the visible masks.
 Sample SceneSample(const Scene& scene, const RenderedScene& r, const SceneConfig& config, const Dataset& header,
                    const std::string& image) {
   Sample sample;
   sample.image_path = image;
   sample.width = r.ids.cols, sample.height = r.ids.rows, sample.channels = 3;
+  const Visible visible(r.ids, scene.objects.size());
   for (const SceneObject& o : scene.objects) {
-    const cv::Mat binary = r.ids == o.id;
-    if (cv::countNonZero(binary) < config.min_visible_px) continue;
+    if (visible.count[o.id] < config.min_visible_px) continue;
     Object object;
     object.category_id = header.FindCategory(o.class_name)->id;
-    object.geometry = rle::Encode(binary);
+    object.geometry = MaskOf(r.ids, static_cast<uint16_t>(o.id), visible);
     sample.objects.push_back(std::move(object));
   }
   return sample;
@@ -86,21 +131,11 @@ J SceneTruth(const Scene& scene, const SceneConfig& config, const RenderedScene&
              const Eigen::Isometry3d& base_from_camera, const std::string& image, const std::string& depth,
              const std::string& mask) {
   const Eigen::Isometry3d camera_from_base = base_from_camera.inverse();
-  const size_t n = scene.objects.size() + 1;
-  std::vector<int> visible(n, 0), x0(n, INT32_MAX), y0(n, INT32_MAX), x1(n, -1), y1(n, -1);
-  for (int r = 0; r < rendered.ids.rows; ++r) {
-    const uint16_t* ids = rendered.ids.ptr<uint16_t>(r);
-    for (int c = 0; c < rendered.ids.cols; ++c) {
-      const uint16_t id = ids[c];
-      if (id == 0) continue;
-      ++visible[id];
-      x0[id] = std::min(x0[id], c), x1[id] = std::max(x1[id], c);
-      y0[id] = std::min(y0[id], r), y1[id] = std::max(y1[id], r);
-    }
-  }
+  const Visible seen(rendered.ids, scene.objects.size());
+  const std::vector<int>& visible = seen.count;
   // Pixel (c, r) spans [c, c + 1] x [r, r + 1] in graspkit's frame.
   auto box = [&](int id) {
-    return visible[id] ? J::array({x0[id], y0[id], x1[id] + 1, y1[id] + 1}) : J::array({0, 0, 0, 0});
+    return visible[id] ? J::array({seen.x0[id], seen.y0[id], seen.x1[id] + 1, seen.y1[id] + 1}) : J::array({0, 0, 0, 0});
   };
   // Pick order: labelled objects by the height of their tops, highest first.
   std::vector<const SceneObject*> labelled;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/random.h"
+#include "depth/depth_noise.h"
 #include "depth/scene_config.h"
 #include "depth/scene_render.h"
 #include "depth/solids.h"
@@ -90,6 +92,50 @@ TEST(SceneConfig, ErrorsNameTheKeyAndTheLine) {
   ASSERT_FALSE(up);
   EXPECT_NE(up.error().message.find("image_up"), std::string::npos);
   EXPECT_FALSE(ParseSceneConfig("seed: [1\n", "s.yaml"));
+}
+
+}  // namespace
+}  // namespace graspkit::depth
+
+namespace graspkit::depth {
+namespace {
+
+TEST(DepthNoise, AxialNoiseHasItsSigmaAndEdgesAndShadowsLoseReadings) {
+  SensorNoise noise;
+  noise.enabled = true, noise.disparity_step_px = 0, noise.dropout_p = 0;
+  cv::Mat depth(200, 200, CV_32F, cv::Scalar(0.75f));
+  RandomStream rng(3, "noise");
+  cv::Mat noisy = depth.clone();
+  ApplySensorNoise(noisy, cv::Mat(), noise, 600, rng);
+  double sum = 0, sum2 = 0;
+  for (int r = 0; r < noisy.rows; ++r)
+    for (int c = 0; c < noisy.cols; ++c) {
+      const double e = noisy.at<float>(r, c) - 0.75;
+      sum += e, sum2 += e * e;
+    }
+  const double n = 200.0 * 200.0, sigma = AxialSigma(noise, 0.75);
+  EXPECT_NEAR(sum / n, 0, 3 * sigma / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sum2 / n), sigma, 0.02 * sigma);
+  EXPECT_NEAR(sigma, 0.0012 + 0.0019 * 0.35 * 0.35, 1e-12);
+  // A step of 10 cm: about half of its edge pixels lose their reading; a shadow all of it.
+  cv::Mat step = depth.clone();
+  step(cv::Rect(100, 0, 100, 200)) = 0.65f;
+  cv::Mat shadow = cv::Mat::zeros(200, 200, CV_8U);
+  shadow(cv::Rect(0, 0, 10, 10)) = 255;
+  RandomStream rng2(3, "edge");
+  ApplySensorNoise(step, shadow, noise, 600, rng2);
+  int missing = 0;
+  for (int r = 0; r < 200; ++r) missing += (step.at<float>(r, 99) == 0) + (step.at<float>(r, 100) == 0);
+  EXPECT_GT(missing, 150);
+  EXPECT_LT(missing, 250);
+  EXPECT_EQ(cv::countNonZero(step(cv::Rect(0, 0, 10, 10))), 0);
+  // Disparity quantisation: depths land on f b / (k step).
+  noise.disparity_step_px = 0.125, noise.sigma_base_m = noise.sigma_quad = 0;
+  cv::Mat flat(4, 4, CV_32F, cv::Scalar(0.7512f));
+  RandomStream rng3(3, "disparity");
+  ApplySensorNoise(flat, cv::Mat(), noise, 600, rng3);
+  const double disparity = 600 * 0.075 / flat.at<float>(0, 0);
+  EXPECT_NEAR(disparity / 0.125, std::round(disparity / 0.125), 1e-4);
 }
 
 }  // namespace
