@@ -16,7 +16,6 @@ graspkit_add_library(depth
     normals.cc
     object_region.cc
     pick_order.cc
-    png_writer.cc
     scene.cc
     scene_config.cc
     scene_render.cc
@@ -33,5 +32,4 @@ graspkit_add_library(depth
     fmt::fmt
     TBB::tbb
     opencv_imgproc
-    PkgConfig::PNG
 )

@@ -7,7 +7,7 @@
 
 #include "core/files.h"
 #include "core/image_codecs.h"
-#include "depth/png_writer.h"
+#include "formats/png_write.h"
 
 namespace graspkit::depth {
 
@@ -68,7 +68,7 @@ Result<std::vector<unsigned char>> EncodeDepth(const cv::Mat& metres, DepthEncod
       out[c] = (v > 0 && v <= 65535) ? static_cast<uint16_t>(v) : 0;
     }
   }
-  GRASPKIT_TRY(std::string png, EncodePngFast(mm));
+  GRASPKIT_TRY(std::string png, formats::EncodePng(mm, {nullptr, true}));
   return std::vector<unsigned char>(png.begin(), png.end());
 }
 

@@ -213,7 +213,8 @@ struct Face {
   }
 };
 
-Face FindFace(const Points& all, const std::vector<size_t>& band, cv::Size image) {
+Face FindFace(const Points& all, const std::vector<size_t>& band, const cv::Mat& depth) {
+  const cv::Size image(depth.cols, depth.rows);
   Face face;
   int x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
   for (size_t i : band) {
@@ -221,16 +222,20 @@ Face FindFace(const Points& all, const std::vector<size_t>& band, cv::Size image
     x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   }
   const cv::Rect box = cv::Rect(x0 - 1, y0 - 1, x1 - x0 + 3, y1 - y0 + 3) & cv::Rect(cv::Point(0, 0), image);
-  cv::Mat mask = cv::Mat::zeros(box.size(), CV_8U), eroded;
-  for (size_t i : band) mask.at<uchar>(all.pixel[i] - box.tl()) = 255;
-  static const cv::Mat kernel =
-      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kInteriorErosionPx + 1, 2 * kInteriorErosionPx + 1));
-  // Closed first, so that missing readings inside a face do not eat its interior.
-  static const cv::Mat closing = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, closing, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::erode(mask, eroded, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  for (size_t i : band)
-    if (eroded.at<uchar>(all.pixel[i] - box.tl())) face.interior.push_back(i);
+  // A band pixel is interior when its (2 k + 1)^2 square is all band or no reading (a
+  // missing reading inside a face must not eat its interior): counted on an integral image.
+  cv::Mat mask = depth(box) <= 0, sums;
+  mask /= 255;
+  for (size_t i : band) mask.at<uchar>(all.pixel[i] - box.tl()) = 1;
+  cv::integral(mask, sums, CV_32S);
+  constexpr int k = kInteriorErosionPx, side = 2 * k + 1;
+  for (size_t i : band) {
+    const cv::Point p = all.pixel[i] - box.tl();
+    if (p.x < k || p.y < k || p.x + k >= mask.cols || p.y + k >= mask.rows) continue;
+    const int inside = sums.at<int>(p.y + k + 1, p.x + k + 1) - sums.at<int>(p.y - k, p.x + k + 1) -
+                       sums.at<int>(p.y + k + 1, p.x - k) + sums.at<int>(p.y - k, p.x - k);
+    if (inside == side * side) face.interior.push_back(i);
+  }
   // A rim seen from above has no interior: its band is a ring of wall.
   if (face.interior.size() < std::max<size_t>(10, band.size() / 10)) return face;
   // The statistics below average: half of the interior (a checkerboard) is as good.
@@ -332,8 +337,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
       if (all.h[i] >= top - rules.band_m) band.push_back(i);
     return band;
   };
-  const cv::Size image(depth.cols, depth.rows);
-  const Face object_face = FindFace(all, object_band, image);
+  const Face object_face = FindFace(all, object_band, depth);
   // The object's own upper surface, for the pick order (a mug's handle is its grasp, its
   // rim its top).
   g.top_height_m = object_top;
@@ -412,7 +416,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     }
     band_top = Quantile(quarter_h, 0.99);
     band = band_of(quarter, band_top);
-    face = FindFace(all, band, image);
+    face = FindFace(all, band, depth);
   }
   if (band.size() < 3) {
     g.why_not = "too few depth points on the upper surface";

@@ -16,7 +16,7 @@
 #include "core/rle.h"
 #include "depth/depth_noise.h"
 #include "depth/json_geometry.h"
-#include "depth/png_writer.h"
+#include "formats/png_write.h"
 #include "formats/format.h"
 
 namespace graspkit::depth {
@@ -112,7 +112,7 @@ Sample SceneSample(const Scene& scene, const RenderedScene& r, const SceneConfig
 
 std::vector<uchar> Encode(const std::string& ext, const cv::Mat& image, const std::vector<int>& params) {
   if (ext == ".png") {
-    auto png = EncodePngFast(image);
+    auto png = formats::EncodePng(image, {nullptr, true});
     if (!png) throw std::runtime_error(png.error().message);
     return std::vector<uchar>(png->begin(), png->end());
   }

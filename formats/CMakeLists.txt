@@ -19,6 +19,7 @@ graspkit_add_library(formats
     image_folder.cc
     image_size.cc
     indexed_png.cc
+    png_write.cc
     info.cc
     io.cc
     json_input.cc

@@ -5,48 +5,18 @@
 #include <cstring>
 #include <vector>
 
-#include <png.h>
-
 #include "core/files.h"
+#include "formats/png_support.h"
+#include "formats/png_write.h"
 
 namespace graspkit::formats {
 
 namespace {
 
-// libpng reports errors by longjmp; the message is kept here. The functions calling
-// setjmp hold only trivially destructible locals of their own.
-struct PngContext {
-  char message[256] = "";
-  const std::string* bytes = nullptr;  // reading
-  size_t offset = 0;
-  std::string* out = nullptr;  // writing
-};
-
-void OnError(png_structp png, png_const_charp message) {
-  auto* context = static_cast<PngContext*>(png_get_error_ptr(png));
-  std::snprintf(context->message, sizeof context->message, "%s", message);
-  png_longjmp(png, 1);
-}
-
-void OnWarning(png_structp, png_const_charp) {}
-
-void ReadBytes(png_structp png, png_bytep data, png_size_t length) {
-  auto* context = static_cast<PngContext*>(png_get_io_ptr(png));
-  if (context->offset + length > context->bytes->size()) png_error(png, "the file ends early (truncated)");
-  std::memcpy(data, context->bytes->data() + context->offset, length);
-  context->offset += length;
-}
-
-void WriteBytes(png_structp png, png_bytep data, png_size_t length) {
-  static_cast<PngContext*>(png_get_io_ptr(png))->out->append(reinterpret_cast<const char*>(data), length);
-}
-
-void Flush(png_structp) {}
-
 // Decodes into `indices` (allocated here once the size is known); false with
 // context.message on failure.
 bool DecodeIndices(PngContext& context, cv::Mat& indices, std::vector<png_bytep>& rows) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, OnError, OnWarning);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, PngOnError, PngOnWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     std::snprintf(context.message, sizeof context.message, "out of memory");
@@ -57,7 +27,7 @@ bool DecodeIndices(PngContext& context, cv::Mat& indices, std::vector<png_bytep>
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
-  png_set_read_fn(png, &context, ReadBytes);
+  png_set_read_fn(png, &context, PngReadBytes);
   png_read_info(png, info);
   const int color = png_get_color_type(png, info), depth = png_get_bit_depth(png, info);
   if ((color != PNG_COLOR_TYPE_PALETTE && color != PNG_COLOR_TYPE_GRAY) || depth > 8)
@@ -73,30 +43,6 @@ bool DecodeIndices(PngContext& context, cv::Mat& indices, std::vector<png_bytep>
   png_read_image(png, rows.data());
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
-  return true;
-}
-
-bool EncodeIndices(PngContext& context, const cv::Mat& indices, std::vector<png_color>& colors,
-                   std::vector<png_bytep>& rows) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, OnError, OnWarning);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!info) {
-    std::snprintf(context.message, sizeof context.message, "out of memory");
-    png_destroy_write_struct(&png, nullptr);
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_set_write_fn(png, &context, WriteBytes, Flush);
-  png_set_IHDR(png, info, indices.cols, indices.rows, 8, PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_PLTE(png, info, colors.data(), static_cast<int>(colors.size()));
-  png_write_info(png, info);
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
   return true;
 }
 
@@ -133,16 +79,9 @@ Result<cv::Mat> ReadIndexedPng(const std::filesystem::path& path) {
 
 Result<std::string> EncodeIndexedPng(const cv::Mat& indices, const Palette& palette) {
   if (indices.type() != CV_8UC1 || indices.empty()) return Fail("EncodeIndexedPng needs a non-empty CV_8UC1 image");
-  std::string out;
-  PngContext context;
-  context.out = &out;
-  std::vector<png_color> colors(256);
-  for (int i = 0; i < 256; ++i) colors[i] = {palette[i][0], palette[i][1], palette[i][2]};
-  std::vector<png_bytep> rows(indices.rows);
-  for (int y = 0; y < indices.rows; ++y) rows[y] = const_cast<png_bytep>(indices.ptr<png_byte>(y));
-  if (!EncodeIndices(context, indices, colors, rows))
-    return Fail(std::string("cannot encode the PNG: ") + context.message);
-  return out;
+  PngEncoding encoding;
+  encoding.palette = &palette;
+  return EncodePng(indices, encoding);
 }
 
 }  // namespace graspkit::formats

@@ -12,10 +12,10 @@
 #include <opencv2/core.hpp>
 
 #include "core/error.h"
+#include "formats/png_write.h"
 
 namespace graspkit::formats {
 
-using Palette = std::array<std::array<uint8_t, 3>, 256>;
 
 // The VOC devkit's colour map (bit-interleaved index bits; index 255 is (224, 224, 192)),
 // which labelme and imgviz use too.
