@@ -337,7 +337,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
       if (all.h[i] >= top - rules.band_m) band.push_back(i);
     return band;
   };
-  const Face object_face = FindFace(all, object_band, depth);
+  Face object_face = FindFace(all, object_band, depth);
   // The object's own upper surface, for the pick order (a mug's handle is its grasp, its
   // rim its top).
   g.top_height_m = object_top;
@@ -347,7 +347,9 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   // The rule's part of the object: all of it, or the handle's outer quarter.
   double band_top = object_top;
   std::vector<size_t> band = object_band;
-  Face face = object_face;
+  // The rule's face: the object's own, or (a handle) found again in the handle's part.
+  Face handle_face;
+  Face& face = rule == GraspRuleKind::kHandle ? handle_face : object_face;
   std::vector<size_t> handle_part;  // the handle's outer quarter
   if (rule == GraspRuleKind::kHandle) {
     // The body: the rim's circle. The handle: what lies outside it; its direction: the
@@ -416,7 +418,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     }
     band_top = Quantile(quarter_h, 0.99);
     band = band_of(quarter, band_top);
-    face = FindFace(all, band, depth);
+    handle_face = FindFace(all, band, depth);
   }
   if (band.size() < 3) {
     g.why_not = "too few depth points on the upper surface";
