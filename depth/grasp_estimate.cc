@@ -206,6 +206,7 @@ struct Face {
   Vector2d minor = Vector2d::UnitX(), origin = Vector2d::Zero();
   Vector3d profile = Vector3d::Zero();  // h(s) = p0 + p1 s + p2 s^2, s along minor from origin
   double noise = 0;                     // RMS residual of the interior about the profile
+  double half_width = 0;                // half the interior's extent across (along minor)
 
   double HeightAt(const Vector2d& uv) const {
     const double s = minor.dot(uv - origin);
@@ -224,9 +225,8 @@ Face FindFace(const Points& all, const std::vector<size_t>& band, const cv::Mat&
   const cv::Rect box = cv::Rect(x0 - 1, y0 - 1, x1 - x0 + 3, y1 - y0 + 3) & cv::Rect(cv::Point(0, 0), image);
   // A band pixel is interior when its (2 k + 1)^2 square is all band or no reading (a
   // missing reading inside a face must not eat its interior): counted on an integral image.
-  cv::Mat mask = depth(box) <= 0, sums;
-  mask /= 255;
-  for (size_t i : band) mask.at<uchar>(all.pixel[i] - box.tl()) = 1;
+  cv::Mat mask = depth(box) <= 0, sums;  // 255 where there is no reading
+  for (size_t i : band) mask.at<uchar>(all.pixel[i] - box.tl()) = 255;
   cv::integral(mask, sums, CV_32S);
   constexpr int k = kInteriorErosionPx, side = 2 * k + 1;
   for (size_t i : band) {
@@ -234,7 +234,7 @@ Face FindFace(const Points& all, const std::vector<size_t>& band, const cv::Mat&
     if (p.x < k || p.y < k || p.x + k >= mask.cols || p.y + k >= mask.rows) continue;
     const int inside = sums.at<int>(p.y + k + 1, p.x + k + 1) - sums.at<int>(p.y - k, p.x + k + 1) -
                        sums.at<int>(p.y + k + 1, p.x - k) + sums.at<int>(p.y - k, p.x - k);
-    if (inside == side * side) face.interior.push_back(i);
+    if (inside == 255 * side * side) face.interior.push_back(i);
   }
   // A rim seen from above has no interior: its band is a ring of wall.
   if (face.interior.size() < std::max<size_t>(10, band.size() / 10)) return face;
@@ -248,22 +248,25 @@ Face FindFace(const Points& all, const std::vector<size_t>& band, const cv::Mat&
   Axes2d(all.uv, sample, face.origin, major);
   face.minor = Vector2d(-major.y(), major.x());
   // Least squares h = p0 + p1 s + p2 s^2 from the moments of s (scalars: every interior point).
-  double m1 = 0, m2 = 0, m3 = 0, m4 = 0, h0 = 0, h1 = 0, h2 = 0;
+  // Heights relative to the first point's, so that the residual below keeps its digits.
+  const double h_ref = all.h[sample.front()];
+  double m1 = 0, m2 = 0, m3 = 0, m4 = 0, h0 = 0, h1 = 0, h2 = 0, hh = 0;
+  double s_lo = INFINITY, s_hi = -INFINITY;
   for (size_t i : sample) {
     const Vector2d d = all.uv[i] - face.origin;
-    const double s = face.minor.x() * d.x() + face.minor.y() * d.y(), s2 = s * s, h = all.h[i];
-    m1 += s, m2 += s2, m3 += s2 * s, m4 += s2 * s2, h0 += h, h1 += s * h, h2 += s2 * h;
+    const double s = face.minor.x() * d.x() + face.minor.y() * d.y(), s2 = s * s, h = all.h[i] - h_ref;
+    m1 += s, m2 += s2, m3 += s2 * s, m4 += s2 * s2, h0 += h, h1 += s * h, h2 += s2 * h, hh += h * h;
+    s_lo = std::min(s_lo, s), s_hi = std::max(s_hi, s);
   }
   Eigen::Matrix3d a;
   a << static_cast<double>(sample.size()), m1, m2, m1, m2, m3, m2, m3, m4;
-  face.profile = a.ldlt().solve(Vector3d(h0, h1, h2));
+  const Vector3d b(h0, h1, h2);
+  face.profile = a.ldlt().solve(b);
   if (!face.profile.allFinite()) return face;
-  double residual = 0;
-  for (size_t i : sample) {
-    const double r = all.h[i] - face.HeightAt(all.uv[i]);
-    residual += r * r;
-  }
-  face.noise = std::sqrt(residual / static_cast<double>(sample.size()));
+  // The least-squares residual sum of squares is h . h - profile . (X^T h).
+  face.noise = std::sqrt(std::max(0.0, hh - face.profile.dot(b)) / static_cast<double>(sample.size()));
+  face.profile[0] += h_ref;
+  face.half_width = (s_hi - s_lo) / 2;
   face.sample = std::move(sample);
   const double tolerance = std::max(0.0005, 2.5 * face.noise);
   for (size_t i : band)
@@ -319,17 +322,27 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   g.low_height_m = histogram.Quantile(0.05);
   const double keep_from = rule == GraspRuleKind::kHandle ? kAboveTable : object_top - rules.band_m;
   Points all;
-  all.p.reserve(above), all.h.reserve(above), all.uv.reserve(above), all.pixel.reserve(above);
   std::vector<size_t> object_band;
+  // Written for every pixel and kept by advancing the index or not: band and non-band
+  // pixels interleave unpredictably, and a branch per pixel cost more than the arithmetic.
+  all.p.resize(count + 1), all.h.resize(count + 1), all.uv.resize(count + 1), all.pixel.resize(count + 1);
+  object_band.resize(count + 1);
+  size_t kept = 0, in_band = 0;
+  const double band_from = object_top - rules.band_m;
   for (size_t i = 0; i < count; ++i) {
-    if (!(g.heights[i] >= keep_from - 1e-6)) continue;
     const cv::Point& px = region.pixels[i];
-    const Vector3d p = rays.Deproject(px.x, px.y, depth.at<float>(px.y, px.x));
+    const float z = depth.at<float>(px.y, px.x);
+    const double* ray = ray_table.data() + 2 * (static_cast<size_t>(px.y) * width + px.x);
+    const Vector3d p(ray[0] * z, ray[1] * z, z);
     const double h = table.Height(p);
-    if (!(h >= keep_from)) continue;
-    if (h >= object_top - rules.band_m) object_band.push_back(all.size());
-    all.p.push_back(p), all.h.push_back(h), all.uv.push_back(basis.Of(p)), all.pixel.push_back(px);
+    all.p[kept] = p, all.h[kept] = h, all.uv[kept] = basis.Of(p), all.pixel[kept] = px;
+    const bool keep = z > 0 && h >= keep_from;
+    object_band[in_band] = kept;
+    in_band += keep && h >= band_from;
+    kept += keep;
   }
+  all.p.resize(kept), all.h.resize(kept), all.uv.resize(kept), all.pixel.resize(kept);
+  object_band.resize(in_band);
   const double pixel_m = all.p[0].z() / rays.camera().fx;  // about one pixel's footprint
   auto band_of = [&](const std::vector<size_t>& from, double top) {
     std::vector<size_t> band;
@@ -498,12 +511,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   // 6 mm of it (wider on noisy depth: ten times the face's noise); a flat face keeps the
   // normal of its whole interior (noise averaged).
   if (!ring) {
-    double s_lo = INFINITY, s_hi = -INFINITY;
-    for (size_t i : face.interior) {
-      const double s = face.minor.dot(all.uv[i] - face.origin);
-      s_lo = std::min(s_lo, s), s_hi = std::max(s_hi, s);
-    }
-    const double half = (s_hi - s_lo) / 2;
+    const double half = face.half_width;
     if (std::abs(face.profile[2]) * half * half > 0.001) {
       std::vector<size_t> patch;
       for (size_t i : face.interior)
