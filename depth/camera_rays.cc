@@ -33,14 +33,15 @@ std::vector<cv::Point2d> Undistort(const calib::Camera& camera, const std::vecto
 CameraRays::CameraRays(const calib::Camera& camera) : camera_(camera) {
   if (camera.width <= 0 || camera.height <= 0) throw std::invalid_argument("CameraRays needs the image size");
   distorted_ = HasDistortion(camera) || camera.model == calib::CameraModel::kFisheye;
+  inv_fx_ = 1.0 / camera.fx, inv_fy_ = 1.0 / camera.fy;
   const size_t n = static_cast<size_t>(camera.width) * camera.height;
   rays_.resize(2 * n);
   if (!distorted_) {
     for (int row = 0; row < camera.height; ++row) {
       for (int col = 0; col < camera.width; ++col) {
         const size_t i = 2 * (static_cast<size_t>(row) * camera.width + col);
-        rays_[i] = (col - camera.cx) / camera.fx;  // pixel centre col + 0.5 is OpenCV's col
-        rays_[i + 1] = (row - camera.cy) / camera.fy;
+        rays_[i] = (col - camera.cx) * inv_fx_;  // pixel centre col + 0.5 is OpenCV's col
+        rays_[i + 1] = (row - camera.cy) * inv_fy_;
       }
     }
     return;

@@ -24,8 +24,10 @@ class CameraRays {
   int width() const { return camera_.width; }
   int height() const { return camera_.height; }
 
-  // (x / z, y / z) of the centre of pixel (col, row).
+  // (x / z, y / z) of the centre of pixel (col, row): arithmetic without distortion (no
+  // table to fetch from memory), the undistorted table with it.
   Eigen::Vector2d Ray(int col, int row) const {
+    if (!distorted_) return {(col - camera_.cx) * inv_fx_, (row - camera_.cy) * inv_fy_};
     const size_t i = 2 * (static_cast<size_t>(row) * camera_.width + col);
     return {rays_[i], rays_[i + 1]};
   }
@@ -45,6 +47,7 @@ class CameraRays {
  private:
   calib::Camera camera_;
   bool distorted_ = false;
+  double inv_fx_ = 0, inv_fy_ = 0;
   std::vector<double> rays_;
 };
 

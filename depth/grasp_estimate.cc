@@ -295,8 +295,6 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   const PlaneBasis basis(table.up);
   // Heights of every pixel first (one dot product each); full points only for the pixels
   // the rule looks at: the upper band, or, for a handle, the whole object.
-  const std::vector<double>& ray_table = rays.rays();
-  const int width = depth.cols;
   double h_lo = INFINITY, h_hi = -INFINITY;
   int above = 0;
   for (size_t i = 0; i < count; ++i) {
@@ -306,8 +304,8 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
       g.heights[i] = std::numeric_limits<float>::quiet_NaN();
       continue;
     }
-    const double* ray = ray_table.data() + 2 * (static_cast<size_t>(px.y) * width + px.x);
-    const double h = z * (table.up.x() * ray[0] + table.up.y() * ray[1] + table.up.z()) + table.offset;
+    const Vector2d ray = rays.Ray(px.x, px.y);
+    const double h = z * (table.up.x() * ray.x() + table.up.y() * ray.y() + table.up.z()) + table.offset;
     g.heights[i] = static_cast<float>(h);
     if (h < kAboveTable) continue;
     ++above, h_lo = std::min(h_lo, h), h_hi = std::max(h_hi, h);
@@ -332,8 +330,8 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   for (size_t i = 0; i < count; ++i) {
     const cv::Point& px = region.pixels[i];
     const float z = depth.at<float>(px.y, px.x);
-    const double* ray = ray_table.data() + 2 * (static_cast<size_t>(px.y) * width + px.x);
-    const Vector3d p(ray[0] * z, ray[1] * z, z);
+    const Vector2d ray = rays.Ray(px.x, px.y);
+    const Vector3d p(ray.x() * z, ray.y() * z, z);
     const double h = table.Height(p);
     all.p[kept] = p, all.h[kept] = h, all.uv[kept] = basis.Of(p), all.pixel[kept] = px;
     const bool keep = z > 0 && h >= keep_from;
@@ -555,8 +553,8 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     if (!(g.heights[i] >= kAboveTable)) continue;
     const cv::Point& px = region.pixels[i];
     const double z = depth.at<float>(px.y, px.x);
-    const double* ray = ray_table.data() + 2 * (static_cast<size_t>(px.y) * width + px.x);
-    const Vector3d p(ray[0] * z, ray[1] * z, z);
+    const Vector2d ray = rays.Ray(px.x, px.y);
+    const Vector3d p(ray.x() * z, ray.y() * z, z);
     if (rule == GraspRuleKind::kRim && (basis.Of(p) - grasp_uv).norm() >= 0.01) continue;
     const double a = g.closing.dot(p);
     narrow = std::min(narrow, a), wide = std::max(wide, a);

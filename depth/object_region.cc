@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "depth/object_region.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/rle.h"
 
@@ -9,17 +11,38 @@ namespace graspkit::depth {
 
 namespace {
 
-// Column-major runs: even runs are background, odd runs object.
+// The mask's pixels in row-major order (so that depth and rays are read along rows):
+// column-major runs (even runs background, odd runs object) painted into their box, then
+// read row by row.
 void MaskPixels(const Mask& mask, std::vector<cv::Point>& pixels) {
+  int x0 = INT32_MAX, x1 = -1, y0 = INT32_MAX, y1 = -1;
   int64_t index = 0;
   for (size_t i = 0; i < mask.counts.size(); ++i) {
     const int64_t run = mask.counts[i];
-    if (i % 2 == 1) {
-      for (int64_t k = index; k < index + run; ++k)
-        pixels.emplace_back(static_cast<int>(k / mask.height), static_cast<int>(k % mask.height));
+    if (i % 2 == 1 && run > 0) {
+      const int c_first = static_cast<int>(index / mask.height), c_last = static_cast<int>((index + run - 1) / mask.height);
+      x0 = std::min(x0, c_first), x1 = std::max(x1, c_last);
+      // A run spanning columns covers whole rows in between.
+      const int r_first = c_first == c_last ? static_cast<int>(index % mask.height) : 0;
+      const int r_last = c_first == c_last ? static_cast<int>((index + run - 1) % mask.height) : mask.height - 1;
+      y0 = std::min(y0, r_first), y1 = std::max(y1, r_last);
     }
     index += run;
   }
+  if (x1 < 0) return;
+  const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+  std::vector<uint8_t> on(static_cast<size_t>(w) * h, 0);
+  index = 0;
+  for (size_t i = 0; i < mask.counts.size(); ++i) {
+    const int64_t run = mask.counts[i];
+    if (i % 2 == 1)
+      for (int64_t k = index; k < index + run; ++k)
+        on[static_cast<size_t>(k % mask.height - y0) * w + (k / mask.height - x0)] = 1;
+    index += run;
+  }
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      if (on[static_cast<size_t>(r) * w + c]) pixels.emplace_back(x0 + c, y0 + r);
 }
 
 // Pixels whose centres (i + 0.5) lie in [lo, hi].

@@ -41,7 +41,8 @@ TEST(Scene, SameSeedSameSceneAndStackedObjectsRestOnBoxes) {
   SceneConfig config = *ParseSceneConfig("seed: 3\nstack_p: 1\nobjects: [5, 6]\n", "(test)");
   int stacked = 0;
   for (int i = 0; i < 20; ++i) {
-    const Scene a = MakeScene(config, "s" + std::to_string(i)), b = MakeScene(config, "s" + std::to_string(i));
+    const std::string name = std::to_string(i);  // not "s" + to_string: GCC 12's -Wrestrict false positive
+    const Scene a = MakeScene(config, name), b = MakeScene(config, name);
     ASSERT_EQ(a.objects.size(), b.objects.size());
     for (size_t k = 0; k < a.objects.size(); ++k) {
       EXPECT_TRUE(a.objects[k].base_from_object.isApprox(b.objects[k].base_from_object, 0));
