@@ -35,12 +35,25 @@ double Quantile(std::vector<double> values, double q) { return Select(values, q)
 // (sorting thousands of heights per object cost more than the rest of a grasp).
 class HeightHistogram {
  public:
+  // Bins from kAboveTable up, filled by Add (the common case: one pass with the heights);
+  // when a height is beyond them, overflow() tells the caller to build it again from all
+  // heights with their range.
+  HeightHistogram() : lo_(kAboveTable), counts_(kFixedBins, 0) {}
   // The heights in [from, ...) of `heights` (NaN = none), whose range is [lo, hi].
   HeightHistogram(const std::vector<float>& heights, double lo, double hi, double from) : lo_(lo) {
     counts_.assign(static_cast<size_t>((hi - lo) * kPerBin) + 2, 0);
     for (float h : heights)
       if (h >= from) ++counts_[static_cast<size_t>(std::max(0.0, (h - lo_) * kPerBin))], ++total_;
   }
+  void Add(double h) {
+    const size_t bin = static_cast<size_t>(std::max(0.0, (h - lo_) * kPerBin));
+    if (bin >= counts_.size()) {
+      overflow_ = true;
+      return;
+    }
+    ++counts_[bin], ++total_;
+  }
+  bool overflow() const { return overflow_; }
   // The centre of the bin holding the nearest-rank q-quantile.
   double Quantile(double q) const {
     const size_t rank = std::min(total_ - 1, static_cast<size_t>(q * static_cast<double>(total_ - 1) + 0.5));
@@ -54,8 +67,10 @@ class HeightHistogram {
 
  private:
   static constexpr double kPerBin = 10000;  // bins of a tenth of a millimetre
+  static constexpr size_t kFixedBins = 5000;  // up to half a metre above the table
   double lo_ = 0;
   size_t total_ = 0;
+  bool overflow_ = false;
   std::vector<uint32_t> counts_;
 };
 
@@ -297,6 +312,7 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   // the rule looks at: the upper band, or, for a handle, the whole object.
   double h_lo = INFINITY, h_hi = -INFINITY;
   int above = 0;
+  HeightHistogram histogram;
   for (size_t i = 0; i < count; ++i) {
     const cv::Point& px = region.pixels[i];
     const float z = depth.at<float>(px.y, px.x);
@@ -309,13 +325,14 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
     g.heights[i] = static_cast<float>(h);
     if (h < kAboveTable) continue;
     ++above, h_lo = std::min(h_lo, h), h_hi = std::max(h_hi, h);
+    histogram.Add(h);
   }
   g.points = above;
   if (g.points < rules.min_points) {
     g.why_not = fmt::format("{} valid depth points above the table (at least {} needed)", g.points, rules.min_points);
     return g;
   }
-  const HeightHistogram histogram(g.heights, h_lo, h_hi, kAboveTable);
+  if (histogram.overflow()) histogram = HeightHistogram(g.heights, h_lo, h_hi, kAboveTable);
   const double object_top = histogram.Quantile(0.99);
   g.low_height_m = histogram.Quantile(0.05);
   const double keep_from = rule == GraspRuleKind::kHandle ? kAboveTable : object_top - rules.band_m;
@@ -457,8 +474,9 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   g.normal = pca.valid ? pca.normal : table.up;
   g.curvature = pca.curvature;
   double mean_z = 0, spread = 0;
-  for (size_t i : surface) mean_z += all.p[i].z();
-  g.mean_depth_m = mean_z / static_cast<double>(surface.size());
+  const std::vector<size_t>& depth_points = ring ? surface : face.sample;
+  for (size_t i : depth_points) mean_z += all.p[i].z();
+  g.mean_depth_m = mean_z / static_cast<double>(depth_points.size());
   if (!ring) {
     g.height_spread_m = face.noise;
   } else {
@@ -470,7 +488,12 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   }
 
   Vector2d centre, surface_major, rim_centre = Vector2d::Zero();
-  Axes2d(all.uv, surface, centre, surface_major);
+  if (ring) {
+    Axes2d(all.uv, surface, centre, surface_major);
+  } else {
+    centre = face.origin;  // the interior's axes, found with the face
+    surface_major = Vector2d(face.minor.y(), -face.minor.x());
+  }
   double height = 0;
   if (ring) {
     // A rim: its circle's centre (a partial arc from an oblique view still has the right
@@ -511,9 +534,20 @@ GraspEstimate EstimateGrasp(const cv::Mat& depth, const CameraRays& rays, const 
   if (!ring) {
     const double half = face.half_width;
     if (std::abs(face.profile[2]) * half * half > 0.001) {
+      std::vector<size_t> near;
+      double reach_pos = 0, reach_neg = 0;
+      for (size_t i : face.interior) {
+        if ((all.uv[i] - centre).norm() > std::max(0.006, 10 * face.noise)) continue;
+        near.push_back(i);
+        const double s = face.minor.dot(all.uv[i] - centre);
+        reach_pos = std::max(reach_pos, s), reach_neg = std::max(reach_neg, -s);
+      }
+      // Symmetric across the crest: an oblique view keeps more of one flank, which would
+      // tilt the normal of a curved patch.
+      const double reach = std::min(reach_pos, reach_neg);
       std::vector<size_t> patch;
-      for (size_t i : face.interior)
-        if ((all.uv[i] - centre).norm() <= std::max(0.006, 10 * face.noise)) patch.push_back(i);
+      for (size_t i : near)
+        if (std::abs(face.minor.dot(all.uv[i] - centre)) <= reach) patch.push_back(i);
       const PcaResult local = PcaNormal(all.p, patch);
       if (patch.size() >= 10 && local.valid) g.normal = local.normal, g.curvature = local.curvature;
     }
