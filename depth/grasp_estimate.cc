@@ -22,14 +22,12 @@ using Eigen::Vector3d;
 constexpr double kAboveTable = 0.005;  // points lower than this are table, not object
 constexpr int kInteriorErosionPx = 2;  // a face's interior: its band pixels this far from the band's edge
 
-// The q-quantile of `values` (nearest rank), reordering them.
-double Select(std::vector<double>& values, double q) {
+// The q-quantile of `values` (nearest rank).
+double Quantile(std::vector<double> values, double q) {
   const size_t k = std::min(values.size() - 1, static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5));
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
   return values[k];
 }
-
-double Quantile(std::vector<double> values, double q) { return Select(values, q); }
 
 // Quantiles of an object's heights to a tenth of a millimetre from one counting pass
 // (sorting thousands of heights per object cost more than the rest of a grasp).

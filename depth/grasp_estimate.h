@@ -1,18 +1,18 @@
 // SPDX-License-Identifier: MIT
 // One object's grasp from its pixels and a registered depth image (docs/depth.md
-// "How a grasp is found"):
+// "Grasps from depth" has each step and why):
 //
 // 1. the depth pixels of the region (mask, polygon or box) deprojected to 3-D, missing
 //    readings skipped; points within 5 mm of the table dropped (a box region holds table);
 // 2. the upper surface: points within band_m of the top (the 99th percentile of height
-//    above the table, so that a few noisy readings do not set it);
-// 3. its normal and curvature by PCA (PCL's NormalEstimation definitions), and each
-//    point's share of the real surface (pixel footprint z^2 / |n . ray|), so that
-//    centroids are those of the surface, not of the pixels (an oblique view samples the
-//    near side more densely);
-// 4. the class rule's point (grasp_rule.h), its approach, the gripper's closing
-//    direction (across the object's main horizontal axis, or across a rotated box) and
-//    the opening width (the object's extent along it).
+//    above the table, so that a few noisy readings do not set it); its face: the band's
+//    interior, away from the walls that dip into the band at its edge; none for a rim;
+// 3. the face's normal and curvature by PCA (PCL's NormalEstimation definitions);
+// 4. the class rule's point (grasp_rule.h): a face's outline centre (its convex hull in
+//    the table plane, which neither an oblique view's denser near side nor an object on
+//    top moves) at the peak of its height profile, a rim's circle, a handle's quarter;
+//    its approach, the gripper's closing direction (across the face's main axis, across
+//    a rotated box, radially across a rim) and the opening width (the extent along it).
 #pragma once
 
 #include <optional>

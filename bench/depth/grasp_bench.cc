@@ -161,15 +161,19 @@ int main(int argc, char** argv) {
   const auto start = Clock::now();
   std::vector<Eigen::Vector4f> pcl_normals(pcl_cloud.points.size());
   std::vector<float> pcl_curvature(pcl_cloud.points.size());
+  // The valid points of the 5 x 5 neighbourhood of (r, c), as OrganizedNormals takes them.
   std::vector<int> indices;
   indices.reserve(25);
+  auto Neighbourhood = [&](int r, int c) {
+    indices.clear();
+    for (int rr = std::max(0, r - 2); rr <= std::min(cloud.rows - 1, r + 2); ++rr)
+      for (int cc = std::max(0, c - 2); cc <= std::min(cloud.cols - 1, c + 2); ++cc)
+        if (cloud.at<cv::Vec3f>(rr, cc)[2] > 0) indices.push_back(rr * cloud.cols + cc);
+  };
   for (int r = 0; r < cloud.rows; ++r)
     for (int c = 0; c < cloud.cols; ++c) {
       if (!(cloud.at<cv::Vec3f>(r, c)[2] > 0)) continue;
-      indices.clear();
-      for (int rr = std::max(0, r - 2); rr <= std::min(cloud.rows - 1, r + 2); ++rr)
-        for (int cc = std::max(0, c - 2); cc <= std::min(cloud.cols - 1, c + 2); ++cc)
-          if (cloud.at<cv::Vec3f>(rr, cc)[2] > 0) indices.push_back(rr * cloud.cols + cc);
+      Neighbourhood(r, c);
       Eigen::Vector4f plane;
       float curvature;
       pcl::computePointNormal(pcl_cloud, indices, plane, curvature);
@@ -184,10 +188,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < cloud.rows; ++r)
     for (int c = 0; c < cloud.cols; ++c) {
       if (!(cloud.at<cv::Vec3f>(r, c)[2] > 0)) continue;
-      indices.clear();
-      for (int rr = std::max(0, r - 2); rr <= std::min(cloud.rows - 1, r + 2); ++rr)
-        for (int cc = std::max(0, c - 2); cc <= std::min(cloud.cols - 1, c + 2); ++cc)
-          if (cloud.at<cv::Vec3f>(rr, cc)[2] > 0) indices.push_back(rr * cloud.cols + cc);
+      Neighbourhood(r, c);
       Eigen::Matrix3d covariance;
       Eigen::Vector4d centroid;
       if (indices.size() < 3 || pcl::computeMeanAndCovarianceMatrix(pcl_cloud, indices, covariance, centroid) == 0) continue;
