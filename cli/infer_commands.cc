@@ -286,15 +286,16 @@ void RegisterInferCommands(CLI::App& app) {
   CLI::App* eval = app.add_subcommand(
       "eval",
       "Score detections against ground truth: COCO, VOC07, VOC, DOTA AP, F-score, grasp success, "
-      "prediction error, latency. Pixel frame: origin at the top-left image corner, x right, y down; "
+      "prediction error, latency, grasps from depth (grasp3d: graspkit grasp against graspkit scenes' truth). Pixel "
+      "frame: origin at the top-left image corner, x right, y down; "
       "VOC integers are 1-based inclusive (read shifted by -1). Angles in degrees, clockwise on screen.");
   eval->add_option("--gt", flags->options.truth,
                    "Ground truth: a dataset in any format graspkit reads (prediction: a grasp-point "
-                   "sequence file, .json or .csv)");
+                   "sequence file, .json or .csv; grasp3d: the truth.json of graspkit scenes)");
   eval->add_option("--det", flags->options.detections,
                    "Detections: a dataset carrying scores, e.g. COCO results JSON, DOTA Task1 files, VOC per-class "
                    "files (<class>.txt or comp4_det_test_<class>.txt: image score xmin ymin xmax ymax, 1-based like "
-                   "VOC XML), YOLO txt with a confidence column (prediction: sequences; latency: the timing CSV image,stage,milliseconds[,class])")
+                   "VOC XML), YOLO txt with a confidence column (prediction: sequences; latency: the timing CSV image,stage,milliseconds[,class]; grasp3d: the grasps.json of graspkit grasp)")
       ;
   eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency | grasp3d")
       ->capture_default_str();
