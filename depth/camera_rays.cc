@@ -34,18 +34,9 @@ CameraRays::CameraRays(const calib::Camera& camera) : camera_(camera) {
   if (camera.width <= 0 || camera.height <= 0) throw std::invalid_argument("CameraRays needs the image size");
   distorted_ = HasDistortion(camera) || camera.model == calib::CameraModel::kFisheye;
   inv_fx_ = 1.0 / camera.fx, inv_fy_ = 1.0 / camera.fy;
+  if (!distorted_) return;  // Ray() is arithmetic
   const size_t n = static_cast<size_t>(camera.width) * camera.height;
   rays_.resize(2 * n);
-  if (!distorted_) {
-    for (int row = 0; row < camera.height; ++row) {
-      for (int col = 0; col < camera.width; ++col) {
-        const size_t i = 2 * (static_cast<size_t>(row) * camera.width + col);
-        rays_[i] = (col - camera.cx) * inv_fx_;  // pixel centre col + 0.5 is OpenCV's col
-        rays_[i + 1] = (row - camera.cy) * inv_fy_;
-      }
-    }
-    return;
-  }
   std::vector<cv::Point2d> pixels;
   pixels.reserve(n);
   for (int row = 0; row < camera.height; ++row) {
@@ -65,7 +56,7 @@ Eigen::Vector2d CameraRays::Project(const Eigen::Vector3d& p) const {
 
 Eigen::Vector2d CameraRays::RayAt(const Eigen::Vector2d& pixel) const {
   const cv::Point2d cv_pixel(pixel.x() - 0.5, pixel.y() - 0.5);
-  if (!distorted_) return {(cv_pixel.x - camera_.cx) / camera_.fx, (cv_pixel.y - camera_.cy) / camera_.fy};
+  if (!distorted_) return {(cv_pixel.x - camera_.cx) * inv_fx_, (cv_pixel.y - camera_.cy) * inv_fy_};
   const std::vector<cv::Point2d> ray = Undistort(camera_, {cv_pixel});
   return {ray[0].x, ray[0].y};
 }

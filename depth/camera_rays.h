@@ -15,7 +15,8 @@
 namespace graspkit::depth {
 
 // A pinhole camera (with OpenCV's distortion, when the file has one) and the ray of the
-// centre of every pixel, as normalised coordinates (x / z, y / z) in the camera frame.
+// centre of every pixel, as normalised coordinates (x / z, y / z) in the camera frame:
+// computed for a camera without distortion, undistorted once into a table with it.
 class CameraRays {
  public:
   explicit CameraRays(const calib::Camera& camera);
@@ -42,13 +43,11 @@ class CameraRays {
   // The ray (x / z, y / z) through any graspkit pixel coordinate.
   Eigen::Vector2d RayAt(const Eigen::Vector2d& pixel) const;
 
-  const std::vector<double>& rays() const { return rays_; }  // interleaved x, y per pixel
-
  private:
   calib::Camera camera_;
   bool distorted_ = false;
   double inv_fx_ = 0, inv_fy_ = 0;
-  std::vector<double> rays_;
+  std::vector<double> rays_;  // interleaved x, y per pixel; only with distortion
 };
 
 }  // namespace graspkit::depth

@@ -269,6 +269,7 @@ Status RunGrasp(const fs::path& out, const GraspOptions& options, Report& report
       for (size_t k = 0; k < result.objects.size(); ++k) {
         const ObjectResult& o = result.objects[k];
         PickCandidate& c = candidates[k];
+        c.name = o.index;
         c.found = o.grasp.found;
         c.mean_height_m = o.grasp.mean_height_m, c.top_height_m = o.grasp.top_height_m, c.low_height_m = o.grasp.low_height_m;
         c.prior_sigma_m = rules.For(o.class_name).prior_sigma_m;
@@ -279,7 +280,6 @@ Status RunGrasp(const fs::path& out, const GraspOptions& options, Report& report
       for (size_t k = 0; k < result.objects.size(); ++k) {
         ObjectResult& o = result.objects[k];
         o.pick = picks[k];
-        for (int& s : o.pick.rests_on) s = result.objects[s].index;
         if (arm && o.grasp.found) {
           const Eigen::Vector3d p = *base_from_camera * o.grasp.point;
           const Eigen::Vector3d a = base_from_camera->linear() * o.grasp.approach;

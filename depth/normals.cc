@@ -199,15 +199,15 @@ PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const std::vecto
       viewpoint);
 }
 
-cv::Mat PointCloud(const cv::Mat& depth_m, const std::vector<double>& rays) {
+cv::Mat PointCloud(const cv::Mat& depth_m, const CameraRays& rays) {
   cv::Mat points(depth_m.size(), CV_32FC3);
   for (int r = 0; r < depth_m.rows; ++r) {
     const float* z = depth_m.ptr<float>(r);
     cv::Vec3f* p = points.ptr<cv::Vec3f>(r);
-    const double* ray = rays.data() + 2 * static_cast<size_t>(r) * depth_m.cols;
     for (int c = 0; c < depth_m.cols; ++c) {
       const double zc = z[c];
-      p[c] = zc > 0 ? cv::Vec3f(static_cast<float>(ray[2 * c] * zc), static_cast<float>(ray[2 * c + 1] * zc), z[c])
+      const Eigen::Vector2d ray = rays.Ray(c, r);
+      p[c] = zc > 0 ? cv::Vec3f(static_cast<float>(ray.x() * zc), static_cast<float>(ray.y() * zc), z[c])
                     : cv::Vec3f(0, 0, 0);
     }
   }

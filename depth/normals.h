@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "depth/camera_rays.h"
+
 namespace graspkit::depth {
 
 struct PcaResult {
@@ -41,8 +43,7 @@ bool SmallestEigenvector(const Eigen::Matrix3d& covariance, Eigen::Vector3d& nor
 // the pixel has no point or fewer than 3 valid neighbours. Parallel over rows.
 cv::Mat OrganizedNormals(const cv::Mat& points, int radius = 2);
 
-// The organised point cloud of a depth image (CV_32F metres) through `rays`
-// (interleaved x / z, y / z per pixel, CameraRays::rays()).
-cv::Mat PointCloud(const cv::Mat& depth_m, const std::vector<double>& rays);
+// The organised point cloud of a depth image (CV_32F metres) seen through `rays`.
+cv::Mat PointCloud(const cv::Mat& depth_m, const CameraRays& rays);
 
 }  // namespace graspkit::depth

@@ -5,36 +5,43 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <opencv2/imgproc.hpp>
 
 namespace graspkit::depth {
 
 std::vector<std::pair<int, int>> FindSupports(const std::vector<PickCandidate>& objects, cv::Size size) {
   constexpr double kStep = 0.005;      // a height difference across the border that counts
   constexpr double kTolerance = 0.015;  // a's low points may sit this far below b's top
-  cv::Mat label(size, CV_32S, cv::Scalar(-1));
-  cv::Mat height(size, CV_64F, cv::Scalar(std::numeric_limits<double>::quiet_NaN()));
+  // Only the box around the regions is looked at (the rest of the image holds no object).
+  cv::Rect box;
+  for (const PickCandidate& o : objects)
+    if (o.found && o.pixels && !o.pixels->empty()) box |= cv::boundingRect(*o.pixels);
+  box &= cv::Rect(cv::Point(0, 0), size);
+  if (box.empty()) return {};
+  cv::Mat label(box.size(), CV_32S, cv::Scalar(-1));
+  cv::Mat height(box.size(), CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
   for (size_t k = 0; k < objects.size(); ++k) {
     if (!objects[k].found || !objects[k].pixels) continue;
     const auto& pixels = *objects[k].pixels;
     for (size_t i = 0; i < pixels.size(); ++i) {
-      int& l = label.at<int>(pixels[i]);
+      int& l = label.at<int>(pixels[i] - box.tl());
       if (l >= 0) continue;  // overlapping regions: the first keeps the pixel
       l = static_cast<int>(k);
-      height.at<double>(pixels[i]) = (*objects[k].heights)[i];
+      height.at<float>(pixels[i] - box.tl()) = (*objects[k].heights)[i];
     }
   }
   std::map<std::pair<int, int>, int> above;  // (a, b) -> border pixel pairs where a is higher
-  for (int r = 0; r < size.height; ++r) {
-    for (int c = 0; c < size.width; ++c) {
+  for (int r = 0; r < box.height; ++r) {
+    for (int c = 0; c < box.width; ++c) {
       const int a = label.at<int>(r, c);
       if (a < 0) continue;
-      const double ha = height.at<double>(r, c);
+      const double ha = height.at<float>(r, c);
       for (const cv::Point step : {cv::Point(1, 0), cv::Point(0, 1)}) {
         const int rr = r + step.y, cc = c + step.x;
-        if (rr >= size.height || cc >= size.width) continue;
+        if (rr >= box.height || cc >= box.width) continue;
         const int b = label.at<int>(rr, cc);
         if (b < 0 || b == a) continue;
-        const double hb = height.at<double>(rr, cc);
+        const double hb = height.at<float>(rr, cc);
         if (!std::isfinite(ha) || !std::isfinite(hb)) continue;
         if (ha > hb + kStep) ++above[{a, b}];
         else if (hb > ha + kStep) ++above[{b, a}];
@@ -59,10 +66,18 @@ std::vector<PickDecision> OrderPicks(const std::vector<PickCandidate>& objects,
   const size_t n = objects.size();
   std::vector<PickDecision> out(n);
   std::vector<std::vector<int>> carried(n);  // carried[b]: objects resting on b
-  for (const auto& [a, b] : supports) {
-    out[a].rests_on.push_back(b);
-    carried[b].push_back(a);
-  }
+  for (const auto& [a, b] : supports) carried[b].push_back(a);
+  // How reasons and rests_on name an object: its name, or its position here.
+  auto id = [&](int i) { return objects[i].name >= 0 ? objects[i].name : i; };
+  auto listed = [&](const std::vector<int>& indices) {
+    std::string text;
+    for (int i : indices) text += (text.empty() ? "#" : ", #") + std::to_string(id(i));
+    return text;
+  };
+  std::vector<std::vector<int>> rests_on(n);
+  for (const auto& [a, b] : supports) rests_on[a].push_back(b);
+  for (size_t i = 0; i < n; ++i)
+    for (int b : rests_on[i]) out[i].rests_on.push_back(id(b));
   std::vector<bool> picked(n, false);
   auto key = [&](size_t i) { return objects[i].mean_height_m - prior_weight * objects[i].prior_sigma_m; };
   int next = 1;
@@ -94,16 +109,10 @@ std::vector<PickDecision> OrderPicks(const std::vector<PickCandidate>& objects,
       why += fmt::format(", class prior sigma {:.1f} mm (key {:.1f} mm)", objects[best].prior_sigma_m * 1000,
                          key(best) * 1000);
     std::string lead = d.order == 1 ? "highest of the objects nothing rests on" : "next highest free object";
-    if (!carried[best].empty()) {
-      std::string ids;
-      for (int a : carried[best]) ids += (ids.empty() ? "#" : ", #") + std::to_string(a);
-      lead += " once " + ids + " resting on it " + (carried[best].size() == 1 ? "was" : "were") + " taken";
-    }
-    if (!d.rests_on.empty()) {
-      std::string ids;
-      for (int b : d.rests_on) ids += (ids.empty() ? "#" : ", #") + std::to_string(b);
-      lead += "; rests on " + ids;
-    }
+    if (!carried[best].empty())
+      lead += " once " + listed(carried[best]) + " resting on it " + (carried[best].size() == 1 ? "was" : "were") +
+              " taken";
+    if (!rests_on[best].empty()) lead += "; rests on " + listed(rests_on[best]);
     d.reason = lead + ": " + why;
   }
   return out;

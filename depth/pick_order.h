@@ -14,6 +14,7 @@
 namespace graspkit::depth {
 
 struct PickCandidate {
+  int name = -1;            // how reasons and rests_on name it (an index of the caller's); -1 = its position
   bool found = false;       // has a grasp (objects without one are not ordered)
   double mean_height_m = 0;  // of the upper surface, above the table
   double top_height_m = 0;
@@ -25,7 +26,7 @@ struct PickCandidate {
 
 struct PickDecision {
   int order = 0;               // 1 = first; 0 = not ordered
-  std::vector<int> rests_on;   // indices of the objects it rests on
+  std::vector<int> rests_on;   // the names (PickCandidate::name) of the objects it rests on
   std::string reason;
 };
 

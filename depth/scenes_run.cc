@@ -94,12 +94,11 @@ Mask MaskOf(const cv::Mat& ids, uint16_t id, const Visible& v) {
 }
 
 // One scene's labels: a sample whose objects are the visible masks.
-Sample SceneSample(const Scene& scene, const RenderedScene& r, const SceneConfig& config, const Dataset& header,
-                   const std::string& image) {
+Sample SceneSample(const Scene& scene, const RenderedScene& r, const Visible& visible, const SceneConfig& config,
+                   const Dataset& header, const std::string& image) {
   Sample sample;
   sample.image_path = image;
   sample.width = r.ids.cols, sample.height = r.ids.rows, sample.channels = 3;
-  const Visible visible(r.ids, scene.objects.size());
   for (const SceneObject& o : scene.objects) {
     if (visible.count[o.id] < config.min_visible_px) continue;
     Object object;
@@ -125,13 +124,14 @@ Status WriteBytes(const fs::path& path, const std::vector<uchar>& bytes) {
   return WriteFile(path, std::string(bytes.begin(), bytes.end()));
 }
 
-}  // namespace
-
-J SceneTruth(const Scene& scene, const SceneConfig& config, const RenderedScene& rendered, const CameraRays& rays,
+// The truth of one rendered scene: objects with fewer than min_visible_px pixels are
+// kept with "labelled": false; the pick order ranks the labelled objects by the height of
+// their tops (a stacked object is always above its support).
+J SceneTruth(const Scene& scene, const SceneConfig& config, const RenderedScene& rendered, const Visible& seen,
+             const CameraRays& rays,
              const Eigen::Isometry3d& base_from_camera, const std::string& image, const std::string& depth,
              const std::string& mask) {
   const Eigen::Isometry3d camera_from_base = base_from_camera.inverse();
-  const Visible seen(rendered.ids, scene.objects.size());
   const std::vector<int>& visible = seen.count;
   // Pixel (c, r) spans [c, c + 1] x [r, r + 1] in graspkit's frame.
   auto box = [&](int id) {
@@ -184,6 +184,8 @@ J SceneTruth(const Scene& scene, const SceneConfig& config, const RenderedScene&
   return J{{"name", scene.name}, {"image", image}, {"depth", depth}, {"mask", mask}, {"objects", objects}};
 }
 
+}  // namespace
+
 Status WriteScenes(const fs::path& out, const ScenesOptions& options, Report& report) {
   if (options.count < 1 || options.count > 10000000) return Fail("--count must be within [1, 10000000]");
   SceneConfig config;
@@ -234,7 +236,8 @@ Status WriteScenes(const fs::path& out, const ScenesOptions& options, Report& re
       const std::string image = "images/" + name + colour_ext;
       const std::string depth = "depth/" + name + DepthExtension(config.encoding);
       const std::string mask = "masks/" + name + ".png";
-      truths[i] = SceneTruth(scene, config, r, rays, base_from_camera, image, depth, mask);  // on the clean depth
+      const Visible visible(r.ids, scene.objects.size());
+      truths[i] = SceneTruth(scene, config, r, visible, rays, base_from_camera, image, depth, mask);  // on the clean depth
       if (config.noise.enabled) {
         RandomStream rng(config.seed, name, 1);
         ApplySensorNoise(r.depth, r.shadow, config.noise, config.camera.fx, rng);
@@ -252,7 +255,7 @@ Status WriteScenes(const fs::path& out, const ScenesOptions& options, Report& re
         failed = true;
         return;
       }
-      samples[i] = SceneSample(scene, r, config, header, image);
+      samples[i] = SceneSample(scene, r, visible, config, header, image);
       object_counts[i] = static_cast<int64_t>(samples[i].objects.size());
       for (const SceneObject& o : scene.objects) stacked_counts[i] += o.support != 0;
       bar.Tick();

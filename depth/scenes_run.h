@@ -43,11 +43,4 @@ Status WriteScenes(const std::filesystem::path& out, const ScenesOptions& option
 // Scene `index`'s name: scene_000042.
 std::string SceneName(int64_t index);
 
-// The truth of one rendered scene: objects with fewer than min_visible_px pixels are
-// kept with "labelled": false; the pick order ranks the labelled objects by the height of
-// their tops (a stacked object is always above its support).
-nlohmann::ordered_json SceneTruth(const Scene& scene, const SceneConfig& config, const RenderedScene& rendered,
-                                  const CameraRays& rays, const Eigen::Isometry3d& base_from_camera,
-                                  const std::string& image, const std::string& depth, const std::string& mask);
-
 }  // namespace graspkit::depth

@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
   if (std::getenv("GRASP_BENCH_ONLY_GRASP")) return 0;
   // Normals of whole images.
   std::vector<double> normal_ms;
-  const cv::Mat cloud = PointCloud(prepared[0].depth, rays.rays());
+  const cv::Mat cloud = PointCloud(prepared[0].depth, rays);
   cv::Mat normals;
   for (int r = 0; r < 20; ++r) {
     const auto start = Clock::now();

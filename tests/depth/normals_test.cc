@@ -72,7 +72,7 @@ cv::Mat PlaneDepth(const CameraRays& rays, const Eigen::Vector3d& n, double d) {
 TEST(OrganizedNormals, APlaneHasItsNormalEverywhere) {
   const CameraRays rays(TestCamera());
   const Eigen::Vector3d n = Eigen::Vector3d(0.2, -0.1, 1).normalized();
-  const cv::Mat cloud = PointCloud(PlaneDepth(rays, n, 0.8), rays.rays());
+  const cv::Mat cloud = PointCloud(PlaneDepth(rays, n, 0.8), rays);
   const cv::Mat normals = OrganizedNormals(cloud, 2);
   for (int r = 0; r < normals.rows; ++r)
     for (int c = 0; c < normals.cols; ++c) {
@@ -91,7 +91,7 @@ TEST(OrganizedNormals, EqualsPcaOfTheSameNeighbourhoodWithHoles) {
   for (int r = 0; r < depth.rows; ++r)
     for (int c = 0; c < depth.cols; ++c)
       depth.at<float>(r, c) = rng.Bernoulli(0.1) ? 0.0f : static_cast<float>(0.7 + 0.002 * rng.Normal() + 0.001 * c);
-  const cv::Mat cloud = PointCloud(depth, rays.rays());
+  const cv::Mat cloud = PointCloud(depth, rays);
   const cv::Mat normals = OrganizedNormals(cloud, 2);
   int compared = 0;
   for (int r = 0; r < depth.rows; ++r)

@@ -24,7 +24,7 @@ namespace graspkit::depth {
 namespace {
 
 void ExpectEqualToPcl(const cv::Mat& depth, const CameraRays& rays) {
-  const cv::Mat cloud = PointCloud(depth, rays.rays());
+  const cv::Mat cloud = PointCloud(depth, rays);
   const cv::Mat normals = OrganizedNormals(cloud, 2);
   pcl::PointCloud<pcl::PointXYZ> pcl_cloud;
   pcl_cloud.width = cloud.cols, pcl_cloud.height = cloud.rows;
