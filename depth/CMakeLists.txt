@@ -22,6 +22,7 @@ graspkit_add_library(depth
     scenes_run.cc
     solids.cc
     table_plane.cc
+    yaml_fields.cc
   PUBLIC_LINK_LIBS
     graspkit_core
     graspkit_formats

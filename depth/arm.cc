@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/files.h"
+#include "depth/yaml_fields.h"
 
 namespace graspkit::depth {
 
@@ -16,27 +17,11 @@ constexpr double kDeg = 180.0 / M_PI;
 
 std::string Line(const YAML::Node& node) { return "line " + std::to_string(node.Mark().line + 1); }
 
-Result<double> NumberAt(const YAML::Node& node, const std::string& key, const std::string& path, double lo, double hi) {
-  double v = 0;
-  try {
-    v = node.as<double>();
-  } catch (const YAML::Exception&) {
-    return Fail(key + ": must be a number", path, Line(node));
-  }
-  if (!std::isfinite(v) || v < lo || v > hi)
-    return Fail(fmt::format("{}: must be within [{}, {}], got {}", key, lo, hi, node.Scalar()), path, Line(node));
-  return v;
-}
-
 }  // namespace
 
 Result<Arm> ParseArm(const std::string& yaml, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    return Fail("not valid YAML: " + e.msg, path, "line " + std::to_string(e.mark.line + 1));
-  }
+  GRASPKIT_TRY(YAML::Node root, LoadYaml(yaml, path));
+  const YamlFields fields{path};
   if (!root.IsMap()) return Fail("an arm file is a map (name, shoulder_height_m, links_m, joints, ...)", path);
   Arm arm;
   bool have_links = false, have_joints = false;
@@ -46,18 +31,18 @@ Result<Arm> ParseArm(const std::string& yaml, const std::string& path) {
     if (key == "name") {
       arm.name = v.Scalar();
     } else if (key == "shoulder_height_m") {
-      GRASPKIT_TRY(arm.shoulder_height_m, NumberAt(v, key, path, -10, 10));
+      GRASPKIT_TRY(arm.shoulder_height_m, fields.Number(v, key, -10, 10));
     } else if (key == "approach_distance_m") {
-      GRASPKIT_TRY(arm.approach_distance_m, NumberAt(v, key, path, 0, 10));
+      GRASPKIT_TRY(arm.approach_distance_m, fields.Number(v, key, 0, 10));
     } else if (key == "plane_tolerance_deg") {
-      GRASPKIT_TRY(arm.plane_tolerance_deg, NumberAt(v, key, path, 0, 90));
+      GRASPKIT_TRY(arm.plane_tolerance_deg, fields.Number(v, key, 0, 90));
     } else if (key == "elbow") {
       if (v.Scalar() != "up" && v.Scalar() != "down") return Fail("elbow: must be up or down", path, Line(v));
       arm.elbow_up = v.Scalar() == "up";
     } else if (key == "links_m") {
       if (!v.IsSequence() || v.size() != 3) return Fail("links_m: three lengths (shoulder-elbow, elbow-wrist, wrist-tool)", path, Line(v));
       for (int i = 0; i < 3; ++i) {
-        GRASPKIT_TRY(arm.links_m[i], NumberAt(v[i], fmt::format("links_m[{}]", i), path, i == 2 ? 0.0 : 1e-4, 10));
+        GRASPKIT_TRY(arm.links_m[i], fields.Number(v[i], fmt::format("links_m[{}]", i), i == 2 ? 0.0 : 1e-4, 10));
       }
       have_links = true;
     } else if (key == "joints") {
@@ -70,9 +55,9 @@ Result<Arm> ParseArm(const std::string& yaml, const std::string& path) {
           const std::string fk = f.first.as<std::string>();
           const std::string where = fmt::format("joints[{}].{}", i, fk);
           if (fk == "name") joint.name = f.second.Scalar();
-          else if (fk == "min_deg") { GRASPKIT_TRY(joint.min_deg, NumberAt(f.second, where, path, -720, 720)); }
-          else if (fk == "max_deg") { GRASPKIT_TRY(joint.max_deg, NumberAt(f.second, where, path, -720, 720)); }
-          else if (fk == "offset_deg") { GRASPKIT_TRY(joint.offset_deg, NumberAt(f.second, where, path, -720, 720)); }
+          else if (fk == "min_deg") { GRASPKIT_TRY(joint.min_deg, fields.Number(f.second, where, -720, 720)); }
+          else if (fk == "max_deg") { GRASPKIT_TRY(joint.max_deg, fields.Number(f.second, where, -720, 720)); }
+          else if (fk == "offset_deg") { GRASPKIT_TRY(joint.offset_deg, fields.Number(f.second, where, -720, 720)); }
           else return Fail(where + ": unknown key (known: name, min_deg, max_deg, offset_deg)", path, Line(f.first));
         }
         if (joint.min_deg > joint.max_deg) return Fail(fmt::format("joints[{}]: min_deg > max_deg", i), path, Line(j));

@@ -2,9 +2,9 @@
 #include "depth/grasp_rule.h"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "core/files.h"
+#include "depth/yaml_fields.h"
 
 namespace graspkit::depth {
 
@@ -31,81 +31,59 @@ const ClassRule& RuleSet::For(const std::string& class_name) const {
 
 namespace {
 
-std::string Where(const YAML::Node& node, const std::string& key) {
-  return "line " + std::to_string(node.Mark().line + 1) + ", " + key;
-}
-
-Result<ClassRule> ParseClassRule(const YAML::Node& node, const std::string& key, const std::string& path,
-                                 ClassRule rule) {
-  if (!node.IsMap()) return Fail("must be a map like {rule: top}", path, Where(node, key));
-  for (const auto& item : node) {
-    const std::string name = item.first.as<std::string>();
-    try {
-      if (name == "rule") {
-        auto kind = ParseGraspRule(item.second.as<std::string>());
-        if (!kind) return Fail(kind.error().message, path, Where(item.second, key + ".rule"));
-        rule.rule = *kind;
-      } else if (name == "prior_sigma_m") {
-        rule.prior_sigma_m = item.second.as<double>();
-        if (!(rule.prior_sigma_m >= 0 && rule.prior_sigma_m < 10))
-          return Fail("must be within [0, 10) metres", path, Where(item.second, key + ".prior_sigma_m"));
-      } else {
-        return Fail("unknown key '" + name + "' (known: rule, prior_sigma_m)", path, Where(item.first, key));
-      }
-    } catch (const YAML::Exception&) {
-      return Fail("is not a " + std::string(name == "rule" ? "rule name" : "number"), path, Where(item.second, key + "." + name));
-    }
-  }
+Result<ClassRule> ParseClassRule(const YamlFields& fields, const YAML::Node& node, const std::string& key, ClassRule rule) {
+  if (!node.IsMap()) return fields.Bad(node, key, "must be a map like {rule: top}");
+  GRASPKIT_RETURN_IF_ERROR(YamlMap(fields, node, key).Read({
+      {"rule", [&](const YAML::Node& n, const std::string& k) -> Status {
+         GRASPKIT_TRY(std::string name, fields.Text(n, k));
+         auto kind = ParseGraspRule(name);
+         if (!kind) return fields.Bad(n, k, kind.error().message);
+         rule.rule = *kind;
+         return {};
+       }},
+      {"prior_sigma_m", [&](const YAML::Node& n, const std::string& k) -> Status {
+         GRASPKIT_TRY(rule.prior_sigma_m, fields.Number(n, k, 0, 10));
+         return {};
+       }},
+  }));
   return rule;
 }
 
 }  // namespace
 
 Result<RuleSet> ParseRules(const std::string& yaml, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    return Fail("not valid YAML: " + e.msg, path, "line " + std::to_string(e.mark.line + 1));
-  }
+  GRASPKIT_TRY(YAML::Node root, LoadYaml(yaml, path));
   RuleSet rules;
   if (root.IsNull()) return rules;
-  if (!root.IsMap()) return Fail("a rules file is a map (default, classes, band_m, prior_weight, min_points)", path);
-  for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
-    const YAML::Node& value = item.second;
-    if (key == "default") {
-      GRASPKIT_TRY(rules.fallback, ParseClassRule(value, key, path, rules.fallback));
-    } else if (key == "classes") {
-      if (!value.IsMap()) return Fail("must map class names to rules", path, Where(value, key));
-      rules.classes.clear();
-      for (const auto& c : value) {
-        const std::string name = c.first.as<std::string>();
-        GRASPKIT_TRY(ClassRule rule, ParseClassRule(c.second, "classes." + name, path, rules.fallback));
-        rules.classes[name] = rule;
-      }
-    } else if (key == "band_m" || key == "prior_weight" || key == "min_points") {
-      double v = 0;
-      try {
-        v = value.as<double>();
-      } catch (const YAML::Exception&) {
-        return Fail("is not a number", path, Where(value, key));
-      }
-      if (key == "band_m") {
-        if (!(v > 0 && v < 1)) return Fail("must be within (0, 1) metres", path, Where(value, key));
-        rules.band_m = v;
-      } else if (key == "prior_weight") {
-        if (!(v >= 0 && v <= 100)) return Fail("must be within [0, 100]", path, Where(value, key));
-        rules.prior_weight = v;
-      } else {
-        if (!(v >= 3 && v <= 1e6)) return Fail("must be within [3, 1e6]", path, Where(value, key));
-        rules.min_points = v;
-      }
-    } else {
-      return Fail("unknown key '" + key + "' (known: default, classes, band_m, prior_weight, min_points)", path,
-                  Where(item.first, key));
-    }
-  }
+  const YamlFields fields{path};
+  GRASPKIT_RETURN_IF_ERROR(YamlMap(fields, root, "").Read({
+      {"default", [&](const YAML::Node& n, const std::string& k) -> Status {
+         GRASPKIT_TRY(rules.fallback, ParseClassRule(fields, n, k, rules.fallback));
+         return {};
+       }},
+      {"classes", [&](const YAML::Node& n, const std::string& k) -> Status {
+         if (!n.IsMap()) return fields.Bad(n, k, "must map class names to rules");
+         rules.classes.clear();
+         for (const auto& c : n) {
+           const std::string name = c.first.as<std::string>();
+           GRASPKIT_TRY(ClassRule rule, ParseClassRule(fields, c.second, k + "." + name, rules.fallback));
+           rules.classes[name] = rule;
+         }
+         return {};
+       }},
+      {"band_m", [&](const YAML::Node& n, const std::string& k) -> Status {
+         GRASPKIT_TRY(rules.band_m, fields.Number(n, k, 1e-6, 0.999999));
+         return {};
+       }},
+      {"prior_weight", [&](const YAML::Node& n, const std::string& k) -> Status {
+         GRASPKIT_TRY(rules.prior_weight, fields.Number(n, k, 0, 100));
+         return {};
+       }},
+      {"min_points", [&](const YAML::Node& n, const std::string& k) -> Status {
+         GRASPKIT_TRY(rules.min_points, fields.Number(n, k, 3, 1e6));
+         return {};
+       }},
+  }));
   return rules;
 }
 

@@ -2,112 +2,31 @@
 #include "depth/scene_config.h"
 
 #include <cmath>
-#include <functional>
 
-#include <yaml-cpp/yaml.h>
 
 #include "core/files.h"
+#include "depth/yaml_fields.h"
 #include "formats/format.h"
 
 namespace graspkit::depth {
 
 namespace {
 
-// Reads one YAML map's keys into fields, with the file, the line and the key path in
-// every error.
-class MapReader {
- public:
-  MapReader(const std::string& path, const YAML::Node& map, std::string prefix)
-      : path_(path), map_(map), prefix_(std::move(prefix)) {}
+// The configuration's own shapes of value: a range and a colour.
+Result<Span> SpanOf(const YamlFields& r, const YAML::Node& node, const std::string& key, double lo, double hi) {
+  if (node.IsScalar()) {
+    GRASPKIT_TRY(double v, r.Number(node, key, lo, hi));
+    return Span{v, v};
+  }
+  GRASPKIT_TRY(std::vector<double> v, r.Numbers(node, key, 2, lo, hi));
+  if (v[0] > v[1]) return r.Bad(node, key, "[lo, hi] needs lo <= hi");
+  return Span{v[0], v[1]};
+}
 
-  using Handler = std::function<Status(const YAML::Node&, const std::string& key_path)>;
-
-  Status Read(const std::map<std::string, Handler>& handlers) const {
-    if (!map_.IsMap()) return Bad(map_, prefix_.empty() ? "configuration" : prefix_, "must be a map");
-    for (const auto& item : map_) {
-      const std::string key = item.first.as<std::string>();
-      auto it = handlers.find(key);
-      if (it == handlers.end()) {
-        std::string known;
-        for (const auto& [name, unused] : handlers) known += (known.empty() ? "" : ", ") + name;
-        return Bad(item.first, Path(key), "unknown key (known: " + known + ")");
-      }
-      GRASPKIT_RETURN_IF_ERROR(it->second(item.second, Path(key)));
-    }
-    return {};
-  }
-
-  std::string Path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
-
-  tl::unexpected<Error> Bad(const YAML::Node& node, const std::string& key_path, const std::string& message) const {
-    return Fail(key_path + ": " + message, path_, "line " + std::to_string(node.Mark().line + 1));
-  }
-
- private:
-  const std::string& path_;
-  const YAML::Node& map_;
-  std::string prefix_;
-};
-
-struct Reader {
-  const std::string& path;
-
-  tl::unexpected<Error> Bad(const YAML::Node& node, const std::string& key, const std::string& message) const {
-    return Fail(key + ": " + message, path, "line " + std::to_string(node.Mark().line + 1));
-  }
-  Result<double> Number(const YAML::Node& node, const std::string& key, double lo, double hi) const {
-    double v = 0;
-    try {
-      if (!node.IsScalar()) return Bad(node, key, "must be a number");
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      return Bad(node, key, "must be a number, got '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi)
-      return Bad(node, key, "must be within [" + Format(lo) + ", " + Format(hi) + "], got " + node.Scalar());
-    return v;
-  }
-  Result<std::vector<double>> Numbers(const YAML::Node& node, const std::string& key, size_t n, double lo,
-                                      double hi) const {
-    if (!node.IsSequence() || node.size() != n) return Bad(node, key, "must be a list of " + std::to_string(n) + " numbers");
-    std::vector<double> out;
-    for (size_t i = 0; i < n; ++i) {
-      GRASPKIT_TRY(double v, Number(node[i], key + "[" + std::to_string(i) + "]", lo, hi));
-      out.push_back(v);
-    }
-    return out;
-  }
-  // A number (a fixed value) or [lo, hi].
-  Result<Span> SpanOf(const YAML::Node& node, const std::string& key, double lo, double hi) const {
-    if (node.IsScalar()) {
-      GRASPKIT_TRY(double v, Number(node, key, lo, hi));
-      return Span{v, v};
-    }
-    GRASPKIT_TRY(std::vector<double> v, Numbers(node, key, 2, lo, hi));
-    if (v[0] > v[1]) return Bad(node, key, "[lo, hi] needs lo <= hi");
-    return Span{v[0], v[1]};
-  }
-  Result<std::array<int, 3>> Colour(const YAML::Node& node, const std::string& key) const {
-    GRASPKIT_TRY(std::vector<double> v, Numbers(node, key, 3, 0, 255));
-    return std::array<int, 3>{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2])};
-  }
-  Result<std::string> Text(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) return Bad(node, key, "must be text");
-    return node.Scalar();
-  }
-  Result<bool> Flag(const YAML::Node& node, const std::string& key) const {
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      return Bad(node, key, "must be true or false");
-    }
-  }
-  static std::string Format(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  }
-};
+Result<std::array<int, 3>> Colour(const YamlFields& r, const YAML::Node& node, const std::string& key) {
+  GRASPKIT_TRY(std::vector<double> v, r.Numbers(node, key, 3, 0, 255));
+  return std::array<int, 3>{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2])};
+}
 
 Result<SolidKind> ParseShape(const std::string& name) {
   for (SolidKind k : {SolidKind::kCylinder, SolidKind::kBox, SolidKind::kCup, SolidKind::kMug, SolidKind::kBowl})
@@ -115,12 +34,12 @@ Result<SolidKind> ParseShape(const std::string& name) {
   return Fail("shape must be cylinder, box, cup, mug or bowl, not '" + name + "'");
 }
 
-Result<ObjectClass> ParseClass(const Reader& r, const YAML::Node& node, const std::string& key) {
+Result<ObjectClass> ParseClass(const YamlFields& r, const YAML::Node& node, const std::string& key) {
   ObjectClass c;
-  MapReader map(r.path, node, key);
+  YamlMap map(r, node, key);
   auto span = [&](Span& field, double hi) {
     return [&field, &r, hi](const YAML::Node& n, const std::string& k) -> Status {
-      GRASPKIT_TRY(field, r.SpanOf(n, k, 0.001, hi));
+      GRASPKIT_TRY(field, SpanOf(r, n, k, 0.001, hi));
       return {};
     };
   };
@@ -165,7 +84,7 @@ Result<ObjectClass> ParseClass(const Reader& r, const YAML::Node& node, const st
          return {};
        }},
       {"colour", [&](const YAML::Node& n, const std::string& k) -> Status {
-         GRASPKIT_TRY(c.colour, r.Colour(n, k));
+         GRASPKIT_TRY(c.colour, Colour(r, n, k));
          return {};
        }},
       {"colour_jitter", [&](const YAML::Node& n, const std::string& k) -> Status {
@@ -194,7 +113,7 @@ Status CheckClass(const ObjectClass& c, const std::string& key) {
   return {};
 }
 
-Result<Eigen::Isometry3d> MatrixOf(const Reader& r, const YAML::Node& node, const std::string& key) {
+Result<Eigen::Isometry3d> MatrixOf(const YamlFields& r, const YAML::Node& node, const std::string& key) {
   if (!node.IsSequence() || node.size() != 4) return r.Bad(node, key, "must be a 4 x 4 matrix (four rows of four)");
   Eigen::Matrix4d m;
   for (int i = 0; i < 4; ++i) {
@@ -287,17 +206,12 @@ Status SceneConfig::Validate() const {
 }
 
 Result<SceneConfig> ParseSceneConfig(const std::string& yaml, const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::ParserException& e) {
-    return Fail("not valid YAML: " + e.msg, path, "line " + std::to_string(e.mark.line + 1));
-  }
+  GRASPKIT_TRY(YAML::Node root, LoadYaml(yaml, path));
   SceneConfig c;
   c.camera.width = 640, c.camera.height = 480, c.camera.fx = c.camera.fy = 600, c.camera.cx = 319.5, c.camera.cy = 239.5;
   c.classes = DefaultClasses();
   if (root.IsNull()) return c;
-  const Reader r{path};
+  const YamlFields r{path};
   auto number = [&r](double& field, double lo, double hi) {
     return [&field, &r, lo, hi](const YAML::Node& n, const std::string& k) -> Status {
       GRASPKIT_TRY(field, r.Number(n, k, lo, hi));
@@ -320,11 +234,11 @@ Result<SceneConfig> ParseSceneConfig(const std::string& yaml, const std::string&
   };
   double seed = 0, objects_lo = c.objects_lo, objects_hi = c.objects_hi, min_visible = c.min_visible_px;
   std::string encoding = DepthEncodingName(c.encoding), noise_model = "clean";
-  MapReader top(path, root, "");
+  YamlMap top(r, root, "");
   GRASPKIT_RETURN_IF_ERROR(top.Read({
       {"seed", number(seed, 0, 9007199254740992.0)},
       {"camera", [&](const YAML::Node& n, const std::string& k) -> Status {
-         MapReader cam(path, n, k);
+         YamlMap cam(r, n, k);
          double w = c.camera.width, h = c.camera.height;
          return cam.Read({
              {"width", number(w, 8, 8192)},
@@ -346,13 +260,13 @@ Result<SceneConfig> ParseSceneConfig(const std::string& yaml, const std::string&
          });
        }},
       {"table", [&](const YAML::Node& n, const std::string& k) -> Status {
-         MapReader table(path, n, k);
+         YamlMap table(r, n, k);
          return table.Read({
              {"z_m", number(c.table_z_m, -100, 100)},
              {"area_centre_m", vec2(c.area_centre_m, -100)},
              {"area_size_m", vec2(c.area_size_m, 0.01)},
              {"colour", [&](const YAML::Node& m, const std::string& km) -> Status {
-                GRASPKIT_TRY(c.table_colour, r.Colour(m, km));
+                GRASPKIT_TRY(c.table_colour, Colour(r, m, km));
                 return {};
               }},
              {"texture", [&](const YAML::Node& m, const std::string& km) -> Status {
@@ -363,7 +277,7 @@ Result<SceneConfig> ParseSceneConfig(const std::string& yaml, const std::string&
          });
        }},
       {"objects", [&](const YAML::Node& n, const std::string& k) -> Status {
-         GRASPKIT_TRY(Span s, r.SpanOf(n, k, 0, 64));
+         GRASPKIT_TRY(Span s, SpanOf(r, n, k, 0, 64));
          objects_lo = s.lo, objects_hi = s.hi;
          return {};
        }},
@@ -383,7 +297,7 @@ Result<SceneConfig> ParseSceneConfig(const std::string& yaml, const std::string&
            noise_model = n.Scalar();
            return {};
          }
-         MapReader noise(path, n, k);
+         YamlMap noise(r, n, k);
          SensorNoise& s = c.noise;
          return noise.Read({
              {"model", [&](const YAML::Node& m, const std::string& km) -> Status {
