@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <optional>
+#include <type_traits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -53,79 +56,89 @@ Status Box(const J& node, const std::string& path, const std::string& where, dou
 
 std::string Key(const std::string& image) { return fs::path(image).stem().string(); }
 
-Result<std::map<std::string, Image>> ReadTruth(const fs::path& path) {
+// Walks a file's `list` (scenes or images) of {image, objects: [...]} entries: each object
+// (an object with a "class") reaches `visit` with its JSON path; objects it returns no
+// item for are left out. Images are keyed by file stem.
+using ObjectVisitor = std::function<Result<std::optional<Item>>(const J& object, const std::string& where)>;
+Result<std::map<std::string, Image>> ReadEntries(const fs::path& path, const char* list, const char* what,
+                                                 const ObjectVisitor& visit) {
   GRASPKIT_TRY(J doc, Load(path));
-  const std::string p = path.string();
-  if (!doc.is_object() || !doc.contains("scenes") || !doc["scenes"].is_array())
-    return Fail("a grasp truth file has \"scenes\": [...] (graspkit scenes writes it)", path, "$");
+  if (!doc.is_object() || !doc.contains(list) || !doc[list].is_array())
+    return Fail(fmt::format("a {} has \"{}\": [...]", what, list), path, "$");
   std::map<std::string, Image> out;
-  for (size_t s = 0; s < doc["scenes"].size(); ++s) {
-    const J& scene = doc["scenes"][s];
-    const std::string where = fmt::format("$.scenes[{}]", s);
-    if (!scene.is_object() || !scene.contains("image") || !scene["image"].is_string() || !scene.contains("objects") ||
-        !scene["objects"].is_array())
-      return Fail("a scene has \"image\" and \"objects\"", path, where);
-    Image image;
-    for (size_t k = 0; k < scene["objects"].size(); ++k) {
-      const J& o = scene["objects"][k];
-      const std::string w = fmt::format("{}.objects[{}]", where, k);
-      if (!o.is_object() || !o.contains("class") || !o["class"].is_string()) return Fail("an object has a \"class\"", path, w);
-      if (o.contains("labelled") && o["labelled"].is_boolean() && !o["labelled"].get<bool>()) continue;
-      Item item;
-      item.class_name = o["class"].get<std::string>();
-      if (!o.contains("box")) return Fail("an object has a \"box\"", path, w);
-      GRASPKIT_RETURN_IF_ERROR(Box(o["box"], p, w + ".box", item.box));
-      GRASPKIT_TRY(item.point, VectorFrom(o.value("grasp_camera_m", J()), p, w + ".grasp_camera_m"));
-      GRASPKIT_TRY(item.approach, VectorFrom(o.value("approach_camera", J()), p, w + ".approach_camera"));
-      GRASPKIT_TRY(item.normal, VectorFrom(o.value("normal_camera", J()), p, w + ".normal_camera"));
-      GRASPKIT_TRY(item.top, NumberFrom(o.value("top_height_m", J()), p, w + ".top_height_m"));
-      item.id = o.value("id", 0);
-      item.order = o.value("order", 0);
-      item.visible = o.value("grasp_visible", true);
-      item.free = !o.contains("supports") || (o["supports"].is_array() && o["supports"].empty());
-      if (o.contains("rests_on") && o["rests_on"].is_number_integer() && o["rests_on"].get<int>() > 0)
-        item.rests_on.push_back(o["rests_on"].get<int>());
-      image.items.push_back(std::move(item));
-    }
-    out[Key(scene["image"].get<std::string>())] = std::move(image);
-  }
-  return out;
-}
-
-Result<std::map<std::string, Image>> ReadGrasps(const fs::path& path) {
-  GRASPKIT_TRY(J doc, Load(path));
-  const std::string p = path.string();
-  if (!doc.is_object() || !doc.contains("images") || !doc["images"].is_array())
-    return Fail("a grasps file has \"images\": [...] (graspkit grasp writes it)", path, "$");
-  std::map<std::string, Image> out;
-  for (size_t s = 0; s < doc["images"].size(); ++s) {
-    const J& entry = doc["images"][s];
-    const std::string where = fmt::format("$.images[{}]", s);
+  for (size_t s = 0; s < doc[list].size(); ++s) {
+    const J& entry = doc[list][s];
+    const std::string where = fmt::format("$.{}[{}]", list, s);
     if (!entry.is_object() || !entry.contains("image") || !entry["image"].is_string() || !entry.contains("objects") ||
         !entry["objects"].is_array())
-      return Fail("an image entry has \"image\" and \"objects\"", path, where);
+      return Fail("an entry has \"image\" and \"objects\"", path, where);
     Image image;
     for (size_t k = 0; k < entry["objects"].size(); ++k) {
       const J& o = entry["objects"][k];
       const std::string w = fmt::format("{}.objects[{}]", where, k);
       if (!o.is_object() || !o.contains("class") || !o["class"].is_string()) return Fail("an object has a \"class\"", path, w);
-      Item item;
-      item.class_name = o["class"].get<std::string>();
-      item.found = o.value("found", false);
-      if (o.contains("time_ms") && o["time_ms"].is_number()) item.time_ms = o["time_ms"].get<double>();
-      if (!o.contains("box")) continue;  // no region: never matched
-      GRASPKIT_RETURN_IF_ERROR(Box(o["box"], p, w + ".box", item.box));
-      if (item.found) {
-        GRASPKIT_TRY(item.point, VectorFrom(o.value("point_camera_m", J()), p, w + ".point_camera_m"));
-        GRASPKIT_TRY(item.approach, VectorFrom(o.value("approach", J()), p, w + ".approach"));
-        GRASPKIT_TRY(item.normal, VectorFrom(o.value("normal", J()), p, w + ".normal"));
-        item.order = o.value("order", 0);
-      }
-      image.items.push_back(std::move(item));
+      GRASPKIT_TRY(std::optional<Item> item, visit(o, w));
+      if (item) image.items.push_back(std::move(*item));
     }
     out[Key(entry["image"].get<std::string>())] = std::move(image);
   }
   return out;
+}
+
+// An optional member of `o` of type T (bool, int or number): `fallback` when absent, an
+// error naming the place when it has another type.
+template <typename T>
+Result<T> Member(const J& o, const char* key, T fallback, const std::string& path, const std::string& where) {
+  if (!o.contains(key) || o[key].is_null()) return fallback;
+  const J& v = o[key];
+  const bool ok = std::is_same_v<T, bool> ? v.is_boolean() : std::is_integral_v<T> ? v.is_number_integer() : v.is_number();
+  if (!ok) return Fail(std::string("expected ") + (std::is_same_v<T, bool> ? "true or false" : "a number"), path,
+                       where + "." + key);
+  return v.get<T>();
+}
+
+Result<std::map<std::string, Image>> ReadTruth(const fs::path& path) {
+  const std::string p = path.string();
+  return ReadEntries(path, "scenes", "grasp truth file (graspkit scenes writes it)",
+                     [&](const J& o, const std::string& w) -> Result<std::optional<Item>> {
+    GRASPKIT_TRY(bool labelled, Member(o, "labelled", true, p, w));
+    if (!labelled) return std::optional<Item>();
+    Item item;
+    item.class_name = o["class"].get<std::string>();
+    if (!o.contains("box")) return Fail("an object has a \"box\"", path, w);
+    GRASPKIT_RETURN_IF_ERROR(Box(o["box"], p, w + ".box", item.box));
+    GRASPKIT_TRY(item.point, VectorFrom(o.value("grasp_camera_m", J()), p, w + ".grasp_camera_m"));
+    GRASPKIT_TRY(item.approach, VectorFrom(o.value("approach_camera", J()), p, w + ".approach_camera"));
+    GRASPKIT_TRY(item.normal, VectorFrom(o.value("normal_camera", J()), p, w + ".normal_camera"));
+    GRASPKIT_TRY(item.top, NumberFrom(o.value("top_height_m", J()), p, w + ".top_height_m"));
+    GRASPKIT_TRY(item.id, Member(o, "id", 0, p, w));
+    GRASPKIT_TRY(item.order, Member(o, "order", 0, p, w));
+    GRASPKIT_TRY(item.visible, Member(o, "grasp_visible", true, p, w));
+    item.free = !o.contains("supports") || (o["supports"].is_array() && o["supports"].empty());
+    GRASPKIT_TRY(int rests_on, Member(o, "rests_on", 0, p, w));
+    if (rests_on > 0) item.rests_on.push_back(rests_on);
+    return std::optional<Item>(std::move(item));
+  });
+}
+
+Result<std::map<std::string, Image>> ReadGrasps(const fs::path& path) {
+  const std::string p = path.string();
+  return ReadEntries(path, "images", "grasps file (graspkit grasp writes it)",
+                     [&](const J& o, const std::string& w) -> Result<std::optional<Item>> {
+    if (!o.contains("box")) return std::optional<Item>();  // no region: never matched
+    Item item;
+    item.class_name = o["class"].get<std::string>();
+    GRASPKIT_TRY(item.found, Member(o, "found", false, p, w));
+    GRASPKIT_TRY(item.time_ms, Member(o, "time_ms", 0.0, p, w));
+    GRASPKIT_RETURN_IF_ERROR(Box(o["box"], p, w + ".box", item.box));
+    if (item.found) {
+      GRASPKIT_TRY(item.point, VectorFrom(o.value("point_camera_m", J()), p, w + ".point_camera_m"));
+      GRASPKIT_TRY(item.approach, VectorFrom(o.value("approach", J()), p, w + ".approach"));
+      GRASPKIT_TRY(item.normal, VectorFrom(o.value("normal", J()), p, w + ".normal"));
+      GRASPKIT_TRY(item.order, Member(o, "order", 0, p, w));
+    }
+    return std::optional<Item>(std::move(item));
+  });
 }
 
 double BoxIou(const double* a, const double* b) {

@@ -157,6 +157,19 @@ TEST(DepthCli, MissingInputsAreNamed) {
   EXPECT_NE(r.err.find("not valid JSON"), std::string::npos) << r.err;
 }
 
+TEST(DepthCli, TruthMembersOfTheWrongTypeAreNamed) {
+  TempDir tmp;
+  testing::WriteText(tmp / "truth.json",
+                     R"({"scenes": [{"image": "a.png", "objects": [{"class": "box", "id": "one", "box": [0, 0, 1, 1],)"
+                     R"( "grasp_camera_m": [0, 0, 1], "approach_camera": [0, 0, 1], "normal_camera": [0, 0, -1],)"
+                     R"( "top_height_m": 0.1}]}]})");
+  testing::WriteText(tmp / "grasps.json", R"({"images": []})");
+  const CommandResult r = RunGraspkit({"eval", "--metric", "grasp3d", "--gt", (tmp / "truth.json").string(), "--det",
+                                       (tmp / "grasps.json").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("$.scenes[0].objects[0].id: expected a number"), std::string::npos) << r.err;
+}
+
 TEST(DepthCli, BadConfigurationsNameTheLineAndNothingIsWritten) {
   TempDir tmp;
   testing::WriteText(tmp / "bad.yaml", "seed: 1\nnoise:\n  model: kinect\n");
