@@ -56,37 +56,17 @@ Eigen::Vector3d Eigenvalues(const Eigen::Matrix3d& a) {
 
 }  // namespace
 
-// The smallest eigenvalue of symmetric positive semi-definite `a` by Newton's method on
-// its characteristic polynomial p from below: p is convex and decreasing left of its
-// smallest root, so the steps rise to it without overshooting, in one or two steps when
-// that root is well apart from the next (a surface patch). False when a near-double root
-// makes it slow (an edge), for the closed form to take over.
-bool SmallestEigenvalueNewton(const Eigen::Matrix3d& a, double& lambda) {
-  const double c2 = a.trace();
-  const double c1 = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1) + a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2) +
-                    a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2);
-  const double c0 = a(0, 0) * (a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2)) - a(0, 1) * (a(0, 1) * a(2, 2) - a(1, 2) * a(0, 2)) +
-                    a(0, 2) * (a(0, 1) * a(1, 2) - a(1, 1) * a(0, 2));
-  double x = std::min(0.0, c0);  // at or left of the smallest root
-  for (int iteration = 0; iteration < 8; ++iteration) {
-    const double p = ((c2 - x) * x - c1) * x + c0;
-    const double dp = (2 * c2 - 3 * x) * x - c1;
-    if (!(dp < 0)) return false;
-    const double step = -p / dp;
-    x += step;
-    if (std::abs(step) <= 1e-15 * c2) {
-      lambda = x;
-      return true;
-    }
-  }
-  return false;
-}
-
-// SmallestEigenvector on the six entries of a covariance, in scalars (the organised path
-// runs it for every pixel): the same Newton step and cross products, without matrices.
-// The curvature is lambda0 / trace. False where Newton is slow (the caller falls back).
-inline bool FastNormal(double a00, double a01, double a02, double a11, double a12, double a22, double* n,
-                       double& curvature) {
+// The smallest eigenvalue `lambda0` and its unit eigenvector `n` of a symmetric positive
+// semi-definite matrix given by its six entries, in scalars (the organised path runs it
+// for every pixel). The entries are scaled to unit size first, as PCL's eigen33 does, so
+// tiny neighbourhoods keep precision. Newton's method on the characteristic polynomial p
+// from below: p is convex and decreasing left of its smallest root, so the steps rise to
+// it without overshooting, in one or two steps when that root is well apart from the next
+// (a surface patch). False when a near-double root makes it slow (an edge), for the closed
+// form to take over. The eigenvector is the longest cross product of two rows of
+// (a - lambda0 I).
+inline bool NewtonNormal(double a00, double a01, double a02, double a11, double a12, double a22, double* n,
+                         double& lambda0) {
   const double scale = std::max({std::abs(a00), std::abs(a01), std::abs(a02), std::abs(a11), std::abs(a12), std::abs(a22)});
   if (!(scale > 0) || !std::isfinite(scale)) return false;
   const double inv = 1.0 / scale;
@@ -118,7 +98,7 @@ inline bool FastNormal(double a00, double a01, double a02, double a11, double a1
   if (!(best > 1e-24)) return false;
   const double norm = 1.0 / std::sqrt(best);
   n[0] = b0 * norm, n[1] = b1 * norm, n[2] = b2 * norm;
-  curvature = c2 > 0 ? x / c2 : 0;
+  lambda0 = x * scale;
   return true;
 }
 
@@ -126,21 +106,23 @@ bool SmallestEigenvector(const Eigen::Matrix3d& covariance, Eigen::Vector3d& nor
   // Scaled to unit size first, as PCL's eigen33 does, so tiny neighbourhoods keep precision.
   const double scale = covariance.cwiseAbs().maxCoeff();
   if (!(scale > 0) || !std::isfinite(scale)) return false;
-  const Eigen::Matrix3d a = covariance * (1.0 / scale);
-  double smallest = 0;
-  if (SmallestEigenvalueNewton(a, smallest)) {
+  const Eigen::Matrix3d& c = covariance;
+  double n[3], smallest = 0;
+  if (NewtonNormal(c(0, 0), c(0, 1), c(0, 2), c(1, 1), c(1, 2), c(2, 2), n, smallest)) {
     // The other two from the trace and the sum of the principal minors.
-    const double rest = a.trace() - smallest;
-    const double product = a(0, 0) * a(1, 1) - a(0, 1) * a(0, 1) + a(0, 0) * a(2, 2) - a(0, 2) * a(0, 2) +
-                           a(1, 1) * a(2, 2) - a(1, 2) * a(1, 2) - smallest * rest;
+    const double rest = c.trace() - smallest;
+    const double product = c(0, 0) * c(1, 1) - c(0, 1) * c(0, 1) + c(0, 0) * c(2, 2) - c(0, 2) * c(0, 2) +
+                           c(1, 1) * c(2, 2) - c(1, 2) * c(1, 2) - smallest * rest;
     const double disc = std::sqrt(std::max(0.0, rest * rest - 4 * product));
-    eigenvalues = Eigen::Vector3d(smallest, (rest - disc) / 2, (rest + disc) / 2) * scale;
-  } else {
-    eigenvalues = Eigenvalues(a);
-    smallest = eigenvalues[0];
-    eigenvalues *= scale;
+    eigenvalues = Eigen::Vector3d(smallest, (rest - disc) / 2, (rest + disc) / 2);
+    normal = Eigen::Vector3d(n[0], n[1], n[2]);
+    return true;
   }
-  normal = EigenvectorOf(a, smallest);
+  // The closed form, on the matrix scaled to unit size.
+  const Eigen::Matrix3d a = covariance * (1.0 / scale);
+  eigenvalues = Eigenvalues(a);
+  normal = EigenvectorOf(a, eigenvalues[0]);
+  eigenvalues *= scale;
   return normal.squaredNorm() > 0;
 }
 
@@ -287,9 +269,12 @@ cv::Mat OrganizedNormals(const cv::Mat& points, int radius) {
         if (n < 3) continue;
         const double inv_n = 1.0 / n;
         const double mx = s[1] * inv_n, my = s[2] * inv_n, mz = s[3] * inv_n;
-        double fast[3], fast_curvature = 0;
-        if (FastNormal(s[4] * inv_n - mx * mx, s[5] * inv_n - mx * my, s[6] * inv_n - mx * mz, s[7] * inv_n - my * my,
-                       s[8] * inv_n - my * mz, s[9] * inv_n - mz * mz, fast, fast_curvature)) {
+        const double c00 = s[4] * inv_n - mx * mx, c11 = s[7] * inv_n - my * my, c22 = s[9] * inv_n - mz * mz;
+        double fast[3], lambda0 = 0;
+        if (NewtonNormal(c00, s[5] * inv_n - mx * my, s[6] * inv_n - mx * mz, c11, s[8] * inv_n - my * mz, c22, fast,
+                         lambda0)) {
+          const double trace = c00 + c11 + c22;
+          const double fast_curvature = trace > 0 ? lambda0 / trace : 0;
           // Towards the camera centre (the viewpoint is the origin of the camera frame).
           const double sign = fast[0] * p[c][0] + fast[1] * p[c][1] + fast[2] * p[c][2] > 0 ? -1.0 : 1.0;
           o[c] = cv::Vec4f(static_cast<float>(sign * fast[0]), static_cast<float>(sign * fast[1]),
