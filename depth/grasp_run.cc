@@ -56,7 +56,8 @@ struct ObjectResult {
   std::string class_name;
   std::optional<double> score;
   GraspRuleKind rule = GraspRuleKind::kTop;
-  ObjectRegion region;
+  ObjectRegion region;  // released once the image is done (results are kept for the whole run)
+  std::optional<cv::Rect> box;  // the region's pixels' box
   GraspEstimate grasp;
   PickDecision pick;
   std::optional<ArmSolution> arm, arm_approach;
@@ -76,11 +77,8 @@ J ObjectJson(const ObjectResult& o, const std::optional<Eigen::Isometry3d>& base
   J j = {{"index", o.index}, {"class", o.class_name}};
   j["score"] = o.score ? J(Rounded(*o.score, 1e-6)) : J(nullptr);
   j["rule"] = GraspRuleName(o.rule);
-  if (!o.region.pixels.empty()) {
-    // The region's pixels' box in the pixel frame (a pixel (c, r) spans [c, c + 1]).
-    cv::Rect box = cv::boundingRect(o.region.pixels);
-    j["box"] = J::array({box.x, box.y, box.x + box.width, box.y + box.height});
-  }
+  // The pixel frame's box: pixel (c, r) spans [c, c + 1] x [r, r + 1].
+  if (o.box) j["box"] = J::array({o.box->x, o.box->y, o.box->x + o.box->width, o.box->y + o.box->height});
   j["found"] = g.found;
   if (!g.found) {
     j["why_not"] = g.why_not;
@@ -111,11 +109,13 @@ J ObjectJson(const ObjectResult& o, const std::optional<Eigen::Isometry3d>& base
     j["reachable"] = o.arm->reachable && o.arm_approach->reachable;
     if (!o.arm->reachable) j["unreachable"] = "grasp: " + o.arm->reason;
     else if (!o.arm_approach->reachable) j["unreachable"] = "approach point: " + o.arm_approach->reason;
-    if (o.arm->reachable) j["joints_deg"] = J::array({Rounded(o.arm->joints_deg[0], 1e-6), Rounded(o.arm->joints_deg[1], 1e-6),
-                                                      Rounded(o.arm->joints_deg[2], 1e-6), Rounded(o.arm->joints_deg[3], 1e-6)});
-    if (o.arm_approach->reachable)
-      j["approach_joints_deg"] = J::array({Rounded(o.arm_approach->joints_deg[0], 1e-6), Rounded(o.arm_approach->joints_deg[1], 1e-6),
-                                           Rounded(o.arm_approach->joints_deg[2], 1e-6), Rounded(o.arm_approach->joints_deg[3], 1e-6)});
+    auto joints = [](const ArmSolution& a) {
+      J list = J::array();
+      for (double deg : a.joints_deg) list.push_back(Rounded(deg, 1e-6));
+      return list;
+    };
+    if (o.arm->reachable) j["joints_deg"] = joints(*o.arm);
+    if (o.arm_approach->reachable) j["approach_joints_deg"] = joints(*o.arm_approach);
   } else {
     j["reachable"] = nullptr;
   }
@@ -245,6 +245,7 @@ Status RunGrasp(const fs::path& out, const GraspOptions& options, Report& report
           continue;
         }
         o.region = std::move(*region);
+        if (!o.region.pixels.empty()) o.box = cv::boundingRect(o.region.pixels);
         for (const cv::Point& p : o.region.pixels) objects_mask.at<uchar>(p) = 255;
         result.objects.push_back(std::move(o));
       }
@@ -311,6 +312,12 @@ Status RunGrasp(const fs::path& out, const GraspOptions& options, Report& report
         const std::string name = fs::path(sample.image_path).stem().string() + ".png";
         Status s = WriteFile(draw->staging() / name, std::string(bytes.begin(), bytes.end()));
         if (!s) return fail(s.error());
+      }
+      // What the JSON needs is kept; the pixels and their heights go (they would hold
+      // every image's regions until the end of the run).
+      for (ObjectResult& o : result.objects) {
+        std::vector<cv::Point>().swap(o.region.pixels);
+        std::vector<float>().swap(o.grasp.heights);
       }
       bar.Tick();
     });
