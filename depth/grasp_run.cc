@@ -69,7 +69,6 @@ struct ImageResult {
   std::vector<ObjectResult> objects;
   std::string skipped;  // why the whole image was skipped (lenient)
   bool table_from_pose = false;
-  double table_inliers = 0;
 };
 
 J ObjectJson(const ObjectResult& o, const std::optional<Eigen::Isometry3d>& base_from_camera) {
@@ -257,7 +256,7 @@ Status RunGrasp(const fs::path& out, const GraspOptions& options, Report& report
         if (!fitted) return skip_or_fail(Error{"too few depth readings outside the objects to find the table", depth_path->string(), ""});
         table = *fitted;
       }
-      result.table_from_pose = table.from_pose, result.table_inliers = table.inliers;
+      result.table_from_pose = table.from_pose;
       const Eigen::Vector3d toward = base_from_camera ? Eigen::Vector3d(base_from_camera->inverse().translation())
                                                       : Eigen::Vector3d(-table.offset * table.up);
       for (ObjectResult& o : result.objects) {

@@ -159,8 +159,6 @@ PcaResult Pca(size_t n, PointAt point, WeightAt weight, const Eigen::Vector3d& v
   result.eigenvalues = lambda;
   const double trace = lambda.sum();
   result.curvature = trace > 0 ? lambda[0] / trace : 0;
-  const double scale = covariance.cwiseAbs().maxCoeff();
-  result.major_axis = EigenvectorOf(covariance / scale, lambda[2] / scale);
   result.valid = true;
   return result;
 }

@@ -18,7 +18,6 @@ struct PcaResult {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, towards the viewpoint; zero when undefined
   Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  // ascending
-  Eigen::Vector3d major_axis = Eigen::Vector3d::Zero();   // eigenvector of the largest eigenvalue
   double curvature = 0;
   bool valid = false;  // at least 3 points and a defined smallest eigenvector
 };

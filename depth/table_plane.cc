@@ -42,7 +42,6 @@ TablePlane PlaneFromPose(const Eigen::Isometry3d& base_from_camera, const cv::Ma
     table = z[z.size() / 2];
   }
   plane.offset = -table;
-  plane.inliers = 1;
   return plane;
 }
 
@@ -76,7 +75,6 @@ std::optional<TablePlane> FitTablePlane(const cv::Mat& depth, const CameraRays& 
   TablePlane plane;
   plane.up = pca.normal;
   plane.offset = -pca.normal.dot(pca.centroid);
-  plane.inliers = static_cast<double>(inliers.size()) / static_cast<double>(points.size());
   return plane;
 }
 

@@ -17,7 +17,6 @@ namespace graspkit::depth {
 struct TablePlane {
   Eigen::Vector3d up = Eigen::Vector3d(0, 0, -1);  // unit normal in the camera frame, towards the camera
   double offset = 0;                                // height(p) = up . p + offset, metres
-  double inliers = 0;                               // share of the sampled pixels on the plane (fits only)
   bool from_pose = false;
 
   double Height(const Eigen::Vector3d& p_camera) const { return up.dot(p_camera) + offset; }
