@@ -23,7 +23,7 @@ include(cmake/GraspkitDependencies.cmake)
 
 # One library per folder, listed in dependency order (DESIGN.md: core -> formats -> the
 # four application libraries -> cli). A folder joins the build once it has a CMakeLists.
-foreach(folder core formats annotate augment calib depth infer cli)
+foreach(folder core formats annotate augment calib depth motion infer cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// Minimum-cost one-to-one assignment on a rectangular cost matrix (the linear sum
+// assignment problem): the shortest-augmenting-path method of Jonker and Volgenant as
+// Crouse describes it, which is what scipy.optimize.linear_sum_assignment runs. The
+// search order follows scipy's, so on ties it picks the same pairs: the tracking metrics
+// (motion/mot_metrics.h) reproduce TrackEval, which calls scipy, pair for pair.
+#pragma once
+
+#include <vector>
+
+namespace graspkit::motion {
+
+struct Assignment {
+  // One pair per row when rows <= cols, else one per column; sorted by row.
+  std::vector<int> rows, cols;
+};
+
+// `cost` is row-major, rows x cols, finite (a broken precondition throws). Every row (or
+// every column, whichever are fewer) is assigned; the caller drops pairs it does not want.
+Assignment SolveAssignment(const std::vector<double>& cost, int rows, int cols);
+
+// The same on -score: the assignment with the largest total score.
+Assignment SolveMaxAssignment(const std::vector<double>& score, int rows, int cols);
+
+}  // namespace graspkit::motion

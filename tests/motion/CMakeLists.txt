@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+graspkit_add_test(motion
+  SRCS
+    assignment_test.cc
+    mot_metrics_test.cc
+    track_table_test.cc
+  LINK_LIBS graspkit_motion nlohmann_json::nlohmann_json fmt::fmt
+)
