@@ -1,6 +1,6 @@
 # The one binary links every library that exists; each command file uses its own.
 set(graspkit_cli_libs graspkit_core)
-foreach(lib formats annotate augment calib depth infer)
+foreach(lib formats annotate augment calib depth motion infer)
   if(TARGET graspkit_${lib})
     list(APPEND graspkit_cli_libs graspkit_${lib})
   endif()
@@ -16,6 +16,7 @@ graspkit_add_executable(graspkit
     depth_commands.cc
     formats_commands.cc
     infer_commands.cc
+    motion_commands.cc
     synth_commands.cc
   LINK_LIBS
     ${graspkit_cli_libs}

@@ -13,6 +13,7 @@ void RegisterAugmentCommands(CLI::App& app);   // augment, composite, sequences
 void RegisterSynthCommands(CLI::App& app);     // composite, sequences (called by RegisterAugmentCommands)
 void RegisterCalibCommands(CLI::App& app);     // calib ...
 void RegisterDepthCommands(CLI::App& app);     // scenes, grasp
+void RegisterMotionCommands(CLI::App& app);    // track, predict
 void RegisterInferCommands(CLI::App& app);     // eval, ...
 
 }  // namespace graspkit::cli

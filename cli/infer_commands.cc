@@ -8,6 +8,7 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "depth/grasp3d_eval.h"
+#include "motion/mot_eval.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
 #include "formats/yolo_yaml.h"
@@ -203,8 +204,27 @@ void RunGrasp3dEval(const EvalFlags& flags) {
   PrintReport(report, flags.output);
 }
 
+// Tracks against truth: MOTChallenge files or folders, or datasets with track ids.
+void RunMotEval(const EvalFlags& flags) {
+  if (!flags.model.model.empty()) Die("--metric mot scores tracks (graspkit track, or any tracker's results), not a model", 2);
+  if (flags.options.truth.empty() || flags.options.detections.empty())
+    Die("--metric mot needs --gt TRUTH (gt.txt, a MOTChallenge sequence or split, or a dataset with track ids) and "
+        "--det TRACKS (results .txt, a folder of SEQ.txt, or a dataset with track ids)", 2);
+  motion::MotEvalOptions m;
+  m.truth = flags.options.truth;
+  m.results = flags.options.detections;
+  if (!flags.truth_format.empty()) m.read.format = OrDie(formats::ParseFormat(flags.truth_format));
+  m.read.voc_offset = OrDie(formats::ParseVocOffset(flags.voc_offset));
+  m.read.lenient = flags.options.lenient;
+  if (flags.iou) m.metrics.threshold = *flags.iou;
+  Report report;
+  OrDie(motion::EvaluateMot(m, report));
+  PrintReport(report, flags.output);
+}
+
 void RunEval(EvalFlags& flags) {
   if (flags.metric == "grasp3d") return RunGrasp3dEval(flags);
+  if (flags.metric == "mot") return RunMotEval(flags);
   infer::EvalOptions& o = flags.options;
   o.metric = OrDie(infer::ParseMetric(flags.metric));
   o.iou_type = OrDie(infer::ParseIouType(flags.iou_type));
@@ -286,7 +306,8 @@ void RegisterInferCommands(CLI::App& app) {
   CLI::App* eval = app.add_subcommand(
       "eval",
       "Score detections against ground truth: COCO, VOC07, VOC, DOTA AP, F-score, grasp success, "
-      "prediction error, latency, grasps from depth (grasp3d: graspkit grasp against graspkit scenes' truth). Pixel "
+      "prediction error, latency, grasps from depth (grasp3d: graspkit grasp against graspkit scenes' truth), tracking "
+      "(mot: HOTA, CLEAR MOT and IDF1 as TrackEval computes them). Pixel "
       "frame: origin at the top-left image corner, x right, y down; "
       "VOC integers are 1-based inclusive (read shifted by -1). Angles in degrees, clockwise on screen.");
   eval->add_option("--gt", flags->options.truth,
@@ -297,7 +318,7 @@ void RegisterInferCommands(CLI::App& app) {
                    "files (<class>.txt or comp4_det_test_<class>.txt: image score xmin ymin xmax ymax, 1-based like "
                    "VOC XML), YOLO txt with a confidence column (prediction: sequences; latency: the timing CSV image,stage,milliseconds[,class]; grasp3d: the grasps.json of graspkit grasp)")
       ;
-  eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency | grasp3d")
+  eval->add_option("--metric", flags->metric, "coco | voc07 | voc | dota | fscore | grasp | prediction | latency | grasp3d | mot")
       ->capture_default_str();
   eval->add_option("--iou-type", flags->iou_type,
                    "Overlap for coco and fscore: bbox (pycocotools' box IoU, no +1) | segm | rbox | polygon (exact "

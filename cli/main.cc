@@ -30,6 +30,7 @@ int Run(int argc, char** argv) {
   graspkit::cli::RegisterAugmentCommands(app);
   graspkit::cli::RegisterCalibCommands(app);
   graspkit::cli::RegisterDepthCommands(app);
+  graspkit::cli::RegisterMotionCommands(app);
   graspkit::cli::RegisterInferCommands(app);
 
   help->callback([&] {

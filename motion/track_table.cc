@@ -2,6 +2,7 @@
 #include "motion/track_table.h"
 
 #include <algorithm>
+#include <iterator>
 #include <unordered_set>
 
 #include <fmt/format.h>
@@ -120,10 +121,10 @@ std::string FormatMot(const TrackSequence& sequence) {
     out += std::to_string(row.frame);
     out += ',';
     out += std::to_string(row.id);
-    formats::AppendNumber(out, row.box.x0, ',');
-    formats::AppendNumber(out, row.box.y0, ',');
-    formats::AppendNumber(out, row.box.Width(), ',');
-    formats::AppendNumber(out, row.box.Height(), ',');
+    // Ten significant digits: the width read as left + width comes back without the
+    // subtraction's last-bit noise (25.932, not 25.932000000000002), 1e-6 px at 10,000 px.
+    fmt::format_to(std::back_inserter(out), ",{:.10g},{:.10g},{:.10g},{:.10g}", row.box.x0, row.box.y0, row.box.Width(),
+                   row.box.Height());
     formats::AppendNumber(out, row.score, ',');
     out += ",-1,-1,-1\n";
   }

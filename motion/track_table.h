@@ -32,8 +32,12 @@ struct TrackBox {
   double visibility = -1;  // truth's visibility column, -1 when absent
   double angle_rad = NAN;  // a rotated box's or mask's angle when the input has one
   int source = -1;         // the object's index in its frame of the source dataset, -1 none
+  Point centroid{NAN, NAN};  // a mask's or polygon's centroid when the input has one
 
-  Point Centre() const { return {(box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2}; }
+  // The centre trackers measure distances between: the centroid when known, else the box's.
+  Point Centre() const {
+    return std::isnan(centroid.x) ? Point{(box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2} : centroid;
+  }
 };
 
 struct TrackSequence {
@@ -59,8 +63,8 @@ enum class MotRole { kTruth, kResults };
 Result<TrackSequence> ParseMot(std::string_view text, const std::string& path, MotRole role);
 Result<TrackSequence> ReadMot(const std::filesystem::path& path, MotRole role);
 
-// MOTChallenge results rows (frame, id, left, top, width, height, conf, -1, -1, -1), the
-// numbers in their shortest exact form.
+// MOTChallenge results rows (frame, id, left, top, width, height, conf, -1, -1, -1); box
+// numbers to ten significant digits, the confidence exact.
 std::string FormatMot(const TrackSequence& sequence);
 
 }  // namespace graspkit::motion

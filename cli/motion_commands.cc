@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// Commands of the motion library: track (numbering detections across frames).
+#include <memory>
+
+#include "cli/cli_util.h"
+#include "cli/commands.h"
+#include "motion/track_run.h"
+
+namespace graspkit::cli {
+namespace {
+
+constexpr const char* kTrackFooter =
+    "Input: MOTChallenge det.txt (frame,id,left,top,width,height,conf,...), a MOTChallenge sequence folder\n"
+    "(det/det.txt, seqinfo.ini) or split (one per sequence), or any format graspkit reads, one image per frame\n"
+    "in the dataset's order (COCO: its image list; folders: names sorted). Boxes, rotated boxes, polygons and\n"
+    "masks: the centre is the box's, or the mask's or polygon's centroid; IoU is on enclosing boxes.\n"
+    "Output (--to mot, the default): MOTChallenge results, a file for one sequence when --out ends in .txt, else\n"
+    "a folder of SEQ.txt (TrackEval's tracker layout). --to FORMAT writes the input dataset with track_id on\n"
+    "every object a track took. Each output row is the detection's own box (not a filter's estimate).\n"
+    "Methods: greedy = the moving-object paper's numbering (nearest centre of the previous frame's objects,\n"
+    "accepted under --gate-px); hungarian = the same gate, optimal assignment; sort = Bewley et al. 2016;\n"
+    "bytetrack = Zhang et al. 2022. docs/motion.md.";
+
+struct TrackFlags {
+  std::string det, out, to = "mot", from, method = "greedy", motion = "none", gt;
+  std::vector<double> centre;
+  motion::TrackerOptions tracker;
+  bool overwrite = false;
+  OutputFlags output;
+};
+
+void RegisterTrack(CLI::App& app) {
+  auto flags = std::make_shared<TrackFlags>();
+  CLI::App* command = app.add_subcommand("track", "Number detections across frames so each object keeps its id");
+  command->footer(kTrackFooter);
+  command->add_option("--det", flags->det, "Detections (see below)")->required();
+  command->add_option("--out", flags->out, "Tracks: a .txt file, or a folder (atomic)")->required();
+  command->add_option("--method", flags->method, "greedy | hungarian | sort | bytetrack")->capture_default_str();
+  command->add_option("--gate-px", flags->tracker.gate_px, "greedy, hungarian: accept a match only under this centre distance")
+      ->capture_default_str();
+  command->add_option("--max-age", flags->tracker.max_age,
+                      "Frames a track may go unmatched and still continue (default: greedy, hungarian 0 = the previous "
+                      "frame only; sort 1; bytetrack 30)");
+  command->add_option("--min-hits", flags->tracker.min_hits, "sort: updates before a track is reported")->capture_default_str();
+  command->add_option("--iou", flags->tracker.iou, "sort: least IoU of a match")->capture_default_str();
+  command->add_option("--min-score", flags->tracker.min_score, "greedy, hungarian, sort: ignore detections below")
+      ->capture_default_str();
+  command->add_option("--high-score", flags->tracker.high_score, "bytetrack: first-association threshold (track_thresh)")
+      ->capture_default_str();
+  command->add_option("--low-score", flags->tracker.low_score, "bytetrack: detections at or below are dropped")
+      ->capture_default_str();
+  command->add_option("--match-cost", flags->tracker.match_cost, "bytetrack: match_thresh on 1 - IoU x score")
+      ->capture_default_str();
+  command->add_option("--motion", flags->motion, "greedy, hungarian: none | cv (constant velocity) | rotation (turntable)")
+      ->capture_default_str();
+  command->add_option("--turntable-centre", flags->centre, "rotation: the turntable's centre X Y, view pixels")
+      ->expected(2)
+      ->delimiter(',');
+  command->add_option("--to", flags->to, "mot, or a graspkit format to write the input with track ids")->capture_default_str();
+  command->add_option("--from", flags->from, "Format of --det when it is not detected");
+  command->add_option("--gt", flags->gt, "Truth with ids: also score the tracks (as eval --metric mot)");
+  command->add_flag("--overwrite", flags->overwrite, "Replace --out if it exists");
+  AddOutputFlags(*command, flags->output);
+  command->callback([flags] {
+    motion::TrackRunOptions options;
+    options.detections = flags->det;
+    options.out = flags->out;
+    options.to = flags->to;
+    options.truth = flags->gt;
+    if (!flags->from.empty()) options.read.format = OrDie(formats::ParseFormat(flags->from));
+    options.tracker = flags->tracker;
+    options.tracker.method = OrDie(motion::ParseTrackMethod(flags->method));
+    options.tracker.motion = OrDie(motion::ParseMotionPrior(flags->motion));
+    if (flags->centre.size() == 2) options.tracker.turntable_centre = Point{flags->centre[0], flags->centre[1]};
+    options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    Report report;
+    OrDie(motion::RunTrack(options, report));
+    PrintReport(report, flags->output);
+  });
+}
+
+}  // namespace
+
+void RegisterMotionCommands(CLI::App& app) { RegisterTrack(app); }
+
+}  // namespace graspkit::cli

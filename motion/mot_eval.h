@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// graspkit eval --metric mot: the tracking metrics (motion/mot_metrics.h) of result
+// files against truth, per sequence and combined, as a Report.
+#pragma once
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/report.h"
+#include "formats/format.h"
+#include "motion/mot_metrics.h"
+#include "motion/track_io.h"
+
+namespace graspkit::motion {
+
+struct MotEvalOptions {
+  std::filesystem::path truth;    // anything ReadTracks reads as truth
+  std::filesystem::path results;  // anything ReadTracks reads, with ids
+  formats::ReadOptions read;      // for graspkit-format inputs
+  MotOptions metrics;
+};
+
+// Pairs sequences by name (one against one pairs whatever the names); fails on a truth
+// sequence without results, or results for an unknown sequence. Results rows without an
+// id (-1) fail too: they are detections, not tracks.
+Status EvaluateMot(const MotEvalOptions& options, Report& report);
+
+// The figures of `figures` as Report text (one table row per sequence and COMBINED) and
+// JSON ({"sequences": [...], "combined": {...}}).
+void ReportTracking(const std::vector<MotFigures>& sequences, const MotFigures& combined, Report& report);
+
+}  // namespace graspkit::motion
