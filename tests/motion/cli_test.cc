@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// graspkit track and eval --metric mot end to end: the real binary on the fixture
+// sequences, on datasets with track ids, and on broken inputs.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/kit/test_kit.h"
+
+namespace graspkit {
+namespace {
+
+using testing::RunGraspkit;
+using testing::TempDir;
+namespace fs = std::filesystem;
+
+const fs::path kData = testing::SourceDir() / "tests/motion/data";
+
+TEST(MotionCli, EvalMotPrintsTrackEvalsFigures) {
+  const auto r = RunGraspkit({"eval", "--metric", "mot", "--gt", (kData / "busy_gt.txt").string(), "--det",
+                              (kData / "busy_tracks.txt").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto got = nlohmann::json::parse(r.out)["result"]["combined"];
+  const auto want = nlohmann::json::parse(testing::ReadText(kData / "expected.json"))["busy"];
+  for (const char* key : {"HOTA", "DetA", "AssA", "LocA", "MOTA", "MOTP", "IDF1", "IDP", "IDR"})
+    EXPECT_NEAR(got[key].get<double>(), want[key].get<double>(), 1e-9) << key;
+  EXPECT_EQ(got["IDSW"].get<double>(), want["IDSW"].get<double>());
+}
+
+TEST(MotionCli, EvalMotPairsSequencesOfFolders) {
+  TempDir dir;
+  for (const char* name : {"busy", "crossing"}) {
+    fs::create_directories(dir / "split" / name / "gt");
+    fs::copy_file(kData / (std::string(name) + "_gt.txt"), dir / "split" / name / "gt" / "gt.txt");
+    testing::WriteText(dir / "split" / name / "seqinfo.ini", "[Sequence]\nname=x\nseqLength=90\n");
+    fs::create_directories(dir / "tracker" / "data");
+    fs::copy_file(kData / (std::string(name) + "_tracks.txt"), dir / "tracker" / "data" / (std::string(name) + ".txt"));
+  }
+  const auto r = RunGraspkit({"eval", "--metric", "mot", "--gt", (dir / "split").string(), "--det",
+                              (dir / "tracker").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(r.out)["result"];
+  ASSERT_EQ(result["sequences"].size(), 2u);
+  EXPECT_EQ(result["sequences"][0]["sequence"], "busy");
+  EXPECT_EQ(result["sequences"][0]["frames"], 90);  // seqinfo.ini's length
+  const auto want = nlohmann::json::parse(testing::ReadText(kData / "expected.json"));
+  EXPECT_NEAR(result["sequences"][1]["HOTA"].get<double>(), want["crossing"]["HOTA"].get<double>(), 1e-9);
+  EXPECT_EQ(result["combined"]["CLR_TP"].get<double>(),
+            want["busy"]["TP"].get<double>() + want["crossing"]["TP"].get<double>());
+  // A results folder missing a sequence is refused by name.
+  fs::remove(dir / "tracker" / "data" / "crossing.txt");
+  const auto missing = RunGraspkit({"eval", "--metric", "mot", "--gt", (dir / "split").string(), "--det",
+                                    (dir / "tracker").string()});
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.err.find("no results for sequence 'crossing'"), std::string::npos) << missing.err;
+}
+
+TEST(MotionCli, TrackWritesMotResultsAndScoresThem) {
+  TempDir dir;
+  const auto r = RunGraspkit({"track", "--det", (kData / "crossing_tracks.txt").string(), "--out",
+                              (dir / "tracks.txt").string(), "--method", "bytetrack", "--gt",
+                              (kData / "crossing_gt.txt").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto result = nlohmann::json::parse(r.out)["result"];
+  EXPECT_EQ(result["method"], "bytetrack");
+  EXPECT_GT(result["scores"]["combined"]["IDF1"].get<double>(), 0.9);
+  // The file written scores the same through eval.
+  const auto e = RunGraspkit({"eval", "--metric", "mot", "--gt", (kData / "crossing_gt.txt").string(), "--det",
+                              (dir / "tracks.txt").string(), "--json"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NEAR(nlohmann::json::parse(e.out)["result"]["combined"]["IDF1"].get<double>(),
+              result["scores"]["combined"]["IDF1"].get<double>(), 1e-12);
+  // An existing output is kept without --overwrite.
+  const auto again = RunGraspkit({"track", "--det", (kData / "crossing_tracks.txt").string(), "--out",
+                                  (dir / "tracks.txt").string()});
+  EXPECT_NE(again.exit_code, 0);
+}
+
+TEST(MotionCli, TrackWritesTrackIdsIntoADataset) {
+  TempDir dir;
+  // A COCO dataset of three frames, one object moving right.
+  nlohmann::json coco = {{"images", nlohmann::json::array()}, {"annotations", nlohmann::json::array()},
+                         {"categories", {{{"id", 1}, {"name", "bottle"}}}}};
+  for (int f = 0; f < 3; ++f) {
+    coco["images"].push_back({{"id", f + 1}, {"file_name", "f" + std::to_string(f) + ".jpg"}, {"width", 200}, {"height", 100}});
+    coco["annotations"].push_back({{"id", f + 1}, {"image_id", f + 1}, {"category_id", 1},
+                                   {"bbox", {10 + 5 * f, 10, 30, 20}}, {"area", 600}, {"iscrowd", 0}, {"score", 0.9}});
+  }
+  testing::WriteText(dir / "det.json", coco.dump());
+  const auto r = RunGraspkit({"track", "--det", (dir / "det.json").string(), "--out", (dir / "out.json").string(),
+                              "--to", "coco", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto out = nlohmann::json::parse(testing::ReadText(dir / "out.json"));
+  ASSERT_EQ(out["annotations"].size(), 3u);
+  for (const auto& a : out["annotations"]) EXPECT_EQ(a["attributes"]["track_id"], 1) << a.dump();
+}
+
+TEST(MotionCli, BadInputIsNamed) {
+  TempDir dir;
+  testing::WriteText(dir / "det.txt", "1,-1,0,0,10,10,0.9\n2,-1,0,0,10,inf,0.9\n");
+  auto r = RunGraspkit({"track", "--det", (dir / "det.txt").string(), "--out", (dir / "t.txt").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("det.txt:line 2: not a finite number: 'inf'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "t.txt"));
+  r = RunGraspkit({"track", "--det", (kData / "busy_tracks.txt").string(), "--out", (dir / "t.txt").string(), "--method",
+                   "kalman"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("unknown tracking method 'kalman'"), std::string::npos) << r.err;
+  // Detections without ids are not tracks.
+  testing::WriteText(dir / "det.txt", "1,-1,0,0,10,10,0.9\n");
+  r = RunGraspkit({"eval", "--metric", "mot", "--gt", (kData / "busy_gt.txt").string(), "--det", (dir / "det.txt").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("without a track id"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace graspkit
