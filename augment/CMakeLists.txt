@@ -38,6 +38,9 @@ graspkit_add_library(augment
     sequence_run.cc
     stacking.cc
     synth_run.cc
+    video.cc
+    video_config.cc
+    video_run.cc
   PUBLIC_LINK_LIBS
     graspkit_core
     graspkit_formats

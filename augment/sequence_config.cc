@@ -40,6 +40,14 @@ ParamList TopParams(const SequenceConfig& config) {
   return list;
 }
 
+}  // namespace
+
+Status WholeRange(const Range& r, const std::string& key) {
+  if (std::floor(r.lo) != r.lo || std::floor(r.hi) != r.hi)
+    return FailAt(key, fmt::format("must be whole numbers, got [{}, {}]", r.lo, r.hi));
+  return {};
+}
+
 ParamList ConveyorParams(const ConveyorOptions& options) {
   auto& o = const_cast<ConveyorOptions&>(options);
   ParamList list;
@@ -72,14 +80,6 @@ ParamList NoiseParams(const MaskNoise& noise) {
   list.Interval("hole_radius_px", &n.hole_radius_px, 0.5, 100, "hole radius");
   return list;
 }
-
-Status WholeRange(const Range& r, const std::string& key) {
-  if (std::floor(r.lo) != r.lo || std::floor(r.hi) != r.hi)
-    return FailAt(key, fmt::format("must be whole numbers, got [{}, {}]", r.lo, r.hi));
-  return {};
-}
-
-}  // namespace
 
 Status SequenceConfig::Validate() const {
   GRASPKIT_RETURN_IF_ERROR(TopParams(*this).Validate(""));

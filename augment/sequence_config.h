@@ -12,6 +12,7 @@
 #include <opencv2/core/types.hpp>
 
 #include "augment/mask_noise.h"
+#include "augment/param_yaml.h"
 #include "augment/params.h"
 #include "augment/platform.h"
 #include "core/error.h"
@@ -50,5 +51,12 @@ Result<SequenceConfig> ParseSequenceConfig(const std::string& yaml, const std::s
 Result<SequenceConfig> ReadSequenceConfig(const std::filesystem::path& path);
 // The effective configuration (every key, defaults included), readable by ParseSequenceConfig.
 std::string WriteSequenceConfig(const SequenceConfig& config);
+
+// The keys of the platform and mask-noise sections, shared with the video configuration
+// (augment/video_config.h); and the check that a range holds whole numbers.
+ParamList ConveyorParams(const ConveyorOptions& options);
+ParamList TurntableParams(const TurntableOptions& options);
+ParamList NoiseParams(const MaskNoise& noise);
+Status WholeRange(const Range& r, const std::string& key);
 
 }  // namespace graspkit::augment

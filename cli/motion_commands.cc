@@ -56,6 +56,9 @@ void RegisterTrack(CLI::App& app) {
   command->add_option("--turntable-centre", flags->centre, "rotation: the turntable's centre X Y, view pixels")
       ->expected(2)
       ->delimiter(',');
+  command->add_option("--fill-gaps", flags->tracker.fill_gaps,
+                      "Fill gaps of up to N frames inside a track with interpolated boxes (ByteTrack's post-processing)")
+      ->capture_default_str();
   command->add_option("--to", flags->to, "mot, or a graspkit format to write the input with track ids")->capture_default_str();
   command->add_option("--from", flags->from, "Format of --det when it is not detected");
   command->add_option("--gt", flags->gt, "Truth with ids: also score the tracks (as eval --metric mot)");

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Commands of the augment library's synthesis: composite, sequences.
+// Commands of the augment library's synthesis: composite, sequences, videos.
 
 #include <memory>
 #include <optional>
@@ -7,6 +7,7 @@
 
 #include "augment/composite_run.h"
 #include "augment/sequence_run.h"
+#include "augment/video_run.h"
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "formats/io.h"
@@ -176,11 +177,69 @@ void RegisterSequences(CLI::App& app) {
   });
 }
 
+constexpr const char* kVideosFooter =
+    "Writes DST/video_NNNN/ in MOTChallenge's layout: img1/ (colour frames), masks/ (16-bit ids, 0 = platform),\n"
+    "gt/gt.txt (frame,id,left,top,width,height,1,class,visibility), det/det.txt (the simulated detector:\n"
+    "misses, false positives, jitter, disturbed masks, a new order every frame), seqinfo.ini, and truth.json (every\n"
+    "object's id, visible box, centroid, visibility and true grasp in every frame). Boxes are the visible pixels'.\n"
+    "Every configuration key: docs/motion.md. Sample: samples/motion/videos-conveyor.yaml.";
+
+struct VideoFlags {
+  std::string objects, out, config, platform;
+  int64_t count = 1;
+  std::optional<int> frames;
+  std::optional<uint64_t> seed;
+  int threads = 0;
+  bool no_images = false, overwrite = false;
+  ReadFlags read;
+  OutputFlags output;
+};
+
+void RegisterVideos(CLI::App& app) {
+  auto flags = std::make_shared<VideoFlags>();
+  CLI::App* command = app.add_subcommand(
+      "videos", "Make full-frame videos of objects entering, riding and leaving a conveyor or a turntable, with "
+                "tracking truth and simulated detections");
+  command->footer(kVideosFooter);
+  command->add_option("--objects", flags->objects, "Labelled objects (polygons or masks) in any format")->required();
+  command->add_option("--out", flags->out, "Output folder (atomic)")->required();
+  command->add_option("--count", flags->count, "Videos to make")->capture_default_str();
+  command->add_option("--config", flags->config, "Video configuration (YAML; docs/motion.md)");
+  command->add_option("--platform", flags->platform, "conveyor or turntable (replaces the configuration's)")
+      ->check(CLI::IsMember({"conveyor", "turntable"}));
+  command->add_option("--frames", flags->frames, "Frames per video (replaces the configuration's)");
+  command->add_option("--seed", flags->seed, "Seed of the random streams (replaces the configuration's)");
+  command->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
+  command->add_flag("--no-images", flags->no_images, "Labels only: truth and detections, no frames or masks");
+  command->add_flag("--overwrite", flags->overwrite, "Replace DST if it exists");
+  flags->read.Add(*command);
+  AddOutputFlags(*command, flags->output);
+  command->callback([flags] {
+    augment::VideoOptions options;
+    options.objects = flags->objects;
+    options.read = flags->read.Options();
+    options.config = flags->config;
+    if (!flags->platform.empty())
+      options.platform = flags->platform == "conveyor" ? augment::PlatformKind::kConveyor : augment::PlatformKind::kTurntable;
+    options.frames = flags->frames;
+    options.seed = flags->seed;
+    if (flags->no_images) options.images = false;
+    options.count = flags->count;
+    options.threads = flags->threads;
+    options.progress = !flags->output.quiet;
+    options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    Report report;
+    OrDie(augment::Videos(flags->out, options, report));
+    PrintReport(report, flags->output);
+  });
+}
+
 }  // namespace
 
 void RegisterSynthCommands(CLI::App& app) {
   RegisterComposite(app);
   RegisterSequences(app);
+  RegisterVideos(app);
 }
 
 }  // namespace graspkit::cli

@@ -219,16 +219,21 @@ Status WriteTracks(const TrackSet& set, const std::vector<TrackSequence>& tracks
     if (row.frame < 1 || row.frame > static_cast<int>(dataset.samples.size()))
       return Fail(fmt::format("track row of frame {} beyond the {} frames of the input", row.frame, dataset.samples.size()));
     Sample& sample = dataset.samples[row.frame - 1];
-    if (set.dataset) {
-      if (row.source < 0 || row.source >= static_cast<int>(sample.objects.size()))
+    if (set.dataset && row.source >= 0) {
+      if (row.source >= static_cast<int>(sample.objects.size()))
         throw std::logic_error("WriteTracks: a track row lost its source object");
       sample.objects[row.source].track_id = row.id;
-    } else {
+    } else {  // a MOT input, or a box interpolated into a gap: a new object
       Object object;
       object.category_id = 1;
       object.geometry = row.box;
       object.score = row.score;
       object.track_id = row.id;
+      if (set.dataset) {
+        object.category_id = row.category;
+        object.attributes["interpolated"] = true;
+        report.Count("boxes interpolated into track gaps written as new objects");
+      }
       sample.objects.push_back(std::move(object));
     }
   }

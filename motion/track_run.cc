@@ -26,18 +26,19 @@ Status RunTrack(const TrackRunOptions& options, Report& report) {
   nlohmann::ordered_json per_sequence = nlohmann::ordered_json::array();
   TrackStats total;
   double length_sum = 0;
-  std::string text = fmt::format("{:<16} {:>7} {:>7} {:>9} {:>10} {:>11}\n", "sequence", "frames", "tracks",
-                                 "numbered", "unnumbered", "mean length");
+  std::string text = fmt::format("{:<16} {:>7} {:>7} {:>9} {:>10} {:>7} {:>11}\n", "sequence", "frames", "tracks",
+                                 "numbered", "unnumbered", "filled", "mean length");
   for (const TrackSequence& sequence : input->sequences) {
     TrackStats stats;
     tracks.push_back(TrackDetections(sequence, options.tracker, stats));
-    text += fmt::format("{:<16} {:>7} {:>7} {:>9} {:>10} {:>11.1f}\n", sequence.name.substr(0, 16), stats.frames,
-                        stats.tracks, stats.numbered, stats.unnumbered, stats.mean_length);
+    text += fmt::format("{:<16} {:>7} {:>7} {:>9} {:>10} {:>7} {:>11.1f}\n", sequence.name.substr(0, 16), stats.frames,
+                        stats.tracks, stats.numbered, stats.unnumbered, stats.filled, stats.mean_length);
     per_sequence.push_back({{"sequence", sequence.name},
                             {"frames", stats.frames},
                             {"tracks", stats.tracks},
                             {"numbered", stats.numbered},
                             {"unnumbered", stats.unnumbered},
+                            {"filled", stats.filled},
                             {"mean_track_length", stats.mean_length}});
     total.frames += stats.frames;
     total.tracks += stats.tracks;

@@ -372,6 +372,33 @@ TrackSequence TrackByte(const TrackSequence& detections, const TrackerOptions& o
   return numbering.Finish(stats);
 }
 
+// Interpolates each track across gaps of up to `max_gap` frames.
+void FillGaps(TrackSequence& tracks, int max_gap, TrackStats& stats) {
+  std::map<int, std::vector<size_t>> rows_of;
+  for (size_t r = 0; r < tracks.rows.size(); ++r) rows_of[tracks.rows[r].id].push_back(r);
+  std::vector<TrackBox> added;
+  for (const auto& [id, rows] : rows_of)
+    for (size_t k = 1; k < rows.size(); ++k) {
+      const TrackBox &a = tracks.rows[rows[k - 1]], &b = tracks.rows[rows[k]];
+      const int gap = b.frame - a.frame - 1;
+      if (gap < 1 || gap > max_gap) continue;
+      for (int f = a.frame + 1; f < b.frame; ++f) {
+        const double t = static_cast<double>(f - a.frame) / (b.frame - a.frame);
+        TrackBox row = a;
+        row.frame = f;
+        row.box = {a.box.x0 + t * (b.box.x0 - a.box.x0), a.box.y0 + t * (b.box.y0 - a.box.y0),
+                   a.box.x1 + t * (b.box.x1 - a.box.x1), a.box.y1 + t * (b.box.y1 - a.box.y1)};
+        row.centroid = {NAN, NAN};
+        row.score = std::min(a.score, b.score);
+        row.source = -1;
+        added.push_back(row);
+      }
+    }
+  stats.filled = static_cast<int64_t>(added.size());
+  tracks.rows.insert(tracks.rows.end(), added.begin(), added.end());
+  tracks.Index();
+}
+
 }  // namespace
 
 int TrackerOptions::MaxAge() const {
@@ -395,6 +422,8 @@ Status TrackerOptions::Validate() const {
     return Fail(fmt::format("low_score: value must be within [0, high_score = {}), got {}", high_score, low_score));
   if (!(match_cost > 0 && match_cost <= 1))
     return Fail(fmt::format("match_cost: value must be within (0, 1], got {}", match_cost));
+  if (fill_gaps < 0 || fill_gaps > 10000)
+    return Fail(fmt::format("fill_gaps: value must be within [0, 10000], got {}", fill_gaps));
   if (motion == MotionPrior::kRotation && !turntable_centre)
     return Fail("motion: rotation needs the turntable's centre (turntable_centre)");
   if (motion != MotionPrior::kNone && (method == TrackMethod::kSort || method == TrackMethod::kByteTrack))
@@ -403,11 +432,15 @@ Status TrackerOptions::Validate() const {
 }
 
 TrackSequence TrackDetections(const TrackSequence& detections, const TrackerOptions& options, TrackStats& stats) {
+  TrackSequence tracks;
   switch (options.method) {
-    case TrackMethod::kSort: return TrackSort(detections, options, stats);
-    case TrackMethod::kByteTrack: return TrackByte(detections, options, stats);
-    default: return TrackByCentre(detections, options, stats);
+    case TrackMethod::kSort: tracks = TrackSort(detections, options, stats); break;
+    case TrackMethod::kByteTrack: tracks = TrackByte(detections, options, stats); break;
+    default: tracks = TrackByCentre(detections, options, stats);
   }
+  stats.filled = 0;
+  if (options.fill_gaps > 0) FillGaps(tracks, options.fill_gaps, stats);
+  return tracks;
 }
 
 const char* TrackMethodName(TrackMethod method) {

@@ -39,6 +39,10 @@ struct TrackerOptions {
   double match_cost = 0.8;   // bytetrack: match_thresh on 1 - IoU x score, (0, 1]
   MotionPrior motion = MotionPrior::kNone;  // greedy, hungarian
   std::optional<Point> turntable_centre;    // MotionPrior::kRotation: the platform's centre, view pixels
+  // Gaps of up to this many frames inside a track are filled with boxes interpolated
+  // linearly between the detections on either side (ByteTrack's post-processing), each
+  // with source -1 and the lower of the two scores; 0 = none. 0..10000.
+  int fill_gaps = 0;
 
   int MaxAge() const;
   // Names the field, the value and the rule.
@@ -49,6 +53,7 @@ struct TrackStats {
   int64_t tracks = 0;               // ids given
   int64_t numbered = 0;             // detections that got an id
   int64_t unnumbered = 0;           // detections left without one (low score, unconfirmed, ignored)
+  int64_t filled = 0;               // boxes interpolated into gaps (fill_gaps)
   double mean_length = 0;           // frames per track, first to last
   int64_t frames = 0;
 };
