@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Commands of the motion library: track (numbering detections across frames).
+// Commands of the motion library: track (numbering detections across frames) and predict
+// (future grasp points of moving objects).
+#include <cmath>
 #include <memory>
+#include <optional>
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "motion/predict_run.h"
 #include "motion/track_run.h"
 
 namespace graspkit::cli {
@@ -82,8 +86,75 @@ void RegisterTrack(CLI::App& app) {
   });
 }
 
+constexpr const char* kPredictFooter =
+    "Reads the shards of graspkit sequences (shard_*.npy masks, shard_*.json labels) and writes, per object, its\n"
+    "K future grasp points in the schema graspkit eval --metric prediction reads (score with --gt on the same\n"
+    "folder's shard_*.json, one shard at a time, or the whole folder). Observations (--observe masks, the default):\n"
+    "each object's centroid and second-moment grasp angle from its mask in each input frame, as a system would\n"
+    "see it, mask noise included; --observe labels uses the true grasps instead (an upper bound).\n"
+    "Methods: cv (constant velocity), ca (constant acceleration), kalman (constant-velocity Kalman filter),\n"
+    "circle (turntable: shared centre and angular rate, the grasp angle turning with the table), model (a network:\n"
+    "--model NET.onnx --layout net1|net2, run through OpenCV DNN). Angles: degrees, clockwise on screen. docs/motion.md.";
+
+struct PredictFlags {
+  std::string sequences, out, method = "cv", model, layout = "net2", observe = "masks";
+  std::vector<double> centre;
+  std::optional<double> belt_deg;
+  motion::PredictOptions physics;
+  int threads = 0;
+  bool overwrite = false;
+  OutputFlags output;
+};
+
+void RegisterPredict(CLI::App& app) {
+  auto flags = std::make_shared<PredictFlags>();
+  CLI::App* command = app.add_subcommand("predict", "Predict where moving objects' grasp points will be");
+  command->footer(kPredictFooter);
+  command->add_option("--sequences", flags->sequences, "Output folder of graspkit sequences")->required();
+  command->add_option("--out", flags->out, "Predictions (.json)")->required();
+  command->add_option("--method", flags->method, "cv | ca | kalman | circle | model")->capture_default_str();
+  command->add_option("--model", flags->model, "model: the network (ONNX)");
+  command->add_option("--layout", flags->layout, "model: net1 (centres + last mask) | net2 (three masks)")
+      ->capture_default_str();
+  command->add_option("--observe", flags->observe, "masks | labels")->capture_default_str();
+  command->add_option("--turntable-centre", flags->centre, "circle: the turntable's centre X Y (default: fitted)")
+      ->expected(2)
+      ->delimiter(',');
+  command->add_flag("--centre-from-all", flags->physics.centre_from_all,
+                    "circle: fit one turntable centre to every object of the input (one turntable), rates per sample");
+  command->add_option("--belt-direction-deg", flags->belt_deg,
+                      "cv, ca, kalman: the conveyor's direction (clockwise from +x); motion is kept along it");
+  command->add_option("--observation-noise-px", flags->physics.observation_noise_px, "kalman: std of an observed centre")
+      ->capture_default_str();
+  command->add_option("--acceleration-noise", flags->physics.acceleration_noise, "kalman: px / s^2")->capture_default_str();
+  command->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
+  command->add_flag("--overwrite", flags->overwrite, "Replace --out if it exists");
+  AddOutputFlags(*command, flags->output);
+  command->callback([flags] {
+    motion::PredictRunOptions options;
+    options.sequences = flags->sequences;
+    options.out = flags->out;
+    options.method = flags->method;
+    options.model = flags->model;
+    options.layout = flags->layout;
+    options.physics = flags->physics;
+    if (flags->centre.size() == 2) options.physics.turntable_centre = Point{flags->centre[0], flags->centre[1]};
+    if (flags->belt_deg) options.physics.belt_direction_rad = *flags->belt_deg * M_PI / 180;
+    if (flags->observe != "masks" && flags->observe != "labels") Die("--observe must be masks or labels", 2);
+    options.observe = flags->observe == "masks" ? motion::Observe::kMasks : motion::Observe::kLabels;
+    options.threads = flags->threads;
+    options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    Report report;
+    OrDie(motion::RunPredict(options, report));
+    PrintReport(report, flags->output);
+  });
+}
+
 }  // namespace
 
-void RegisterMotionCommands(CLI::App& app) { RegisterTrack(app); }
+void RegisterMotionCommands(CLI::App& app) {
+  RegisterTrack(app);
+  RegisterPredict(app);
+}
 
 }  // namespace graspkit::cli

@@ -1,12 +1,16 @@
 # Moving objects: boxes over video frames (MOTChallenge text), the tracking metrics
 # (CLEAR, Identity, HOTA as TrackEval), the trackers of graspkit track and the motion
-# predictors of graspkit predict. Needs core and formats.
+# predictors of graspkit predict (physics baselines, and networks through OpenCV DNN).
+# Needs core, formats and augment (mask sequences: their .npy shards and mask grasps).
 graspkit_add_library(motion
   SRCS
     assignment.cc
     box_kalman.cc
     mot_eval.cc
     mot_metrics.cc
+    predict.cc
+    predict_model.cc
+    predict_run.cc
     track_io.cc
     track_run.cc
     tracker.cc
@@ -14,7 +18,11 @@ graspkit_add_library(motion
   PUBLIC_LINK_LIBS
     graspkit_core
     graspkit_formats
+    graspkit_augment
     Eigen3::Eigen
+    opencv_dnn
   PRIVATE_LINK_LIBS
     fmt::fmt
+    TBB::tbb
+    opencv_imgproc
 )

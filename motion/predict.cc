@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: MIT
+#include "motion/predict.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+namespace graspkit::motion {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double WrapHalfTurn(double angle) {  // to [-pi/2, pi/2)
+  return angle - kPi * std::floor((angle + kPi / 2) / kPi);
+}
+
+bool HasAngles(const PredictItem& item) {
+  for (const Observation& o : item.observed)
+    if (std::isnan(o.angle_rad)) return false;
+  return true;
+}
+
+// Circular mean of grasp angles (180-degree periodic) after subtracting `rate` * (t - t0).
+double MeanAngle(const PredictItem& item, double rate = 0, double t0 = 0) {
+  double c = 0, s = 0;
+  for (const Observation& o : item.observed) {
+    const double phi = 2 * (o.angle_rad - rate * (o.t_s - t0));
+    c += std::cos(phi);
+    s += std::sin(phi);
+  }
+  return std::atan2(s, c) / 2;
+}
+
+// Least-squares rate of the grasp angle, unwrapped in doubled-angle space.
+double AngleRate(const PredictItem& item) {
+  const size_t n = item.observed.size();
+  if (n < 2) return 0;
+  std::vector<double> phi(n);
+  phi[0] = 2 * item.observed[0].angle_rad;
+  for (size_t i = 1; i < n; ++i)
+    phi[i] = phi[i - 1] + std::remainder(2 * item.observed[i].angle_rad - phi[i - 1], 2 * kPi);
+  double mt = 0, mp = 0;
+  for (size_t i = 0; i < n; ++i) mt += item.observed[i].t_s / n, mp += phi[i] / n;
+  double num = 0, den = 0;
+  for (size_t i = 0; i < n; ++i) {
+    num += (item.observed[i].t_s - mt) * (phi[i] - mp);
+    den += (item.observed[i].t_s - mt) * (item.observed[i].t_s - mt);
+  }
+  return den > 0 ? num / den / 2 : 0;
+}
+
+// Least-squares polynomial (degree 1 or 2) of each coordinate against time, evaluated.
+struct PolyFit {
+  Eigen::Vector3d x{0, 0, 0}, y{0, 0, 0};  // coefficients of 1, (t - t0), (t - t0)^2
+  double t0 = 0;
+  Point At(double t) const {
+    const double d = t - t0;
+    return {x[0] + x[1] * d + x[2] * d * d, y[0] + y[1] * d + y[2] * d * d};
+  }
+};
+
+PolyFit FitPolynomial(const PredictItem& item, int degree) {
+  const int n = static_cast<int>(item.observed.size());
+  degree = std::min(degree, n - 1);
+  PolyFit fit;
+  fit.t0 = item.observed.back().t_s;
+  Eigen::MatrixXd a(n, degree + 1);
+  Eigen::VectorXd bx(n), by(n);
+  for (int i = 0; i < n; ++i) {
+    const double d = item.observed[i].t_s - fit.t0;
+    for (int k = 0; k <= degree; ++k) a(i, k) = std::pow(d, k);
+    bx[i] = item.observed[i].p.x;
+    by[i] = item.observed[i].p.y;
+  }
+  const auto qr = a.colPivHouseholderQr();
+  const Eigen::VectorXd cx = qr.solve(bx), cy = qr.solve(by);
+  for (int k = 0; k <= degree; ++k) fit.x[k] = cx[k], fit.y[k] = cy[k];
+  return fit;
+}
+
+void ProjectOnBelt(PolyFit& fit, double direction) {
+  const Eigen::Vector2d d(std::cos(direction), std::sin(direction));
+  for (int k = 1; k <= 2; ++k) {
+    const double along = fit.x[k] * d[0] + fit.y[k] * d[1];
+    fit.x[k] = along * d[0];
+    fit.y[k] = along * d[1];
+  }
+}
+
+std::vector<PredictedStep> PredictPolynomial(const PredictItem& item, const PredictOptions& o, int degree) {
+  PolyFit fit = FitPolynomial(item, degree);
+  if (o.belt_direction_rad) ProjectOnBelt(fit, *o.belt_direction_rad);
+  const bool angles = HasAngles(item);
+  const double rate = angles && degree >= 2 ? AngleRate(item) : 0;
+  const double t0 = item.observed.back().t_s;
+  const double mean = angles ? MeanAngle(item, rate, t0) : NAN;
+  std::vector<PredictedStep> steps;
+  for (double t : item.future_t_s) steps.push_back({fit.At(t), angles ? WrapHalfTurn(mean + rate * (t - t0)) : NAN});
+  return steps;
+}
+
+std::vector<PredictedStep> PredictKalman(const PredictItem& item, const PredictOptions& o) {
+  Eigen::Vector4d x(item.observed[0].p.x, item.observed[0].p.y, 0, 0);
+  const double r = o.observation_noise_px * o.observation_noise_px;
+  Eigen::Matrix4d p = Eigen::Vector4d(r, r, 1e6, 1e6).asDiagonal();
+  const double q = o.acceleration_noise * o.acceleration_noise;
+  auto predict = [&](double dt) {
+    Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
+    f(0, 2) = f(1, 3) = dt;
+    Eigen::Matrix4d noise = Eigen::Matrix4d::Zero();
+    for (int a = 0; a < 2; ++a) {
+      noise(a, a) = q * dt * dt * dt / 3;
+      noise(a, a + 2) = noise(a + 2, a) = q * dt * dt / 2;
+      noise(a + 2, a + 2) = q * dt;
+    }
+    x = f * x;
+    p = f * p * f.transpose() + noise;
+  };
+  for (size_t i = 1; i < item.observed.size(); ++i) {
+    predict(item.observed[i].t_s - item.observed[i - 1].t_s);
+    const Eigen::Matrix2d s = p.topLeftCorner<2, 2>() + Eigen::Matrix2d::Identity() * r;
+    const Eigen::Matrix<double, 4, 2> gain = p.leftCols<2>() * s.inverse();
+    x += gain * (Eigen::Vector2d(item.observed[i].p.x, item.observed[i].p.y) - x.head<2>());
+    p -= gain * p.topRows<2>();
+  }
+  if (o.belt_direction_rad) {
+    const Eigen::Vector2d d(std::cos(*o.belt_direction_rad), std::sin(*o.belt_direction_rad));
+    x.tail<2>() = d * d.dot(x.tail<2>());
+  }
+  const bool angles = HasAngles(item);
+  const double mean = angles ? MeanAngle(item) : NAN;
+  std::vector<PredictedStep> steps;
+  const double t0 = item.observed.back().t_s;
+  for (double t : item.future_t_s) {
+    const double dt = t - t0;
+    steps.push_back({{x[0] + x[2] * dt, x[1] + x[3] * dt}, angles ? WrapHalfTurn(mean) : NAN});
+  }
+  return steps;
+}
+
+// ---- circle ---------------------------------------------------------------------------
+
+struct Turntable {
+  Point centre;
+  std::vector<double> radius;  // per item
+  bool ok = false;
+};
+
+// Concentric circles: x^2 + y^2 + D x + E y + F_j = 0 with D, E shared (algebraic), then
+// Gauss-Newton on |p - c| - r_j (geometric).
+Turntable FitTurntable(const std::vector<const PredictItem*>& items, const std::optional<Point>& known) {
+  Turntable fit;
+  const int n = static_cast<int>(items.size());
+  int rows = 0;
+  for (const PredictItem* item : items) rows += static_cast<int>(item->observed.size());
+  if (known) {
+    fit.centre = *known;
+  } else {
+    if (rows < n + 2) return fit;
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, 2 + n);
+    Eigen::VectorXd b(rows);
+    int row = 0;
+    for (int j = 0; j < n; ++j)
+      for (const Observation& o : items[j]->observed) {
+        a(row, 0) = o.p.x;
+        a(row, 1) = o.p.y;
+        a(row, 2 + j) = 1;
+        b[row++] = -(o.p.x * o.p.x + o.p.y * o.p.y);
+      }
+    const auto qr = a.colPivHouseholderQr();
+    if (qr.rank() < 2 + n) return fit;
+    const Eigen::VectorXd sol = qr.solve(b);
+    fit.centre = {-sol[0] / 2, -sol[1] / 2};
+  }
+  fit.radius.assign(n, 0);
+  for (int j = 0; j < n; ++j) {
+    for (const Observation& o : items[j]->observed) fit.radius[j] += cv::norm(o.p - fit.centre);
+    fit.radius[j] /= items[j]->observed.size();
+  }
+  if (!known)
+    for (int iteration = 0; iteration < 20; ++iteration) {
+      Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(rows, 2 + n);
+      Eigen::VectorXd res(rows);
+      int row = 0;
+      for (int j = 0; j < n; ++j)
+        for (const Observation& o : items[j]->observed) {
+          const Point d = o.p - fit.centre;
+          const double dist = std::max(cv::norm(d), 1e-12);
+          jac(row, 0) = -d.x / dist;
+          jac(row, 1) = -d.y / dist;
+          jac(row, 2 + j) = -1;
+          res[row++] = dist - fit.radius[j];
+        }
+      const Eigen::VectorXd step = jac.colPivHouseholderQr().solve(-res);
+      fit.centre += Point{step[0], step[1]};
+      for (int j = 0; j < n; ++j) fit.radius[j] += step[2 + j];
+      if (step.norm() < 1e-10) break;
+    }
+  fit.ok = std::isfinite(fit.centre.x) && std::isfinite(fit.centre.y);
+  for (double r : fit.radius) fit.ok = fit.ok && std::isfinite(r) && r > 0 && r < 1e4;
+  return fit;
+}
+
+void PredictGroupOnCircle(const std::vector<const PredictItem*>& items, const PredictOptions& o,
+                          std::vector<std::vector<PredictedStep>>& out) {
+  const Turntable table = FitTurntable(items, o.turntable_centre);
+  if (!table.ok) {
+    for (const PredictItem* item : items) out.push_back(PredictPolynomial(*item, o, 1));
+    return;
+  }
+  // One angular rate for the platform: least squares over every object's unwrapped angle
+  // about the centre, each object with its own mean.
+  std::vector<std::vector<double>> alpha(items.size());
+  std::vector<double> mean_t(items.size(), 0), mean_a(items.size(), 0);
+  double num = 0, den = 0;
+  for (size_t j = 0; j < items.size(); ++j) {
+    const auto& obs = items[j]->observed;
+    for (size_t i = 0; i < obs.size(); ++i) {
+      const double a = std::atan2(obs[i].p.y - table.centre.y, obs[i].p.x - table.centre.x);
+      alpha[j].push_back(i == 0 ? a : alpha[j][i - 1] + std::remainder(a - alpha[j][i - 1], 2 * kPi));
+      mean_t[j] += obs[i].t_s / obs.size();
+      mean_a[j] += alpha[j][i] / obs.size();
+    }
+    for (size_t i = 0; i < obs.size(); ++i) {
+      num += (obs[i].t_s - mean_t[j]) * (alpha[j][i] - mean_a[j]);
+      den += (obs[i].t_s - mean_t[j]) * (obs[i].t_s - mean_t[j]);
+    }
+  }
+  const double omega = den > 0 ? num / den : 0;
+  for (size_t j = 0; j < items.size(); ++j) {
+    const PredictItem& item = *items[j];
+    const bool angles = HasAngles(item);
+    const double grasp = angles ? MeanAngle(item, omega, mean_t[j]) : NAN;
+    std::vector<PredictedStep> steps;
+    for (double t : item.future_t_s) {
+      const double a = mean_a[j] + omega * (t - mean_t[j]);
+      steps.push_back({table.centre + Point{std::cos(a), std::sin(a)} * table.radius[j],
+                       angles ? WrapHalfTurn(grasp + omega * (t - mean_t[j])) : NAN});
+    }
+    out.push_back(std::move(steps));
+  }
+}
+
+}  // namespace
+
+Status PredictOptions::Validate() const {
+  if (!(observation_noise_px > 0))
+    return Fail(fmt::format("observation_noise_px: value must be > 0, got {}", observation_noise_px));
+  if (!(acceleration_noise > 0))
+    return Fail(fmt::format("acceleration_noise: value must be > 0, got {}", acceleration_noise));
+  return {};
+}
+
+std::vector<std::vector<PredictedStep>> PredictPhysics(const std::vector<PredictItem>& items, const PredictOptions& o) {
+  std::vector<std::vector<PredictedStep>> out;
+  out.reserve(items.size());
+  if (o.method != PredictMethod::kCircle) {
+    for (const PredictItem& item : items) {
+      if (o.method == PredictMethod::kKalman) out.push_back(PredictKalman(item, o));
+      else out.push_back(PredictPolynomial(item, o, o.method == PredictMethod::kConstantAcceleration ? 2 : 1));
+    }
+    return out;
+  }
+  PredictOptions grouped = o;
+  if (o.centre_from_all && !o.turntable_centre) {
+    std::vector<const PredictItem*> all;
+    for (const PredictItem& item : items) all.push_back(&item);
+    const Turntable table = FitTurntable(all, std::nullopt);
+    if (table.ok) grouped.turntable_centre = table.centre;
+  }
+  for (size_t first = 0; first < items.size();) {
+    size_t last = first + 1;
+    while (last < items.size() && items[last].group == items[first].group) ++last;
+    std::vector<const PredictItem*> group;
+    for (size_t k = first; k < last; ++k) group.push_back(&items[k]);
+    PredictGroupOnCircle(group, grouped, out);
+    first = last;
+  }
+  return out;
+}
+
+const char* PredictMethodName(PredictMethod method) {
+  switch (method) {
+    case PredictMethod::kConstantVelocity: return "cv";
+    case PredictMethod::kConstantAcceleration: return "ca";
+    case PredictMethod::kKalman: return "kalman";
+    case PredictMethod::kCircle: return "circle";
+  }
+  return "?";
+}
+
+Result<PredictMethod> ParsePredictMethod(const std::string& name) {
+  for (PredictMethod m : {PredictMethod::kConstantVelocity, PredictMethod::kConstantAcceleration, PredictMethod::kKalman,
+                          PredictMethod::kCircle})
+    if (name == PredictMethodName(m)) return m;
+  return Fail("unknown prediction method '" + name + "' (known: cv, ca, kalman, circle, model)");
+}
+
+}  // namespace graspkit::motion

@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: MIT
+#include "motion/predict_run.h"
+
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "augment/mask_grasp.h"
+#include "augment/npy.h"
+#include "motion/predict_model.h"
+
+namespace graspkit::motion {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One object of one sequence sample, as the shard's labels describe it.
+struct Entry {
+  std::string id, class_name, sample;
+  int64_t row = 0;  // in the shard's mask array
+  int object = 0;   // its pixel value
+  std::vector<Observation> labelled;  // the true grasps at the input frames
+  std::vector<double> future_t_s;
+};
+
+Result<double> Number(const nlohmann::json& j, const char* key, const std::string& path, const std::string& where) {
+  auto it = j.find(key);
+  if (it == j.end() || !it->is_number()) return Fail(fmt::format("'{}' must be a number", key), path, where);
+  return it->get<double>();
+}
+
+Result<std::vector<Entry>> ReadEntries(const nlohmann::json& labels, const std::string& path) {
+  std::vector<Entry> entries;
+  auto samples = labels.find("samples");
+  if (samples == labels.end() || !samples->is_array()) return Fail("'samples' must be a list", path, "$");
+  for (size_t k = 0; k < samples->size(); ++k) {
+    const nlohmann::json& s = (*samples)[k];
+    const std::string where = fmt::format("$.samples[{}]", k);
+    if (!s.is_object()) return Fail("a sample must be an object", path, where);
+    Entry e;
+    if (!s.contains("id") || !s["id"].is_string()) return Fail("'id' must be text", path, where);
+    e.id = s["id"];
+    if (s.contains("class") && s["class"].is_string()) e.class_name = s["class"];
+    e.sample = s.contains("sample") && s["sample"].is_string() ? s["sample"].get<std::string>() : e.id;
+    GRASPKIT_TRY(const double row, Number(s, "index", path, where));
+    GRASPKIT_TRY(const double object, Number(s, "object", path, where));
+    e.row = static_cast<int64_t>(row);
+    e.object = static_cast<int>(object);
+    for (const char* list : {"frames", "steps"}) {
+      if (!s.contains(list) || !s[list].is_array() || s[list].empty())
+        return Fail(fmt::format("'{}' must be a non-empty list", list), path, where);
+      for (size_t i = 0; i < s[list].size(); ++i) {
+        const std::string at = fmt::format("{}.{}[{}]", where, list, i);
+        GRASPKIT_TRY(const double t, Number(s[list][i], "t_s", path, at));
+        if (std::string(list) == "steps") {
+          e.future_t_s.push_back(t);
+          continue;
+        }
+        GRASPKIT_TRY(const double x, Number(s[list][i], "x", path, at));
+        GRASPKIT_TRY(const double y, Number(s[list][i], "y", path, at));
+        GRASPKIT_TRY(const double a, Number(s[list][i], "angle_deg", path, at));
+        e.labelled.push_back({t, {x, y}, a * M_PI / 180});
+      }
+    }
+    entries.push_back(std::move(e));
+  }
+  return entries;
+}
+
+// The object's pixels in each input frame, and what its masks show.
+struct Seen {
+  std::vector<cv::Mat> masks;
+  std::vector<Observation> observed;
+};
+
+Seen Look(const augment::NpyArray& array, const Entry& e, bool keep_masks) {
+  const int t = static_cast<int>(array.shape[1]), h = static_cast<int>(array.shape[2]), w = static_cast<int>(array.shape[3]);
+  Seen seen;
+  for (int i = 0; i < t; ++i) {
+    const cv::Mat frame(h, w, CV_8U,
+                        const_cast<uint8_t*>(array.data.data()) + (static_cast<size_t>(e.row) * t + i) * h * w);
+    cv::Mat bits = frame == e.object;
+    if (auto grasp = augment::GraspFromMask(bits))
+      seen.observed.push_back({e.labelled[i].t_s, {grasp->grasp.cx, grasp->grasp.cy}, grasp->grasp.angle_rad});
+    if (keep_masks) seen.masks.push_back(std::move(bits));
+  }
+  return seen;
+}
+
+nlohmann::ordered_json Steps(const std::vector<PredictedStep>& steps) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const PredictedStep& s : steps) {
+    nlohmann::ordered_json step = {{"x", s.p.x}, {"y", s.p.y}};
+    if (!std::isnan(s.angle_rad)) step["angle_deg"] = s.angle_rad * 180 / M_PI;
+    list.push_back(std::move(step));
+  }
+  return list;
+}
+
+}  // namespace
+
+Status RunPredict(const PredictRunOptions& options, Report& report) {
+  GRASPKIT_RETURN_IF_ERROR(options.physics.Validate());
+  const bool model = options.method == "model";
+  PredictOptions physics = options.physics;
+  if (!model) {
+    GRASPKIT_TRY(physics.method, ParsePredictMethod(options.method));
+  } else if (options.model.empty()) {
+    return Fail("--method model needs --model NET.onnx");
+  }
+  GRASPKIT_TRY(const PredictLayout layout, ParsePredictLayout(options.layout));
+  GRASPKIT_TRY(const std::vector<fs::path> shards, ListFiles(options.sequences, {".json"}));
+  std::vector<fs::path> labels;
+  for (const fs::path& p : shards)
+    if (p.filename().string().rfind("shard_", 0) == 0) labels.push_back(p);
+  if (labels.empty())
+    return Fail("no shard_*.json here: give the output folder of graspkit sequences", options.sequences.string());
+  if (model) {  // load once up front so a bad file fails before any work
+    GRASPKIT_TRY(PredictModel probe, PredictModel::Load(options.model, layout));
+  }
+  tbb::enumerable_thread_specific<std::optional<PredictModel>> models;
+  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(options.out, options.overwrite));
+  nlohmann::ordered_json samples = nlohmann::ordered_json::array();
+  int64_t predicted = 0, unseen = 0, hidden_frames = 0;
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  for (const fs::path& label_path : labels) {
+    GRASPKIT_TRY(const std::string text, ReadFile(label_path));
+    nlohmann::json shard = nlohmann::json::parse(text, nullptr, false);
+    if (shard.is_discarded() || !shard.is_object()) return Fail("not a JSON object", label_path.string());
+    GRASPKIT_TRY(const std::vector<Entry> entries, ReadEntries(shard, label_path.string()));
+    augment::NpyArray array;
+    const bool need_masks = model || options.observe == Observe::kMasks;
+    if (need_masks) {
+      const std::string masks = shard.value("masks", label_path.stem().string() + ".npy");
+      GRASPKIT_TRY(array, augment::ReadNpy(label_path.parent_path() / masks));
+      if (array.shape.size() != 4) return Fail("the masks must be [samples, frames, height, width]", masks);
+      for (const Entry& e : entries)
+        if (e.row < 0 || e.row >= array.shape[0] || static_cast<int64_t>(e.labelled.size()) != array.shape[1])
+          return Fail(fmt::format("sample '{}' names row {} with {} frames; the masks hold {} rows of {} frames", e.id, e.row,
+                                  e.labelled.size(), array.shape[0], array.shape[1]),
+                      label_path.string());
+    }
+    std::vector<Seen> seen(entries.size());
+    std::vector<std::vector<PredictedStep>> out(entries.size());
+    arena.execute([&] {
+      tbb::parallel_for(size_t{0}, entries.size(), [&](size_t k) {
+        if (!need_masks) {
+          seen[k].observed = entries[k].labelled;
+          return;
+        }
+        seen[k] = Look(array, entries[k], model);
+        if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
+        if (model && static_cast<int>(seen[k].observed.size()) == static_cast<int>(entries[k].labelled.size())) {
+          auto& net = models.local();
+          if (!net) net = std::move(*PredictModel::Load(options.model, layout));
+          std::vector<Point> centres;
+          for (const Observation& o : seen[k].observed) centres.push_back(o.p);
+          out[k] = net->Predict(seen[k].masks, centres);
+        }
+      });
+    });
+    std::vector<PredictItem> items;
+    std::vector<size_t> item_entry;
+    for (size_t k = 0; k < entries.size(); ++k) {
+      hidden_frames += static_cast<int64_t>(entries[k].labelled.size() - seen[k].observed.size());
+      if (seen[k].observed.empty() || (model && out[k].empty())) continue;
+      if (!model) {
+        items.push_back({entries[k].id, entries[k].class_name, entries[k].sample, seen[k].observed, entries[k].future_t_s});
+        item_entry.push_back(k);
+      }
+    }
+    if (!model) {
+      const auto steps = PredictPhysics(items, physics);
+      for (size_t i = 0; i < items.size(); ++i) out[item_entry[i]] = steps[i];
+    }
+    for (size_t k = 0; k < entries.size(); ++k) {
+      if (out[k].empty()) {
+        ++unseen;
+        continue;
+      }
+      if (out[k].size() != entries[k].future_t_s.size())
+        return Fail(fmt::format("the model predicts {} steps; the sequences label {}", out[k].size(),
+                                entries[k].future_t_s.size()),
+                    options.model.string());
+      samples.push_back({{"id", entries[k].id}, {"class", entries[k].class_name}, {"steps", Steps(out[k])}});
+      ++predicted;
+    }
+  }
+  nlohmann::ordered_json file;
+  file["method"] = options.method;
+  if (model) file["model"] = options.model.string();
+  file["observe"] = options.observe == Observe::kMasks ? "masks" : "labels";
+  file["samples"] = std::move(samples);
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(output.staging(), file.dump(1) + "\n"));
+  GRASPKIT_RETURN_IF_ERROR(output.Commit());
+  if (hidden_frames) report.Count("input frames where an object had no visible pixels (not observed)", hidden_frames);
+  if (unseen) report.Count("objects not predicted (" + std::string(model ? "a frame without pixels" : "never seen") + ")", unseen);
+  report.figures()["method"] = options.method;
+  report.figures()["predicted"] = predicted;
+  report.text() += fmt::format("predicted {} objects' future grasps ({}{}): {}\n", predicted, options.method,
+                               model ? " " + options.layout : "", options.out.string());
+  return {};
+}
+
+}  // namespace graspkit::motion
