@@ -51,47 +51,51 @@ double AngleRate(const PredictItem& item) {
   return den > 0 ? num / den / 2 : 0;
 }
 
-// Least-squares polynomial (degree 1 or 2) of each coordinate against time, evaluated.
+// Least-squares polynomials (degree 1 or 2) of the position against time, in a frame
+// turned by `direction`: with a known belt direction the position across the belt is
+// fitted as a constant (degree 0) and only the position along it moves.
 struct PolyFit {
-  Eigen::Vector3d x{0, 0, 0}, y{0, 0, 0};  // coefficients of 1, (t - t0), (t - t0)^2
-  double t0 = 0;
+  Eigen::Vector3d along{0, 0, 0}, across{0, 0, 0};  // coefficients of 1, (t - t0), (t - t0)^2
+  double t0 = 0, cs = 1, sn = 0;
   Point At(double t) const {
     const double d = t - t0;
-    return {x[0] + x[1] * d + x[2] * d * d, y[0] + y[1] * d + y[2] * d * d};
+    const double a = along[0] + along[1] * d + along[2] * d * d, c = across[0] + across[1] * d + across[2] * d * d;
+    return {cs * a - sn * c, sn * a + cs * c};
   }
 };
 
-PolyFit FitPolynomial(const PredictItem& item, int degree) {
-  const int n = static_cast<int>(item.observed.size());
+Eigen::Vector3d FitAxis(const std::vector<double>& dt, const std::vector<double>& v, int degree) {
+  const int n = static_cast<int>(v.size());
   degree = std::min(degree, n - 1);
+  Eigen::MatrixXd a(n, degree + 1);
+  Eigen::VectorXd b(n);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k <= degree; ++k) a(i, k) = std::pow(dt[i], k);
+    b[i] = v[i];
+  }
+  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
+  Eigen::Vector3d out(0, 0, 0);
+  for (int k = 0; k <= degree; ++k) out[k] = c[k];
+  return out;
+}
+
+PolyFit FitPolynomial(const PredictItem& item, int degree, const std::optional<double>& direction) {
   PolyFit fit;
   fit.t0 = item.observed.back().t_s;
-  Eigen::MatrixXd a(n, degree + 1);
-  Eigen::VectorXd bx(n), by(n);
-  for (int i = 0; i < n; ++i) {
-    const double d = item.observed[i].t_s - fit.t0;
-    for (int k = 0; k <= degree; ++k) a(i, k) = std::pow(d, k);
-    bx[i] = item.observed[i].p.x;
-    by[i] = item.observed[i].p.y;
+  if (direction) fit.cs = std::cos(*direction), fit.sn = std::sin(*direction);
+  std::vector<double> dt, along, across;
+  for (const Observation& o : item.observed) {
+    dt.push_back(o.t_s - fit.t0);
+    along.push_back(fit.cs * o.p.x + fit.sn * o.p.y);
+    across.push_back(-fit.sn * o.p.x + fit.cs * o.p.y);
   }
-  const auto qr = a.colPivHouseholderQr();
-  const Eigen::VectorXd cx = qr.solve(bx), cy = qr.solve(by);
-  for (int k = 0; k <= degree; ++k) fit.x[k] = cx[k], fit.y[k] = cy[k];
+  fit.along = FitAxis(dt, along, degree);
+  fit.across = FitAxis(dt, across, direction ? 0 : degree);
   return fit;
 }
 
-void ProjectOnBelt(PolyFit& fit, double direction) {
-  const Eigen::Vector2d d(std::cos(direction), std::sin(direction));
-  for (int k = 1; k <= 2; ++k) {
-    const double along = fit.x[k] * d[0] + fit.y[k] * d[1];
-    fit.x[k] = along * d[0];
-    fit.y[k] = along * d[1];
-  }
-}
-
 std::vector<PredictedStep> PredictPolynomial(const PredictItem& item, const PredictOptions& o, int degree) {
-  PolyFit fit = FitPolynomial(item, degree);
-  if (o.belt_direction_rad) ProjectOnBelt(fit, *o.belt_direction_rad);
+  const PolyFit fit = FitPolynomial(item, degree, o.belt_direction_rad);
   const bool angles = HasAngles(item);
   const double rate = angles && degree >= 2 ? AngleRate(item) : 0;
   const double t0 = item.observed.back().t_s;

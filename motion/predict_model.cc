@@ -58,11 +58,12 @@ std::vector<PredictedStep> PredictModel::Predict(const std::vector<cv::Mat>& mas
     m.mask_blob.create(4, mask_shape, CV_32F);
     cv::Mat plane(h, w, CV_32F, m.mask_blob.ptr<float>(0, 0));
     masks.back().convertTo(plane, CV_32F, 1.0 / 255);
-    const int centre_shape[] = {1, t, 2};
-    m.centres_blob.create(3, centre_shape, CV_32F);
+    const int centre_shape[] = {1, 1, t, 2};
+    m.centres_blob.create(4, centre_shape, CV_32F);
+    float* c = m.centres_blob.ptr<float>();
     for (int i = 0; i < t; ++i) {
-      m.centres_blob.ptr<float>(0, i)[0] = static_cast<float>(centres[i].x / w);
-      m.centres_blob.ptr<float>(0, i)[1] = static_cast<float>(centres[i].y / h);
+      c[2 * i] = static_cast<float>(centres[i].x / w);
+      c[2 * i + 1] = static_cast<float>(centres[i].y / h);
     }
     m.net.setInput(m.mask_blob, "mask");
     m.net.setInput(m.centres_blob, "centres");

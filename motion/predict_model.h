@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The moving-object paper's two prediction networks, run through OpenCV DNN from ONNX
 // files (made by tools/train_predictors.py; samples/models/README.md):
-//   net1  inputs "centres" [1, T, 2] (the last T centroids, x / width and y / height) and
+//   net1  inputs "centres" [1, 1, T, 2] (the last T centroids, x / width and y / height) and
 //         "mask" [1, 1, H, W] (the last frame's mask, 0 / 1); output [1, K, 2], the K
 //         future centres in the same units (an LSTM over the centres beside a CNN over
 //         the mask).

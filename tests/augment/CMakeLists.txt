@@ -40,6 +40,7 @@ graspkit_add_test(augment_synth
     sequence_run_test.cc
     sequence_test.cc
     synth_docs_test.cc
+    video_test.cc
   LINK_LIBS graspkit_augment opencv_imgcodecs
 )
 
