@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
@@ -25,5 +26,10 @@ struct MomentGrasp {
 // `bits` (CV_8U, nonzero = inside) with its top-left corner at `origin` in the frame the
 // grasp is given in. Empty mask: nullopt.
 std::optional<MomentGrasp> GraspFromMask(const cv::Mat& bits, Point origin = {0, 0});
+
+// The grasp of every label 1..count of `labels` (CV_8U, pixel = label, 0 = none) in one
+// pass: element v is GraspFromMask(labels == v) (nullopt for an absent label); element 0
+// is unused. Origin at the image's top-left corner.
+std::vector<std::optional<MomentGrasp>> GraspsFromLabels(const cv::Mat& labels, int count);
 
 }  // namespace graspkit::augment

@@ -52,7 +52,7 @@ Status WriteNpy(const std::filesystem::path& path, const std::vector<int64_t>& s
 }
 
 Result<NpyArray> ReadNpy(const std::filesystem::path& path) {
-  GRASPKIT_TRY(const std::string bytes, ReadFile(path));
+  GRASPKIT_TRY(std::string bytes, ReadFile(path));
   if (bytes.size() < 10 || bytes.compare(0, 6, kMagic, 6) != 0) return Fail("not a .npy file", path);
   const size_t length = static_cast<uint8_t>(bytes[8]) | static_cast<size_t>(static_cast<uint8_t>(bytes[9])) << 8;
   if (bytes[6] != 1 || bytes.size() < 10 + length) return Fail("not a version 1.0 .npy file", path);
@@ -72,7 +72,8 @@ Result<NpyArray> ReadNpy(const std::filesystem::path& path) {
   const size_t n = static_cast<size_t>(Elements(array.shape));
   if (bytes.size() != 10 + length + n)
     return Fail(fmt::format("holds {} bytes of data, its shape needs {}", bytes.size() - 10 - length, n), path);
-  array.data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(10 + length), bytes.end());
+  array.offset = 10 + length;  // the elements stay where the file put them: no copy of a 50 MB shard
+  array.bytes = std::move(bytes);
   return array;
 }
 

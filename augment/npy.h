@@ -20,7 +20,10 @@ Status WriteNpy(const std::filesystem::path& path, const std::vector<int64_t>& s
 
 struct NpyArray {
   std::vector<int64_t> shape;
-  std::vector<uint8_t> data;
+  std::string bytes;  // the whole file: the header, then the elements from `offset`
+  size_t offset = 0;
+  const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(bytes.data()) + offset; }
+  size_t size() const { return bytes.size() - offset; }
 };
 // Reads a uint8 C-order .npy file; fails on any other dtype or layout.
 Result<NpyArray> ReadNpy(const std::filesystem::path& path);

@@ -87,22 +87,29 @@ Result<VideoSummary> VideoMaker::Make(uint64_t index, const std::function<Status
     const double angle = rng.Uniform(c.rotation_deg.lo, c.rotation_deg.hi) * std::numbers::pi / 180;
     const double sx = rng.Bernoulli(c.hflip_p) ? -scale : scale;
     const double radius = 0.5 * scale * std::hypot(cut.mask.cols, cut.mask.rows);
+    // Up to 20 places are tried before the arrival is given up.
     Point centre;
-    if (c.platform.kind == PlatformKind::kConveyor) {
-      const double lateral = rng.Uniform(-0.5, 0.5) * std::max(0.0, extent_across - 2 * radius);
-      const double along = at_start ? rng.Uniform(-0.5, 0.5) * extent_along : -(extent_along / 2 + radius);
-      centre = view_centre + u * along + across * lateral;
-    } else {
-      const double r = rng.Uniform(c.platform.turntable.radius_cm.lo, c.platform.turntable.radius_cm.hi) * c.platform.px_per_cm;
-      const double a = rng.Uniform(0, 2 * std::numbers::pi);
-      centre = motion.centre + Point{r * std::cos(a), r * std::sin(a)};
-    }
-    for (const Alive& other : alive) {
-      const Point p = Centre(pose_at(other, t), (*cutouts_)[other.cutout]);
-      if (cv::norm(p - centre) < radius + other.radius_px + c.min_gap_px) {
-        report.Count("arrivals skipped (no room at the entry)");
-        return;
+    bool room = false;
+    for (int attempt = 0; attempt < 20 && !room; ++attempt) {
+      if (c.platform.kind == PlatformKind::kConveyor) {
+        const double lateral = rng.Uniform(-0.5, 0.5) * std::max(0.0, extent_across - 2 * radius);
+        const double along = at_start ? rng.Uniform(-0.5, 0.5) * extent_along : -(extent_along / 2 + radius);
+        centre = view_centre + u * along + across * lateral;
+      } else {
+        const double r =
+            rng.Uniform(c.platform.turntable.radius_cm.lo, c.platform.turntable.radius_cm.hi) * c.platform.px_per_cm;
+        const double a = rng.Uniform(0, 2 * std::numbers::pi);
+        centre = motion.centre + Point{r * std::cos(a), r * std::sin(a)};
       }
+      room = true;
+      for (const Alive& other : alive) {
+        const Point p = Centre(pose_at(other, t), (*cutouts_)[other.cutout]);
+        if (cv::norm(p - centre) < radius + other.radius_px + c.min_gap_px) room = false;
+      }
+    }
+    if (!room) {
+      report.Count("arrivals skipped (no room at the entry)");
+      return;
     }
     Alive a;
     a.id = next_id++;

@@ -73,24 +73,32 @@ Result<std::vector<Entry>> ReadEntries(const nlohmann::json& labels, const std::
   return entries;
 }
 
-// The object's pixels in each input frame, and what its masks show.
+// What the masks of one sample show of each of its objects: per input frame, one pass
+// over the frame gives every object's centroid and grasp angle (augment::GraspsFromLabels);
+// the model also gets each object's own masks.
 struct Seen {
   std::vector<cv::Mat> masks;
   std::vector<Observation> observed;
 };
 
-Seen Look(const augment::NpyArray& array, const Entry& e, bool keep_masks) {
+void Look(const augment::NpyArray& array, const std::vector<Entry>& entries, const std::vector<size_t>& of_row,
+          bool keep_masks, std::vector<Seen>& seen) {
   const int t = static_cast<int>(array.shape[1]), h = static_cast<int>(array.shape[2]), w = static_cast<int>(array.shape[3]);
-  Seen seen;
+  int count = 0;
+  for (size_t k : of_row) count = std::max(count, entries[k].object);
+  count = std::min(count, 255);
+  const int64_t row = entries[of_row[0]].row;
   for (int i = 0; i < t; ++i) {
-    const cv::Mat frame(h, w, CV_8U,
-                        const_cast<uint8_t*>(array.data.data()) + (static_cast<size_t>(e.row) * t + i) * h * w);
-    cv::Mat bits = frame == e.object;
-    if (auto grasp = augment::GraspFromMask(bits))
-      seen.observed.push_back({e.labelled[i].t_s, {grasp->grasp.cx, grasp->grasp.cy}, grasp->grasp.angle_rad});
-    if (keep_masks) seen.masks.push_back(std::move(bits));
+    const cv::Mat frame(h, w, CV_8U, const_cast<uint8_t*>(array.data()) + (static_cast<size_t>(row) * t + i) * h * w);
+    const auto grasps = augment::GraspsFromLabels(frame, count);
+    for (size_t k : of_row) {
+      const Entry& e = entries[k];
+      if (e.object >= 1 && e.object <= count && grasps[e.object])
+        seen[k].observed.push_back({e.labelled[i].t_s, {grasps[e.object]->grasp.cx, grasps[e.object]->grasp.cy},
+                                    grasps[e.object]->grasp.angle_rad});
+      if (keep_masks) seen[k].masks.push_back(frame == e.object);
+    }
   }
-  return seen;
 }
 
 nlohmann::ordered_json Steps(const std::vector<PredictedStep>& steps) {
@@ -146,17 +154,20 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
                                   e.labelled.size(), array.shape[0], array.shape[1]),
                       label_path.string());
     }
+    // Entries of one sample (one row of masks) are adjacent: each group is looked at once.
+    std::vector<std::vector<size_t>> rows;
+    for (size_t k = 0; k < entries.size(); ++k) {
+      if (rows.empty() || entries[rows.back()[0]].row != entries[k].row) rows.emplace_back();
+      rows.back().push_back(k);
+    }
     std::vector<Seen> seen(entries.size());
     std::vector<std::vector<PredictedStep>> out(entries.size());
     arena.execute([&] {
-      tbb::parallel_for(size_t{0}, entries.size(), [&](size_t k) {
-        if (!need_masks) {
-          seen[k].observed = entries[k].labelled;
-          return;
-        }
-        seen[k] = Look(array, entries[k], model);
-        if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
-        if (model && static_cast<int>(seen[k].observed.size()) == static_cast<int>(entries[k].labelled.size())) {
+      tbb::parallel_for(size_t{0}, rows.size(), [&](size_t g) {
+        if (need_masks) Look(array, entries, rows[g], model, seen);
+        for (size_t k : rows[g]) {
+          if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
+          if (!model || seen[k].observed.size() != entries[k].labelled.size()) continue;
           auto& net = models.local();
           if (!net) net = std::move(*PredictModel::Load(options.model, layout));
           std::vector<Point> centres;

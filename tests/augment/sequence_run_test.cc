@@ -106,7 +106,7 @@ TEST(Npy, RoundTrip) {
   const auto back = ReadNpy(dir / "a.npy");
   ASSERT_TRUE(back);
   EXPECT_EQ(back->shape, (std::vector<int64_t>{2, 3}));
-  EXPECT_EQ(back->data, data);
+  EXPECT_EQ(std::vector<uint8_t>(back->data(), back->data() + back->size()), data);
 }
 
 }  // namespace

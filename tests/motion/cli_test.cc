@@ -112,5 +112,116 @@ TEST(MotionCli, BadInputIsNamed) {
   EXPECT_NE(r.err.find("without a track id"), std::string::npos) << r.err;
 }
 
+const fs::path kSamples = testing::SourceDir() / "samples";
+
+testing::CommandResult Videos(const fs::path& out, const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {"videos", "--objects", (kSamples / "tabletop/labelme").string(), "--config",
+                                   (kSamples / "motion/videos-turntable.yaml").string(), "--out", out.string(), "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return RunGraspkit(args);
+}
+
+TEST(MotionCli, VideosTrackedAndScored) {
+  TempDir dir;
+  auto r = Videos(dir / "v", {"--count", "1", "--frames", "300", "--no-images"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(dir / "v/video_0000/gt/gt.txt"));
+  ASSERT_TRUE(fs::exists(dir / "v/video_0000/det/det.txt"));
+  EXPECT_FALSE(fs::exists(dir / "v/video_0000/img1"));
+  auto idf1 = [&](const std::vector<std::string>& method) {
+    std::vector<std::string> args = {"track", "--det", (dir / "v").string(), "--out", (dir / "t").string(), "--overwrite",
+                                     "--gt", (dir / "v").string(), "--json"};
+    args.insert(args.end(), method.begin(), method.end());
+    const auto t = RunGraspkit(args);
+    EXPECT_EQ(t.exit_code, 0) << t.err;
+    return nlohmann::json::parse(t.out)["result"]["scores"]["combined"];
+  };
+  const auto greedy = idf1({"--method", "greedy"});
+  const auto byte = idf1({"--method", "bytetrack", "--fill-gaps", "20"});
+  // The paper's numbering renumbers an object after every missed detection; ByteTrack
+  // carries it through.
+  EXPECT_GT(greedy["IDSW"].get<int>(), 10 * std::max(1, byte["IDSW"].get<int>()));
+  EXPECT_GT(byte["IDF1"].get<double>(), 0.9);
+  EXPECT_LT(greedy["IDF1"].get<double>(), 0.5);
+}
+
+TEST(MotionCli, VideosAreTheSameWithOneOrTwoThreads) {
+  TempDir dir;
+  ASSERT_EQ(Videos(dir / "a", {"--count", "2", "--frames", "12", "--threads", "1"}).exit_code, 0);
+  ASSERT_EQ(Videos(dir / "b", {"--count", "2", "--frames", "12", "--threads", "2"}).exit_code, 0);
+  for (const char* file : {"video_0001/gt/gt.txt", "video_0001/det/det.txt", "video_0001/truth.json",
+                           "video_0001/img1/000012.jpg", "video_0001/masks/000012.png"})
+    EXPECT_EQ(testing::ReadText(dir / "a" / file), testing::ReadText(dir / "b" / file)) << file;
+  const auto info = testing::ReadText(dir / "a/video_0000/seqinfo.ini");
+  EXPECT_NE(info.find("seqLength=12"), std::string::npos) << info;
+  EXPECT_TRUE(fs::exists(dir / "a.graspkit.json"));
+}
+
+TEST(MotionCli, VideosRefuseBadConfigurations) {
+  TempDir dir;
+  testing::WriteText(dir / "bad.yaml", "detector: {miss_p: 1.5}\n");
+  const auto r = RunGraspkit({"videos", "--objects", (kSamples / "tabletop/labelme").string(), "--config",
+                              (dir / "bad.yaml").string(), "--out", (dir / "v").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("detector.miss_p"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "v"));
+}
+
+fs::path Sequences(const TempDir& dir, const char* config) {
+  const fs::path out = dir / config;
+  const auto r = RunGraspkit({"sequences", "--objects", (kSamples / "tabletop/labelme").string(), "--config",
+                              (kSamples / "motion" / (std::string("sequences-test-") + config + ".yaml")).string(), "--count",
+                              "60", "--out", out.string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return out;
+}
+
+nlohmann::json PredictionErrors(const fs::path& sequences, const fs::path& predictions) {
+  const auto e = RunGraspkit({"eval", "--metric", "prediction", "--gt", (sequences / "shard_00000.json").string(), "--det",
+                              predictions.string(), "--json"});
+  EXPECT_EQ(e.exit_code, 0) << e.err;
+  return nlohmann::json::parse(e.out)["result"];
+}
+
+double MeanDistance(const nlohmann::json& errors) {
+  for (const auto& row : errors["rows"])
+    if (row["class"] == "all" && row["step"] == "all") return row["mean_distance_px"];
+  return -1;
+}
+
+TEST(MotionCli, PredictOnATurntableCircleBeatsConstantVelocity) {
+  TempDir dir;
+  const fs::path seq = Sequences(dir, "turntable");
+  for (const char* method : {"cv", "ca", "kalman", "circle"}) {
+    const auto r = RunGraspkit({"predict", "--sequences", seq.string(), "--out", (dir / (std::string(method) + ".json")).string(),
+                                "--method", method, "--centre-from-all", "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const double cv = MeanDistance(PredictionErrors(seq, dir / "cv.json"));
+  const double circle = MeanDistance(PredictionErrors(seq, dir / "circle.json"));
+  EXPECT_GT(cv, 0);
+  EXPECT_LT(circle, cv / 2) << "circle " << circle << " cv " << cv;
+  EXPECT_LT(circle, 2.0);
+}
+
+TEST(MotionCli, PredictRefusesWhatItCannotRead) {
+  TempDir dir;
+  fs::create_directories(dir / "empty");
+  auto r = RunGraspkit({"predict", "--sequences", (dir / "empty").string(), "--out", (dir / "p.json").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("no shard_*.json here"), std::string::npos) << r.err;
+  fs::create_directories(dir / "broken");
+  testing::WriteText(dir / "broken/shard_00000.json", R"({"samples": [{"id": "a", "index": "zero"}]})");
+  r = RunGraspkit({"predict", "--sequences", (dir / "broken").string(), "--out", (dir / "p.json").string(), "--observe",
+                   "labels"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("shard_00000.json:$.samples[0]: 'index' must be a number"), std::string::npos) << r.err;
+  r = RunGraspkit({"predict", "--sequences", (dir / "broken").string(), "--out", (dir / "p.json").string(), "--method",
+                   "model"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--method model needs --model"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "p.json"));
+}
+
 }  // namespace
 }  // namespace graspkit
