@@ -166,7 +166,8 @@ Result<VideoSummary> VideoMaker::Make(uint64_t index, const std::function<Status
     frame.truth.clear();
     frame.detections.clear();
     if (c.images) background.copyTo(frame.image);
-    frame.ids = cv::Mat::zeros(c.size, CV_16U);
+    frame.ids.create(c.size, CV_16U);  // reused frame to frame
+    frame.ids.setTo(0);
     // Draw in order of arrival: a later object lies on top (stacked where they touch).
     struct Drawn {
       const Alive* object;
@@ -243,7 +244,6 @@ Result<VideoSummary> VideoMaker::Make(uint64_t index, const std::function<Status
     if (c.detector.reorder)
       for (size_t i = frame.detections.size(); i > 1; --i)
         std::swap(frame.detections[i - 1], frame.detections[rng.UniformInt(0, static_cast<int64_t>(i) - 1)]);
-    if (!c.images) frame.ids.release();
     GRASPKIT_RETURN_IF_ERROR(sink(frame));
   }
   return summary;

@@ -43,7 +43,7 @@ struct VideoFrame {
   std::vector<VideoTruth> truth;           // objects with at least min_visible_px pixels
   std::vector<VideoDetection> detections;  // in the detector's (shuffled) order
   cv::Mat image;                           // BGR, when config.images
-  cv::Mat ids;                             // CV_16U object id per pixel, 0 = platform; when config.images
+  cv::Mat ids;                             // CV_16U object id per pixel, 0 = platform (reused: copy to keep)
 };
 
 struct VideoObject {

@@ -119,4 +119,41 @@ Assignment SolveMaxAssignment(const std::vector<double>& score, int rows, int co
   return SolveAssignment(cost, rows, cols);
 }
 
+std::vector<AssignmentPart> ConnectedParts(const std::vector<char>& linked, int rows, int cols) {
+  std::vector<int> parent(rows + cols);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<char> used(rows + cols, 0);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j)
+      if (linked[static_cast<size_t>(i) * cols + j]) {
+        parent[find(i)] = find(rows + j);
+        used[i] = used[rows + j] = 1;
+      }
+  std::vector<AssignmentPart> parts;
+  std::vector<int> part_of(rows + cols, -1);
+  for (int k = 0; k < rows + cols; ++k) {
+    if (!used[k]) continue;
+    int& index = part_of[find(k)];
+    if (index < 0) {
+      index = static_cast<int>(parts.size());
+      parts.emplace_back();
+    }
+    if (k < rows) parts[index].rows.push_back(k);
+    else parts[index].cols.push_back(k - rows);
+  }
+  return parts;
+}
+
+std::vector<double> PartMatrix(const std::vector<double>& matrix, int cols, const AssignmentPart& part) {
+  std::vector<double> sub;
+  sub.reserve(part.rows.size() * part.cols.size());
+  for (int i : part.rows)
+    for (int j : part.cols) sub.push_back(matrix[static_cast<size_t>(i) * cols + j]);
+  return sub;
+}
+
 }  // namespace graspkit::motion

@@ -22,4 +22,15 @@ Assignment SolveAssignment(const std::vector<double>& cost, int rows, int cols);
 // The same on -score: the assignment with the largest total score.
 Assignment SolveMaxAssignment(const std::vector<double>& score, int rows, int cols);
 
+// The connected parts of the bipartite graph with an edge (i, j) where linked[i * cols + j]
+// is nonzero; rows and columns without an edge belong to no part. A tracker solves each
+// part on its own: 20 objects a frame are 20 assignments of one pair, not one of 20 x 20.
+struct AssignmentPart {
+  std::vector<int> rows, cols;  // ascending
+};
+std::vector<AssignmentPart> ConnectedParts(const std::vector<char>& linked, int rows, int cols);
+
+// The sub-matrix of `matrix` (rows x cols, row-major) on a part's rows and columns.
+std::vector<double> PartMatrix(const std::vector<double>& matrix, int cols, const AssignmentPart& part);
+
 }  // namespace graspkit::motion

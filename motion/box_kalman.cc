@@ -8,11 +8,15 @@
 namespace graspkit::motion {
 namespace {
 
+// x <- F x and P <- F P F^T for F = [[I, 0, V], [0, I, 0], [0, 0, I]]-like constant
+// velocity: the first `v` entries gain the last `v` (their rates), done by blocks rather
+// than as two dense N x N products (a third of graspkit track's time on ByteTrack).
 template <int N>
-Eigen::Matrix<double, N, N> ConstantVelocity(int velocities) {
-  Eigen::Matrix<double, N, N> f = Eigen::Matrix<double, N, N>::Identity();
-  for (int i = 0; i < velocities; ++i) f(i, N - velocities + i) = 1;
-  return f;
+void PredictConstantVelocity(Eigen::Matrix<double, N, 1>& x, Eigen::Matrix<double, N, N>& p, int v) {
+  const int r = N - v;  // first rate
+  for (int i = 0; i < v; ++i) x(i) += x(r + i);
+  for (int i = 0; i < v; ++i) p.row(i) += p.row(r + i);  // F P
+  for (int i = 0; i < v; ++i) p.col(i) += p.col(r + i);  // (F P) F^T
 }
 
 // The Kalman update with a measurement of the first 4 state entries and noise `r`.
@@ -46,12 +50,10 @@ SortFilter::SortFilter(const Box& box) {
 }
 
 void SortFilter::Predict() {
-  static const Eigen::Matrix<double, 7, 7> f = ConstantVelocity<7>(3);
   Eigen::Matrix<double, 7, 1> q;
   q << 1, 1, 1, 1, 0.01, 0.01, 0.0001;
   if (x_(6) + x_(2) <= 0) x_(6) = 0;
-  x_ = f * x_;
-  p_ = f * p_ * f.transpose();
+  PredictConstantVelocity<7>(x_, p_, 3);
   p_.diagonal() += q;
 }
 
@@ -86,13 +88,11 @@ ByteFilter::ByteFilter(const Box& box) {
 }
 
 void ByteFilter::Predict(bool lost) {
-  static const Eigen::Matrix<double, 8, 8> f = ConstantVelocity<8>(4);
   if (lost) x_(7) = 0;
   const double h = x_(3);
   Eigen::Matrix<double, 8, 1> sd;
   sd << kPosition * h, kPosition * h, 1e-2, kPosition * h, kVelocity * h, kVelocity * h, 1e-5, kVelocity * h;
-  x_ = f * x_;
-  p_ = f * p_ * f.transpose();
+  PredictConstantVelocity<8>(x_, p_, 4);
   p_.diagonal() += sd.array().square().matrix();
 }
 

@@ -13,7 +13,8 @@
 namespace graspkit::motion {
 
 void TrackSequence::Index() {
-  std::stable_sort(rows.begin(), rows.end(), [](const TrackBox& a, const TrackBox& b) { return a.frame < b.frame; });
+  const auto by_frame = [](const TrackBox& a, const TrackBox& b) { return a.frame < b.frame; };
+  if (!std::is_sorted(rows.begin(), rows.end(), by_frame)) std::stable_sort(rows.begin(), rows.end(), by_frame);
   if (!rows.empty()) frames = std::max(frames, rows.back().frame);
   starts_.assign(frames + 1, rows.size());
   size_t r = 0;
@@ -58,6 +59,9 @@ Result<TrackSequence> ParseMot(std::string_view text, const std::string& path, M
   sequence.name = std::filesystem::path(path).stem().string();
   std::vector<std::string_view> cells;
   std::vector<int> lines;  // each row's line, for messages
+  const size_t expected = static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  sequence.rows.reserve(expected);
+  lines.reserve(expected);
   int number = 0;
   size_t start = 0;
   if (text.substr(0, 3) == "\xEF\xBB\xBF") start = 3;
@@ -70,31 +74,31 @@ Result<TrackSequence> ParseMot(std::string_view text, const std::string& path, M
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (formats::Trim(line).empty()) continue;
     SplitRow(line, cells);
-    const std::string where = "line " + std::to_string(number);
+    const auto where = [number] { return "line " + std::to_string(number); };  // built only for a message
     if (cells.size() < 6)
       return Fail(fmt::format("expected at least 6 values (frame, id, left, top, width, height), got {}", cells.size()),
-                  path, where);
+                  path, where());
     double v[9] = {0, 0, 0, 0, 0, 0, 1, -1, -1};
     const size_t used = std::min<size_t>(cells.size(), 9);
     for (size_t c = 0; c < used; ++c) {
-      auto value = formats::ParseFinite(cells[c], path, where);
-      if (!value) return Fail(value.error());
+      const std::optional<double> value = formats::ParseDouble(cells[c]);
+      if (!value || !std::isfinite(*value)) return Fail(formats::ParseFinite(cells[c], path, where()).error());
       v[c] = *value;
     }
     if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > 1e9)
-      return Fail(fmt::format("frame must be a whole number from 1, got {}", formats::FormatNumber(v[0])), path, where);
+      return Fail(fmt::format("frame must be a whole number from 1, got {}", formats::FormatNumber(v[0])), path, where());
     if (v[1] != std::floor(v[1]) || v[1] < -1 || v[1] > 2e9)
-      return Fail(fmt::format("id must be a whole number (-1 for none), got {}", formats::FormatNumber(v[1])), path, where);
+      return Fail(fmt::format("id must be a whole number (-1 for none), got {}", formats::FormatNumber(v[1])), path, where());
     if (v[4] < 0 || v[5] < 0)
       return Fail(fmt::format("negative box size {} x {}", formats::FormatNumber(v[4]), formats::FormatNumber(v[5])), path,
-                  where);
+                  where());
     TrackBox row;
     row.frame = static_cast<int>(v[0]);
     row.id = static_cast<int>(v[1]);
     row.box = {v[2], v[3], v[2] + v[4], v[3] + v[5]};
     row.score = v[6];
     if (role == MotRole::kTruth) {
-      if (row.id < 0) return Fail("a truth row needs an id, got -1", path, where);
+      if (row.id < 0) return Fail("a truth row needs an id, got -1", path, where());
       row.category = static_cast<int>(v[7]);
       row.visibility = v[8];
     }

@@ -19,13 +19,20 @@ namespace {
 // first reported, so trackers that make and drop tentative tracks still give dense ids.
 class Numbering {
  public:
-  explicit Numbering(const TrackSequence& detections) : detections_(detections) {}
+  explicit Numbering(const TrackSequence& detections) : detections_(detections) {
+    result_.rows.reserve(detections.rows.size());
+  }
+  // Internal ids are 1, 2, ... as each tracker makes its tracks.
   void Emit(size_t row, int internal_id) {
-    auto [it, added] = ids_.try_emplace(internal_id, static_cast<int>(ids_.size()) + 1);
+    if (internal_id >= static_cast<int>(ids_.size())) ids_.resize(internal_id + 1, 0);
+    int& id = ids_[internal_id];
     TrackBox out = detections_.rows[row];
-    out.id = it->second;
-    auto [span, fresh] = spans_.try_emplace(out.id, out.frame, out.frame);
-    span->second.second = out.frame;
+    if (id == 0) {
+      id = static_cast<int>(spans_.size()) + 1;
+      spans_.emplace_back(out.frame, out.frame);
+    }
+    out.id = id;
+    spans_[id - 1].second = out.frame;
     result_.rows.push_back(out);
   }
   TrackSequence Finish(TrackStats& stats) {
@@ -33,20 +40,20 @@ class Numbering {
     result_.frames = detections_.frames;
     result_.frame_names = detections_.frame_names;
     result_.Index();
-    stats.tracks = static_cast<int64_t>(ids_.size());
+    stats.tracks = static_cast<int64_t>(spans_.size());
     stats.numbered = static_cast<int64_t>(result_.rows.size());
     stats.unnumbered = static_cast<int64_t>(detections_.rows.size()) - stats.numbered;
     stats.frames = detections_.frames;
     double length = 0;
-    for (const auto& [id, span] : spans_) length += span.second - span.first + 1;
+    for (const auto& span : spans_) length += span.second - span.first + 1;
     stats.mean_length = spans_.empty() ? 0 : length / spans_.size();
     return std::move(result_);
   }
 
  private:
   const TrackSequence& detections_;
-  std::map<int, int> ids_;
-  std::map<int, std::pair<int, int>> spans_;
+  std::vector<int> ids_;                      // internal id -> output id, 0 = not reported yet
+  std::vector<std::pair<int, int>> spans_;    // output id - 1 -> first and last frame
   TrackSequence result_;
 };
 
@@ -136,9 +143,15 @@ TrackSequence TrackByCentre(const TrackSequence& detections, const TrackerOption
           const double distance = cv::norm(detections.rows[rows[d]].Centre() - predicted[t]);
           cost[t * rows.size() + d] = distance < o.gate_px ? distance : beyond;
         }
-      const Assignment match = SolveAssignment(cost, static_cast<int>(tracks.size()), static_cast<int>(rows.size()));
-      for (size_t k = 0; k < match.rows.size(); ++k)
-        if (cost[match.rows[k] * rows.size() + match.cols[k]] < o.gate_px) track_of[match.cols[k]] = match.rows[k];
+      std::vector<char> gated(cost.size());
+      for (size_t k = 0; k < cost.size(); ++k) gated[k] = cost[k] < o.gate_px;
+      for (const AssignmentPart& part : ConnectedParts(gated, static_cast<int>(tracks.size()), static_cast<int>(rows.size()))) {
+        const std::vector<double> sub = PartMatrix(cost, static_cast<int>(rows.size()), part);
+        const Assignment match = SolveAssignment(sub, static_cast<int>(part.rows.size()), static_cast<int>(part.cols.size()));
+        for (size_t k = 0; k < match.rows.size(); ++k)
+          if (sub[match.rows[k] * part.cols.size() + match.cols[k]] < o.gate_px)
+            track_of[part.cols[match.cols[k]]] = part.rows[match.rows[k]];
+      }
     }
     const size_t existing = tracks.size();
     for (size_t d = 0; d < rows.size(); ++d) {
@@ -192,9 +205,17 @@ TrackSequence TrackSort(const TrackSequence& detections, const TrackerOptions& o
       for (size_t t = 0; t < nt; ++t) iou[d * nt + t] = TrackEvalIou(detections.rows[rows[d]].box, predicted[t]);
     std::vector<int> track_of(nd, -1);
     if (nd > 0 && nt > 0) {
-      const Assignment match = SolveMaxAssignment(iou, static_cast<int>(nd), static_cast<int>(nt));
-      for (size_t k = 0; k < match.rows.size(); ++k)
-        if (iou[match.rows[k] * nt + match.cols[k]] >= o.iou) track_of[match.rows[k]] = match.cols[k];
+      // Pairs that do not overlap add nothing to the total IoU: each overlapping part is
+      // its own assignment, with the optimum of the whole matrix.
+      std::vector<char> overlap(iou.size());
+      for (size_t k = 0; k < iou.size(); ++k) overlap[k] = iou[k] > 0;
+      for (const AssignmentPart& part : ConnectedParts(overlap, static_cast<int>(nd), static_cast<int>(nt))) {
+        const std::vector<double> sub = PartMatrix(iou, static_cast<int>(nt), part);
+        const Assignment match = SolveMaxAssignment(sub, static_cast<int>(part.rows.size()), static_cast<int>(part.cols.size()));
+        for (size_t k = 0; k < match.rows.size(); ++k)
+          if (sub[match.rows[k] * part.cols.size() + match.cols[k]] >= o.iou)
+            track_of[part.rows[match.rows[k]]] = part.cols[match.cols[k]];
+      }
     }
     for (size_t d = 0; d < nd; ++d) {
       const Box& box = detections.rows[rows[d]].box;
@@ -231,19 +252,29 @@ struct ByteTrack {
 };
 
 // lap.lapjv(cost, extend_cost=True, cost_limit=limit) as ByteTrack calls it: leaving a
-// row or a column unmatched costs limit / 2, so no pair above the limit is taken.
+// row or a column unmatched costs limit / 2, so no pair above the limit is taken. Solved
+// per connected part of the pairs at or under the limit (the same optimum).
 std::vector<std::pair<int, int>> LimitedAssignment(const std::vector<double>& cost, int rows, int cols, double limit) {
   std::vector<std::pair<int, int>> pairs;
   if (rows == 0 || cols == 0) return pairs;
-  const int n = rows + cols;
-  std::vector<double> extended(static_cast<size_t>(n) * n, limit / 2);
-  for (int i = rows; i < n; ++i)
-    for (int j = cols; j < n; ++j) extended[static_cast<size_t>(i) * n + j] = 0;
-  for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) extended[static_cast<size_t>(i) * n + j] = cost[static_cast<size_t>(i) * cols + j];
-  const Assignment match = SolveAssignment(extended, n, n);
-  for (size_t k = 0; k < match.rows.size(); ++k)
-    if (match.rows[k] < rows && match.cols[k] < cols) pairs.emplace_back(match.rows[k], match.cols[k]);
+  std::vector<char> allowed(cost.size());
+  for (size_t k = 0; k < cost.size(); ++k) allowed[k] = cost[k] <= limit;
+  for (const AssignmentPart& part : ConnectedParts(allowed, rows, cols)) {
+    const int r = static_cast<int>(part.rows.size()), c = static_cast<int>(part.cols.size()), n = r + c;
+    if (r == 1 && c == 1) {  // the usual part: one track, one detection under the limit
+      pairs.emplace_back(part.rows[0], part.cols[0]);
+      continue;
+    }
+    std::vector<double> extended(static_cast<size_t>(n) * n, limit / 2);
+    for (int i = r; i < n; ++i)
+      for (int j = c; j < n; ++j) extended[static_cast<size_t>(i) * n + j] = 0;
+    for (int i = 0; i < r; ++i)
+      for (int j = 0; j < c; ++j) extended[static_cast<size_t>(i) * n + j] = cost[static_cast<size_t>(part.rows[i]) * cols + part.cols[j]];
+    const Assignment match = SolveAssignment(extended, n, n);
+    for (size_t k = 0; k < match.rows.size(); ++k)
+      if (match.rows[k] < r && match.cols[k] < c) pairs.emplace_back(part.rows[match.rows[k]], part.cols[match.cols[k]]);
+  }
+  std::sort(pairs.begin(), pairs.end());
   return pairs;
 }
 
@@ -256,12 +287,14 @@ TrackSequence TrackByte(const TrackSequence& detections, const TrackerOptions& o
   std::vector<int> tracked, lost;
   auto distances = [&](const std::vector<int>& tracks, const std::vector<size_t>& rows, bool fuse) {
     std::vector<double> cost(tracks.size() * rows.size());
-    for (size_t t = 0; t < tracks.size(); ++t)
+    for (size_t t = 0; t < tracks.size(); ++t) {
+      const Box state = all[tracks[t]].filter.State();
       for (size_t d = 0; d < rows.size(); ++d) {
         const TrackBox& det = detections.rows[rows[d]];
-        const double similarity = TrackEvalIou(all[tracks[t]].filter.State(), det.box);
+        const double similarity = TrackEvalIou(state, det.box);
         cost[t * rows.size() + d] = 1 - (fuse ? similarity * det.score : similarity);
       }
+    }
     return cost;
   };
   auto take = [&](int index, size_t row, int frame) {
