@@ -1,6 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "augment/npy.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <cstdio>
 #include <memory>
 #include <regex>
@@ -51,12 +59,39 @@ Status WriteNpy(const std::filesystem::path& path, const std::vector<int64_t>& s
   return {};
 }
 
+namespace {
+
+// The file's bytes mapped read-only, unmapped when the last owner goes.
+Result<std::pair<std::shared_ptr<const uint8_t>, size_t>> MapFile(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return Fail(std::string("cannot open: ") + std::strerror(errno), path);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || st.st_size < 0) {
+    ::close(fd);
+    return Fail("cannot read the file's size", path);
+  }
+  const size_t size = static_cast<size_t>(st.st_size);
+  if (size == 0) {
+    ::close(fd);
+    return Fail("not a .npy file (empty)", path);
+  }
+  void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  ::close(fd);
+  if (p == MAP_FAILED) return Fail(std::string("cannot map: ") + std::strerror(errno), path);
+  std::shared_ptr<const uint8_t> mapping(static_cast<const uint8_t*>(p),
+                                         [size](const uint8_t* q) { ::munmap(const_cast<uint8_t*>(q), size); });
+  return std::make_pair(std::move(mapping), size);
+}
+
+}  // namespace
+
 Result<NpyArray> ReadNpy(const std::filesystem::path& path) {
-  GRASPKIT_TRY(std::string bytes, ReadFile(path));
-  if (bytes.size() < 10 || bytes.compare(0, 6, kMagic, 6) != 0) return Fail("not a .npy file", path);
+  GRASPKIT_TRY(auto mapped, MapFile(path));
+  const std::string_view bytes(reinterpret_cast<const char*>(mapped.first.get()), mapped.second);
+  if (bytes.size() < 10 || bytes.compare(0, 6, std::string_view(kMagic, 6)) != 0) return Fail("not a .npy file", path);
   const size_t length = static_cast<uint8_t>(bytes[8]) | static_cast<size_t>(static_cast<uint8_t>(bytes[9])) << 8;
   if (bytes[6] != 1 || bytes.size() < 10 + length) return Fail("not a version 1.0 .npy file", path);
-  const std::string dict = bytes.substr(10, length);
+  const std::string dict(bytes.substr(10, length));
   static const std::regex kDict(R"(\{'descr': '\|u1', 'fortran_order': False, 'shape': \(([0-9, ]*)\), \}\s*)");
   std::smatch match;
   if (!std::regex_match(dict, match, kDict)) return Fail("not a C-order uint8 array: " + dict, path, "header");
@@ -72,8 +107,9 @@ Result<NpyArray> ReadNpy(const std::filesystem::path& path) {
   const size_t n = static_cast<size_t>(Elements(array.shape));
   if (bytes.size() != 10 + length + n)
     return Fail(fmt::format("holds {} bytes of data, its shape needs {}", bytes.size() - 10 - length, n), path);
-  array.offset = 10 + length;  // the elements stay where the file put them: no copy of a 50 MB shard
-  array.bytes = std::move(bytes);
+  array.offset = 10 + length;  // the elements stay where the file is mapped
+  array.file_size = mapped.second;
+  array.file = std::move(mapped.first);
   return array;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,14 @@ Status WriteNpy(const std::filesystem::path& path, const std::vector<int64_t>& s
 
 struct NpyArray {
   std::vector<int64_t> shape;
-  std::string bytes;  // the whole file: the header, then the elements from `offset`
-  size_t offset = 0;
-  const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(bytes.data()) + offset; }
-  size_t size() const { return bytes.size() - offset; }
+  std::shared_ptr<const uint8_t> file;  // the whole file, mapped read-only (or held in memory)
+  size_t file_size = 0, offset = 0;     // the elements start at `offset`
+  const uint8_t* data() const { return file.get() + offset; }
+  size_t size() const { return file_size - offset; }
 };
-// Reads a uint8 C-order .npy file; fails on any other dtype or layout.
+// Reads a uint8 C-order .npy file, mapped into memory rather than copied (a shard of
+// mask sequences is 50 MB: reading it was a third of graspkit predict's time); fails on
+// any other dtype or layout.
 Result<NpyArray> ReadNpy(const std::filesystem::path& path);
 
 }  // namespace graspkit::augment

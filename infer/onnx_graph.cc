@@ -114,6 +114,19 @@ std::vector<TensorInfo> OnnxGraph::Inputs() const {
   return inputs;
 }
 
+Status OnnxGraph::SetBatch(int64_t batch) {
+  if (batch < 1) return Fail("SetBatch: the batch must be at least 1");
+  std::set<std::string> initializers;
+  for (const auto& t : model_->graph().initializer()) initializers.insert(t.name());
+  for (auto& in : *model_->mutable_graph()->mutable_input()) {
+    if (initializers.count(in.name())) continue;
+    auto* shape = in.mutable_type()->mutable_tensor_type()->mutable_shape();
+    if (shape->dim_size() == 0) return Fail("input '" + in.name() + "' has no shape to set a batch in");
+    shape->mutable_dim(0)->set_dim_value(batch);
+  }
+  return {};
+}
+
 std::vector<TensorInfo> OnnxGraph::Outputs() const {
   std::vector<TensorInfo> outputs;
   for (const auto& out : model_->graph().output()) outputs.push_back({out.name(), ShapeOf(out)});

@@ -69,6 +69,12 @@ class OnnxGraph {
   // importer requires) and drops every node and initializer they do not need.
   Status CutAt(const std::vector<std::string>& outputs);
 
+  // Declares `batch` as the first dimension of every graph input. OpenCV 4.6 fixes the
+  // batch of some layers (an LSTM's internal reshape) from the declared input shapes at
+  // import, so a graph exported for one sample runs many per forward pass only when its
+  // inputs say so (and its reshapes use -1 for the batch). Fails on an input without a shape.
+  Status SetBatch(int64_t batch);
+
   std::string Serialize() const;
 
  private:

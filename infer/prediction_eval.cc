@@ -135,6 +135,17 @@ double AngleErrorDeg(double a_deg, double b_deg) {
 }
 
 Result<std::vector<GraspPointSequence>> ReadGraspPointSequences(const std::filesystem::path& path) {
+  if (std::filesystem::is_directory(path)) {  // a graspkit sequences folder: every shard's labels
+    GRASPKIT_TRY(const std::vector<std::filesystem::path> files, ListFiles(path, {".json"}));
+    std::vector<GraspPointSequence> all;
+    for (const std::filesystem::path& file : files) {
+      if (file.filename().string().rfind("shard_", 0) != 0) continue;
+      GRASPKIT_TRY(std::vector<GraspPointSequence> part, ReadJson(file));
+      for (GraspPointSequence& s : part) all.push_back(std::move(s));
+    }
+    if (all.empty()) return Fail("no shard_*.json here: give a .json or .csv file, or a graspkit sequences folder", path);
+    return all;
+  }
   const std::string ext = LowerExtension(path);
   if (ext == ".json") return ReadJson(path);
   if (ext == ".csv") return ReadCsvSequences(path);

@@ -30,7 +30,8 @@ struct GraspPointSequence {
   std::vector<GraspPointStep> steps;  // steps[k] is k + 1 steps ahead
 };
 
-// By extension: .json or .csv. Fails naming file and record on a missing field, a
+// By extension: .json or .csv; a folder: every shard_*.json of graspkit sequences output,
+// in name order. Fails naming file and record on a missing field, a
 // non-number, a duplicate sample id or (CSV) a gap in a sample's steps.
 Result<std::vector<GraspPointSequence>> ReadGraspPointSequences(const std::filesystem::path& path);
 

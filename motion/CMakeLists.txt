@@ -1,7 +1,8 @@
 # Moving objects: boxes over video frames (MOTChallenge text), the tracking metrics
 # (CLEAR, Identity, HOTA as TrackEval), the trackers of graspkit track and the motion
 # predictors of graspkit predict (physics baselines, and networks through OpenCV DNN).
-# Needs core, formats and augment (mask sequences: their .npy shards and mask grasps).
+# Needs core, formats, augment (mask sequences: their .npy shards and mask grasps) and
+# infer (ONNX graphs re-declared before OpenCV imports them).
 graspkit_add_library(motion
   SRCS
     assignment.cc
@@ -19,6 +20,7 @@ graspkit_add_library(motion
     graspkit_core
     graspkit_formats
     graspkit_augment
+    graspkit_infer
     Eigen3::Eigen
     opencv_dnn
   PRIVATE_LINK_LIBS

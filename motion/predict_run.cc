@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "motion/predict_run.h"
 
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -19,6 +20,10 @@ namespace graspkit::motion {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Samples per forward pass: 4 kept the activations in cache and ran fastest here (2, 8,
+// 16 and 32 were 5-20 % slower in graspkit predict; bench/motion/RESULTS.md).
+constexpr size_t kBatch = 4;
 
 // One object of one sequence sample, as the shard's labels describe it.
 struct Entry {
@@ -75,7 +80,7 @@ Result<std::vector<Entry>> ReadEntries(const nlohmann::json& labels, const std::
 
 // What the masks of one sample show of each of its objects: per input frame, one pass
 // over the frame gives every object's centroid and grasp angle (augment::GraspsFromLabels);
-// the model also gets each object's own masks.
+// the model gets the frames themselves (headers on the mapped shard) and each object's id.
 struct Seen {
   std::vector<cv::Mat> masks;
   std::vector<Observation> observed;
@@ -96,7 +101,7 @@ void Look(const augment::NpyArray& array, const std::vector<Entry>& entries, con
       if (e.object >= 1 && e.object <= count && grasps[e.object])
         seen[k].observed.push_back({e.labelled[i].t_s, {grasps[e.object]->grasp.cx, grasps[e.object]->grasp.cy},
                                     grasps[e.object]->grasp.angle_rad});
-      if (keep_masks) seen[k].masks.push_back(frame == e.object);
+      if (keep_masks) seen[k].masks.push_back(frame);  // the shard's own pixels: the model takes label e.object
     }
   }
 }
@@ -129,14 +134,24 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
     if (p.filename().string().rfind("shard_", 0) == 0) labels.push_back(p);
   if (labels.empty())
     return Fail("no shard_*.json here: give the output folder of graspkit sequences", options.sequences.string());
+  int probe_frames = 0;
+  size_t batch = 1;
+  cv::Size probe_size;
   if (model) {  // load once up front so a bad file fails before any work
-    GRASPKIT_TRY(PredictModel probe, PredictModel::Load(options.model, layout));
+    GRASPKIT_TRY(PredictModel probe, PredictModel::Load(options.model, layout, kBatch));
+    probe_frames = probe.frames();
+    probe_size = probe.size();
+    batch = static_cast<size_t>(probe.batch());
+    // One single-threaded network per worker: these small graphs gain little from OpenCV's
+    // threads within a forward pass (1.6x on 2 cores) and nearly 2x from running two.
+    cv::setNumThreads(1);
   }
   tbb::enumerable_thread_specific<std::optional<PredictModel>> models;
   GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(options.out, options.overwrite));
   nlohmann::ordered_json samples = nlohmann::ordered_json::array();
   int64_t predicted = 0, unseen = 0, hidden_frames = 0;
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  const auto start = std::chrono::steady_clock::now();  // from the first shard read to the last prediction
   for (const fs::path& label_path : labels) {
     GRASPKIT_TRY(const std::string text, ReadFile(label_path));
     nlohmann::json shard = nlohmann::json::parse(text, nullptr, false);
@@ -165,17 +180,37 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
     arena.execute([&] {
       tbb::parallel_for(size_t{0}, rows.size(), [&](size_t g) {
         if (need_masks) Look(array, entries, rows[g], model, seen);
-        for (size_t k : rows[g]) {
+        for (size_t k : rows[g])
           if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
-          if (!model || seen[k].observed.size() != entries[k].labelled.size()) continue;
-          auto& net = models.local();
-          if (!net) net = std::move(*PredictModel::Load(options.model, layout));
-          std::vector<Point> centres;
-          for (const Observation& o : seen[k].observed) centres.push_back(o.p);
-          out[k] = net->Predict(seen[k].masks, centres);
-        }
       });
     });
+    if (model) {
+      if (array.shape[1] != probe_frames || array.shape[2] != probe_size.height || array.shape[3] != probe_size.width)
+        return Fail(fmt::format("the model takes {} masks of {}x{}; these sequences have {} of {}x{}", probe_frames,
+                                probe_size.width, probe_size.height, array.shape[1], array.shape[3], array.shape[2]),
+                    options.model.string());
+      // Objects seen in every input frame, in batches of the model's size.
+      std::vector<size_t> ready;
+      for (size_t k = 0; k < entries.size(); ++k)
+        if (seen[k].observed.size() == entries[k].labelled.size()) ready.push_back(k);
+      const size_t batches = (ready.size() + batch - 1) / batch;
+      arena.execute([&] {
+        tbb::parallel_for(size_t{0}, batches, [&](size_t j) {
+          auto& net = models.local();
+          if (!net) net = std::move(*PredictModel::Load(options.model, layout, batch));
+          std::vector<ModelInput> inputs;
+          for (size_t q = j * batch; q < std::min(ready.size(), (j + 1) * batch); ++q) {
+            ModelInput in;
+            in.masks = seen[ready[q]].masks;
+            in.label = entries[ready[q]].object;
+            for (const Observation& o : seen[ready[q]].observed) in.centres.push_back(o.p);
+            inputs.push_back(std::move(in));
+          }
+          auto steps = net->Predict(inputs);
+          for (size_t q = 0; q < steps.size(); ++q) out[ready[j * batch + q]] = std::move(steps[q]);
+        });
+      });
+    }
     std::vector<PredictItem> items;
     std::vector<size_t> item_entry;
     for (size_t k = 0; k < entries.size(); ++k) {
@@ -203,6 +238,7 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
       ++predicted;
     }
   }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::ordered_json file;
   file["method"] = options.method;
   if (model) file["model"] = options.model.string();
@@ -214,8 +250,11 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
   if (unseen) report.Count("objects not predicted (" + std::string(model ? "a frame without pixels" : "never seen") + ")", unseen);
   report.figures()["method"] = options.method;
   report.figures()["predicted"] = predicted;
-  report.text() += fmt::format("predicted {} objects' future grasps ({}{}): {}\n", predicted, options.method,
-                               model ? " " + options.layout : "", options.out.string());
+  report.figures()["seconds"] = seconds;  // reading the shards, observing, predicting; not writing
+  report.figures()["per_second"] = seconds > 0 ? predicted / seconds : 0;
+  report.text() += fmt::format("predicted {} objects' future grasps ({}{}) in {:.2f} s, {:.0f} a second: {}\n", predicted,
+                               options.method, model ? " " + options.layout : "", seconds,
+                               seconds > 0 ? predicted / seconds : 0, options.out.string());
   return {};
 }
 

@@ -3,6 +3,7 @@ graspkit_add_test(motion
   SRCS
     assignment_test.cc
     mot_metrics_test.cc
+    predict_model_test.cc
     predict_test.cc
     track_table_test.cc
     tracker_test.cc

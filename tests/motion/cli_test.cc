@@ -204,6 +204,27 @@ TEST(MotionCli, PredictOnATurntableCircleBeatsConstantVelocity) {
   EXPECT_LT(circle, 2.0);
 }
 
+TEST(MotionCli, PredictWithTheBundledNetworks) {
+  TempDir dir;
+  const fs::path seq = Sequences(dir, "conveyor");
+  for (const char* layout : {"net1", "net2"}) {
+    const fs::path out = dir / (std::string(layout) + ".json");
+    const auto r = RunGraspkit({"predict", "--sequences", seq.string(), "--out", out.string(), "--method", "model", "--model",
+                                (kSamples / "models" / (std::string("predict-") + layout + ".onnx")).string(), "--layout",
+                                layout, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_GT(nlohmann::json::parse(r.out)["result"]["predicted"].get<int>(), 50);
+    const double distance = MeanDistance(PredictionErrors(seq, out));
+    EXPECT_GT(distance, 0);
+    EXPECT_LT(distance, 20) << layout;  // pixels of a 128 x 128 view; trained, not guessing
+  }
+  // A net1 file is not a net2.
+  const auto r = RunGraspkit({"predict", "--sequences", seq.string(), "--out", (dir / "x.json").string(), "--method",
+                              "model", "--model", (kSamples / "models/predict-net1.onnx").string(), "--layout", "net2"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("a net2 network is expected"), std::string::npos) << r.err;
+}
+
 TEST(MotionCli, PredictRefusesWhatItCannotRead) {
   TempDir dir;
   fs::create_directories(dir / "empty");

@@ -12,7 +12,8 @@ held out in speed, radius and object), trains both networks on CPU, exports them
 (opset 11, batch 1, the LSTM's last step taken by a positive index: what OpenCV 4.6
 imports, ../shared/research/infer.md section 8), checks OpenCV DNN against torch on the
 exported graphs, and writes samples/models/predict-net{1,2}.{pt,onnx} and
-predict-training.json (the losses and the check).
+predict-training.json (the losses, the check and reference outputs for the C++ test);
+`train_predictors.py export samples/models` makes the ONNX files again from the weights.
 
   net1  an LSTM over the last 3 centroids beside a CNN over the last mask -> the 5 future
         centres, as offsets from the last centroid;
@@ -49,7 +50,7 @@ class MaskCnn(nn.Module):
         self.fc = nn.Linear(32 * (SIZE // 16) ** 2, features)
 
     def forward(self, x):  # [N, 1, H, W]
-        return torch.relu(self.fc(self.body(x).reshape(x.shape[0], -1)))
+        return torch.relu(self.fc(self.body(x).reshape(-1, 32 * (SIZE // 16) ** 2)))
 
 
 class Net1(nn.Module):
@@ -60,7 +61,7 @@ class Net1(nn.Module):
         self.head = nn.Sequential(nn.Linear(64 + 128, 128), nn.ReLU(), nn.Linear(128, K * 2))
 
     def forward(self, centres, mask):  # [B, 1, T, 2] (4-D: OpenCV's Python binding mangles 3-D), [B, 1, H, W]
-        centres = centres.reshape(centres.shape[0], T, 2)
+        centres = centres.reshape(-1, T, 2)  # -1, not the traced batch: the graph runs any batch
         out, _ = self.lstm(centres)
         feat = torch.cat([out[:, T - 1], self.cnn(mask)], 1)
         # The last centre repeated by concatenation, not broadcast: OpenCV 4.6 refuses
@@ -77,10 +78,9 @@ class Net2(nn.Module):
         self.head = nn.Linear(128, K * 4)
 
     def forward(self, masks):  # [B, T, H, W]
-        b = masks.shape[0]
-        feat = self.cnn(masks.reshape(b * T, 1, SIZE, SIZE)).reshape(b, T, 128)
+        feat = self.cnn(masks.reshape(-1, 1, SIZE, SIZE)).reshape(-1, T, 128)
         out, _ = self.lstm(feat)
-        return self.head(out[:, T - 1]).reshape(b, K, 4)
+        return self.head(out[:, T - 1]).reshape(-1, K, 4)
 
 
 def make_data(graspkit, work):
@@ -156,14 +156,28 @@ def train(net, inputs, targets, epochs, name, log):
 
 
 def export(net, args, names, path):
+    """Exports for one sample, marks the file `batch: any` (its reshapes keep the batch
+    open, so graspkit may re-declare it), and returns the largest difference between
+    OpenCV DNN and torch, at batch 1 and at a re-declared batch of 16."""
+    import onnx
     net.eval()
     torch.onnx.export(net, args, path, opset_version=11, input_names=names, output_names=['steps'])
-    cv_net = cv2.dnn.readNetFromONNX(path)
-    for arr, name in zip(args, names):
-        cv_net.setInput(arr.numpy(), name)
-    got = cv_net.forward()
-    want = net(*args).detach().numpy()
-    return float(np.abs(got.reshape(want.shape) - want).max())
+    model = onnx.load(path)
+    model.metadata_props.add(key='batch', value='any')
+    onnx.save(model, path)
+    worst = 0.0
+    for batch in (1, 16):
+        for inp in model.graph.input:
+            inp.type.tensor_type.shape.dim[0].dim_value = batch
+        cv_net = cv2.dnn.readNetFromONNX(np.frombuffer(model.SerializeToString(), np.uint8))
+        batch_args = tuple(torch.cat([a] * batch) + 0.01 * torch.arange(batch).reshape([-1] + [1] * (a.dim() - 1))
+                           for a in args)
+        for arr, name in zip(batch_args, names):
+            cv_net.setInput(arr.numpy(), name)
+        got = cv_net.forward()
+        want = net(*batch_args).detach().numpy()
+        worst = max(worst, float(np.abs(got.reshape(want.shape) - want).max()))
+    return worst
 
 
 # A fixed input both the C++ test (tests/motion/predict_model_test.cc) and this script
@@ -180,7 +194,32 @@ def reference_input():
     return torch.from_numpy(masks), torch.from_numpy(centres)
 
 
+def export_all(net1, net2, out, centres_one, masks_one):
+    """ONNX files, the OpenCV check and the reference outputs, from trained networks."""
+    check = {'net1_opencv_vs_torch': export(net1, (centres_one, masks_one[:, T - 1:T]), ['centres', 'mask'],
+                                            os.path.join(out, 'predict-net1.onnx')),
+             'net2_opencv_vs_torch': export(net2, (masks_one,), ['masks'], os.path.join(out, 'predict-net2.onnx'))}
+    ref_masks, ref_centres = reference_input()
+    reference = {'rects': REFERENCE_RECTS,
+                 'net1': net1(ref_centres, ref_masks[:, T - 1:T]).detach().numpy().reshape(-1).tolist(),
+                 'net2': net2(ref_masks).detach().numpy().reshape(-1).tolist()}
+    return check, reference
+
+
 def main():
+    if sys.argv[1] == 'export':  # train_predictors.py export samples/models: the ONNX files again from the weights
+        out = sys.argv[2]
+        net1, net2 = Net1(), Net2()
+        net1.load_state_dict(torch.load(os.path.join(out, 'predict-net1.pt')))
+        net2.load_state_dict(torch.load(os.path.join(out, 'predict-net2.pt')))
+        masks_one, centres_one = reference_input()
+        check, reference = export_all(net1, net2, out, centres_one, masks_one)
+        log_path = os.path.join(out, 'predict-training.json')
+        log = json.load(open(log_path))
+        log.update({'check': check, 'reference': reference})
+        json.dump(log, open(log_path, 'w'), indent=1)
+        print(check)
+        return
     graspkit, work, out = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
     os.makedirs(out, exist_ok=True)
@@ -193,17 +232,10 @@ def main():
     train(net1, [lambda idx: torch.from_numpy(centres[idx][:, None]), lambda idx: as_float(idx)[:, T - 1:T]], targets, epochs,
           'net1', log)
     train(net2, [as_float], targets, epochs, 'net2', log)
-    check = {}
-    sample = np.arange(1)
     torch.save(net1.state_dict(), os.path.join(out, 'predict-net1.pt'))
     torch.save(net2.state_dict(), os.path.join(out, 'predict-net2.pt'))
-    check['net1_opencv_vs_torch'] = export(net1, (torch.from_numpy(centres[sample][:, None]), as_float(sample)[:, T - 1:T]),
-                                           ['centres', 'mask'], os.path.join(out, 'predict-net1.onnx'))
-    check['net2_opencv_vs_torch'] = export(net2, (as_float(sample),), ['masks'], os.path.join(out, 'predict-net2.onnx'))
-    ref_masks, ref_centres = reference_input()
-    reference = {'rects': REFERENCE_RECTS,
-                 'net1': net1(ref_centres, ref_masks[:, T - 1:T]).detach().numpy().reshape(-1).tolist(),
-                 'net2': net2(ref_masks).detach().numpy().reshape(-1).tolist()}
+    sample = np.arange(1)
+    check, reference = export_all(net1, net2, out, torch.from_numpy(centres[sample][:, None]), as_float(sample))
     print(check)
     json.dump({'samples': len(targets), 'epochs': epochs, 'log': log, 'check': check, 'reference': reference},
               open(os.path.join(out, 'predict-training.json'), 'w'), indent=1)
