@@ -2,6 +2,8 @@
 #include "augment/mask_grasp.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 
 #include <opencv2/imgproc.hpp>
@@ -45,6 +47,15 @@ std::vector<std::optional<MomentGrasp>> GraspsFromLabels(const cv::Mat& labels, 
   for (int y = 0; y < labels.rows; ++y) {
     const uint8_t* row = labels.ptr<uint8_t>(y);
     for (int x = 0; x < labels.cols; ++x) {
+      // Most of a frame is background: skip it eight pixels at a time.
+      if ((x & 7) == 0 && x + 8 <= labels.cols) {
+        uint64_t word;
+        std::memcpy(&word, row + x, 8);
+        if (word == 0) {
+          x += 7;
+          continue;
+        }
+      }
       const int v = row[x];
       if (v == 0 || v > count) continue;
       Sums& s = sums[v];

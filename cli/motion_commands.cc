@@ -45,7 +45,9 @@ void RegisterTrack(CLI::App& app) {
   command->add_option("--max-age", flags->tracker.max_age,
                       "Frames a track may go unmatched and still continue (default: greedy, hungarian 0 = the previous "
                       "frame only; sort 1; bytetrack 30)");
-  command->add_option("--min-hits", flags->tracker.min_hits, "sort: updates before a track is reported")->capture_default_str();
+  command->add_option("--min-hits", flags->tracker.min_hits,
+                      "sort: updates before a track is reported (default 3); greedy, hungarian: tracks seen fewer times "
+                      "choose after the others and end at their first miss (default 1: off)");
   command->add_option("--iou", flags->tracker.iou, "sort: least IoU of a match")->capture_default_str();
   command->add_option("--min-score", flags->tracker.min_score, "greedy, hungarian, sort: ignore detections below")
       ->capture_default_str();

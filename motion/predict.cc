@@ -152,56 +152,79 @@ struct Turntable {
   bool ok = false;
 };
 
-// Concentric circles: x^2 + y^2 + D x + E y + F_j = 0 with D, E shared (algebraic), then
-// Gauss-Newton on |p - c| - r_j (geometric).
+// Concentric circles, one radius per object, one centre. Algebraic: x^2 + y^2 + D x + E y
+// + F_j = 0 with D, E shared; each F_j is the object's mean, so subtracting every object's
+// means leaves a least-squares problem in D and E alone. Geometric: Gauss-Newton on the
+// centre with each radius at its optimum (the mean distance; variable projection), so
+// each step is a 2 x 2 solve however many objects share the table.
 Turntable FitTurntable(const std::vector<const PredictItem*>& items, const std::optional<Point>& known) {
   Turntable fit;
-  const int n = static_cast<int>(items.size());
-  int rows = 0;
-  for (const PredictItem* item : items) rows += static_cast<int>(item->observed.size());
+  const size_t n = items.size();
+  size_t rows = 0;
+  for (const PredictItem* item : items) rows += item->observed.size();
   if (known) {
     fit.centre = *known;
   } else {
     if (rows < n + 2) return fit;
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, 2 + n);
-    Eigen::VectorXd b(rows);
-    int row = 0;
-    for (int j = 0; j < n; ++j)
-      for (const Observation& o : items[j]->observed) {
-        a(row, 0) = o.p.x;
-        a(row, 1) = o.p.y;
-        a(row, 2 + j) = 1;
-        b[row++] = -(o.p.x * o.p.x + o.p.y * o.p.y);
+    Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d atb = Eigen::Vector2d::Zero();
+    for (const PredictItem* item : items) {
+      double mx = 0, my = 0, mz = 0;
+      const double m = static_cast<double>(item->observed.size());
+      for (const Observation& o : item->observed) mx += o.p.x / m, my += o.p.y / m, mz += (o.p.x * o.p.x + o.p.y * o.p.y) / m;
+      for (const Observation& o : item->observed) {
+        const Eigen::Vector2d a(o.p.x - mx, o.p.y - my);
+        const double b = -((o.p.x * o.p.x + o.p.y * o.p.y) - mz);
+        ata += a * a.transpose();
+        atb += a * b;
       }
-    const auto qr = a.colPivHouseholderQr();
-    if (qr.rank() < 2 + n) return fit;
-    const Eigen::VectorXd sol = qr.solve(b);
-    fit.centre = {-sol[0] / 2, -sol[1] / 2};
+    }
+    const Eigen::FullPivLU<Eigen::Matrix2d> lu(ata);
+    if (lu.rank() < 2 || std::abs(ata.determinant()) < 1e-9 * (ata.norm() * ata.norm() + 1e-300)) return fit;
+    const Eigen::Vector2d de = lu.solve(atb);
+    fit.centre = {-de[0] / 2, -de[1] / 2};
   }
-  fit.radius.assign(n, 0);
-  for (int j = 0; j < n; ++j) {
-    for (const Observation& o : items[j]->observed) fit.radius[j] += cv::norm(o.p - fit.centre);
-    fit.radius[j] /= items[j]->observed.size();
-  }
+  auto radii = [&](const Point& c) {
+    std::vector<double> r(n, 0);
+    for (size_t j = 0; j < n; ++j) {
+      for (const Observation& o : items[j]->observed) r[j] += cv::norm(o.p - c);
+      r[j] /= items[j]->observed.size();
+    }
+    return r;
+  };
   if (!known)
     for (int iteration = 0; iteration < 20; ++iteration) {
-      Eigen::MatrixXd jac = Eigen::MatrixXd::Zero(rows, 2 + n);
-      Eigen::VectorXd res(rows);
-      int row = 0;
-      for (int j = 0; j < n; ++j)
-        for (const Observation& o : items[j]->observed) {
-          const Point d = o.p - fit.centre;
-          const double dist = std::max(cv::norm(d), 1e-12);
-          jac(row, 0) = -d.x / dist;
-          jac(row, 1) = -d.y / dist;
-          jac(row, 2 + j) = -1;
-          res[row++] = dist - fit.radius[j];
+      Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+      Eigen::Vector2d jtr = Eigen::Vector2d::Zero();
+      for (const PredictItem* item : items) {
+        // Residual |p - c| - mean |p - c|; its gradient in c is -(u - mean u), u the unit vector.
+        std::vector<Eigen::Vector2d> u;
+        std::vector<double> d;
+        Eigen::Vector2d mu(0, 0);
+        double md = 0;
+        for (const Observation& o : item->observed) {
+          const Eigen::Vector2d v(o.p.x - fit.centre.x, o.p.y - fit.centre.y);
+          const double len = std::max(v.norm(), 1e-12);
+          u.push_back(v / len);
+          d.push_back(len);
+          mu += v / len;
+          md += len;
         }
-      const Eigen::VectorXd step = jac.colPivHouseholderQr().solve(-res);
+        mu /= static_cast<double>(u.size());
+        md /= static_cast<double>(u.size());
+        for (size_t i = 0; i < u.size(); ++i) {
+          const Eigen::Vector2d g = -(u[i] - mu);
+          jtj += g * g.transpose();
+          jtr += g * (d[i] - md);
+        }
+      }
+      const Eigen::FullPivLU<Eigen::Matrix2d> lu(jtj);
+      if (lu.rank() < 2) break;
+      const Eigen::Vector2d step = lu.solve(-jtr);
       fit.centre += Point{step[0], step[1]};
-      for (int j = 0; j < n; ++j) fit.radius[j] += step[2 + j];
       if (step.norm() < 1e-10) break;
     }
+  fit.radius = radii(fit.centre);
   fit.ok = std::isfinite(fit.centre.x) && std::isfinite(fit.centre.y);
   for (double r : fit.radius) fit.ok = fit.ok && std::isfinite(r) && r > 0 && r < 1e4;
   return fit;
@@ -271,8 +294,7 @@ std::vector<std::vector<PredictedStep>> PredictPhysics(const std::vector<Predict
   if (o.centre_from_all && !o.turntable_centre) {
     std::vector<const PredictItem*> all;
     for (const PredictItem& item : items) all.push_back(&item);
-    const Turntable table = FitTurntable(all, std::nullopt);
-    if (table.ok) grouped.turntable_centre = table.centre;
+    grouped.turntable_centre = FitTurntableCentre(all);
   }
   for (size_t first = 0; first < items.size();) {
     size_t last = first + 1;
@@ -283,6 +305,12 @@ std::vector<std::vector<PredictedStep>> PredictPhysics(const std::vector<Predict
     first = last;
   }
   return out;
+}
+
+std::optional<Point> FitTurntableCentre(const std::vector<const PredictItem*>& items) {
+  const Turntable table = FitTurntable(items, std::nullopt);
+  if (!table.ok) return std::nullopt;
+  return table.centre;
 }
 
 const char* PredictMethodName(PredictMethod method) {

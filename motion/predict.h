@@ -59,6 +59,10 @@ struct PredictOptions {
 // One list of predicted steps per item (item order). Items of one group must be adjacent.
 std::vector<std::vector<PredictedStep>> PredictPhysics(const std::vector<PredictItem>& items, const PredictOptions& options);
 
+// One turntable's centre fitted to every item (concentric circles, one radius per item:
+// algebraic, then geometric); nothing when the points cannot fix it (too few, on a line).
+std::optional<Point> FitTurntableCentre(const std::vector<const PredictItem*>& items);
+
 const char* PredictMethodName(PredictMethod method);
 Result<PredictMethod> ParsePredictMethod(const std::string& name);  // cv | ca | kalman | circle
 

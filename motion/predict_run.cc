@@ -14,6 +14,7 @@
 
 #include "augment/mask_grasp.h"
 #include "augment/npy.h"
+#include "formats/text_numbers.h"
 #include "motion/predict_model.h"
 
 namespace graspkit::motion {
@@ -106,14 +107,135 @@ void Look(const augment::NpyArray& array, const std::vector<Entry>& entries, con
   }
 }
 
-nlohmann::ordered_json Steps(const std::vector<PredictedStep>& steps) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const PredictedStep& s : steps) {
-    nlohmann::ordered_json step = {{"x", s.p.x}, {"y", s.p.y}};
-    if (!std::isnan(s.angle_rad)) step["angle_deg"] = s.angle_rad * 180 / M_PI;
-    list.push_back(std::move(step));
+
+// What every shard's work needs, shared read-only (the models are per thread).
+struct ShardContext {
+  const PredictRunOptions& options;
+  PredictLayout layout;
+  bool model;
+  size_t batch;
+  int frames;
+  cv::Size size;
+  tbb::enumerable_thread_specific<std::optional<PredictModel>>& models;
+};
+
+struct ShardResult {
+  Status status;
+  std::vector<Entry> entries;
+  std::vector<PredictItem> items;  // physics: what was observed, one per entry seen
+  std::vector<size_t> item_entry;
+  std::vector<std::vector<PredictedStep>> out;  // per entry; empty = not predicted
+  std::string text;  // the shard's predictions: JSON objects separated by ",\n"
+  int64_t predicted = 0, unseen = 0, hidden_frames = 0;
+};
+
+void AppendSample(std::string& out, const Entry& e, const std::vector<PredictedStep>& steps) {
+  if (!out.empty()) out += ",\n";
+  out += "{\"id\": " + nlohmann::json(e.id).dump() + ", \"class\": " + nlohmann::json(e.class_name).dump() + ", \"steps\": [";
+  for (size_t k = 0; k < steps.size(); ++k) {
+    out += k ? ", {\"x\": " : "{\"x\": ";
+    formats::AppendNumber(out, steps[k].p.x);
+    out += ", \"y\": ";
+    formats::AppendNumber(out, steps[k].p.y);
+    if (!std::isnan(steps[k].angle_rad)) {
+      out += ", \"angle_deg\": ";
+      formats::AppendNumber(out, steps[k].angle_rad * 180 / M_PI);
+    }
+    out += "}";
   }
-  return list;
+  out += "]}";
+}
+
+// Reads a shard and observes its objects (the model also predicts them).
+Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResult& result) {
+  const PredictRunOptions& options = c.options;
+  const bool model = c.model;
+  const size_t batch = c.batch;
+  GRASPKIT_TRY(const std::string text, ReadFile(label_path));
+  nlohmann::json shard = nlohmann::json::parse(text, nullptr, false);
+  if (shard.is_discarded() || !shard.is_object()) return Fail("not a JSON object", label_path.string());
+  GRASPKIT_TRY(result.entries, ReadEntries(shard, label_path.string()));
+  const std::vector<Entry>& entries = result.entries;
+  augment::NpyArray array;
+  const bool need_masks = model || options.observe == Observe::kMasks;
+  if (need_masks) {
+    const std::string masks = shard.value("masks", label_path.stem().string() + ".npy");
+    GRASPKIT_TRY(array, augment::ReadNpy(label_path.parent_path() / masks));
+    if (array.shape.size() != 4) return Fail("the masks must be [samples, frames, height, width]", masks);
+    for (const Entry& e : entries)
+      if (e.row < 0 || e.row >= array.shape[0] || static_cast<int64_t>(e.labelled.size()) != array.shape[1])
+        return Fail(fmt::format("sample '{}' names row {} with {} frames; the masks hold {} rows of {} frames", e.id, e.row,
+                                e.labelled.size(), array.shape[0], array.shape[1]),
+                    label_path.string());
+  }
+  // Entries of one sample (one row of masks) are adjacent: each group is looked at once.
+  std::vector<std::vector<size_t>> rows;
+  for (size_t k = 0; k < entries.size(); ++k) {
+    if (rows.empty() || entries[rows.back()[0]].row != entries[k].row) rows.emplace_back();
+    rows.back().push_back(k);
+  }
+  std::vector<Seen> seen(entries.size());
+  std::vector<std::vector<PredictedStep>>& out = result.out;
+  out.assign(entries.size(), {});
+  tbb::parallel_for(size_t{0}, rows.size(), [&](size_t g) {
+    if (need_masks) Look(array, entries, rows[g], model, seen);
+    for (size_t k : rows[g])
+      if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
+  });
+  if (model) {
+    if (array.shape[1] != c.frames || array.shape[2] != c.size.height || array.shape[3] != c.size.width)
+      return Fail(fmt::format("the model takes {} masks of {}x{}; these sequences have {} of {}x{}", c.frames, c.size.width,
+                              c.size.height, array.shape[1], array.shape[3], array.shape[2]),
+                  options.model.string());
+    // Objects seen in every input frame, in batches of the model's size.
+    std::vector<size_t> ready;
+    for (size_t k = 0; k < entries.size(); ++k)
+      if (seen[k].observed.size() == entries[k].labelled.size()) ready.push_back(k);
+    const size_t batches = (ready.size() + batch - 1) / batch;
+    tbb::parallel_for(size_t{0}, batches, [&](size_t j) {
+      auto& net = c.models.local();
+      if (!net) net = std::move(*PredictModel::Load(options.model, c.layout, static_cast<int>(batch)));
+      std::vector<ModelInput> inputs;
+      for (size_t q = j * batch; q < std::min(ready.size(), (j + 1) * batch); ++q) {
+        ModelInput in;
+        in.masks = seen[ready[q]].masks;
+        in.label = entries[ready[q]].object;
+        for (const Observation& o : seen[ready[q]].observed) in.centres.push_back(o.p);
+        inputs.push_back(std::move(in));
+      }
+      auto steps = net->Predict(inputs);
+      for (size_t q = 0; q < steps.size(); ++q) out[ready[j * batch + q]] = std::move(steps[q]);
+    });
+  }
+  for (size_t k = 0; k < entries.size(); ++k) {
+    result.hidden_frames += static_cast<int64_t>(entries[k].labelled.size() - seen[k].observed.size());
+    if (seen[k].observed.empty() || model) continue;
+    result.items.push_back({entries[k].id, entries[k].class_name, entries[k].sample, seen[k].observed, entries[k].future_t_s});
+    result.item_entry.push_back(k);
+  }
+  return {};
+}
+
+// Predicts a shard's observed objects by physics (the model has already) and writes them.
+Status FinishShard(const ShardContext& c, const PredictOptions& physics, ShardResult& result) {
+  const std::vector<Entry>& entries = result.entries;
+  std::vector<std::vector<PredictedStep>>& out = result.out;
+  if (!c.model) {
+    const auto steps = PredictPhysics(result.items, physics);
+    for (size_t i = 0; i < result.items.size(); ++i) out[result.item_entry[i]] = steps[i];
+  }
+  for (size_t k = 0; k < entries.size(); ++k) {
+    if (out[k].empty()) {
+      ++result.unseen;
+      continue;
+    }
+    if (out[k].size() != entries[k].future_t_s.size())
+      return Fail(fmt::format("the model predicts {} steps; the sequences label {}", out[k].size(), entries[k].future_t_s.size()),
+                  c.options.model.string());
+    AppendSample(result.text, entries[k], out[k]);
+    ++result.predicted;
+  }
+  return {};
 }
 
 }  // namespace
@@ -148,103 +270,48 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
   }
   tbb::enumerable_thread_specific<std::optional<PredictModel>> models;
   GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(options.out, options.overwrite));
-  nlohmann::ordered_json samples = nlohmann::ordered_json::array();
-  int64_t predicted = 0, unseen = 0, hidden_frames = 0;
+  const ShardContext context{options, layout, model, batch, probe_frames, probe_size, models};
+  std::vector<ShardResult> results(labels.size());
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   const auto start = std::chrono::steady_clock::now();  // from the first shard read to the last prediction
-  for (const fs::path& label_path : labels) {
-    GRASPKIT_TRY(const std::string text, ReadFile(label_path));
-    nlohmann::json shard = nlohmann::json::parse(text, nullptr, false);
-    if (shard.is_discarded() || !shard.is_object()) return Fail("not a JSON object", label_path.string());
-    GRASPKIT_TRY(const std::vector<Entry> entries, ReadEntries(shard, label_path.string()));
-    augment::NpyArray array;
-    const bool need_masks = model || options.observe == Observe::kMasks;
-    if (need_masks) {
-      const std::string masks = shard.value("masks", label_path.stem().string() + ".npy");
-      GRASPKIT_TRY(array, augment::ReadNpy(label_path.parent_path() / masks));
-      if (array.shape.size() != 4) return Fail("the masks must be [samples, frames, height, width]", masks);
-      for (const Entry& e : entries)
-        if (e.row < 0 || e.row >= array.shape[0] || static_cast<int64_t>(e.labelled.size()) != array.shape[1])
-          return Fail(fmt::format("sample '{}' names row {} with {} frames; the masks hold {} rows of {} frames", e.id, e.row,
-                                  e.labelled.size(), array.shape[0], array.shape[1]),
-                      label_path.string());
-    }
-    // Entries of one sample (one row of masks) are adjacent: each group is looked at once.
-    std::vector<std::vector<size_t>> rows;
-    for (size_t k = 0; k < entries.size(); ++k) {
-      if (rows.empty() || entries[rows.back()[0]].row != entries[k].row) rows.emplace_back();
-      rows.back().push_back(k);
-    }
-    std::vector<Seen> seen(entries.size());
-    std::vector<std::vector<PredictedStep>> out(entries.size());
-    arena.execute([&] {
-      tbb::parallel_for(size_t{0}, rows.size(), [&](size_t g) {
-        if (need_masks) Look(array, entries, rows[g], model, seen);
-        for (size_t k : rows[g])
-          if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
-      });
-    });
-    if (model) {
-      if (array.shape[1] != probe_frames || array.shape[2] != probe_size.height || array.shape[3] != probe_size.width)
-        return Fail(fmt::format("the model takes {} masks of {}x{}; these sequences have {} of {}x{}", probe_frames,
-                                probe_size.width, probe_size.height, array.shape[1], array.shape[3], array.shape[2]),
-                    options.model.string());
-      // Objects seen in every input frame, in batches of the model's size.
-      std::vector<size_t> ready;
-      for (size_t k = 0; k < entries.size(); ++k)
-        if (seen[k].observed.size() == entries[k].labelled.size()) ready.push_back(k);
-      const size_t batches = (ready.size() + batch - 1) / batch;
-      arena.execute([&] {
-        tbb::parallel_for(size_t{0}, batches, [&](size_t j) {
-          auto& net = models.local();
-          if (!net) net = std::move(*PredictModel::Load(options.model, layout, batch));
-          std::vector<ModelInput> inputs;
-          for (size_t q = j * batch; q < std::min(ready.size(), (j + 1) * batch); ++q) {
-            ModelInput in;
-            in.masks = seen[ready[q]].masks;
-            in.label = entries[ready[q]].object;
-            for (const Observation& o : seen[ready[q]].observed) in.centres.push_back(o.p);
-            inputs.push_back(std::move(in));
-          }
-          auto steps = net->Predict(inputs);
-          for (size_t q = 0; q < steps.size(); ++q) out[ready[j * batch + q]] = std::move(steps[q]);
-        });
-      });
-    }
-    std::vector<PredictItem> items;
-    std::vector<size_t> item_entry;
-    for (size_t k = 0; k < entries.size(); ++k) {
-      hidden_frames += static_cast<int64_t>(entries[k].labelled.size() - seen[k].observed.size());
-      if (seen[k].observed.empty() || (model && out[k].empty())) continue;
-      if (!model) {
-        items.push_back({entries[k].id, entries[k].class_name, entries[k].sample, seen[k].observed, entries[k].future_t_s});
-        item_entry.push_back(k);
-      }
-    }
-    if (!model) {
-      const auto steps = PredictPhysics(items, physics);
-      for (size_t i = 0; i < items.size(); ++i) out[item_entry[i]] = steps[i];
-    }
-    for (size_t k = 0; k < entries.size(); ++k) {
-      if (out[k].empty()) {
-        ++unseen;
-        continue;
-      }
-      if (out[k].size() != entries[k].future_t_s.size())
-        return Fail(fmt::format("the model predicts {} steps; the sequences label {}", out[k].size(),
-                                entries[k].future_t_s.size()),
-                    options.model.string());
-      samples.push_back({{"id", entries[k].id}, {"class", entries[k].class_name}, {"steps", Steps(out[k])}});
-      ++predicted;
+  arena.execute([&] {  // shards in parallel (each also parallel inside): JSON parsing is a third of the time
+    tbb::parallel_for(size_t{0}, labels.size(), [&](size_t i) { results[i].status = ObserveShard(labels[i], context, results[i]); });
+  });
+  for (const ShardResult& r : results) GRASPKIT_RETURN_IF_ERROR(r.status);
+  PredictOptions finish = physics;
+  if (!model && physics.method == PredictMethod::kCircle && physics.centre_from_all && !physics.turntable_centre) {
+    std::vector<const PredictItem*> all;  // one turntable under every shard
+    for (const ShardResult& r : results)
+      for (const PredictItem& item : r.items) all.push_back(&item);
+    finish.turntable_centre = FitTurntableCentre(all);
+    if (finish.turntable_centre) {
+      report.figures()["turntable_centre_px"] = {finish.turntable_centre->x, finish.turntable_centre->y};
+      report.text() += fmt::format("turntable centre fitted to all {} objects: ({:.2f}, {:.2f}) px\n", all.size(),
+                                   finish.turntable_centre->x, finish.turntable_centre->y);
     }
   }
+  arena.execute([&] {
+    tbb::parallel_for(size_t{0}, labels.size(), [&](size_t i) { results[i].status = FinishShard(context, finish, results[i]); });
+  });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::ordered_json file;
-  file["method"] = options.method;
-  if (model) file["model"] = options.model.string();
-  file["observe"] = options.observe == Observe::kMasks ? "masks" : "labels";
-  file["samples"] = std::move(samples);
-  GRASPKIT_RETURN_IF_ERROR(WriteFile(output.staging(), file.dump(1) + "\n"));
+  int64_t predicted = 0, unseen = 0, hidden_frames = 0;
+  std::vector<std::string> parts;
+  parts.push_back(fmt::format("{{\"method\": {}, {}\"observe\": \"{}\", \"samples\": [\n",
+                              nlohmann::json(options.method).dump(),
+                              model ? "\"model\": " + nlohmann::json(options.model.string()).dump() + ", " : "",
+                              options.observe == Observe::kMasks ? "masks" : "labels"));
+  for (ShardResult& r : results) {
+    GRASPKIT_RETURN_IF_ERROR(r.status);
+    if (!r.text.empty()) {
+      if (predicted > 0) parts.push_back(",\n");
+      parts.push_back(std::move(r.text));
+    }
+    predicted += r.predicted;
+    unseen += r.unseen;
+    hidden_frames += r.hidden_frames;
+  }
+  parts.push_back("\n]}\n");
+  GRASPKIT_RETURN_IF_ERROR(WriteFileParts(output.staging(), parts));
   GRASPKIT_RETURN_IF_ERROR(output.Commit());
   if (hidden_frames) report.Count("input frames where an object had no visible pixels (not observed)", hidden_frames);
   if (unseen) report.Count("objects not predicted (" + std::string(model ? "a frame without pixels" : "never seen") + ")", unseen);

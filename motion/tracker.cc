@@ -69,6 +69,7 @@ std::vector<size_t> FrameDetections(const TrackSequence& detections, int frame, 
 
 struct CentreTrack {
   int id = 0;
+  int hits = 1;
   Point last;
   int last_frame = 0;
   Point velocity{0, 0};  // px per frame
@@ -111,57 +112,78 @@ TrackSequence TrackByCentre(const TrackSequence& detections, const TrackerOption
   std::vector<CentreTrack> tracks;
   int next_id = 1;
   const int max_age = o.MaxAge();
+  const int min_hits = o.MinHits();
   std::vector<std::tuple<double, int, int>> pairs;
   std::vector<double> cost;
   for (int frame = 1; frame <= detections.frames; ++frame) {
-    std::erase_if(tracks, [&](const CentreTrack& t) { return frame - t.last_frame - 1 > max_age; });
+    // Tentative tracks (fewer than min_hits) end at their first miss; others after max_age.
+    std::erase_if(tracks, [&](const CentreTrack& t) {
+      return frame - t.last_frame - 1 > (t.hits < min_hits ? 0 : max_age);
+    });
     const std::vector<size_t> rows = FrameDetections(detections, frame, o.min_score);
     std::vector<Point> predicted;
     for (const CentreTrack& t : tracks) predicted.push_back(PredictCentre(t, frame, o));
     std::vector<int> track_of(rows.size(), -1);
-    if (o.method == TrackMethod::kGreedy) {
-      pairs.clear();
-      for (size_t t = 0; t < tracks.size(); ++t)
-        for (size_t d = 0; d < rows.size(); ++d) {
-          const double distance = cv::norm(detections.rows[rows[d]].Centre() - predicted[t]);
-          if (distance < o.gate_px) pairs.emplace_back(distance, static_cast<int>(t), static_cast<int>(d));
+    std::vector<char> track_taken(tracks.size(), 0);
+    // Established tracks choose first, tentative ones take what is left (one stage when
+    // min_hits is 1).
+    for (const bool established : {true, false}) {
+      auto eligible = [&](size_t t) {
+        return !track_taken[t] && (min_hits <= 1 ? established : (tracks[t].hits >= min_hits) == established);
+      };
+      if (o.method == TrackMethod::kGreedy) {
+        pairs.clear();
+        for (size_t t = 0; t < tracks.size(); ++t) {
+          if (!eligible(t)) continue;
+          for (size_t d = 0; d < rows.size(); ++d) {
+            if (track_of[d] >= 0) continue;
+            const double distance = cv::norm(detections.rows[rows[d]].Centre() - predicted[t]);
+            if (distance < o.gate_px) pairs.emplace_back(distance, static_cast<int>(t), static_cast<int>(d));
+          }
         }
-      std::sort(pairs.begin(), pairs.end());
-      std::vector<char> track_taken(tracks.size(), 0);
-      for (const auto& [distance, t, d] : pairs)
-        if (!track_taken[t] && track_of[d] < 0) {
-          track_taken[t] = 1;
-          track_of[d] = t;
+        std::sort(pairs.begin(), pairs.end());
+        for (const auto& [distance, t, d] : pairs)
+          if (!track_taken[t] && track_of[d] < 0) {
+            track_taken[t] = 1;
+            track_of[d] = t;
+          }
+      } else if (!tracks.empty() && !rows.empty()) {
+        // Pairs beyond the gate (or not eligible) cost more than any set of gated pairs can:
+        // the assignment takes as many gated pairs as possible, then the least total distance.
+        const double beyond = o.gate_px * (std::min(tracks.size(), rows.size()) + 1);
+        cost.assign(tracks.size() * rows.size(), 0);
+        std::vector<char> gated(cost.size(), 0);
+        for (size_t t = 0; t < tracks.size(); ++t)
+          for (size_t d = 0; d < rows.size(); ++d) {
+            const double distance = cv::norm(detections.rows[rows[d]].Centre() - predicted[t]);
+            const bool allowed = eligible(t) && track_of[d] < 0 && distance < o.gate_px;
+            cost[t * rows.size() + d] = allowed ? distance : beyond;
+            gated[t * rows.size() + d] = allowed;
+          }
+        for (const AssignmentPart& part :
+             ConnectedParts(gated, static_cast<int>(tracks.size()), static_cast<int>(rows.size()))) {
+          const std::vector<double> sub = PartMatrix(cost, static_cast<int>(rows.size()), part);
+          const Assignment match = SolveAssignment(sub, static_cast<int>(part.rows.size()), static_cast<int>(part.cols.size()));
+          for (size_t k = 0; k < match.rows.size(); ++k)
+            if (sub[match.rows[k] * part.cols.size() + match.cols[k]] < o.gate_px) {
+              track_of[part.cols[match.cols[k]]] = part.rows[match.rows[k]];
+              track_taken[part.rows[match.rows[k]]] = 1;
+            }
         }
-    } else if (!tracks.empty() && !rows.empty()) {
-      // Pairs beyond the gate cost more than any set of gated pairs can: the assignment
-      // takes as many gated pairs as possible, then the least total distance.
-      const double beyond = o.gate_px * (std::min(tracks.size(), rows.size()) + 1);
-      cost.assign(tracks.size() * rows.size(), 0);
-      for (size_t t = 0; t < tracks.size(); ++t)
-        for (size_t d = 0; d < rows.size(); ++d) {
-          const double distance = cv::norm(detections.rows[rows[d]].Centre() - predicted[t]);
-          cost[t * rows.size() + d] = distance < o.gate_px ? distance : beyond;
-        }
-      std::vector<char> gated(cost.size());
-      for (size_t k = 0; k < cost.size(); ++k) gated[k] = cost[k] < o.gate_px;
-      for (const AssignmentPart& part : ConnectedParts(gated, static_cast<int>(tracks.size()), static_cast<int>(rows.size()))) {
-        const std::vector<double> sub = PartMatrix(cost, static_cast<int>(rows.size()), part);
-        const Assignment match = SolveAssignment(sub, static_cast<int>(part.rows.size()), static_cast<int>(part.cols.size()));
-        for (size_t k = 0; k < match.rows.size(); ++k)
-          if (sub[match.rows[k] * part.cols.size() + match.cols[k]] < o.gate_px)
-            track_of[part.cols[match.cols[k]]] = part.rows[match.rows[k]];
       }
+      if (min_hits <= 1) break;
     }
     const size_t existing = tracks.size();
     for (size_t d = 0; d < rows.size(); ++d) {
       const Point z = detections.rows[rows[d]].Centre();
       if (track_of[d] >= 0) {
+        ++tracks[track_of[d]].hits;
         UpdateCentre(tracks[track_of[d]], z, frame, o);
         numbering.Emit(rows[d], tracks[track_of[d]].id);
       } else {
         CentreTrack t;
         t.id = next_id++;
+        t.hits = frame == 1 ? std::max(1, min_hits) : 1;  // what the first frame shows is there (as SORT and ByteTrack)
         t.last = z;
         t.last_frame = frame;
         tracks.push_back(t);
@@ -231,7 +253,7 @@ TrackSequence TrackSort(const TrackSequence& detections, const TrackerOptions& o
       }
     }
     for (const SortTrack& t : tracks)
-      if (t.since_update < 1 && (t.streak >= o.min_hits || frame <= o.min_hits) && t.row >= 0)
+      if (t.since_update < 1 && (t.streak >= o.MinHits() || frame <= o.MinHits()) && t.row >= 0)
         numbering.Emit(t.row, t.id);
     std::erase_if(tracks, [&](const SortTrack& t) { return t.since_update > max_age; });
   }
@@ -434,6 +456,11 @@ void FillGaps(TrackSequence& tracks, int max_gap, TrackStats& stats) {
 
 }  // namespace
 
+int TrackerOptions::MinHits() const {
+  if (min_hits >= 1) return min_hits;
+  return method == TrackMethod::kSort ? 3 : 1;
+}
+
 int TrackerOptions::MaxAge() const {
   if (max_age >= 0) return max_age;
   switch (method) {
@@ -446,7 +473,8 @@ int TrackerOptions::MaxAge() const {
 Status TrackerOptions::Validate() const {
   if (!(gate_px > 0)) return Fail(fmt::format("gate_px: value must be > 0, got {}", gate_px));
   if (max_age < -1 || max_age > 100000) return Fail(fmt::format("max_age: value must be within [0, 100000], got {}", max_age));
-  if (min_hits < 1 || min_hits > 1000) return Fail(fmt::format("min_hits: value must be within [1, 1000], got {}", min_hits));
+  if ((min_hits < 1 && min_hits != -1) || min_hits > 1000)
+    return Fail(fmt::format("min_hits: value must be within [1, 1000], got {}", min_hits));
   if (!(iou > 0 && iou <= 1)) return Fail(fmt::format("iou: value must be within (0, 1], got {}", iou));
   if (!(min_score >= 0 && min_score <= 1)) return Fail(fmt::format("min_score: value must be within [0, 1], got {}", min_score));
   if (!(high_score > 0 && high_score < 1))

@@ -31,7 +31,12 @@ struct TrackerOptions {
   // (greedy and hungarian 0: the previous frame's objects only, as the paper; sort 1;
   // bytetrack 30, its track buffer). 0..100000.
   int max_age = -1;
-  int min_hits = 3;       // sort: updates before a track is reported (SORT's 3), 1..1000
+  // sort: updates before a track is reported (SORT's 3). greedy, hungarian: a track seen
+  // fewer times is matched only after the others and ends at its first miss (so a false
+  // positive's track cannot take an object from its own; tracks of the first frame count
+  // as established, as SORT and ByteTrack treat them); 1 = off. -1 = the method's
+  // default (sort 3, others 1). 1..1000.
+  int min_hits = -1;
   double iou = 0.3;       // sort: least IoU of a match, (0, 1]
   double min_score = 0;   // greedy, hungarian, sort: detections below are ignored, [0, 1]
   double high_score = 0.5;   // bytetrack: track_thresh (first association; new tracks from + 0.1), (0, 1)
@@ -45,6 +50,7 @@ struct TrackerOptions {
   int fill_gaps = 0;
 
   int MaxAge() const;
+  int MinHits() const;
   // Names the field, the value and the rule.
   Status Validate() const;
 };

@@ -34,7 +34,8 @@ double Seconds(Clock::time_point start) { return std::chrono::duration<double>(C
 // Every object of every shard, observed from its masks as graspkit predict observes it.
 std::vector<motion::PredictItem> LoadItems(const std::string& folder) {
   std::vector<motion::PredictItem> items;
-  for (const auto& path : *ListFiles(folder, {".json"})) {
+  const auto files = ListFiles(folder, {".json"});  // kept: a range-for over *ListFiles(...) would dangle
+  for (const auto& path : *files) {
     if (path.filename().string().rfind("shard_", 0) != 0) continue;
     const nlohmann::json labels = nlohmann::json::parse(*ReadFile(path));
     const augment::NpyArray array = *augment::ReadNpy(path.parent_path() / labels["masks"].get<std::string>());

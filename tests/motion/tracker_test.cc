@@ -117,6 +117,30 @@ TEST(Tracker, RotationPriorFollowsATurntable) {
   EXPECT_EQ(stats.tracks, 1);
 }
 
+TEST(Tracker, EstablishedTracksChooseBeforeTentativeOnes) {
+  // An object moving 3 px a frame; at frame 5 a false detection appears where the object
+  // will be next. At frame 6 the false track is nearer to the object's detection (0.2 px)
+  // than the object's own track (3 px), and takes it unless tracks seen fewer than 3
+  // times choose last.
+  TrackSequence d;
+  for (int f = 1; f <= 10; ++f) d.rows.push_back(Det(f, 100 + 3 * f, 100));
+  d.rows.push_back(Det(5, 118.2, 100, 0.4));
+  d.Index();
+  TrackSequence truth;
+  for (int f = 1; f <= 10; ++f) {
+    truth.rows.push_back(Det(f, 100 + 3 * f, 100));
+    truth.rows.back().id = 1;
+  }
+  truth.Index();
+  TrackerOptions o;
+  o.method = TrackMethod::kHungarian;
+  TrackStats stats;
+  EXPECT_EQ(EvaluateTracking(truth, TrackDetections(d, o, stats), {}).clear.idsw, 1);
+  o.min_hits = 3;
+  EXPECT_EQ(EvaluateTracking(truth, TrackDetections(d, o, stats), {}).clear.idsw, 0);
+  EXPECT_EQ(stats.tracks, 2);  // the false one lived a frame
+}
+
 TEST(Tracker, SortReportsTracksAfterMinHits) {
   TrackSequence d;
   for (int f = 1; f <= 10; ++f) d.rows.push_back(Det(f, 100 + 2 * f, 100));
