@@ -26,7 +26,7 @@ constexpr const char* kTrackFooter =
     "bytetrack = Zhang et al. 2022. docs/motion.md.";
 
 struct TrackFlags {
-  std::string det, out, to = "mot", from, method = "greedy", motion = "none", gt;
+  std::string det, out, to = "mot", from, method = "greedy", motion = "none", gt, draw;
   std::vector<double> centre;
   motion::TrackerOptions tracker;
   bool overwrite = false;
@@ -68,6 +68,8 @@ void RegisterTrack(CLI::App& app) {
   command->add_option("--to", flags->to, "mot, or a graspkit format to write the input with track ids")->capture_default_str();
   command->add_option("--from", flags->from, "Format of --det when it is not detected");
   command->add_option("--gt", flags->gt, "Truth with ids: also score the tracks (as eval --metric mot)");
+  command->add_option("--draw", flags->draw,
+                      "Draw every frame that has an image: boxes, ids and 30-frame trails, one colour per id");
   command->add_flag("--overwrite", flags->overwrite, "Replace --out if it exists");
   AddOutputFlags(*command, flags->output);
   command->callback([flags] {
@@ -76,6 +78,7 @@ void RegisterTrack(CLI::App& app) {
     options.out = flags->out;
     options.to = flags->to;
     options.truth = flags->gt;
+    options.draw = flags->draw;
     if (!flags->from.empty()) options.read.format = OrDie(formats::ParseFormat(flags->from));
     options.tracker = flags->tracker;
     options.tracker.method = OrDie(motion::ParseTrackMethod(flags->method));

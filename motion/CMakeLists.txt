@@ -12,6 +12,7 @@ graspkit_add_library(motion
     predict.cc
     predict_model.cc
     predict_run.cc
+    track_draw.cc
     track_io.cc
     track_run.cc
     tracker.cc
@@ -27,4 +28,5 @@ graspkit_add_library(motion
     fmt::fmt
     TBB::tbb
     opencv_imgproc
+    opencv_imgcodecs
 )

@@ -49,6 +49,13 @@ Result<TrackSequence> ReadSequenceFolder(const fs::path& folder, MotRole role) {
     sequence->frames = static_cast<int>(*length);
     sequence->Index();
   }
+  // MOTChallenge names the frames imDir/000001.jpg (imExt).
+  const auto dir = info.find("imDir");
+  const auto ext = info.find("imExt");
+  const fs::path images = folder / (dir != info.end() ? dir->second : "img1");
+  if (fs::is_directory(images))
+    for (int f = 1; f <= sequence->frames; ++f)
+      sequence->frame_images.push_back((images / fmt::format("{:06d}{}", f, ext != info.end() ? ext->second : ".jpg")).string());
   return sequence;
 }
 
@@ -99,7 +106,7 @@ Result<TrackSequence> FromDataset(const Dataset& dataset, MotRole role, const st
   sequence.frames = static_cast<int>(dataset.samples.size());
   for (size_t i = 0; i < dataset.samples.size(); ++i) {
     const Sample& sample = dataset.samples[i];
-    sequence.frame_names.push_back(sample.Stem());
+    sequence.frame_images.push_back((dataset.root / sample.image_path).string());
     for (size_t k = 0; k < sample.objects.size(); ++k) {
       const Object& object = sample.objects[k];
       TrackBox row;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "motion/mot_eval.h"
+#include "motion/track_draw.h"
 #include "motion/track_io.h"
 
 namespace graspkit::motion {
@@ -69,6 +70,14 @@ Status RunTrack(const TrackRunOptions& options, Report& report) {
     ReportTracking(figures, CombineTracking(figures), scores);
     report.figures()["scores"] = scores.figures();
     report.text() += scores.text();
+  }
+  if (!options.draw.empty()) {
+    int64_t pictures = 0;
+    for (const TrackSequence& t : tracks) {
+      GRASPKIT_TRY(const int64_t n, DrawTracks(t, tracks.size() == 1 ? options.draw : options.draw / t.name, {}, report));
+      pictures += n;
+    }
+    report.text() += fmt::format("drew {} frames: {}\n", pictures, options.draw.string());
   }
   report.text() += "wrote " + options.out.string() + "\n";
   return {};

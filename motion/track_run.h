@@ -22,6 +22,7 @@ struct TrackRunOptions {
   formats::ReadOptions read;
   TrackerOptions tracker;
   std::filesystem::path truth;       // optional: score the tracks (eval --metric mot)
+  std::filesystem::path draw;        // optional: pictures of the tracks (motion/track_draw.h), a folder per sequence
   Overwrite overwrite = Overwrite::kNo;
 };
 

@@ -43,7 +43,7 @@ struct TrackBox {
 struct TrackSequence {
   std::string name;
   int frames = 0;                        // frames 1..frames (may be more than any row names)
-  std::vector<std::string> frame_names;  // image stems when known, else empty
+  std::vector<std::string> frame_images;  // each frame's image file when known (for drawing), else empty
   std::vector<TrackBox> rows;            // sorted by frame, file order within a frame
 
   // Row range [first, last) of frame `frame` (1..frames); call Index() after editing rows.

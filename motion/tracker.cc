@@ -38,7 +38,7 @@ class Numbering {
   TrackSequence Finish(TrackStats& stats) {
     result_.name = detections_.name;
     result_.frames = detections_.frames;
-    result_.frame_names = detections_.frame_names;
+    result_.frame_images = detections_.frame_images;
     result_.Index();
     stats.tracks = static_cast<int64_t>(spans_.size());
     stats.numbered = static_cast<int64_t>(result_.rows.size());

@@ -155,6 +155,12 @@ TEST(MotionCli, VideosAreTheSameWithOneOrTwoThreads) {
   const auto info = testing::ReadText(dir / "a/video_0000/seqinfo.ini");
   EXPECT_NE(info.find("seqLength=12"), std::string::npos) << info;
   EXPECT_TRUE(fs::exists(dir / "a.graspkit.json"));
+  // Their tracks drawn on the frames, a folder per video.
+  const auto t = RunGraspkit({"track", "--det", (dir / "a").string(), "--out", (dir / "t").string(), "--method", "bytetrack",
+                              "--draw", (dir / "drawn").string()});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_TRUE(fs::exists(dir / "drawn/video_0001/000012.jpg"));
+  EXPECT_NE(t.out.find("drew 24 frames"), std::string::npos) << t.out;
 }
 
 TEST(MotionCli, VideosRefuseBadConfigurations) {
