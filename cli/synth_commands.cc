@@ -118,6 +118,12 @@ void RegisterComposite(CLI::App& app) {
   });
 }
 
+// --platform conveyor | turntable (CLI11 checks the name); empty: the configuration's.
+std::optional<augment::PlatformKind> PlatformFlag(const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  return name == "conveyor" ? augment::PlatformKind::kConveyor : augment::PlatformKind::kTurntable;
+}
+
 struct SequenceFlags {
   std::string objects, out, config, platform;
   int64_t count = 0;
@@ -157,8 +163,7 @@ void RegisterSequences(CLI::App& app) {
     options.objects = flags->objects;
     options.read = flags->read.Options();
     options.config = flags->config;
-    if (!flags->platform.empty())
-      options.platform = flags->platform == "conveyor" ? augment::PlatformKind::kConveyor : augment::PlatformKind::kTurntable;
+    options.platform = PlatformFlag(flags->platform);
     options.frames = flags->frames;
     options.horizon = flags->horizon;
     options.interval = flags->interval;
@@ -219,8 +224,7 @@ void RegisterVideos(CLI::App& app) {
     options.objects = flags->objects;
     options.read = flags->read.Options();
     options.config = flags->config;
-    if (!flags->platform.empty())
-      options.platform = flags->platform == "conveyor" ? augment::PlatformKind::kConveyor : augment::PlatformKind::kTurntable;
+    options.platform = PlatformFlag(flags->platform);
     options.frames = flags->frames;
     options.seed = flags->seed;
     if (flags->no_images) options.images = false;

@@ -93,6 +93,18 @@ int Physics(const std::string& folder, int copies) {
   return 0;
 }
 
+// A 20 x 10 px rectangle moving right, in the model's frames.
+motion::ModelInput FixedInput(const motion::PredictModel& model) {
+  motion::ModelInput input;
+  for (int i = 0; i < model.frames(); ++i) {
+    cv::Mat mask = cv::Mat::zeros(model.size(), CV_8U);
+    mask(cv::Rect(40 + 6 * i, 50, 20, 10)).setTo(255);
+    input.masks.push_back(mask);
+    input.centres.push_back({50.0 + 6 * i, 55});
+  }
+  return input;
+}
+
 int Model(const std::string& onnx, const std::string& layout_name, int batch, int samples) {
   cv::setNumThreads(1);
   const motion::PredictLayout layout = *motion::ParsePredictLayout(layout_name);
@@ -102,14 +114,7 @@ int Model(const std::string& onnx, const std::string& layout_name, int batch, in
       std::printf("%s\n", model.error().ToString().c_str());
       return 1;
     }
-    motion::ModelInput input;
-    for (int i = 0; i < model->frames(); ++i) {
-      cv::Mat mask = cv::Mat::zeros(model->size(), CV_8U);
-      mask(cv::Rect(40 + 6 * i, 50, 20, 10)).setTo(255);
-      input.masks.push_back(mask);
-      input.centres.push_back({50.0 + 6 * i, 55});
-    }
-    const std::vector<motion::ModelInput> inputs(model->batch(), input);
+    const std::vector<motion::ModelInput> inputs(model->batch(), FixedInput(*model));
     model->Predict(inputs);  // warm up
     const auto start = Clock::now();
     int done = 0;
@@ -128,14 +133,7 @@ int Model(const std::string& onnx, const std::string& layout_name, int batch, in
   for (int w = 0; w < workers; ++w)
     pool.emplace_back([&, w] {
       auto model = motion::PredictModel::Load(onnx, layout, batch);
-      motion::ModelInput input;
-      for (int i = 0; i < model->frames(); ++i) {
-        cv::Mat mask = cv::Mat::zeros(model->size(), CV_8U);
-        mask(cv::Rect(40 + 6 * i, 50, 20, 10)).setTo(255);
-        input.masks.push_back(mask);
-        input.centres.push_back({50.0 + 6 * i, 55});
-      }
-      const std::vector<motion::ModelInput> inputs(model->batch(), input);
+      const std::vector<motion::ModelInput> inputs(model->batch(), FixedInput(*model));
       while (done[w] < samples) {
         model->Predict(inputs);
         done[w] += model->batch();
