@@ -64,7 +64,8 @@ int Physics(const std::string& folder, int copies) {
   for (int c = 0; c < copies; ++c)
     for (const motion::PredictItem& item : base) {
       items.push_back(item);
-      items.back().group += "/" + std::to_string(c);
+      items.back().group += '/';  // (not "/" + to_string: GCC 12 warns falsely, -Wrestrict)
+      items.back().group += std::to_string(c);
     }
   std::printf("%zu sequences\n", items.size());
   for (auto method : {motion::PredictMethod::kConstantVelocity, motion::PredictMethod::kConstantAcceleration,
