@@ -8,6 +8,7 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "motion/predict_run.h"
+#include "motion/predict_tracks.h"
 #include "motion/track_run.h"
 
 namespace graspkit::cli {
@@ -92,9 +93,9 @@ void RegisterTrack(CLI::App& app) {
 }
 
 constexpr const char* kPredictFooter =
-    "Reads the shards of graspkit sequences (shard_*.npy masks, shard_*.json labels) and writes, per object, its\n"
-    "K future grasp points in the schema graspkit eval --metric prediction reads (score with --gt on the same\n"
-    "folder's shard_*.json, one shard at a time, or the whole folder). Observations (--observe masks, the default):\n"
+    "Reads the shards of graspkit sequences (shard_*.npy masks, shard_*.json labels), or tracks (--tracks), and writes,\n"
+    "per object, its K future grasp points in the schema graspkit eval --metric prediction reads (score with --gt on\n"
+    "the same folder, or on --future-truth for tracks). Observations (--observe masks, the default):\n"
     "each object's centroid and second-moment grasp angle from its mask in each input frame, as a system would\n"
     "see it, mask noise included; --observe labels uses the true grasps instead (an upper bound).\n"
     "Methods: cv (constant velocity), ca (constant acceleration), kalman (constant-velocity Kalman filter),\n"
@@ -102,7 +103,9 @@ constexpr const char* kPredictFooter =
     "--model NET.onnx --layout net1|net2, run through OpenCV DNN). Angles: degrees, clockwise on screen. docs/motion.md.";
 
 struct PredictFlags {
-  std::string sequences, out, method = "cv", model, layout = "net2", observe = "masks";
+  std::string sequences, tracks, future_truth, from, out, method = "cv", model, layout = "net2", observe = "masks";
+  int frames = 3, horizon = 5, interval = 20, every = 1;
+  double fps = 40;
   std::vector<double> centre;
   std::optional<double> belt_deg;
   motion::PredictOptions physics;
@@ -115,7 +118,20 @@ void RegisterPredict(CLI::App& app) {
   auto flags = std::make_shared<PredictFlags>();
   CLI::App* command = app.add_subcommand("predict", "Predict where moving objects' grasp points will be");
   command->footer(kPredictFooter);
-  command->add_option("--sequences", flags->sequences, "Output folder of graspkit sequences")->required();
+  command->add_option("--sequences", flags->sequences, "Output folder of graspkit sequences");
+  command->add_option("--tracks", flags->tracks,
+                      "Or tracks (graspkit track's output, MOTChallenge results or gt.txt, a dataset with track ids): "
+                      "predict every object at every frame it has the last --frames observations --interval apart");
+  command->add_option("--frames", flags->frames, "tracks: observations per prediction")->capture_default_str();
+  command->add_option("--horizon", flags->horizon, "tracks: steps predicted")->capture_default_str();
+  command->add_option("--interval", flags->interval, "tracks: camera frames between observations and steps")
+      ->capture_default_str();
+  command->add_option("--fps", flags->fps, "tracks: camera frame rate")->capture_default_str();
+  command->add_option("--every", flags->every, "tracks: predict at every Nth frame")->capture_default_str();
+  command->add_option("--future-truth", flags->future_truth,
+                      "tracks: also write where each track really went, in the same schema (score with eval --metric "
+                      "prediction --lenient: tracks that end early have no truth)");
+  command->add_option("--from", flags->from, "tracks: format of --tracks when it is not detected");
   command->add_option("--out", flags->out, "Predictions (.json)")->required();
   command->add_option("--method", flags->method, "cv | ca | kalman | circle | model")->capture_default_str();
   command->add_option("--model", flags->model, "model: the network (ONNX)");
@@ -136,6 +152,29 @@ void RegisterPredict(CLI::App& app) {
   command->add_flag("--overwrite", flags->overwrite, "Replace --out if it exists");
   AddOutputFlags(*command, flags->output);
   command->callback([flags] {
+    if (flags->sequences.empty() == flags->tracks.empty()) Die("give --sequences SRC or --tracks TRACKS (one of them)", 2);
+    if (!flags->tracks.empty()) {
+      if (flags->method == "model") Die("--method model reads masks: give --sequences, not --tracks", 2);
+      motion::PredictTracksOptions t;
+      t.tracks = flags->tracks;
+      t.out = flags->out;
+      t.future_truth = flags->future_truth;
+      if (!flags->from.empty()) t.read.format = OrDie(formats::ParseFormat(flags->from));
+      t.physics = flags->physics;
+      t.physics.method = OrDie(motion::ParsePredictMethod(flags->method));
+      if (flags->centre.size() == 2) t.physics.turntable_centre = Point{flags->centre[0], flags->centre[1]};
+      if (flags->belt_deg) t.physics.belt_direction_rad = *flags->belt_deg * M_PI / 180;
+      t.frames = flags->frames;
+      t.horizon = flags->horizon;
+      t.interval = flags->interval;
+      t.fps = flags->fps;
+      t.every = flags->every;
+      t.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+      Report report;
+      OrDie(motion::RunPredictTracks(t, report));
+      PrintReport(report, flags->output);
+      return;
+    }
     motion::PredictRunOptions options;
     options.sequences = flags->sequences;
     options.out = flags->out;

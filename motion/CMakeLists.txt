@@ -12,6 +12,7 @@ graspkit_add_library(motion
     predict.cc
     predict_model.cc
     predict_run.cc
+    predict_tracks.cc
     track_draw.cc
     track_io.cc
     track_run.cc

@@ -12,6 +12,6 @@ graspkit_add_test(motion
 graspkit_add_test(motion_cli
   SRCS
     cli_test.cc
-  LINK_LIBS graspkit_motion nlohmann_json::nlohmann_json
+  LINK_LIBS graspkit_motion nlohmann_json::nlohmann_json fmt::fmt
   LABELS cli
 )

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // graspkit track and eval --metric mot end to end: the real binary on the fixture
 // sequences, on datasets with track ids, and on broken inputs.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -81,7 +82,8 @@ TEST(MotionCli, TrackWritesTrackIdsIntoADataset) {
   nlohmann::json coco = {{"images", nlohmann::json::array()}, {"annotations", nlohmann::json::array()},
                          {"categories", {{{"id", 1}, {"name", "bottle"}}}}};
   for (int f = 0; f < 3; ++f) {
-    coco["images"].push_back({{"id", f + 1}, {"file_name", "f" + std::to_string(f) + ".jpg"}, {"width", 200}, {"height", 100}});
+    const std::string file = fmt::format("f{}.jpg", f);  // (not "f" + to_string: GCC 12 warns falsely, -Wrestrict)
+    coco["images"].push_back({{"id", f + 1}, {"file_name", file}, {"width", 200}, {"height", 100}});
     coco["annotations"].push_back({{"id", f + 1}, {"image_id", f + 1}, {"category_id", 1},
                                    {"bbox", {10 + 5 * f, 10, 30, 20}}, {"area", 600}, {"iscrowd", 0}, {"score", 0.9}});
   }
@@ -229,6 +231,35 @@ TEST(MotionCli, PredictWithTheBundledNetworks) {
                               "model", "--model", (kSamples / "models/predict-net1.onnx").string(), "--layout", "net2"});
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("a net2 network is expected"), std::string::npos) << r.err;
+}
+
+TEST(MotionCli, PredictFromTracks) {
+  TempDir dir;
+  ASSERT_EQ(Videos(dir / "v", {"--count", "1", "--frames", "300", "--no-images"}).exit_code, 0);
+  const fs::path gt = dir / "v/video_0000/gt/gt.txt";
+  for (const char* method : {"cv", "circle"}) {
+    const auto r = RunGraspkit({"predict", "--tracks", gt.string(), "--method", method, "--turntable-centre", "320,240",
+                                "--out", (dir / (std::string(method) + ".json")).string(), "--future-truth",
+                                (dir / "truth.json").string(), "--overwrite", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto result = nlohmann::json::parse(r.out)["result"];
+    EXPECT_GT(result["with_future"].get<int>(), 100);
+    EXPECT_GT(result["predicted"].get<int>(), result["with_future"].get<int>());  // tracks end before some horizons
+  }
+  auto errors = [&](const char* method) {
+    const auto e = RunGraspkit({"eval", "--metric", "prediction", "--gt", (dir / "truth.json").string(), "--det",
+                                (dir / (std::string(method) + ".json")).string(), "--lenient", "--json"});
+    EXPECT_EQ(e.exit_code, 0) << e.err;
+    return MeanDistance(nlohmann::json::parse(e.out)["result"]);
+  };
+  EXPECT_LT(errors("circle"), errors("cv") / 5);  // the turntable's rotation, not a straight line
+  // Ids must be there, and the model needs masks.
+  auto r = RunGraspkit({"predict", "--tracks", (dir / "v/video_0000/det/det.txt").string(), "--out", (dir / "x.json").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("without a track id"), std::string::npos) << r.err;
+  r = RunGraspkit({"predict", "--tracks", gt.string(), "--sequences", dir.path().string(), "--out", (dir / "x.json").string()});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("one of them"), std::string::npos) << r.err;
 }
 
 TEST(MotionCli, PredictRefusesWhatItCannotRead) {
