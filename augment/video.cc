@@ -211,6 +211,8 @@ Result<VideoSummary> VideoMaker::Make(uint64_t index, const std::function<Status
       truth.visible_px = static_cast<int>(m.m00);
       truth.visibility = std::min(1.0, m.m00 / std::max(1, d.whole_px));
       truth.grasp = WarpGrasp(grasps_[d.object->cutout], d.pose);
+      truth.bits = bits;
+      truth.origin = d.roi.tl();
       frame.truth.push_back(truth);
       VideoObject& object = summary.objects[truth.id - 1];
       if (object.first_frame == 0) object.first_frame = f;
@@ -227,7 +229,8 @@ Result<VideoSummary> VideoMaker::Make(uint64_t index, const std::function<Status
       const double cy = d.roi.y + found.y + found.height / 2.0 + rng.Normal(0, c.detector.centre_jitter_px);
       const double bw = found.width * s, bh = found.height * s;
       frame.detections.push_back({{cx - bw / 2, cy - bh / 2, cx + bw / 2, cy + bh / 2},
-                                  rng.Uniform(c.detector.true_score.lo, c.detector.true_score.hi), truth.id});
+                                  rng.Uniform(c.detector.true_score.lo, c.detector.true_score.hi), truth.id, seen,
+                                  d.roi.tl()});
     }
     const int false_positives = Poisson(rng, c.detector.false_positive_p * static_cast<double>(frame.truth.size()));
     for (int k = 0; k < false_positives; ++k) {
@@ -239,7 +242,8 @@ Result<VideoSummary> VideoMaker::Make(uint64_t index, const std::function<Status
         bh = like.box.Height() * s;
       }
       const double x = rng.Uniform(0, std::max(1.0, w - bw)), y = rng.Uniform(0, std::max(1.0, h - bh));
-      frame.detections.push_back({{x, y, x + bw, y + bh}, rng.Uniform(c.detector.false_score.lo, c.detector.false_score.hi), -1});
+      frame.detections.push_back(
+          {{x, y, x + bw, y + bh}, rng.Uniform(c.detector.false_score.lo, c.detector.false_score.hi), -1, {}, {}});
     }
     if (c.detector.reorder)
       for (size_t i = frame.detections.size(); i > 1; --i)

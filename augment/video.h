@@ -29,12 +29,16 @@ struct VideoTruth {
   double visibility = 1;  // visible / whole object pixels (occlusion and the view's edges)
   int visible_px = 0;
   Grasp grasp;           // the true grasp (whole object, true pose)
+  cv::Mat bits;          // the visible pixels (CV_8U, nonzero), a crop of the frame at `origin`
+  cv::Point origin;
 };
 
 struct VideoDetection {
   Box box;
   double score = 0;
   int truth_id = -1;  // the object detected, -1 for a false positive
+  cv::Mat bits;       // the detected mask (the disturbed visible pixels; a false one: empty), at `origin`
+  cv::Point origin;
 };
 
 struct VideoFrame {

@@ -12,6 +12,7 @@
 
 #include "augment/param_yaml.h"
 #include "core/angle_conventions.h"
+#include "core/rle.h"
 #include "core/image_codecs.h"
 #include "core/progress.h"
 #include "formats/io.h"
@@ -41,6 +42,19 @@ Status WriteVideo(const VideoMaker& maker, uint64_t index, const fs::path& folde
   if (ec) return Fail("cannot create the video's folders: " + ec.message(), folder);
   std::string gt, det;
   nlohmann::ordered_json frames = nlohmann::ordered_json::array();
+  // With frames, the truth and the detections also as COCO instances with masks (track_id
+  // on the truth, score on the detections): any graspkit command reads them.
+  Dataset gt_masks, det_masks;
+  for (const std::string& name : maker.class_names()) gt_masks.AddCategory(name), det_masks.AddCategory(name);
+  cv::Mat full;
+  auto encode = [&](const cv::Mat& bits, cv::Point origin) {
+    if (full.empty()) full = cv::Mat::zeros(c.size, CV_8U);
+    const cv::Rect roi(origin, bits.size());
+    full(roi).setTo(1, bits);
+    Mask mask = rle::Encode(full);
+    full(roi).setTo(0);
+    return mask;
+  };
   auto sink = [&](const VideoFrame& frame) -> Status {
     nlohmann::ordered_json objects = nlohmann::ordered_json::array();
     for (const VideoTruth& t : frame.truth) {
@@ -69,6 +83,30 @@ Status WriteVideo(const VideoMaker& maker, uint64_t index, const fs::path& folde
     }
     frames.push_back({{"frame", frame.frame}, {"time_s", frame.time_s}, {"objects", std::move(objects)}});
     if (c.images) {
+      Sample sample;
+      sample.image_path = fmt::format("img1/{:06d}.jpg", frame.frame);
+      sample.width = c.size.width;
+      sample.height = c.size.height;
+      Sample detected = sample;
+      for (const VideoTruth& t : frame.truth) {
+        Object object;
+        object.category_id = t.category_id;
+        object.geometry = encode(t.bits, t.origin);
+        object.track_id = t.id;
+        sample.objects.push_back(std::move(object));
+      }
+      for (const VideoDetection& d : frame.detections) {
+        Object object;
+        object.category_id = 1;  // a false positive: the first class
+        for (const VideoTruth& t : frame.truth)
+          if (t.id == d.truth_id) object.category_id = t.category_id;
+        if (d.bits.empty()) object.geometry = d.box;  // a false positive: a box
+        else object.geometry = encode(d.bits, d.origin);
+        object.score = d.score;
+        detected.objects.push_back(std::move(object));
+      }
+      gt_masks.samples.push_back(std::move(sample));
+      det_masks.samples.push_back(std::move(detected));
       const std::string name = fmt::format("{:06d}", frame.frame);
       if (!WriteImage((folder / "img1" / (name + ".jpg")).string(), frame.image, {cv::IMWRITE_JPEG_QUALITY, 92}))
         return Fail("cannot write the frame", folder / "img1" / (name + ".jpg"));
@@ -79,6 +117,15 @@ Status WriteVideo(const VideoMaker& maker, uint64_t index, const fs::path& folde
   };
   GRASPKIT_TRY(const VideoSummary summary, maker.Make(index, sink, report));
   GRASPKIT_RETURN_IF_ERROR(WriteFile(folder / "gt" / "gt.txt", gt));
+  if (c.images) {
+    formats::WriteOptions coco;
+    coco.format = formats::Format::kCoco;
+    coco.images = formats::ImageMode::kNone;
+    Report quiet;  // what the COCO writer derives (boxes of masks) is expected, not news
+    gt_masks.root = det_masks.root = folder;
+    GRASPKIT_RETURN_IF_ERROR(formats::Write(gt_masks, folder / "gt" / "gt.json", coco, quiet));
+    GRASPKIT_RETURN_IF_ERROR(formats::Write(det_masks, folder / "det" / "det.json", coco, quiet));
+  }
   GRASPKIT_RETURN_IF_ERROR(WriteFile(folder / "det" / "det.txt", det));
   GRASPKIT_RETURN_IF_ERROR(WriteFile(folder / "seqinfo.ini",
                                      fmt::format("[Sequence]\nname={}\nimDir=img1\nframeRate={}\nseqLength={}\nimWidth={}\n"

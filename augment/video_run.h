@@ -4,6 +4,8 @@
 //   DST/video_0000/masks/000001.png ...  16-bit id maps, 0 = platform (config.images)
 //   DST/video_0000/gt/gt.txt             truth: frame,id,left,top,width,height,1,class,visibility
 //   DST/video_0000/det/det.txt           the simulated detector: frame,-1,left,top,width,height,score,-1,-1,-1
+//   DST/video_0000/gt/gt.json, det/det.json  with frames: both as COCO instances with masks
+//                                        (track_id on the truth, score on the detections)
 //   DST/video_0000/seqinfo.ini           name, imDir, frameRate, seqLength, imWidth, imHeight, imExt
 //   DST/video_0000/truth.json            motion, objects, and per frame every object's id, box,
 //                                        centroid, visibility and true grasp

@@ -157,6 +157,12 @@ TEST(MotionCli, VideosAreTheSameWithOneOrTwoThreads) {
   const auto info = testing::ReadText(dir / "a/video_0000/seqinfo.ini");
   EXPECT_NE(info.find("seqLength=12"), std::string::npos) << info;
   EXPECT_TRUE(fs::exists(dir / "a.graspkit.json"));
+  // With frames, the truth and the detections as COCO masks too; tracked on mask centroids.
+  const auto masked = RunGraspkit({"track", "--det", (dir / "a/video_0000/det/det.json").string(), "--gt",
+                                   (dir / "a/video_0000/gt/gt.json").string(), "--out", (dir / "m.json").string(), "--to",
+                                   "coco", "--method", "bytetrack", "--json"});
+  ASSERT_EQ(masked.exit_code, 0) << masked.err;
+  EXPECT_GT(nlohmann::json::parse(masked.out)["result"]["scores"]["combined"]["IDF1"].get<double>(), 0.8);
   // Their tracks drawn on the frames, a folder per video.
   const auto t = RunGraspkit({"track", "--det", (dir / "a").string(), "--out", (dir / "t").string(), "--method", "bytetrack",
                               "--draw", (dir / "drawn").string()});
