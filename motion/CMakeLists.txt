@@ -13,6 +13,7 @@ graspkit_add_library(motion
     predict_model.cc
     predict_run.cc
     predict_tracks.cc
+    prediction_file.cc
     track_draw.cc
     track_io.cc
     track_run.cc

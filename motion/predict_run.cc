@@ -14,7 +14,7 @@
 
 #include "augment/mask_grasp.h"
 #include "augment/npy.h"
-#include "formats/text_numbers.h"
+#include "motion/prediction_file.h"
 #include "motion/predict_model.h"
 
 namespace graspkit::motion {
@@ -129,23 +129,6 @@ struct ShardResult {
   int64_t predicted = 0, unseen = 0, hidden_frames = 0;
 };
 
-void AppendSample(std::string& out, const Entry& e, const std::vector<PredictedStep>& steps) {
-  if (!out.empty()) out += ",\n";
-  out += "{\"id\": " + nlohmann::json(e.id).dump() + ", \"class\": " + nlohmann::json(e.class_name).dump() + ", \"steps\": [";
-  for (size_t k = 0; k < steps.size(); ++k) {
-    out += k ? ", {\"x\": " : "{\"x\": ";
-    formats::AppendNumber(out, steps[k].p.x);
-    out += ", \"y\": ";
-    formats::AppendNumber(out, steps[k].p.y);
-    if (!std::isnan(steps[k].angle_rad)) {
-      out += ", \"angle_deg\": ";
-      formats::AppendNumber(out, steps[k].angle_rad * 180 / M_PI);
-    }
-    out += "}";
-  }
-  out += "]}";
-}
-
 // Reads a shard and observes its objects (the model also predicts them).
 Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResult& result) {
   const PredictRunOptions& options = c.options;
@@ -232,7 +215,7 @@ Status FinishShard(const ShardContext& c, const PredictOptions& physics, ShardRe
     if (out[k].size() != entries[k].future_t_s.size())
       return Fail(fmt::format("the model predicts {} steps; the sequences label {}", out[k].size(), entries[k].future_t_s.size()),
                   c.options.model.string());
-    AppendSample(result.text, entries[k], out[k]);
+    AppendPredictionSample(result.text, entries[k].id, entries[k].class_name, out[k]);
     ++result.predicted;
   }
   return {};
@@ -269,7 +252,9 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
     cv::setNumThreads(1);
   }
   tbb::enumerable_thread_specific<std::optional<PredictModel>> models;
-  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(options.out, options.overwrite));
+  // Refuse an existing output before the work, not after it.
+  if (std::filesystem::exists(options.out) && options.overwrite == Overwrite::kNo)
+    return Fail("the output exists (use --overwrite to replace it)", options.out.string());
   const ShardContext context{options, layout, model, batch, probe_frames, probe_size, models};
   std::vector<ShardResult> results(labels.size());
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
@@ -295,24 +280,18 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
   });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   int64_t predicted = 0, unseen = 0, hidden_frames = 0;
-  std::vector<std::string> parts;
-  parts.push_back(fmt::format("{{\"method\": {}, {}\"observe\": \"{}\", \"samples\": [\n",
-                              nlohmann::json(options.method).dump(),
-                              model ? "\"model\": " + nlohmann::json(options.model.string()).dump() + ", " : "",
-                              options.observe == Observe::kMasks ? "masks" : "labels"));
+  std::vector<std::string> texts;
   for (ShardResult& r : results) {
     GRASPKIT_RETURN_IF_ERROR(r.status);
-    if (!r.text.empty()) {
-      if (predicted > 0) parts.push_back(",\n");
-      parts.push_back(std::move(r.text));
-    }
+    texts.push_back(std::move(r.text));
     predicted += r.predicted;
     unseen += r.unseen;
     hidden_frames += r.hidden_frames;
   }
-  parts.push_back("\n]}\n");
-  GRASPKIT_RETURN_IF_ERROR(WriteFileParts(output.staging(), parts));
-  GRASPKIT_RETURN_IF_ERROR(output.Commit());
+  const std::string header = fmt::format("\"method\": {}, {}\"observe\": \"{}\"", nlohmann::json(options.method).dump(),
+                                         model ? "\"model\": " + nlohmann::json(options.model.string()).dump() + ", " : "",
+                                         options.observe == Observe::kMasks ? "masks" : "labels");
+  GRASPKIT_RETURN_IF_ERROR(WritePredictionFile(options.out, header, texts, options.overwrite));
   if (hidden_frames) report.Count("input frames where an object had no visible pixels (not observed)", hidden_frames);
   if (unseen) report.Count("objects not predicted (" + std::string(model ? "a frame without pixels" : "never seen") + ")", unseen);
   report.figures()["method"] = options.method;

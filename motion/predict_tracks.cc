@@ -7,43 +7,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "formats/text_numbers.h"
+#include "motion/prediction_file.h"
 #include "motion/track_io.h"
 
 namespace graspkit::motion {
-namespace {
-
-void AppendStep(std::string& out, size_t k, const Point& p, double angle_rad) {
-  out += k ? ", {\"x\": " : "{\"x\": ";
-  formats::AppendNumber(out, p.x);
-  out += ", \"y\": ";
-  formats::AppendNumber(out, p.y);
-  if (!std::isnan(angle_rad)) {
-    out += ", \"angle_deg\": ";
-    formats::AppendNumber(out, angle_rad * 180 / M_PI);
-  }
-  out += "}";
-}
-
-void AppendSample(std::string& out, const std::string& id, const std::string& class_name, const std::vector<Point>& points,
-                  const std::vector<double>& angles) {
-  if (!out.empty()) out += ",\n";
-  out += "{\"id\": " + nlohmann::json(id).dump() + ", \"class\": " + nlohmann::json(class_name).dump() + ", \"steps\": [";
-  for (size_t k = 0; k < points.size(); ++k) AppendStep(out, k, points[k], angles[k]);
-  out += "]}";
-}
-
-Status WriteSamples(const std::filesystem::path& path, const std::string& method, const std::string& samples,
-                    Overwrite overwrite) {
-  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(path, overwrite));
-  GRASPKIT_RETURN_IF_ERROR(WriteFileParts(output.staging(), {"{\"method\": " + nlohmann::json(method).dump() +
-                                                                  ", \"observe\": \"tracks\", \"samples\": [\n",
-                                                              samples, "\n]}\n"}));
-  return output.Commit();
-}
-
-}  // namespace
-
 Status PredictTracksOptions::Validate() const {
   GRASPKIT_RETURN_IF_ERROR(physics.Validate());
   if (frames < 1 || frames > 64) return Fail(fmt::format("frames: value must be within [1, 64], got {}", frames));
@@ -102,30 +69,28 @@ Status RunPredictTracks(const PredictTracksOptions& o, Report& report) {
     }
     const auto steps = PredictPhysics(items, o.physics);
     for (size_t n = 0; n < items.size(); ++n) {
-      std::vector<Point> points;
-      std::vector<double> angles;
-      for (const PredictedStep& s : steps[n]) points.push_back(s.p), angles.push_back(s.angle_rad);
-      AppendSample(predictions, items[n].id, items[n].class_name, points, angles);
+      AppendPredictionSample(predictions, items[n].id, items[n].class_name, steps[n]);
       ++predicted;
       // Where the track really was at the predicted frames, when it was seen there.
       const auto& by_frame = rows_of.at(windows[n].track);
-      std::vector<Point> real;
-      std::vector<double> real_angles;
+      std::vector<PredictedStep> real;
       for (int k = 1; k <= o.horizon; ++k) {
         const auto it = by_frame.find(windows[n].frame + k * o.interval);
         if (it == by_frame.end()) break;
-        real.push_back(sequence.rows[it->second].Centre());
-        real_angles.push_back(sequence.rows[it->second].angle_rad);
+        real.push_back({sequence.rows[it->second].Centre(), sequence.rows[it->second].angle_rad});
       }
       if (static_cast<int>(real.size()) == o.horizon) {
-        AppendSample(truth, items[n].id, items[n].class_name, real, real_angles);
+        AppendPredictionSample(truth, items[n].id, items[n].class_name, real);
         ++with_truth;
       }
     }
   }
   const std::string method = PredictMethodName(o.physics.method);
-  GRASPKIT_RETURN_IF_ERROR(WriteSamples(o.out, method, predictions, o.overwrite));
-  if (!o.future_truth.empty()) GRASPKIT_RETURN_IF_ERROR(WriteSamples(o.future_truth, "tracks", truth, o.overwrite));
+  const std::string header = "\"method\": " + nlohmann::json(method).dump() + ", \"observe\": \"tracks\"";
+  GRASPKIT_RETURN_IF_ERROR(WritePredictionFile(o.out, header, {predictions}, o.overwrite));
+  if (!o.future_truth.empty())
+    GRASPKIT_RETURN_IF_ERROR(WritePredictionFile(o.future_truth, "\"method\": \"tracks\", \"observe\": \"tracks\"", {truth},
+                                                 o.overwrite));
   report.figures()["method"] = method;
   report.figures()["predicted"] = predicted;
   if (!o.future_truth.empty()) report.figures()["with_future"] = with_truth;
