@@ -27,7 +27,7 @@ constexpr const char* kTrackFooter =
     "bytetrack = Zhang et al. 2022. docs/motion.md.";
 
 struct TrackFlags {
-  std::string det, out, to = "mot", from, method = "greedy", motion = "none", gt, draw;
+  std::string det, out, to = "mot", from, method = "greedy", motion = "none", gt, draw, frames;
   std::vector<double> centre;
   motion::TrackerOptions tracker;
   bool overwrite = false;
@@ -68,6 +68,9 @@ void RegisterTrack(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--to", flags->to, "mot, or a graspkit format to write the input with track ids")->capture_default_str();
   command->add_option("--from", flags->from, "Format of --det when it is not detected");
+  command->add_option("--frames", flags->frames,
+                      "With COCO results (a list of detections) as --det: the COCO instances file (or any dataset) "
+                      "whose images, in order, are the frames");
   command->add_option("--gt", flags->gt, "Truth with ids: also score the tracks (as eval --metric mot)");
   command->add_option("--draw", flags->draw,
                       "Draw every frame that has an image: boxes, ids and 30-frame trails, one colour per id");
@@ -76,6 +79,7 @@ void RegisterTrack(CLI::App& app) {
   command->callback([flags] {
     motion::TrackRunOptions options;
     options.detections = flags->det;
+    options.frames = flags->frames;
     options.out = flags->out;
     options.to = flags->to;
     options.truth = flags->gt;

@@ -87,6 +87,15 @@ Status EvaluateMot(const MotEvalOptions& options, Report& report) {
   read.format.reset();
   auto results = ReadTracks(options.results, MotRole::kResults, read, report);
   if (!results) return Fail(results.error());
+  if (results->dataset)  // a dataset's objects without a track_id were not tracked: not part of the result
+    for (TrackSequence& s : results->sequences) {
+      const size_t before = s.rows.size();
+      std::erase_if(s.rows, [](const TrackBox& r) { return r.id < 0; });
+      if (s.rows.size() != before) {
+        report.Count("objects without a track_id ignored (not tracked)", static_cast<int64_t>(before - s.rows.size()));
+        s.Index();
+      }
+    }
   std::map<std::string, const TrackSequence*> by_name;
   for (const TrackSequence& s : results->sequences) by_name[s.name] = &s;
   const bool one_to_one = truth->sequences.size() == 1 && results->sequences.size() == 1;

@@ -21,8 +21,9 @@ struct MotEvalOptions {
 };
 
 // Pairs sequences by name (one against one pairs whatever the names); fails on a truth
-// sequence without results, or results for an unknown sequence. Results rows without an
-// id (-1) fail too: they are detections, not tracks.
+// sequence without results, or results for an unknown sequence. MOTChallenge rows without
+// an id (-1) fail too: they are detections, not tracks; a dataset's objects without a
+// track_id are left out (counted): a tracker left them unnumbered.
 Status EvaluateMot(const MotEvalOptions& options, Report& report);
 
 // The figures of `figures` as Report text (one table row per sequence and COMBINED) and

@@ -31,6 +31,10 @@ Status RunPredictTracks(const PredictTracksOptions& o, Report& report) {
     // Each track's rows by frame.
     std::map<int, std::map<int, size_t>> rows_of;
     for (size_t r = 0; r < sequence.rows.size(); ++r) {
+      if (sequence.rows[r].id < 0 && set.dataset) {  // an object no track took
+        report.Count("objects without a track_id skipped");
+        continue;
+      }
       if (sequence.rows[r].id < 0)
         return Fail(fmt::format("frame {} holds a box without a track id: number the detections with graspkit track first",
                                 sequence.rows[r].frame),

@@ -9,6 +9,7 @@
 
 #include "core/files.h"
 #include "core/geometry_ops.h"
+#include "formats/coco.h"
 #include "formats/text_numbers.h"
 
 namespace graspkit::motion {
@@ -177,6 +178,17 @@ Result<TrackSet> ReadTracks(const fs::path& path, MotRole role, const formats::R
   if (!sequence) return Fail(sequence.error());
   set.sequences.push_back(std::move(*sequence));
   set.dataset = std::move(*dataset);
+  return set;
+}
+
+Result<TrackSet> ReadCocoResultTracks(const fs::path& results, const fs::path& frames, const formats::ReadOptions& options,
+                                      Report& report) {
+  GRASPKIT_TRY(const Dataset images, formats::Read(frames, options, report));
+  GRASPKIT_TRY(Dataset detections, formats::ReadCocoResults(results, images, options, report));
+  GRASPKIT_TRY(TrackSequence sequence, FromDataset(detections, MotRole::kResults, results.string()));
+  TrackSet set;
+  set.sequences.push_back(std::move(sequence));
+  set.dataset = std::move(detections);
   return set;
 }
 

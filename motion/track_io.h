@@ -39,6 +39,11 @@ struct TrackSet {
 Result<TrackSet> ReadTracks(const std::filesystem::path& path, MotRole role, const formats::ReadOptions& options,
                             Report& report);
 
+// COCO results (a JSON list of detections naming image ids) over the frames of `frames`
+// (a COCO instances file, or any dataset graspkit reads, in its image order): one sequence.
+Result<TrackSet> ReadCocoResultTracks(const std::filesystem::path& results, const std::filesystem::path& frames,
+                                      const formats::ReadOptions& options, Report& report);
+
 // Writes `tracks` (one per sequence of `set`, same order) to `out` atomically:
 //  - format empty or "mot": MOTChallenge results text; a file when there is one sequence
 //    and `out` ends in .txt, else a folder of SEQ.txt;

@@ -13,7 +13,8 @@ namespace graspkit::motion {
 
 Status RunTrack(const TrackRunOptions& options, Report& report) {
   if (auto ok = options.tracker.Validate(); !ok) return ok;
-  auto input = ReadTracks(options.detections, MotRole::kResults, options.read, report);
+  auto input = options.frames.empty() ? ReadTracks(options.detections, MotRole::kResults, options.read, report)
+                                      : ReadCocoResultTracks(options.detections, options.frames, options.read, report);
   if (!input) return Fail(input.error());
   std::optional<TrackSet> truth;
   if (!options.truth.empty()) {

@@ -17,6 +17,7 @@ namespace graspkit::motion {
 
 struct TrackRunOptions {
   std::filesystem::path detections;  // anything ReadTracks reads (motion/track_io.h)
+  std::filesystem::path frames;      // with COCO results as detections: the dataset whose images are the frames
   std::filesystem::path out;
   std::string to = "mot";            // mot, or a graspkit format name
   formats::ReadOptions read;

@@ -162,7 +162,24 @@ TEST(MotionCli, VideosAreTheSameWithOneOrTwoThreads) {
                                    (dir / "a/video_0000/gt/gt.json").string(), "--out", (dir / "m.json").string(), "--to",
                                    "coco", "--method", "bytetrack", "--json"});
   ASSERT_EQ(masked.exit_code, 0) << masked.err;
-  EXPECT_GT(nlohmann::json::parse(masked.out)["result"]["scores"]["combined"]["IDF1"].get<double>(), 0.8);
+  const double idf1 = nlohmann::json::parse(masked.out)["result"]["scores"]["combined"]["IDF1"];
+  EXPECT_GT(idf1, 0.8);
+  // eval reads the two datasets with track ids the same way.
+  const auto e = RunGraspkit({"eval", "--metric", "mot", "--gt", (dir / "a/video_0000/gt/gt.json").string(), "--det",
+                              (dir / "m.json").string(), "--json"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(e.out)["result"]["combined"]["IDF1"].get<double>(), idf1);
+  // COCO results (a bare list of detections) over the frames of an instances file.
+  const auto det = nlohmann::json::parse(testing::ReadText(dir / "a/video_0000/det/det.json"));
+  nlohmann::json results = nlohmann::json::array();
+  for (const auto& a : det["annotations"])
+    results.push_back({{"image_id", a["image_id"]}, {"category_id", a["category_id"]}, {"bbox", a["bbox"]}, {"score", a["score"]}});
+  testing::WriteText(dir / "results.json", results.dump());
+  const auto listed = RunGraspkit({"track", "--det", (dir / "results.json").string(), "--frames",
+                                   (dir / "a/video_0000/gt/gt.json").string(), "--gt", (dir / "a/video_0000/gt/gt.json").string(),
+                                   "--out", (dir / "r.txt").string(), "--method", "bytetrack", "--json"});
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  EXPECT_GT(nlohmann::json::parse(listed.out)["result"]["scores"]["combined"]["IDF1"].get<double>(), 0.8);
   // Their tracks drawn on the frames, a folder per video.
   const auto t = RunGraspkit({"track", "--det", (dir / "a").string(), "--out", (dir / "t").string(), "--method", "bytetrack",
                               "--draw", (dir / "drawn").string()});
