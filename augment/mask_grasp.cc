@@ -44,28 +44,26 @@ std::vector<std::optional<MomentGrasp>> GraspsFromLabels(const cv::Mat& labels, 
     int64_t n = 0, x = 0, y = 0, xx = 0, xy = 0, yy = 0;
   };
   std::vector<Sums> sums(count + 1);
+  auto add = [&](int x, int y, int v) {
+    if (v == 0 || v > count) return;
+    Sums& s = sums[v];
+    ++s.n;
+    s.x += x;
+    s.y += y;
+    s.xx += int64_t{x} * x;
+    s.xy += int64_t{x} * y;
+    s.yy += int64_t{y} * y;
+  };
   for (int y = 0; y < labels.rows; ++y) {
     const uint8_t* row = labels.ptr<uint8_t>(y);
-    for (int x = 0; x < labels.cols; ++x) {
-      // Most of a frame is background: skip it eight pixels at a time.
-      if ((x & 7) == 0 && x + 8 <= labels.cols) {
-        uint64_t word;
-        std::memcpy(&word, row + x, 8);
-        if (word == 0) {
-          x += 7;
-          continue;
-        }
-      }
-      const int v = row[x];
-      if (v == 0 || v > count) continue;
-      Sums& s = sums[v];
-      ++s.n;
-      s.x += x;
-      s.y += y;
-      s.xx += int64_t{x} * x;
-      s.xy += int64_t{x} * y;
-      s.yy += int64_t{y} * y;
+    int x = 0;
+    for (; x + 8 <= labels.cols; x += 8) {  // most of a frame is background: eight pixels a test
+      uint64_t word;
+      std::memcpy(&word, row + x, 8);
+      if (word == 0) continue;
+      for (int k = 0; k < 8; ++k) add(x + k, y, row[x + k]);
     }
+    for (; x < labels.cols; ++x) add(x, y, row[x]);
   }
   std::vector<std::optional<MomentGrasp>> out(count + 1);
   for (int v = 1; v <= count; ++v) {

@@ -135,7 +135,19 @@ Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResu
   const bool model = c.model;
   const size_t batch = c.batch;
   GRASPKIT_TRY(const std::string text, ReadFile(label_path));
-  nlohmann::json shard = nlohmann::json::parse(text, nullptr, false);
+  // Only what prediction needs is kept: the future steps' times, not their positions (the
+  // truth) or encodings, nor the input frames' encodings. A shard's DOM shrinks by half.
+  int sample_depth_key = 0;  // 1 in a sample's "steps", 2 in its "frames"
+  const auto keep = [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    if (event != nlohmann::json::parse_event_t::key) return true;
+    const std::string& key = parsed.get_ref<const std::string&>();
+    if (depth == 3) sample_depth_key = key == "steps" ? 1 : key == "frames" ? 2 : 0;
+    if (depth == 3) return key != "source" && key != "sin2" && key != "cos2";
+    if (depth != 5) return true;
+    if (key == "sin2" || key == "cos2") return false;
+    return sample_depth_key != 1 || key == "t_s";
+  };
+  nlohmann::json shard = nlohmann::json::parse(text, keep, false);
   if (shard.is_discarded() || !shard.is_object()) return Fail("not a JSON object", label_path.string());
   GRASPKIT_TRY(result.entries, ReadEntries(shard, label_path.string()));
   const std::vector<Entry>& entries = result.entries;

@@ -220,3 +220,31 @@ TEST(SequenceMaker, RefusesNoSourceObjects) {
 
 }  // namespace
 }  // namespace graspkit::augment
+
+namespace graspkit::augment {
+namespace {
+
+TEST(MaskGrasp, AllLabelsInOnePassEqualEachLabelAlone) {
+  // Labels 1..5 as random blobs over a frame whose width is not a multiple of 8 (the tail
+  // after the 8-pixel steps is read one by one).
+  RandomStream rng(9, "labels");
+  cv::Mat labels = cv::Mat::zeros(61, 93, CV_8U);
+  for (int v = 1; v <= 5; ++v)
+    for (int k = 0; k < 40; ++k)
+      labels.at<uint8_t>(static_cast<int>(rng.UniformInt(0, 60)), static_cast<int>(rng.UniformInt(0, 92))) = v;
+  labels.at<uint8_t>(60, 92) = 5;  // the last pixel
+  const auto all = GraspsFromLabels(labels, 6);  // label 6 absent
+  ASSERT_EQ(all.size(), 7u);
+  EXPECT_FALSE(all[6]);
+  for (int v = 1; v <= 5; ++v) {
+    const auto alone = GraspFromMask(labels == v);
+    ASSERT_TRUE(alone && all[v]);
+    EXPECT_NEAR(all[v]->grasp.cx, alone->grasp.cx, 1e-9);
+    EXPECT_NEAR(all[v]->grasp.cy, alone->grasp.cy, 1e-9);
+    EXPECT_NEAR(all[v]->grasp.angle_rad, alone->grasp.angle_rad, 1e-9);
+    EXPECT_NEAR(all[v]->grasp.opening, alone->grasp.opening, 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace graspkit::augment
