@@ -173,7 +173,6 @@ TrackSequence TrackByCentre(const TrackSequence& detections, const TrackerOption
       }
       if (min_hits <= 1) break;
     }
-    const size_t existing = tracks.size();
     for (size_t d = 0; d < rows.size(); ++d) {
       const Point z = detections.rows[rows[d]].Centre();
       if (track_of[d] >= 0) {
@@ -190,7 +189,6 @@ TrackSequence TrackByCentre(const TrackSequence& detections, const TrackerOption
         numbering.Emit(rows[d], t.id);
       }
     }
-    (void)existing;
   }
   return numbering.Finish(stats);
 }
