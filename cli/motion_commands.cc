@@ -107,7 +107,7 @@ constexpr const char* kPredictFooter =
     "--model NET.onnx --layout net1|net2, run through OpenCV DNN). Angles: degrees, clockwise on screen. docs/motion.md.";
 
 struct PredictFlags {
-  std::string sequences, tracks, future_truth, from, out, method = "cv", model, layout = "net2", observe = "masks";
+  std::string sequences, tracks, future_truth, from, out, method = "cv", model, layout = "net2", observe = "masks", draw;
   int frames = 3, horizon = 5, interval = 20, every = 1;
   double fps = 40;
   std::vector<double> centre;
@@ -152,6 +152,8 @@ void RegisterPredict(CLI::App& app) {
   command->add_option("--observation-noise-px", flags->physics.observation_noise_px, "kalman: std of an observed centre")
       ->capture_default_str();
   command->add_option("--acceleration-noise", flags->physics.acceleration_noise, "kalman: px / s^2")->capture_default_str();
+  command->add_option("--draw", flags->draw,
+                      "sequences: a contact sheet of the first 16 samples (masks, observed, predicted, true future)");
   command->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
   command->add_flag("--overwrite", flags->overwrite, "Replace --out if it exists");
   AddOutputFlags(*command, flags->output);
@@ -185,6 +187,7 @@ void RegisterPredict(CLI::App& app) {
     options.method = flags->method;
     options.model = flags->model;
     options.layout = flags->layout;
+    options.draw = flags->draw;
     options.physics = flags->physics;
     if (flags->centre.size() == 2) options.physics.turntable_centre = Point{flags->centre[0], flags->centre[1]};
     if (flags->belt_deg) options.physics.belt_direction_rad = *flags->belt_deg * M_PI / 180;

@@ -10,6 +10,7 @@ graspkit_add_library(motion
     mot_eval.cc
     mot_metrics.cc
     predict.cc
+    predict_draw.cc
     predict_model.cc
     predict_run.cc
     predict_tracks.cc

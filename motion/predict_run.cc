@@ -15,6 +15,7 @@
 #include "augment/mask_grasp.h"
 #include "augment/npy.h"
 #include "motion/prediction_file.h"
+#include "motion/predict_draw.h"
 #include "motion/predict_model.h"
 
 namespace graspkit::motion {
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 // Samples per forward pass: 4 kept the activations in cache and ran fastest here (2, 8,
 // 16 and 32 were 5-20 % slower in graspkit predict; bench/motion/RESULTS.md).
 constexpr size_t kBatch = 4;
+constexpr size_t kDrawn = 16;  // --draw: the first shard's first samples, one sheet
 
 // One object of one sequence sample, as the shard's labels describe it.
 struct Entry {
@@ -33,6 +35,7 @@ struct Entry {
   int object = 0;   // its pixel value
   std::vector<Observation> labelled;  // the true grasps at the input frames
   std::vector<double> future_t_s;
+  std::vector<PredictedStep> future;  // the true future steps, when they were parsed (--draw)
 };
 
 Result<double> Number(const nlohmann::json& j, const char* key, const std::string& path, const std::string& where) {
@@ -66,6 +69,12 @@ Result<std::vector<Entry>> ReadEntries(const nlohmann::json& labels, const std::
         GRASPKIT_TRY(const double t, Number(s[list][i], "t_s", path, at));
         if (std::string(list) == "steps") {
           e.future_t_s.push_back(t);
+          const auto& step = s[list][i];
+          if (step.contains("x") && step.contains("y") && step["x"].is_number() && step["y"].is_number())
+            e.future.push_back({{step["x"].get<double>(), step["y"].get<double>()},
+                                step.contains("angle_deg") && step["angle_deg"].is_number()
+                                    ? step["angle_deg"].get<double>() * M_PI / 180
+                                    : NAN});
           continue;
         }
         GRASPKIT_TRY(const double x, Number(s[list][i], "x", path, at));
@@ -111,6 +120,8 @@ void Look(const augment::NpyArray& array, const std::vector<Entry>& entries, con
 // What every shard's work needs, shared read-only (the models are per thread).
 struct ShardContext {
   const PredictRunOptions& options;
+  bool draw;
+  fs::path first_shard;
   PredictLayout layout;
   bool model;
   size_t batch;
@@ -121,6 +132,8 @@ struct ShardContext {
 
 struct ShardResult {
   Status status;
+  std::vector<std::vector<cv::Mat>> frames;  // --draw, the first shard: the first samples' frames (copies)
+  std::vector<std::vector<Point>> observed;  // and what was observed of them
   std::vector<Entry> entries;
   std::vector<PredictItem> items;  // physics: what was observed, one per entry seen
   std::vector<size_t> item_entry;
@@ -145,13 +158,14 @@ Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResu
     if (depth == 3) return key != "source" && key != "sin2" && key != "cos2";
     if (depth != 5) return true;
     if (key == "sin2" || key == "cos2") return false;
-    return sample_depth_key != 1 || key == "t_s";
+    return sample_depth_key != 1 || key == "t_s" || c.draw;  // --draw shows where objects went
   };
   nlohmann::json shard = nlohmann::json::parse(text, keep, false);
   if (shard.is_discarded() || !shard.is_object()) return Fail("not a JSON object", label_path.string());
   GRASPKIT_TRY(result.entries, ReadEntries(shard, label_path.string()));
   const std::vector<Entry>& entries = result.entries;
   augment::NpyArray array;
+  const bool keep_for_drawing = c.draw && label_path == c.first_shard;
   const bool need_masks = model || options.observe == Observe::kMasks;
   if (need_masks) {
     const std::string masks = shard.value("masks", label_path.stem().string() + ".npy");
@@ -169,6 +183,15 @@ Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResu
     if (rows.empty() || entries[rows.back()[0]].row != entries[k].row) rows.emplace_back();
     rows.back().push_back(k);
   }
+  if (keep_for_drawing && array.shape.size() == 4) {
+    const int t = static_cast<int>(array.shape[1]), h = static_cast<int>(array.shape[2]), w = static_cast<int>(array.shape[3]);
+    for (size_t k = 0; k < std::min<size_t>(entries.size(), kDrawn); ++k) {
+      std::vector<cv::Mat> frames;
+      for (int i = 0; i < t; ++i)
+        frames.push_back(cv::Mat(h, w, CV_8U, const_cast<uint8_t*>(array.data()) + (entries[k].row * t + i) * h * w).clone());
+      result.frames.push_back(std::move(frames));
+    }
+  }
   std::vector<Seen> seen(entries.size());
   std::vector<std::vector<PredictedStep>>& out = result.out;
   out.assign(entries.size(), {});
@@ -177,6 +200,11 @@ Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResu
     for (size_t k : rows[g])
       if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
   });
+  if (keep_for_drawing)
+    for (size_t k = 0; k < result.frames.size(); ++k) {
+      result.observed.emplace_back();
+      for (const Observation& o : seen[k].observed) result.observed.back().push_back(o.p);
+    }
   if (model) {
     if (array.shape[1] != c.frames || array.shape[2] != c.size.height || array.shape[3] != c.size.width)
       return Fail(fmt::format("the model takes {} masks of {}x{}; these sequences have {} of {}x{}", c.frames, c.size.width,
@@ -267,7 +295,8 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
   // Refuse an existing output before the work, not after it.
   if (std::filesystem::exists(options.out) && options.overwrite == Overwrite::kNo)
     return Fail("the output exists (use --overwrite to replace it)", options.out.string());
-  const ShardContext context{options, layout, model, batch, probe_frames, probe_size, models};
+  const ShardContext context{options, !options.draw.empty(), labels.front(), layout, model, batch, probe_frames, probe_size,
+                             models};
   std::vector<ShardResult> results(labels.size());
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   const auto start = std::chrono::steady_clock::now();  // from the first shard read to the last prediction
@@ -304,6 +333,23 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
                                          model ? "\"model\": " + nlohmann::json(options.model.string()).dump() + ", " : "",
                                          options.observe == Observe::kMasks ? "masks" : "labels");
   GRASPKIT_RETURN_IF_ERROR(WritePredictionFile(options.out, header, texts, options.overwrite));
+  if (!options.draw.empty() && !results.empty()) {
+    const ShardResult& first = results.front();
+    std::vector<DrawnPrediction> drawn;
+    for (size_t k = 0; k < first.frames.size(); ++k) {
+      if (first.out[k].empty()) continue;
+      DrawnPrediction d;
+      d.id = first.entries[k].id;
+      d.frames = first.frames[k];
+      d.label = first.entries[k].object;
+      d.observed = first.observed[k];
+      d.predicted = first.out[k];
+      d.truth = first.entries[k].future;
+      drawn.push_back(std::move(d));
+    }
+    GRASPKIT_TRY(const int sheets, DrawPredictions(drawn, options.draw));
+    report.text() += fmt::format("drew {} samples on {} sheet(s): {}\n", drawn.size(), sheets, options.draw.string());
+  }
   if (hidden_frames) report.Count("input frames where an object had no visible pixels (not observed)", hidden_frames);
   if (unseen) report.Count("objects not predicted (" + std::string(model ? "a frame without pixels" : "never seen") + ")", unseen);
   report.figures()["method"] = options.method;

@@ -29,6 +29,7 @@ struct PredictRunOptions {
   std::filesystem::path model;      // method model: the ONNX file
   std::string layout = "net2";      // model: net1 | net2 (motion/predict_model.h)
   Observe observe = Observe::kMasks;
+  std::filesystem::path draw;       // optional: a contact sheet of the first 16 samples (motion/predict_draw.h)
   int threads = 0;
   Overwrite overwrite = Overwrite::kNo;
 };

@@ -230,6 +230,12 @@ TEST(MotionCli, PredictOnATurntableCircleBeatsConstantVelocity) {
   }
   const double cv = MeanDistance(PredictionErrors(seq, dir / "cv.json"));
   const double circle = MeanDistance(PredictionErrors(seq, dir / "circle.json"));
+  // A picture of the first 16.
+  const auto drawn = RunGraspkit({"predict", "--sequences", seq.string(), "--out", (dir / "d.json").string(), "--method",
+                                  "circle", "--draw", (dir / "drawn").string()});
+  ASSERT_EQ(drawn.exit_code, 0) << drawn.err;
+  EXPECT_TRUE(fs::exists(dir / "drawn/sheet_0001.png"));
+  EXPECT_NE(drawn.out.find("drew 16 samples on 1 sheet(s)"), std::string::npos) << drawn.out;
   EXPECT_GT(cv, 0);
   EXPECT_LT(circle, cv / 2) << "circle " << circle << " cv " << cv;
   EXPECT_LT(circle, 2.0);
