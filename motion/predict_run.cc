@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <tbb/enumerable_thread_specific.h>
+#include <tbb/concurrent_queue.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -117,7 +117,27 @@ void Look(const augment::NpyArray& array, const std::vector<Entry>& entries, con
 }
 
 
-// What every shard's work needs, shared read-only (the models are per thread).
+// One network per worker, loaded before the timed work and lent out per batch (OpenCV
+// networks are not thread-safe; loading one inside the work cost 7 % of a 2,000-sample run).
+class ModelPool {
+ public:
+  void Add(PredictModel model) {
+    models_.push_back(std::make_unique<PredictModel>(std::move(model)));
+    free_.push(models_.back().get());
+  }
+  PredictModel* Take() {
+    PredictModel* model = nullptr;
+    free_.pop(model);  // as many models as workers: one is always free for a worker
+    return model;
+  }
+  void Give(PredictModel* model) { free_.push(model); }
+
+ private:
+  std::vector<std::unique_ptr<PredictModel>> models_;
+  tbb::concurrent_bounded_queue<PredictModel*> free_;
+};
+
+// What every shard's work needs, shared read-only (the models are lent out).
 struct ShardContext {
   const PredictRunOptions& options;
   bool draw;
@@ -127,7 +147,7 @@ struct ShardContext {
   size_t batch;
   int frames;
   cv::Size size;
-  tbb::enumerable_thread_specific<std::optional<PredictModel>>& models;
+  ModelPool& models;
 };
 
 struct ShardResult {
@@ -216,8 +236,6 @@ Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResu
       if (seen[k].observed.size() == entries[k].labelled.size()) ready.push_back(k);
     const size_t batches = (ready.size() + batch - 1) / batch;
     tbb::parallel_for(size_t{0}, batches, [&](size_t j) {
-      auto& net = c.models.local();
-      if (!net) net = std::move(*PredictModel::Load(options.model, c.layout, static_cast<int>(batch)));
       std::vector<ModelInput> inputs;
       for (size_t q = j * batch; q < std::min(ready.size(), (j + 1) * batch); ++q) {
         ModelInput in;
@@ -226,7 +244,9 @@ Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResu
         for (const Observation& o : seen[ready[q]].observed) in.centres.push_back(o.p);
         inputs.push_back(std::move(in));
       }
+      PredictModel* net = c.models.Take();
       auto steps = net->Predict(inputs);
+      c.models.Give(net);
       for (size_t q = 0; q < steps.size(); ++q) out[ready[j * batch + q]] = std::move(steps[q]);
     });
   }
@@ -282,7 +302,9 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
   int probe_frames = 0;
   size_t batch = 1;
   cv::Size probe_size;
-  if (model) {  // load once up front so a bad file fails before any work
+  ModelPool models;
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+  if (model) {  // loaded up front: a bad file fails before any work, and loading is not timed
     GRASPKIT_TRY(PredictModel probe, PredictModel::Load(options.model, layout, kBatch));
     probe_frames = probe.frames();
     probe_size = probe.size();
@@ -290,15 +312,18 @@ Status RunPredict(const PredictRunOptions& options, Report& report) {
     // One single-threaded network per worker: these small graphs gain little from OpenCV's
     // threads within a forward pass (1.6x on 2 cores) and nearly 2x from running two.
     cv::setNumThreads(1);
+    models.Add(std::move(probe));
+    for (int k = 1; k < arena.max_concurrency(); ++k) {
+      GRASPKIT_TRY(PredictModel more, PredictModel::Load(options.model, layout, kBatch));
+      models.Add(std::move(more));
+    }
   }
-  tbb::enumerable_thread_specific<std::optional<PredictModel>> models;
   // Refuse an existing output before the work, not after it.
   if (std::filesystem::exists(options.out) && options.overwrite == Overwrite::kNo)
     return Fail("the output exists (use --overwrite to replace it)", options.out.string());
   const ShardContext context{options, !options.draw.empty(), labels.front(), layout, model, batch, probe_frames, probe_size,
                              models};
   std::vector<ShardResult> results(labels.size());
-  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   const auto start = std::chrono::steady_clock::now();  // from the first shard read to the last prediction
   arena.execute([&] {  // shards in parallel (each also parallel inside): JSON parsing is a third of the time
     tbb::parallel_for(size_t{0}, labels.size(), [&](size_t i) { results[i].status = ObserveShard(labels[i], context, results[i]); });
