@@ -215,41 +215,49 @@ Status ObserveShard(const fs::path& label_path, const ShardContext& c, ShardResu
   std::vector<Seen> seen(entries.size());
   std::vector<std::vector<PredictedStep>>& out = result.out;
   out.assign(entries.size(), {});
-  tbb::parallel_for(size_t{0}, rows.size(), [&](size_t g) {
+  auto observe_rows = [&](size_t g) {
     if (need_masks) Look(array, entries, rows[g], model, seen);
     for (size_t k : rows[g])
       if (options.observe == Observe::kLabels) seen[k].observed = entries[k].labelled;
-  });
+  };
+  if (!model) {
+    tbb::parallel_for(size_t{0}, rows.size(), observe_rows);
+  } else {
+    if (array.shape[1] != c.frames || array.shape[2] != c.size.height || array.shape[3] != c.size.width)
+      return Fail(fmt::format("the model takes {} masks of {}x{}; these sequences have {} of {}x{}", c.frames, c.size.width,
+                              c.size.height, array.shape[1], array.shape[3], array.shape[2]),
+                  options.model.string());
+    // Each task observes a few samples and predicts the objects seen in every input frame,
+    // so observing overlaps the other worker's forward passes.
+    const size_t chunks = (rows.size() + batch - 1) / batch;
+    tbb::parallel_for(size_t{0}, chunks, [&](size_t j) {
+      std::vector<size_t> ready;
+      for (size_t g = j * batch; g < std::min(rows.size(), (j + 1) * batch); ++g) {
+        observe_rows(g);
+        for (size_t k : rows[g])
+          if (seen[k].observed.size() == entries[k].labelled.size()) ready.push_back(k);
+      }
+      for (size_t first = 0; first < ready.size(); first += batch) {
+        std::vector<ModelInput> inputs;
+        for (size_t q = first; q < std::min(ready.size(), first + batch); ++q) {
+          ModelInput in;
+          in.masks = seen[ready[q]].masks;
+          in.label = entries[ready[q]].object;
+          for (const Observation& o : seen[ready[q]].observed) in.centres.push_back(o.p);
+          inputs.push_back(std::move(in));
+        }
+        PredictModel* net = c.models.Take();
+        auto steps = net->Predict(inputs);
+        c.models.Give(net);
+        for (size_t q = 0; q < steps.size(); ++q) out[ready[first + q]] = std::move(steps[q]);
+      }
+    });
+  }
   if (keep_for_drawing)
     for (size_t k = 0; k < result.frames.size(); ++k) {
       result.observed.emplace_back();
       for (const Observation& o : seen[k].observed) result.observed.back().push_back(o.p);
     }
-  if (model) {
-    if (array.shape[1] != c.frames || array.shape[2] != c.size.height || array.shape[3] != c.size.width)
-      return Fail(fmt::format("the model takes {} masks of {}x{}; these sequences have {} of {}x{}", c.frames, c.size.width,
-                              c.size.height, array.shape[1], array.shape[3], array.shape[2]),
-                  options.model.string());
-    // Objects seen in every input frame, in batches of the model's size.
-    std::vector<size_t> ready;
-    for (size_t k = 0; k < entries.size(); ++k)
-      if (seen[k].observed.size() == entries[k].labelled.size()) ready.push_back(k);
-    const size_t batches = (ready.size() + batch - 1) / batch;
-    tbb::parallel_for(size_t{0}, batches, [&](size_t j) {
-      std::vector<ModelInput> inputs;
-      for (size_t q = j * batch; q < std::min(ready.size(), (j + 1) * batch); ++q) {
-        ModelInput in;
-        in.masks = seen[ready[q]].masks;
-        in.label = entries[ready[q]].object;
-        for (const Observation& o : seen[ready[q]].observed) in.centres.push_back(o.p);
-        inputs.push_back(std::move(in));
-      }
-      PredictModel* net = c.models.Take();
-      auto steps = net->Predict(inputs);
-      c.models.Give(net);
-      for (size_t q = 0; q < steps.size(); ++q) out[ready[j * batch + q]] = std::move(steps[q]);
-    });
-  }
   for (size_t k = 0; k < entries.size(); ++k) {
     result.hidden_frames += static_cast<int64_t>(entries[k].labelled.size() - seen[k].observed.size());
     if (seen[k].observed.empty() || model) continue;
