@@ -6,7 +6,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <opencv2/imgproc.hpp>
 
 #include "core/angle_conventions.h"
 #include "core/geometry_ops.h"
@@ -19,64 +18,8 @@ constexpr double kPi = 3.14159265358979323846;
 // A long axis is "clear" when the short side is below 95% of the long one.
 constexpr double kAmbiguousSideRatio = 0.95;
 
-// Area moments of a region: area, centroid and central second moments.
-struct Moments {
-  double area = 0, cx = 0, cy = 0, mu20 = 0, mu11 = 0, mu02 = 0;
-};
-
-// Exact area moments of a polygon's rings (Green's theorem); each ring counts with
-// positive area whatever its orientation.
-Moments PolygonMoments(const Polygon& polygon) {
-  double a = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-  for (const auto& ring : polygon.rings) {
-    double ra = 0, rx = 0, ry = 0, rxx = 0, rxy = 0, ryy = 0;
-    for (size_t i = 0; i < ring.size(); ++i) {
-      const Point& p = ring[i];
-      const Point& q = ring[(i + 1) % ring.size()];
-      const double c = p.x * q.y - q.x * p.y;
-      ra += c;
-      rx += (p.x + q.x) * c;
-      ry += (p.y + q.y) * c;
-      rxx += (p.x * p.x + p.x * q.x + q.x * q.x) * c;
-      ryy += (p.y * p.y + p.y * q.y + q.y * q.y) * c;
-      rxy += (p.x * q.y + 2 * p.x * p.y + 2 * q.x * q.y + q.x * p.y) * c;
-    }
-    const double sign = ra < 0 ? -1.0 : 1.0;
-    a += sign * ra / 2;
-    sx += sign * rx / 6;
-    sy += sign * ry / 6;
-    sxx += sign * rxx / 12;
-    syy += sign * ryy / 12;
-    sxy += sign * rxy / 24;
-  }
-  Moments m;
-  m.area = a;
-  if (a <= 0) return m;
-  m.cx = sx / a;
-  m.cy = sy / a;
-  m.mu20 = sxx / a - m.cx * m.cx;
-  m.mu02 = syy / a - m.cy * m.cy;
-  m.mu11 = sxy / a - m.cx * m.cy;
-  return m;
-}
-
-// Moments of a mask's pixels, each pixel a unit square centred at (i + 0.5, j + 0.5).
-Moments MaskMoments(const Mask& mask) {
-  const cv::Moments cm = cv::moments(rle::Decode(mask), /*binaryImage=*/true);
-  Moments m;
-  m.area = cm.m00;
-  if (cm.m00 <= 0) return m;
-  m.cx = cm.m10 / cm.m00 + 0.5;
-  m.cy = cm.m01 / cm.m00 + 0.5;
-  // A unit square adds 1/12 to its own second moment about each axis.
-  m.mu20 = cm.mu20 / cm.m00 + 1.0 / 12;
-  m.mu02 = cm.mu02 / cm.m00 + 1.0 / 12;
-  m.mu11 = cm.mu11 / cm.m00;
-  return m;
-}
-
-Moments PointMoments(const std::vector<Point>& points) {
-  Moments m;
+AreaMoments PointMoments(const std::vector<Point>& points) {
+  AreaMoments m;
   m.area = static_cast<double>(points.size());
   if (points.empty()) return m;
   for (const Point& p : points) {
@@ -117,7 +60,7 @@ std::vector<Point> OutlinePoints(const Geometry& geometry) {
   return {};
 }
 
-Moments RegionMoments(const Geometry& geometry) {
+AreaMoments RegionMoments(const Geometry& geometry) {
   switch (KindOf(geometry)) {
     case GeometryKind::kBox: return PolygonMoments(PolygonOf(std::get<Box>(geometry)));
     case GeometryKind::kRotatedBox: return PolygonMoments(PolygonOf(std::get<RotatedBox>(geometry)));
@@ -169,7 +112,7 @@ std::optional<Closing> NarrowSide(const Geometry& geometry) {
 
 std::optional<Closing> PrincipalAxes(const Geometry& geometry) {
   if (KindOf(geometry) == GeometryKind::kCircle) return NarrowSide(geometry);
-  const Moments m = RegionMoments(geometry);
+  const AreaMoments m = RegionMoments(geometry);
   if (!(m.area > 0)) return std::nullopt;
   const double major = 0.5 * std::atan2(2 * m.mu11, m.mu20 - m.mu02);
   const double minor = major + kPi / 2;

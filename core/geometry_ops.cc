@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include <opencv2/imgproc.hpp>
+
 #include "core/angle_conventions.h"
 #include "core/rle.h"
 #include "core/rle_spans.h"
@@ -100,6 +102,54 @@ double SignedArea(const std::vector<Point>& ring) {
   double twice = 0;
   for (size_t i = 1; i + 1 < n; ++i) twice += Cross(o, ring[i], ring[i + 1]);
   return twice / 2;
+}
+
+AreaMoments PolygonMoments(const Polygon& polygon) {
+  double a = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+  for (const auto& ring : polygon.rings) {
+    double ra = 0, rx = 0, ry = 0, rxx = 0, rxy = 0, ryy = 0;
+    for (size_t i = 0; i < ring.size(); ++i) {
+      const Point& p = ring[i];
+      const Point& q = ring[(i + 1) % ring.size()];
+      const double c = p.x * q.y - q.x * p.y;
+      ra += c;
+      rx += (p.x + q.x) * c;
+      ry += (p.y + q.y) * c;
+      rxx += (p.x * p.x + p.x * q.x + q.x * q.x) * c;
+      ryy += (p.y * p.y + p.y * q.y + q.y * q.y) * c;
+      rxy += (p.x * q.y + 2 * p.x * p.y + 2 * q.x * q.y + q.x * p.y) * c;
+    }
+    const double sign = ra < 0 ? -1.0 : 1.0;
+    a += sign * ra / 2;
+    sx += sign * rx / 6;
+    sy += sign * ry / 6;
+    sxx += sign * rxx / 12;
+    syy += sign * ryy / 12;
+    sxy += sign * rxy / 24;
+  }
+  AreaMoments m;
+  m.area = a;
+  if (a <= 0) return m;
+  m.cx = sx / a;
+  m.cy = sy / a;
+  m.mu20 = sxx / a - m.cx * m.cx;
+  m.mu02 = syy / a - m.cy * m.cy;
+  m.mu11 = sxy / a - m.cx * m.cy;
+  return m;
+}
+
+AreaMoments MaskMoments(const Mask& mask) {
+  const cv::Moments cm = cv::moments(rle::Decode(mask), /*binaryImage=*/true);
+  AreaMoments m;
+  m.area = cm.m00;
+  if (cm.m00 <= 0) return m;
+  m.cx = cm.m10 / cm.m00 + 0.5;
+  m.cy = cm.m01 / cm.m00 + 0.5;
+  // A unit square adds 1/12 to its own second moment about each axis.
+  m.mu20 = cm.mu20 / cm.m00 + 1.0 / 12;
+  m.mu02 = cm.mu02 / cm.m00 + 1.0 / 12;
+  m.mu11 = cm.mu11 / cm.m00;
+  return m;
 }
 
 double Area(const Geometry& geometry) {

@@ -32,6 +32,16 @@ double Area(const Geometry& geometry);
 // Signed shoelace area of one ring: positive when clockwise on screen (y down).
 double SignedArea(const std::vector<Point>& ring);
 
+// A region's area, centroid and central second moments (per unit area): exact for a
+// polygon's rings (Green's theorem; each ring counts positive whatever its orientation),
+// and for a mask's pixels as unit squares centred at (i + 0.5, j + 0.5). Zero area: only
+// `area` is set.
+struct AreaMoments {
+  double area = 0, cx = 0, cy = 0, mu20 = 0, mu11 = 0, mu02 = 0;
+};
+AreaMoments PolygonMoments(const Polygon& polygon);
+AreaMoments MaskMoments(const Mask& mask);
+
 // One-ring polygons of a box (clockwise from the top-left) and of a rotated box (its
 // corner order). Exact.
 Polygon PolygonOf(const Box& box);

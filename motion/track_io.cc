@@ -69,37 +69,8 @@ std::string NameOfFile(const fs::path& file) {
   return stem;
 }
 
-Point Centroid(const Mask& mask) {
-  double sx = 0, sy = 0, n = 0;
-  size_t index = 0;
-  bool one = false;
-  for (uint32_t run : mask.counts) {
-    if (one)
-      for (size_t k = index; k < index + run; ++k) {
-        sx += static_cast<double>(k / mask.height) + 0.5;
-        sy += static_cast<double>(k % mask.height) + 0.5;
-      }
-    if (one) n += run;
-    index += run;
-    one = !one;
-  }
-  return n > 0 ? Point{sx / n, sy / n} : Point{NAN, NAN};
-}
-
-Point Centroid(const Polygon& polygon) {
-  double a = 0, cx = 0, cy = 0;
-  for (const auto& ring : polygon.rings)
-    for (size_t i = 0; i < ring.size(); ++i) {
-      const Point& p = ring[i];
-      const Point& q = ring[(i + 1) % ring.size()];
-      const double cross = p.x * q.y - q.x * p.y;
-      a += cross;
-      cx += (p.x + q.x) * cross;
-      cy += (p.y + q.y) * cross;
-    }
-  if (std::abs(a) < 1e-12) return {NAN, NAN};
-  return {cx / (3 * a), cy / (3 * a)};
-}
+// The centroid trackers measure from, when the region has an area.
+Point CentroidOf(const AreaMoments& m) { return m.area > 0 ? Point{m.cx, m.cy} : Point{NAN, NAN}; }
 
 Result<TrackSequence> FromDataset(const Dataset& dataset, MotRole role, const std::string& path) {
   TrackSequence sequence;
@@ -121,8 +92,8 @@ Result<TrackSequence> FromDataset(const Dataset& dataset, MotRole role, const st
         return Fail(fmt::format("object {} of image '{}' has no track_id: truth objects need one", k, sample.image_path),
                     path);
       if (const auto* rotated = std::get_if<RotatedBox>(&object.geometry)) row.angle_rad = rotated->angle_rad;
-      if (const auto* mask = std::get_if<Mask>(&object.geometry)) row.centroid = Centroid(*mask);
-      if (const auto* polygon = std::get_if<Polygon>(&object.geometry)) row.centroid = Centroid(*polygon);
+      if (const auto* mask = std::get_if<Mask>(&object.geometry)) row.centroid = CentroidOf(MaskMoments(*mask));
+      if (const auto* polygon = std::get_if<Polygon>(&object.geometry)) row.centroid = CentroidOf(PolygonMoments(*polygon));
       sequence.rows.push_back(row);
     }
   }
