@@ -79,6 +79,37 @@ void ReportTracking(const std::vector<MotFigures>& sequences, const MotFigures& 
   report.figures()["combined"] = FiguresJson(combined);
 }
 
+Result<std::vector<MotFigures>> ScoreSequences(const std::vector<TrackSequence>& truth,
+                                               const std::vector<TrackSequence>& results, const MotOptions& options,
+                                               ExtraResults extra, const std::string& results_path) {
+  std::map<std::string, const TrackSequence*> by_name;
+  for (const TrackSequence& s : results) by_name[s.name] = &s;
+  const bool one_to_one = truth.size() == 1 && results.size() == 1;
+  std::vector<MotFigures> figures;
+  for (const TrackSequence& t : truth) {
+    const TrackSequence* r = one_to_one ? &results[0] : nullptr;
+    if (!r) {
+      auto it = by_name.find(t.name);
+      if (it == by_name.end())
+        return Fail(fmt::format("no results for sequence '{}' (results hold {} sequences)", t.name, results.size()),
+                    results_path);
+      r = it->second;
+      by_name.erase(it);
+    }
+    for (const TrackBox& row : r->rows)
+      if (row.id < 0)
+        return Fail(fmt::format("frame {} holds a box without a track id: these are detections; number them with "
+                                "graspkit track first",
+                                row.frame),
+                    results_path);
+    figures.push_back(EvaluateTracking(t, *r, options));
+  }
+  if (!one_to_one && !by_name.empty() && extra == ExtraResults::kRefuse)
+    return Fail(fmt::format("results for sequence '{}', which the truth does not have", by_name.begin()->first),
+                results_path);
+  return figures;
+}
+
 Status EvaluateMot(const MotEvalOptions& options, Report& report) {
   if (auto ok = options.metrics.Validate(); !ok) return ok;
   auto truth = ReadTracks(options.truth, MotRole::kTruth, options.read, report);
@@ -96,31 +127,9 @@ Status EvaluateMot(const MotEvalOptions& options, Report& report) {
         s.Index();
       }
     }
-  std::map<std::string, const TrackSequence*> by_name;
-  for (const TrackSequence& s : results->sequences) by_name[s.name] = &s;
-  const bool one_to_one = truth->sequences.size() == 1 && results->sequences.size() == 1;
-  std::vector<MotFigures> figures;
-  for (const TrackSequence& t : truth->sequences) {
-    const TrackSequence* r = one_to_one ? &results->sequences[0] : nullptr;
-    if (!r) {
-      auto it = by_name.find(t.name);
-      if (it == by_name.end())
-        return Fail(fmt::format("no results for sequence '{}' (results hold {} sequences)", t.name, by_name.size()),
-                    options.results.string());
-      r = it->second;
-      by_name.erase(it);
-    }
-    for (const TrackBox& row : r->rows)
-      if (row.id < 0)
-        return Fail(fmt::format("frame {} holds a box without a track id: these are detections; number them with "
-                                "graspkit track first",
-                                row.frame),
-                    options.results.string());
-    figures.push_back(EvaluateTracking(t, *r, options.metrics));
-  }
-  if (!one_to_one && !by_name.empty())
-    return Fail(fmt::format("results for sequence '{}', which the truth does not have", by_name.begin()->first),
-                options.results.string());
+  GRASPKIT_TRY(const std::vector<MotFigures> figures,
+               ScoreSequences(truth->sequences, results->sequences, options.metrics, ExtraResults::kRefuse,
+                              options.results.string()));
   ReportTracking(figures, CombineTracking(figures), report);
   return {};
 }

@@ -26,6 +26,15 @@ struct MotEvalOptions {
 // track_id are left out (counted): a tracker left them unnumbered.
 Status EvaluateMot(const MotEvalOptions& options, Report& report);
 
+// Each truth sequence scored against the results sequence of the same name (one against
+// one pairs whatever the names). Fails naming `results_path` on a truth sequence without
+// results or a results row without an id, and (kRefuse) on results for a sequence the
+// truth does not have; kIgnore leaves those unscored.
+enum class ExtraResults { kRefuse, kIgnore };
+Result<std::vector<MotFigures>> ScoreSequences(const std::vector<TrackSequence>& truth,
+                                               const std::vector<TrackSequence>& results, const MotOptions& options,
+                                               ExtraResults extra, const std::string& results_path);
+
 // The figures of `figures` as Report text (one table row per sequence and COMBINED) and
 // JSON ({"sequences": [...], "combined": {...}}).
 void ReportTracking(const std::vector<MotFigures>& sequences, const MotFigures& combined, Report& report);

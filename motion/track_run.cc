@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "motion/track_run.h"
 
-#include <map>
 
 #include <fmt/format.h>
 
@@ -55,18 +54,8 @@ Status RunTrack(const TrackRunOptions& options, Report& report) {
   report.figures()["mean_track_length"] = total.tracks ? length_sum / total.tracks : 0;
   report.text() += fmt::format("method: {}\n", TrackMethodName(options.tracker.method)) + text;
   if (truth) {
-    std::map<std::string, const TrackSequence*> by_name;
-    for (const TrackSequence& t : tracks) by_name[t.name] = &t;
-    std::vector<MotFigures> figures;
-    for (const TrackSequence& t : truth->sequences) {
-      const TrackSequence* r = truth->sequences.size() == 1 && tracks.size() == 1 ? &tracks[0] : nullptr;
-      if (!r) {
-        auto it = by_name.find(t.name);
-        if (it == by_name.end()) return Fail(fmt::format("the truth's sequence '{}' is not among the detections", t.name));
-        r = it->second;
-      }
-      figures.push_back(EvaluateTracking(t, *r, {}));
-    }
+    GRASPKIT_TRY(const std::vector<MotFigures> figures,  // sequences tracked beyond the truth go unscored
+                 ScoreSequences(truth->sequences, tracks, {}, ExtraResults::kIgnore, options.out.string()));
     Report scores;
     ReportTracking(figures, CombineTracking(figures), scores);
     report.figures()["scores"] = scores.figures();
