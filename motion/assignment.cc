@@ -119,7 +119,7 @@ Assignment SolveMaxAssignment(const std::vector<double>& score, int rows, int co
   return SolveAssignment(cost, rows, cols);
 }
 
-std::vector<AssignmentPart> ConnectedParts(const std::vector<char>& linked, int rows, int cols) {
+std::vector<AssignmentPart> ConnectedParts(const std::vector<std::pair<int, int>>& edges, int rows, int cols) {
   std::vector<int> parent(rows + cols);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](int x) {
@@ -127,12 +127,10 @@ std::vector<AssignmentPart> ConnectedParts(const std::vector<char>& linked, int 
     return x;
   };
   std::vector<char> used(rows + cols, 0);
-  for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j)
-      if (linked[static_cast<size_t>(i) * cols + j]) {
-        parent[find(i)] = find(rows + j);
-        used[i] = used[rows + j] = 1;
-      }
+  for (const auto& [i, j] : edges) {
+    parent[find(i)] = find(rows + j);
+    used[i] = used[rows + j] = 1;
+  }
   std::vector<AssignmentPart> parts;
   std::vector<int> part_of(rows + cols, -1);
   for (int k = 0; k < rows + cols; ++k) {
@@ -146,6 +144,14 @@ std::vector<AssignmentPart> ConnectedParts(const std::vector<char>& linked, int 
     else parts[index].cols.push_back(k - rows);
   }
   return parts;
+}
+
+std::vector<AssignmentPart> ConnectedParts(const std::vector<char>& linked, int rows, int cols) {
+  std::vector<std::pair<int, int>> edges;
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j)
+      if (linked[static_cast<size_t>(i) * cols + j]) edges.emplace_back(i, j);
+  return ConnectedParts(edges, rows, cols);
 }
 
 std::vector<double> PartMatrix(const std::vector<double>& matrix, int cols, const AssignmentPart& part) {

@@ -6,6 +6,7 @@
 // (motion/mot_metrics.h) reproduce TrackEval, which calls scipy, pair for pair.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 namespace graspkit::motion {
@@ -29,6 +30,8 @@ struct AssignmentPart {
   std::vector<int> rows, cols;  // ascending
 };
 std::vector<AssignmentPart> ConnectedParts(const std::vector<char>& linked, int rows, int cols);
+// The same from the edges (row, column) themselves, for graphs too large to hold dense.
+std::vector<AssignmentPart> ConnectedParts(const std::vector<std::pair<int, int>>& edges, int rows, int cols);
 
 // The sub-matrix of `matrix` (rows x cols, row-major) on a part's rows and columns.
 std::vector<double> PartMatrix(const std::vector<double>& matrix, int cols, const AssignmentPart& part);

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <unordered_map>
 
@@ -174,35 +173,20 @@ void IdentityRatios(IdentityFigures& d) {
 // connected part of the graph of pairs ever matched: the optimum is the same as
 // TrackEval's one big assignment, at a fraction of the cost when there are many ids.
 int64_t BestIdentityMatches(const std::unordered_map<uint64_t, int>& potential, int gt_ids, int tracker_ids) {
-  std::vector<int> parent(gt_ids + tracker_ids);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (const auto& [key, count] : potential) parent[find(static_cast<int>(key >> 32))] = find(gt_ids + static_cast<int>(key & 0xffffffffu));
-  std::map<int, std::vector<std::pair<uint64_t, int>>> parts;
-  for (const auto& entry : potential) parts[find(static_cast<int>(entry.first >> 32))].push_back(entry);
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(potential.size());
+  for (const auto& entry : potential)
+    edges.emplace_back(static_cast<int>(entry.first >> 32), static_cast<int>(entry.first & 0xffffffffu));
   int64_t total = 0;
-  for (auto& [root, pairs] : parts) {
-    std::vector<int> gs, ts;
-    for (const auto& [key, count] : pairs) {
-      gs.push_back(static_cast<int>(key >> 32));
-      ts.push_back(static_cast<int>(key & 0xffffffffu));
-    }
-    std::sort(gs.begin(), gs.end());
-    gs.erase(std::unique(gs.begin(), gs.end()), gs.end());
-    std::sort(ts.begin(), ts.end());
-    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-    std::vector<double> score(gs.size() * ts.size(), 0);
-    for (const auto& [key, count] : pairs) {
-      const size_t i = std::lower_bound(gs.begin(), gs.end(), static_cast<int>(key >> 32)) - gs.begin();
-      const size_t j = std::lower_bound(ts.begin(), ts.end(), static_cast<int>(key & 0xffffffffu)) - ts.begin();
-      score[i * ts.size() + j] = count;
-    }
-    const Assignment match = SolveMaxAssignment(score, static_cast<int>(gs.size()), static_cast<int>(ts.size()));
+  for (const AssignmentPart& part : ConnectedParts(edges, gt_ids, tracker_ids)) {
+    std::vector<double> score(part.rows.size() * part.cols.size(), 0);
+    for (size_t i = 0; i < part.rows.size(); ++i)
+      for (size_t j = 0; j < part.cols.size(); ++j)
+        if (auto it = potential.find(PairKey(part.rows[i], part.cols[j])); it != potential.end())
+          score[i * part.cols.size() + j] = it->second;
+    const Assignment match = SolveMaxAssignment(score, static_cast<int>(part.rows.size()), static_cast<int>(part.cols.size()));
     for (size_t k = 0; k < match.rows.size(); ++k)
-      total += static_cast<int64_t>(score[match.rows[k] * ts.size() + match.cols[k]]);
+      total += static_cast<int64_t>(score[match.rows[k] * part.cols.size() + match.cols[k]]);
   }
   return total;
 }
