@@ -23,6 +23,8 @@ class CameraRays {
 
   const calib::Camera& camera() const { return camera_; }
   int width() const { return camera_.width; }
+  // Whether Ray() comes from the undistorted table (else it is affine in col and row).
+  bool distorted() const { return distorted_; }
   int height() const { return camera_.height; }
 
   // (x / z, y / z) of the centre of pixel (col, row): arithmetic without distortion (no

@@ -29,7 +29,9 @@
 namespace graspkit::depth {
 
 struct ObjectRegion {
-  std::vector<cv::Point> pixels;           // (col, row) of the pixels whose centres are inside
+  // (col, row) of the pixels whose centres are inside. Any order works; row-major (as
+  // RegionOf gives them) is the fast one: depth is read four pixels at a time along rows.
+  std::vector<cv::Point> pixels;
   std::optional<double> closing_angle_rad;  // from a rotated box: across its long side, image frame
 };
 

@@ -172,10 +172,10 @@ PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const Eigen::Vec
       [&](size_t i) { return weights ? (*weights)[i] : 1.0; }, viewpoint);
 }
 
-PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const std::vector<size_t>& index,
+PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const uint32_t* index, size_t count,
                     const Eigen::Vector3d& viewpoint) {
   return Pca(
-      index.size(), [&](size_t i) -> const Eigen::Vector3d& { return points[index[i]]; }, [](size_t) { return 1.0; },
+      count, [&](size_t i) -> const Eigen::Vector3d& { return points[index[i]]; }, [](size_t) { return 1.0; },
       viewpoint);
 }
 

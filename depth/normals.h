@@ -27,8 +27,8 @@ struct PcaResult {
 PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero(),
                     const std::vector<double>* weights = nullptr);
 
-// The same for the points `index` of `points` (unweighted).
-PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const std::vector<size_t>& index,
+// The same for the `count` points `index` of `points` (unweighted).
+PcaResult PcaNormal(const std::vector<Eigen::Vector3d>& points, const uint32_t* index, size_t count,
                     const Eigen::Vector3d& viewpoint = Eigen::Vector3d::Zero());
 
 // From the 9 sums of a neighbourhood (count, sum of x, y, z, and of xx, xy, xz, yy, yz,

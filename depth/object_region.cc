@@ -64,16 +64,16 @@ std::optional<ObjectRegion> RegionOf(const Geometry& geometry, int width, int he
     int c0, c1, r0, r1;
     CentreRange(box->x0, box->x1, width, c0, c1);
     CentreRange(box->y0, box->y1, height, r0, r1);
-    for (int c = c0; c <= c1; ++c)
-      for (int r = r0; r <= r1; ++r) region.pixels.emplace_back(c, r);
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) region.pixels.emplace_back(c, r);
   } else if (const auto* rbox = std::get_if<RotatedBox>(&geometry)) {
     const double ca = std::cos(rbox->angle_rad), sa = std::sin(rbox->angle_rad);
     const double reach = std::hypot(rbox->w, rbox->h) / 2;
     int c0, c1, r0, r1;
     CentreRange(rbox->cx - reach, rbox->cx + reach, width, c0, c1);
     CentreRange(rbox->cy - reach, rbox->cy + reach, height, r0, r1);
-    for (int c = c0; c <= c1; ++c) {
-      for (int r = r0; r <= r1; ++r) {
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
         const double dx = c + 0.5 - rbox->cx, dy = r + 0.5 - rbox->cy;
         // Into the box's frame: u along w (angle clockwise on screen), v along h.
         const double u = ca * dx + sa * dy, v = -sa * dx + ca * dy;

@@ -12,7 +12,8 @@
 
 namespace graspkit::depth {
 
-// Empty when the geometry has no area (points, polylines, grasps).
+// Pixels in row-major order. Empty when the geometry has no area (points, polylines,
+// grasps).
 std::optional<ObjectRegion> RegionOf(const Geometry& geometry, int width, int height);
 
 }  // namespace graspkit::depth
