@@ -12,6 +12,7 @@ endif()
 
 option(GRASPKIT_TESTS "Build the test suites" ON)
 option(GRASPKIT_BENCH "Build the benchmarks" OFF)
+option(GRASPKIT_PYTHON "Build the Python module (import graspkit; needs pybind11-dev, python3-dev)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -32,6 +33,11 @@ endforeach()
 # Sample generators (samples/README.md); they use the libraries like any program.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/samples/CMakeLists.txt)
   add_subdirectory(samples)
+endif()
+
+# `import graspkit` (python/; docs/python.md).
+if(GRASPKIT_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(GRASPKIT_TESTS)

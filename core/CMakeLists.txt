@@ -24,3 +24,5 @@ graspkit_add_library(core
 # image_codecs.cc opens OpenCV's imgcodecs on first use instead of linking it (see there).
 target_compile_definitions(graspkit_core PRIVATE
   GRASPKIT_IMGCODECS_SONAME="$<TARGET_SONAME_FILE_NAME:opencv_imgcodecs>")
+# Linked into the Python extension (a shared object) as well as into the programs.
+set_target_properties(graspkit_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

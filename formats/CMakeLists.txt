@@ -58,3 +58,5 @@ graspkit_add_library(formats
     simdjson::simdjson
     yaml-cpp
 )
+# Linked into the Python extension (a shared object) as well as into the programs.
+set_target_properties(graspkit_formats PROPERTIES POSITION_INDEPENDENT_CODE ON)

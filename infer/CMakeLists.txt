@@ -42,3 +42,5 @@ graspkit_add_library(infer
     TBB::tbb
     opencv_imgproc
 )
+# Linked into the Python extension (a shared object) as well as into the programs.
+set_target_properties(graspkit_infer PROPERTIES POSITION_INDEPENDENT_CODE ON)

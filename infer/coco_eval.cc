@@ -141,8 +141,10 @@ void EvaluateImages(const EvalSet& set, const IouModel& model, const std::array<
 // accumulate() for one class: precision[t][r][a][m] and recall[t][a][m].
 struct ClassCurves {
   std::vector<double> precision;  // ((t * kR + r) * kA + a) * kM + m, -1 where no truths
+  std::vector<double> scores;     // the same cells: the score where each recall point is reached
   std::vector<double> recall;     // (t * kA + a) * kM + m
-  ClassCurves() : precision(size_t(kT) * kR * kA * kM, -1), recall(size_t(kT) * kA * kM, -1) {}
+  ClassCurves()
+      : precision(size_t(kT) * kR * kA * kM, -1), scores(precision.size(), -1), recall(size_t(kT) * kA * kM, -1) {}
 };
 
 // For each recall point, the fewest true positives whose recall tp / npig reaches it
@@ -178,6 +180,7 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
   });
   std::vector<uint32_t> flags;
   flags.reserve(keys.size());
+  std::vector<double> kept_scores, score_at;  // score_at[v]: the v-th true positive's score
   std::vector<int> fp_at;  // [v]: false positives seen when the v-th true positive arrives
   std::vector<double> precision_at;
   // maxDets from the largest down: a limit no image-class reaches gives the same curves
@@ -189,33 +192,37 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
       for (int t = 0; t < kT; ++t)
         for (int a = 0; a < kA; ++a) {
           curves.recall[(t * kA + a) * kM + m] = curves.recall[(t * kA + a) * kM + m + 1];
-          for (int r = 0; r < kR; ++r)
-            curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] =
-                curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m + 1];
+          for (int r = 0; r < kR; ++r) {
+            const size_t at = ((size_t(t) * kR + r) * kA + a) * kM + m;
+            curves.precision[at] = curves.precision[at + 1];
+            curves.scores[at] = curves.scores[at + 1];
+          }
         }
       continue;
     }
     for (int a = 0; a < kA; ++a) {
       const int npig = truths_not_ignored[a];
       if (npig == 0) continue;
-      flags.clear();
+      flags.clear(), kept_scores.clear();
       for (const Key& k : keys)
-        if (k.rank < max_dets[m]) flags.push_back(k.flags[a]);
+        if (k.rank < max_dets[m]) flags.push_back(k.flags[a]), kept_scores.push_back(k.score);
       const std::array<int, kR> needed = TruePositivesNeeded(npig, recall_points);
-      fp_at.resize(flags.size() + 1);
+      fp_at.resize(flags.size() + 1), score_at.resize(flags.size() + 1);
       for (int t = 0; t < kT; ++t) {
         // Precision tp / (fp + tp + eps) only rises at a true positive, so the envelope at
         // the first index reaching a recall is the best precision at that or a later true
         // positive. Ignored detections repeat the previous point and change nothing. The
         // loop is branch-free: slot 0 takes the writes of non-TP detections.
         int tp = 0, fp = 0;
-        for (uint32_t f : flags) {
+        for (size_t i = 0; i < flags.size(); ++i) {
+          const uint32_t f = flags[i];
           const int counted = ((f >> (16 + t)) & 1) ^ 1;
           const int matched = (f >> t) & 1;
           const int is_tp = matched & counted;
           tp += is_tp;
           fp += (matched ^ 1) & counted;
           fp_at[is_tp ? tp : 0] = fp;
+          score_at[is_tp ? tp : 0] = kept_scores[i];
         }
         curves.recall[(t * kA + a) * kM + m] = double(tp) / npig;
         precision_at.assign(tp + 2, 0.0);
@@ -224,9 +231,14 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
         // Recall 0 is reached at the first detection, where the envelope is the best
         // precision of any true positive (0 without one); a recall beyond the last true
         // positive is never reached (COCOeval's caught IndexError leaves 0).
+        // scores: COCOeval's dtScoresSorted at searchsorted(recall, point): the v-th true
+        // positive's detection, or the first detection for a recall of 0 (reached there,
+        // true positive or not); 0 past the end, as for precision.
         for (int r = 0; r < kR; ++r) {
+          const size_t at = ((size_t(t) * kR + r) * kA + a) * kM + m;
           const int v = std::max(needed[r], 1);
-          curves.precision[((size_t(t) * kR + r) * kA + a) * kM + m] = v > tp ? 0 : precision_at[v];
+          curves.precision[at] = v > tp ? 0 : precision_at[v];
+          curves.scores[at] = needed[r] == 0 ? (flags.empty() ? 0 : kept_scores[0]) : needed[r] > tp ? 0 : score_at[needed[r]];
         }
       }
     }
@@ -336,6 +348,24 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
     out.classes.push_back(std::move(c));
   }
   for (int i = 0; i < 12; ++i) out.stats[i] = stats[i].Value();
+  if (params.keep_curves) {
+    // COCOeval's eval arrays, class k between r and a (numpy C order of [T, R, K, A, M]).
+    out.precision.resize(size_t(kT) * kR * K * kA * kM);
+    out.scores.resize(out.precision.size());
+    out.recall.resize(size_t(kT) * K * kA * kM);
+    for (int k = 0; k < K; ++k)
+      for (int t = 0; t < kT; ++t)
+        for (int a = 0; a < kA; ++a)
+          for (int m = 0; m < kM; ++m) {
+            out.recall[((size_t(t) * K + k) * kA + a) * kM + m] = curves[k].recall[(t * kA + a) * kM + m];
+            for (int r = 0; r < kR; ++r) {
+              const size_t from = ((size_t(t) * kR + r) * kA + a) * kM + m;
+              const size_t to = (((size_t(t) * kR + r) * K + k) * kA + a) * kM + m;
+              out.precision[to] = curves[k].precision[from];
+              out.scores[to] = curves[k].scores[from];
+            }
+          }
+  }
   out.ar50 = ar50.Value();
   out.ar75 = ar75.Value();
   out.images.resize(set.images.size());

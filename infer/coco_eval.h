@@ -48,6 +48,9 @@ struct CocoEvaluation {
   std::vector<CocoClassFigures> classes;
   std::vector<CocoImageCounts> images;  // in EvalSet::images order
   double ar50 = -1, ar75 = -1;  // recall at IoU 0.50 and 0.75, all areas, the last maxDets
+  // With CocoParams::keep_curves, COCOeval.accumulate()'s eval arrays in numpy C order:
+  // precision and scores [T][R][K][A][M], recall [T][K][A][M] (K: EvalSet::classes).
+  std::vector<double> precision, scores, recall;
 };
 
 // The IoU thresholds and recall points exactly as COCOeval's np.linspace makes them.
@@ -65,6 +68,7 @@ inline constexpr CocoAreaRanges kCocoAreaRanges = {
 struct CocoParams {
   CocoAreaRanges ranges = kCocoAreaRanges;
   std::array<int, 3> max_dets{1, 10, 100};
+  bool keep_curves = false;  // fill CocoEvaluation's precision, scores and recall
 };
 
 // Runs COCOeval's evaluate, accumulate and summarize over `set` with overlaps from

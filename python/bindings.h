@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: MIT
+// The parts of the _graspkit extension module, each binding one area of the libraries.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace graspkit::python {
+
+void BindMask(pybind11::module_& m);  // mask_bindings.cc: graspkit.mask's kernels
+void BindCoco(pybind11::module_& m);  // coco_bindings.cc: graspkit.COCOeval's engine
+
+}  // namespace graspkit::python

@@ -1,0 +1,250 @@
+# SPDX-License-Identifier: MIT
+"""pycocotools.cocoeval.COCOeval and Params, attribute for attribute: params (imgIds,
+catIds, iouThrs, recThrs, maxDets, areaRng, areaRngLbl, useCats, iouType), evaluate(),
+accumulate(), summarize(), stats, and eval['precision'] / ['recall'] / ['scores'] shaped
+[T, R, K, A, M] as pycocotools makes them. The matching and the curves are graspkit's
+evaluator (infer/coco_eval.h, the one `graspkit eval --metric coco` runs), in C++ with
+the interpreter released; summarize() is pycocotools' own arithmetic on those arrays.
+
+    from graspkit import COCOeval      # instead of: from pycocotools.cocoeval import COCOeval
+
+What this version evaluates: iouType 'bbox' and 'segm' with the default iouThrs and
+recThrs, four area ranges and three maxDets (any values). Other settings raise
+NotImplementedError; so does reading evalImgs (the per-image records are not built).
+"""
+import copy
+import datetime
+import json
+import time
+
+import numpy as np
+
+from . import _graspkit as _g
+
+__all__ = ['COCOeval', 'Params']
+
+
+class Params:
+    """Evaluation settings, as pycocotools.cocoeval.Params."""
+
+    def setDetParams(self):
+        self.imgIds = []
+        self.catIds = []
+        self.iouThrs = np.linspace(.5, 0.95, int(np.round((0.95 - .5) / .05)) + 1, endpoint=True)
+        self.recThrs = np.linspace(.0, 1.00, int(np.round((1.00 - .0) / .01)) + 1, endpoint=True)
+        self.maxDets = [1, 10, 100]
+        self.areaRng = [[0 ** 2, 1e5 ** 2], [0 ** 2, 32 ** 2], [32 ** 2, 96 ** 2], [96 ** 2, 1e5 ** 2]]
+        self.areaRngLbl = ['all', 'small', 'medium', 'large']
+        self.useCats = 1
+
+    def setKpParams(self):
+        self.imgIds = []
+        self.catIds = []
+        self.iouThrs = np.linspace(.5, 0.95, int(np.round((0.95 - .5) / .05)) + 1, endpoint=True)
+        self.recThrs = np.linspace(.0, 1.00, int(np.round((1.00 - .0) / .01)) + 1, endpoint=True)
+        self.maxDets = [20]
+        self.areaRng = [[0 ** 2, 1e5 ** 2], [32 ** 2, 96 ** 2], [96 ** 2, 1e5 ** 2]]
+        self.areaRngLbl = ['all', 'medium', 'large']
+        self.useCats = 1
+        self.kpt_oks_sigmas = np.array([.26, .25, .25, .35, .35, .79, .79, .72, .72, .62, .62, 1.07, 1.07, .87, .87,
+                                        .89, .89]) / 10.0
+
+    def __init__(self, iouType='segm'):
+        if iouType == 'segm' or iouType == 'bbox':
+            self.setDetParams()
+        elif iouType == 'keypoints':
+            self.setKpParams()
+        else:
+            raise Exception('iouType not supported')
+        self.iouType = iouType
+        # useSegm is deprecated
+        self.useSegm = None
+
+
+def _json_default(value):
+    """What json cannot write but results carry after loadRes: arrays, numpy scalars,
+    RLE counts as bytes."""
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating):
+        return float(value)
+    if isinstance(value, bytes):
+        return value.decode('ascii')
+    raise TypeError('cannot write {} as JSON'.format(type(value).__name__))
+
+
+class COCOeval:
+    def __init__(self, cocoGt=None, cocoDt=None, iouType='segm'):
+        if not iouType:
+            print('iouType not specified. use default iouType segm')
+        self.cocoGt = cocoGt
+        self.cocoDt = cocoDt
+        self.eval = {}
+        self.params = Params(iouType=iouType)
+        self._paramsEval = {}
+        self.stats = []
+        self.ious = {}
+        self.threads = 0  # graspkit: worker threads (0: one per core); results do not depend on it
+        self._curves = None
+        if cocoGt is not None:
+            self.params.imgIds = sorted(cocoGt.getImgIds())
+            self.params.catIds = sorted(cocoGt.getCatIds())
+
+    @property
+    def evalImgs(self):
+        raise NotImplementedError('graspkit.COCOeval does not build the per-image records (evalImgs); '
+                                  'eval, stats and summarize() are as pycocotools')
+
+    def _check_supported(self, p):
+        default = Params(iouType='bbox')
+        if p.iouType not in ('bbox', 'segm'):
+            raise NotImplementedError("graspkit.COCOeval evaluates iouType 'bbox' and 'segm' (not '{}')".format(p.iouType))
+        if not np.array_equal(np.asarray(p.iouThrs, dtype=float), default.iouThrs) or \
+                not np.array_equal(np.asarray(p.recThrs, dtype=float), default.recThrs):
+            raise NotImplementedError('graspkit.COCOeval evaluates the default iouThrs and recThrs')
+        if len(p.areaRng) != 4 or len(p.maxDets) != 3:
+            raise NotImplementedError('graspkit.COCOeval evaluates four areaRng and three maxDets')
+
+    def _run(self, p):
+        """The engine over p's images and categories: gt and results restricted to them (all
+        categories as one when useCats is 0), as JSON."""
+        self._check_supported(p)
+        img_ids = set(int(i) for i in p.imgIds)
+        cat_ids = set(int(c) for c in p.catIds)
+
+        def keep(ann):
+            return ann['image_id'] in img_ids and (not p.useCats or ann['category_id'] in cat_ids)
+
+        def pooled(anns):
+            if p.useCats:
+                return anns
+            out = []
+            for ann in anns:
+                ann = dict(ann)
+                ann['category_id'] = 1
+                out.append(ann)
+            return out
+
+        gt = self.cocoGt.dataset
+        images = [img for img in gt['images'] if img['id'] in img_ids]
+        if p.useCats:
+            categories = [c for c in gt['categories'] if c['id'] in cat_ids]
+        else:
+            categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
+        gt_json = json.dumps({'images': images, 'categories': categories,
+                              'annotations': pooled([a for a in gt['annotations'] if keep(a)])}, default=_json_default)
+        dt_json = json.dumps(pooled([a for a in self.cocoDt.dataset['annotations'] if keep(a)]), default=_json_default)
+        first_has_bbox = self.cocoDt._first_result_has_bbox
+        if first_has_bbox is None:  # a results COCO not made by loadRes: as its first annotation says
+            anns = self.cocoDt.dataset.get('annotations', [])
+            first_has_bbox = bool(anns) and 'bbox' in anns[0] and not anns[0]['bbox'] == []
+        return _g.coco_evaluate(gt_json, dt_json, first_has_bbox, p.iouType,
+                                [list(map(float, r)) for r in p.areaRng], [int(m) for m in p.maxDets], int(self.threads))
+
+    def evaluate(self):
+        """Matches every image's results to its ground truth (pycocotools' evaluateImg
+        rules) and builds the curves accumulate() hands out."""
+        tic = time.time()
+        print('Running per image evaluation...')
+        p = self.params
+        if p.useSegm is not None:
+            p.iouType = 'segm' if p.useSegm == 1 else 'bbox'
+            print('useSegm (deprecated) is not None. Running {} evaluation'.format(p.iouType))
+        print('Evaluate annotation type *{}*'.format(p.iouType))
+        p.imgIds = list(np.unique(p.imgIds))
+        if p.useCats:
+            p.catIds = list(np.unique(p.catIds))
+        p.maxDets = sorted(p.maxDets)
+        self.params = p
+        self._curves = self._run(p)
+        self._paramsEval = copy.deepcopy(self.params)
+        print('DONE (t={:0.2f}s).'.format(time.time() - tic))
+
+    def accumulate(self, p=None):
+        """eval: precision and scores [T, R, K, A, M], recall [T, K, A, M] (-1 where a
+        category has no ground truth), as pycocotools' accumulate."""
+        print('Accumulating evaluation results...')
+        tic = time.time()
+        if self._curves is None:
+            print('Please run evaluate() first')
+        if p is None:
+            p = self.params
+        p.catIds = p.catIds if p.useCats == 1 else [-1]
+        curves = self._curves
+        same = (list(p.imgIds) == list(self._paramsEval.imgIds) and list(p.catIds) == list(self._paramsEval.catIds
+                if self._paramsEval.useCats else [-1]) and list(p.maxDets) == list(self._paramsEval.maxDets) and
+                [list(r) for r in p.areaRng] == [list(r) for r in self._paramsEval.areaRng])
+        if not same:  # another selection: the same matching over it (pycocotools' subsets)
+            q = copy.deepcopy(p)
+            q.useCats = self._paramsEval.useCats
+            if not q.useCats:
+                q.catIds = self._paramsEval.catIds
+            curves = self._run(q)
+        T, R, K = len(p.iouThrs), len(p.recThrs), curves['precision'].shape[2]
+        A, M = len(p.areaRng), len(p.maxDets)
+        self.eval = {
+            'params': p,
+            'counts': [T, R, K, A, M],
+            'date': datetime.datetime.now().strftime('%Y-%m-%d %H:%M:%S'),
+            'precision': curves['precision'],
+            'recall': curves['recall'],
+            'scores': curves['scores'],
+        }
+        print('DONE (t={:0.2f}s).'.format(time.time() - tic))
+
+    def summarize(self):
+        """Prints the twelve lines and sets stats, with pycocotools' own arithmetic."""
+        def _summarize(ap=1, iouThr=None, areaRng='all', maxDets=100):
+            p = self.params
+            iStr = ' {:<18} {} @[ IoU={:<9} | area={:>6s} | maxDets={:>3d} ] = {:0.3f}'
+            titleStr = 'Average Precision' if ap == 1 else 'Average Recall'
+            typeStr = '(AP)' if ap == 1 else '(AR)'
+            iouStr = '{:0.2f}:{:0.2f}'.format(p.iouThrs[0], p.iouThrs[-1]) if iouThr is None else '{:0.2f}'.format(iouThr)
+            aind = [i for i, aRng in enumerate(p.areaRngLbl) if aRng == areaRng]
+            mind = [i for i, mDet in enumerate(p.maxDets) if mDet == maxDets]
+            if ap == 1:
+                s = self.eval['precision']
+                if iouThr is not None:
+                    t = np.where(iouThr == p.iouThrs)[0]
+                    s = s[t]
+                s = s[:, :, :, aind, mind]
+            else:
+                s = self.eval['recall']
+                if iouThr is not None:
+                    t = np.where(iouThr == p.iouThrs)[0]
+                    s = s[t]
+                s = s[:, :, aind, mind]
+            if len(s[s > -1]) == 0:
+                mean_s = -1
+            else:
+                mean_s = np.mean(s[s > -1])
+            print(iStr.format(titleStr, typeStr, iouStr, areaRng, maxDets, mean_s))
+            return mean_s
+
+        def _summarizeDets():
+            stats = np.zeros((12,))
+            stats[0] = _summarize(1)
+            stats[1] = _summarize(1, iouThr=.5, maxDets=self.params.maxDets[2])
+            stats[2] = _summarize(1, iouThr=.75, maxDets=self.params.maxDets[2])
+            stats[3] = _summarize(1, areaRng='small', maxDets=self.params.maxDets[2])
+            stats[4] = _summarize(1, areaRng='medium', maxDets=self.params.maxDets[2])
+            stats[5] = _summarize(1, areaRng='large', maxDets=self.params.maxDets[2])
+            stats[6] = _summarize(0, maxDets=self.params.maxDets[0])
+            stats[7] = _summarize(0, maxDets=self.params.maxDets[1])
+            stats[8] = _summarize(0, maxDets=self.params.maxDets[2])
+            stats[9] = _summarize(0, areaRng='small', maxDets=self.params.maxDets[2])
+            stats[10] = _summarize(0, areaRng='medium', maxDets=self.params.maxDets[2])
+            stats[11] = _summarize(0, areaRng='large', maxDets=self.params.maxDets[2])
+            return stats
+
+        if not self.eval:
+            raise Exception('Please run accumulate() first')
+        if self.params.iouType not in ('segm', 'bbox'):
+            raise NotImplementedError('graspkit.COCOeval summarizes bbox and segm evaluations')
+        self.stats = _summarizeDets()
+
+    def __str__(self):
+        self.summarize()
+        return ''
