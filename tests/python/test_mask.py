@@ -14,6 +14,11 @@ from graspkit import mask as maskUtils
 SHARED = os.path.join(os.environ.get('GRASPKIT_SOURCE_DIR', '../..'), '..', 'shared', 'data', 'coco-eval')
 
 
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
 class EncodeDecode(unittest.TestCase):
     def test_hand_encoded_string(self):
         # counts 0, 40, 2, 3 (no zeros, 40 ones, 2 zeros, 3 ones, column by column) on a
@@ -117,7 +122,7 @@ class FromPython(unittest.TestCase):
 @unittest.skipUnless(os.path.isdir(SHARED), 'the shared data (../shared/data) is not here')
 class CocoCrowdMasks(unittest.TestCase):
     def test_crowd_areas_and_round_trip(self):
-        gt = json.load(open(os.path.join(SHARED, 'instances_val2014_100.json')))
+        gt = load_json(os.path.join(SHARED, 'instances_val2014_100.json'))
         expected = {905500000715: 38731, 900100000257: 10513, 900100000357: 6341, 900100000544: 133271,
                     900100000764: 5400, 900100000985: 6698, 900100001176: 467, 906200000564: 31490,
                     908400000632: 19830}

@@ -1,0 +1,189 @@
+# SPDX-License-Identifier: MIT
+"""graspkit.COCO and graspkit.COCOeval as drop-ins for pycocotools': stats, and
+eval['precision'], ['recall'] and ['scores'] equal to what pycocotools' logic makes
+(tools/cocoeval_reference.py, a numpy port sharing no code with graspkit) on the fixtures
+of make_coco_fixtures.py and on COCO's own fake results (shared data)."""
+import contextlib
+import copy
+import io
+import json
+import os
+import sys
+import unittest
+
+import numpy as np
+
+from graspkit import COCO, COCOeval
+
+SOURCE = os.environ.get('GRASPKIT_SOURCE_DIR', os.path.join(os.path.dirname(__file__), '..', '..'))
+DATA = os.path.join(SOURCE, 'tests', 'python', 'data')
+SHARED = os.path.join(SOURCE, '..', 'shared', 'data', 'coco-eval')
+sys.path.insert(0, os.path.join(SOURCE, 'tools'))
+import cocoeval_reference as reference  # noqa: E402
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def quiet(function, *args):
+    with contextlib.redirect_stdout(io.StringIO()):
+        return function(*args)
+
+
+def run(gt_file, results, iou_type, setup=None):
+    """evaluate + accumulate (pycocotools' prints swallowed); `results` as loadRes takes it."""
+    def go():
+        gt = COCO(gt_file)
+        dt = gt.loadRes(results)
+        E = COCOeval(gt, dt, iou_type)
+        if setup:
+            setup(E.params)
+        E.evaluate()
+        E.accumulate()
+        return E
+    return quiet(go)
+
+
+class Arrays(unittest.TestCase):
+    def assertArraysEqual(self, E, expected):
+        for key in ('precision', 'recall', 'scores'):
+            self.assertEqual(E.eval[key].shape, expected[key].shape, key)
+            np.testing.assert_allclose(E.eval[key], expected[key], rtol=0, atol=1e-10, err_msg=key)
+
+    def test_fixtures_equal_the_reference(self):
+        gt = os.path.join(DATA, 'small_gt.json')
+        for name, results, iou_type, max_dets in [
+                ('small_bbox', 'small_bbox_results.json', 'bbox', [1, 10, 100]),
+                ('small_bbox_maxdets_1_5_10', 'small_bbox_results.json', 'bbox', [1, 5, 10]),
+                ('small_segm', 'small_segm_results.json', 'segm', [1, 10, 100]),
+                ('small_segm_box_area', 'small_segm_box_results.json', 'segm', [1, 10, 100])]:
+            with self.subTest(name):
+                def setup(p, m=max_dets):
+                    p.maxDets = m
+                E = run(gt, os.path.join(DATA, results), iou_type, setup)
+                self.assertArraysEqual(E, np.load(os.path.join(DATA, name + '.npz')))
+                self.assertEqual(E.eval['counts'], [10, 101, 4, 4, 3])
+                self.assertTrue((E.eval['precision'][:, :, 3] == -1).all())  # category 7 has no truths
+
+    def test_use_cats_0_pools_every_category(self):
+        gt = load_json(os.path.join(DATA, 'small_gt.json'))
+        results = load_json(os.path.join(DATA, 'small_bbox_results.json'))
+        pooled_gt = dict(gt, categories=[{'id': 1, 'name': 'all'}],
+                         annotations=[dict(a, category_id=1) for a in gt['annotations']])
+        expected = dict(zip(('precision', 'recall', 'scores'),
+                            reference.evaluate(pooled_gt, [dict(r, category_id=1) for r in results], 'bbox')))
+
+        def setup(p):
+            p.useCats = 0
+        E = run(os.path.join(DATA, 'small_gt.json'), copy.deepcopy(results), 'bbox', setup)
+        self.assertArraysEqual(E, expected)
+
+    def test_img_ids_subset_and_accumulate_over_fewer_categories(self):
+        gt = load_json(os.path.join(DATA, 'small_gt.json'))
+        results = load_json(os.path.join(DATA, 'small_bbox_results.json'))
+        keep = {1, 2, 3, 5, 6, 9}
+        sub_gt = dict(gt, images=[i for i in gt['images'] if i['id'] in keep],
+                      annotations=[a for a in gt['annotations'] if a['image_id'] in keep])
+        expected = reference.evaluate(sub_gt, [r for r in results if r['image_id'] in keep], 'bbox')
+
+        def setup(p):
+            p.imgIds = sorted(keep)
+        E = run(os.path.join(DATA, 'small_gt.json'), copy.deepcopy(results), 'bbox', setup)
+        self.assertArraysEqual(E, dict(zip(('precision', 'recall', 'scores'), expected)))
+        # accumulate(p) over two of the categories: those categories' slices.
+        p = copy.deepcopy(E.params)
+        p.catIds = [2, 5]
+        quiet(E.accumulate, p)
+        np.testing.assert_allclose(E.eval['precision'], expected[0][:, :, 1:3], atol=1e-10)
+        self.assertEqual(E.eval['counts'][2], 2)
+
+    @unittest.skipUnless(os.path.isdir(SHARED), 'the shared data (../shared/data) is not here')
+    def test_coco_fake_results_equal_the_reference_and_pycocotools_stats(self):
+        gt_file = os.path.join(SHARED, 'instances_val2014_100.json')
+        res_file = os.path.join(SHARED, 'instances_val2014_fakebbox100_results.json')
+        E = run(gt_file, res_file, 'bbox')
+        expected = reference.evaluate(load_json(gt_file), load_json(res_file), 'bbox')
+        self.assertArraysEqual(E, dict(zip(('precision', 'recall', 'scores'), expected)))
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            E.summarize()
+        # cocoapi results/val2014_fake_eval_res.txt (shared/data/README.md)
+        np.testing.assert_allclose(E.stats, [0.5045806987, 0.6969727247, 0.5729816670, 0.5856257209, 0.5193996948,
+                                             0.5013978986, 0.3868127796, 0.5936795763, 0.5953529829, 0.6398109626,
+                                             0.5664205979, 0.5642905983], atol=1e-10)
+        lines = out.getvalue().splitlines()
+        self.assertEqual(len(lines), 12)
+        self.assertEqual(lines[0], ' Average Precision  (AP) @[ IoU=0.50:0.95 | area=   all | maxDets=100 ] = 0.505')
+        self.assertEqual(lines[6], ' Average Recall     (AR) @[ IoU=0.50:0.95 | area=   all | maxDets=  1 ] = 0.387')
+
+
+class LoadRes(unittest.TestCase):
+    def setUp(self):
+        self.gt = quiet(COCO, os.path.join(DATA, 'small_gt.json'))
+        self.results = load_json(os.path.join(DATA, 'small_bbox_results.json'))
+
+    def test_file_list_and_array_give_the_same_evaluation(self):
+        def stats(res):
+            E = COCOeval(self.gt, quiet(self.gt.loadRes, res), 'bbox')
+            quiet(E.evaluate)
+            quiet(E.accumulate)
+            quiet(E.summarize)
+            return E.stats
+        from_file = stats(os.path.join(DATA, 'small_bbox_results.json'))
+        from_list = stats(copy.deepcopy(self.results))
+        array = np.array([[r['image_id']] + r['bbox'] + [r['score'], r['category_id']] for r in self.results])
+        from_array = stats(array)
+        np.testing.assert_array_equal(from_file, from_list)
+        np.testing.assert_array_equal(from_file, from_array)
+
+    def test_pycocotools_rules(self):
+        res = quiet(self.gt.loadRes, copy.deepcopy(self.results))
+        first = res.anns[1]
+        self.assertEqual(first['iscrowd'], 0)
+        self.assertEqual(first['area'], first['bbox'][2] * first['bbox'][3])
+        x, y, w, h = first['bbox']
+        self.assertEqual(first['segmentation'], [[x, y, x, y + h, x + w, y + h, x + w, y]])
+        self.assertEqual(sorted(res.anns), list(range(1, len(self.results) + 1)))
+        segm = quiet(self.gt.loadRes, os.path.join(DATA, 'small_segm_results.json'))
+        ann = segm.anns[1]
+        self.assertEqual(len(ann['bbox']), 4)
+        self.assertGreater(ann['area'], 0)
+
+    def test_results_for_unknown_images_are_refused(self):
+        with self.assertRaises(AssertionError):
+            quiet(self.gt.loadRes, [{'image_id': 999, 'category_id': 1, 'bbox': [0, 0, 1, 1], 'score': 0.5}])
+
+    def test_index_queries(self):
+        self.assertEqual(sorted(self.gt.getCatIds()), [1, 2, 5, 7])
+        self.assertEqual(self.gt.getCatIds(catNms=['c2']), [2])
+        self.assertEqual(sorted(self.gt.getImgIds()), list(range(1, 13)))
+        ids = self.gt.getAnnIds(imgIds=[1], iscrowd=None)
+        self.assertTrue(all(a['image_id'] == 1 for a in self.gt.loadAnns(ids)))
+        self.assertEqual(set(self.gt.getImgIds(catIds=[2])), set(self.gt.catToImgs[2]))
+        ann = self.gt.loadAnns(ids)[0]
+        m = self.gt.annToMask(ann)
+        self.assertEqual(m.shape, (120, 160))
+        self.assertEqual(m.sum(), ann['area'])
+
+
+class Refusals(unittest.TestCase):
+    def test_unsupported_settings_say_so(self):
+        gt = quiet(COCO, os.path.join(DATA, 'small_gt.json'))
+        dt = quiet(gt.loadRes, os.path.join(DATA, 'small_bbox_results.json'))
+        E = COCOeval(gt, dt, 'bbox')
+        E.params.iouThrs = np.array([0.5])
+        with self.assertRaises(NotImplementedError):
+            quiet(E.evaluate)
+        with self.assertRaises(NotImplementedError):
+            E.evalImgs
+        with self.assertRaises(Exception):
+            COCOeval(gt, dt, 'nonsense')
+        E = COCOeval(gt, dt, 'bbox')
+        with self.assertRaises(Exception):
+            E.summarize()  # before accumulate, as pycocotools
+
+
+if __name__ == '__main__':
+    unittest.main()
