@@ -4,7 +4,9 @@
 // `graspkit eval --metric coco` runs, returning accumulate()'s arrays.
 #include <array>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -36,39 +38,43 @@ py::array_t<double> Array(const std::vector<double>& values, std::vector<py::ssi
   return out;
 }
 
-// `first_has_bbox`: whether the results' first entry had a bbox before loadRes filled in
-// the others' (pycocotools then takes every result's area from its bbox).
-py::dict Evaluate(const std::string& gt_json, const std::string& dt_json, bool first_has_bbox, const std::string& iou_type,
-                  const std::vector<std::array<double, 2>>& area_ranges, const std::vector<int>& max_dets, int threads) {
+struct Settings {
+  infer::IouType type = infer::IouType::kBbox;
+  infer::CocoParams params;
+  int threads = 0;
+};
+
+Settings SettingsOf(const std::string& iou_type, const std::vector<std::array<double, 2>>& area_ranges,
+                    const std::vector<int>& max_dets, int threads) {
   if (area_ranges.size() != 4 || max_dets.size() != 3)
     throw py::value_error("graspkit.COCOeval evaluates four area ranges and three maxDets (as pycocotools' defaults)");
-  infer::IouType type;
-  if (iou_type == "bbox") type = infer::IouType::kBbox;
-  else if (iou_type == "segm") type = infer::IouType::kSegm;
+  Settings s;
+  if (iou_type == "bbox") s.type = infer::IouType::kBbox;
+  else if (iou_type == "segm") s.type = infer::IouType::kSegm;
   else throw py::value_error("iouType '" + iou_type + "': graspkit.COCOeval evaluates 'bbox' and 'segm'");
-  infer::CocoParams params;
-  for (int a = 0; a < 4; ++a) params.ranges[a] = area_ranges[a];
-  for (int m = 0; m < 3; ++m) params.max_dets[m] = max_dets[m];
-  params.keep_curves = true;
+  for (int a = 0; a < 4; ++a) s.params.ranges[a] = area_ranges[a];
+  for (int m = 0; m < 3; ++m) s.params.max_dets[m] = max_dets[m];
+  s.params.keep_curves = true;
+  s.threads = threads;
+  return s;
+}
+
+// The evaluation of `table` (read against `truth`), with the interpreter released by the
+// caller; accumulate()'s arrays as numpy.
+py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const Settings& s) {
   infer::CocoEvaluation evaluation;
   std::vector<int> class_ids;
-  size_t images = 0;
   {
     py::gil_scoped_release free;
     std::optional<tbb::global_control> limit;
-    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+    if (s.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(s.threads));
     Report report;
-    const Dataset truth = OrRaise(formats::ParseCoco(gt_json, "cocoGt", formats::ReadOptions{}, report));
-    formats::DetectionTable table =
-        OrRaise(formats::ParseCocoDetections(dt_json, "cocoDt", truth, formats::ReadOptions{}, report));
-    table.first_has_bbox = first_has_bbox;
     infer::EvalSetOptions options;
     options.detections_path = "cocoDt";
     const infer::EvalSet set = OrRaise(infer::BuildEvalSet(truth, table, options, report));
-    const std::unique_ptr<infer::IouModel> model = OrRaise(infer::MakeIouModel(set, type));
-    evaluation = infer::EvaluateCoco(set, *model, params);
+    const std::unique_ptr<infer::IouModel> model = OrRaise(infer::MakeIouModel(set, s.type));
+    evaluation = infer::EvaluateCoco(set, *model, s.params);
     class_ids = set.class_ids;
-    images = set.images.size();
   }
   const py::ssize_t T = infer::kCocoIouThresholds, R = infer::kCocoRecallPoints, K = static_cast<py::ssize_t>(class_ids.size());
   py::dict out;
@@ -76,8 +82,178 @@ py::dict Evaluate(const std::string& gt_json, const std::string& dt_json, bool f
   out["recall"] = Array(evaluation.recall, {T, K, 4, 3});
   out["scores"] = Array(evaluation.scores, {T, R, K, 4, 3});
   out["cat_ids"] = class_ids;
-  out["images"] = images;
   return out;
+}
+
+Dataset ParseTruth(const std::string& gt_json) {
+  py::gil_scoped_release free;
+  Report report;
+  return OrRaise(formats::ParseCoco(gt_json, "cocoGt", formats::ReadOptions{}, report));
+}
+
+// `first_has_bbox`: whether the results' first entry had a bbox before loadRes filled in
+// the others' (pycocotools then takes every result's area from its bbox).
+py::dict Evaluate(const std::string& gt_json, const std::string& dt_json, bool first_has_bbox, const std::string& iou_type,
+                  const std::vector<std::array<double, 2>>& area_ranges, const std::vector<int>& max_dets, int threads) {
+  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, threads);
+  const Dataset truth = ParseTruth(gt_json);
+  formats::DetectionTable table;
+  {
+    py::gil_scoped_release free;
+    Report report;
+    table = OrRaise(formats::ParseCocoDetections(dt_json, "cocoDt", truth, formats::ReadOptions{}, report));
+  }
+  table.first_has_bbox = first_has_bbox;
+  return Run(truth, table, settings);
+}
+
+using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using Ints = py::array_t<int64_t, py::array::c_style | py::array::forcecast>;
+
+// Box results held as columns (COCO.loadRes' fast path): image ids, category ids, scores
+// and n x 4 boxes; every result's area its box's.
+py::dict EvaluateBoxes(const std::string& gt_json, const Ints& image_ids, const Ints& category_ids, const Doubles& scores,
+                       const Doubles& boxes, const std::string& iou_type, const std::vector<std::array<double, 2>>& area_ranges,
+                       const std::vector<int>& max_dets, int threads) {
+  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, threads);
+  const size_t n = static_cast<size_t>(image_ids.size());
+  if (static_cast<size_t>(category_ids.size()) != n || static_cast<size_t>(scores.size()) != n ||
+      boxes.ndim() != 2 || static_cast<size_t>(boxes.shape(0)) != n || boxes.shape(1) != 4)
+    throw py::value_error("results: image ids, category ids, scores and n x 4 boxes of one length");
+  const Dataset truth = ParseTruth(gt_json);
+  formats::DetectionTable table;
+  {
+    py::gil_scoped_release free;
+    std::unordered_map<int64_t, uint32_t> sample_of;
+    const std::vector<int64_t> ids = formats::CocoImageIds(truth);
+    for (size_t i = 0; i < ids.size(); ++i) sample_of.emplace(ids[i], static_cast<uint32_t>(i));
+    table.Reserve(n);
+    const int64_t* image = image_ids.data();
+    const int64_t* category = category_ids.data();
+    const double* score = scores.data();
+    const double* box = boxes.data();
+    for (size_t d = 0; d < n; ++d) {
+      const auto sample = sample_of.find(image[d]);
+      if (sample == sample_of.end())
+        throw std::invalid_argument("result " + std::to_string(d + 1) + ": image_id " + std::to_string(image[d]) +
+                                    " is not in the ground truth");
+      const double* b = box + 4 * d;
+      table.Add(sample->second, static_cast<int>(category[d]), score[d], Box{b[0], b[1], b[0] + b[2], b[1] + b[3]});
+    }
+    table.first_has_bbox = true;
+  }
+  return Run(truth, table, settings);
+}
+
+// loadRes' pass over box results, in place as pycocotools makes it (area w * h, id 1..n,
+// iscrowd 0, the box's outline as segmentation when there is none), returning the columns
+// EvaluateBoxes takes. Fails on a result without image_id, category_id, score or a
+// 4-number bbox (naming it).
+py::tuple PrepareBoxResults(const py::list& results) {
+  // The CPython API directly: this runs once per result (500,000 at val2017 scale), and
+  // pybind11's wrappers cost several times the work itself.
+  const size_t n = results.size();
+  Ints image_ids(static_cast<py::ssize_t>(n)), category_ids(static_cast<py::ssize_t>(n));
+  Doubles scores(static_cast<py::ssize_t>(n)), boxes({static_cast<py::ssize_t>(n), py::ssize_t{4}});
+  int64_t* image = image_ids.mutable_data();
+  int64_t* category = category_ids.mutable_data();
+  double* score = scores.mutable_data();
+  double* box = boxes.mutable_data();
+  const py::str k_image("image_id"), k_category("category_id"), k_score("score"), k_bbox("bbox"), k_area("area"),
+      k_id("id"), k_iscrowd("iscrowd"), k_segmentation("segmentation");
+  const py::int_ zero(0);
+  // Two new lists per result would run the cyclic collector over the whole heap again and
+  // again (most of the time, measured); nothing made here can form a cycle.
+  struct CollectorPaused {
+    int was_enabled = PyGC_Disable();
+    ~CollectorPaused() {
+      if (was_enabled) PyGC_Enable();
+    }
+  } paused;
+  auto fail = [](size_t d, const std::string& what) {
+    PyErr_Clear();
+    throw py::value_error("result " + std::to_string(d + 1) + ": " + what);
+  };
+  auto number = [&](PyObject* value, size_t d, const char* name) {
+    const double v = value ? PyFloat_AsDouble(value) : -1.0;
+    if (!value || (v == -1.0 && PyErr_Occurred())) fail(d, std::string("no number ") + name);
+    return v;
+  };
+  for (size_t d = 0; d < n; ++d) {
+    PyObject* ann = PyList_GET_ITEM(results.ptr(), static_cast<py::ssize_t>(d));
+    if (!PyDict_Check(ann)) fail(d, "not a dict");
+    PyObject* id = PyDict_GetItem(ann, k_image.ptr());
+    PyObject* cat = PyDict_GetItem(ann, k_category.ptr());
+    if (!id || !cat) fail(d, "no image_id or category_id");
+    image[d] = PyLong_AsLongLong(id);
+    category[d] = PyLong_AsLongLong(cat);
+    if (PyErr_Occurred()) fail(d, "image_id and category_id must be integers");
+    score[d] = number(PyDict_GetItem(ann, k_score.ptr()), d, "score");
+    PyObject* bb = PyDict_GetItem(ann, k_bbox.ptr());
+    // Any sequence (a list from JSON, a tuple, an array); a list is used as it is.
+    py::object items = bb ? py::reinterpret_steal<py::object>(PySequence_Fast(bb, "bbox")) : py::object();
+    if (!items || PySequence_Fast_GET_SIZE(items.ptr()) != 4) fail(d, "bbox is not [x, y, w, h]");
+    PyObject* const* v = PySequence_Fast_ITEMS(items.ptr());
+    double* b = box + 4 * d;
+    for (int j = 0; j < 4; ++j) b[j] = number(v[j], d, "in bbox");
+    // As loadRes computes them, with Python's arithmetic on the bbox's own numbers (so an
+    // integer box keeps an integer area), x1 and y1 being the bbox's objects themselves.
+    py::object x2 = py::reinterpret_steal<py::object>(PyNumber_Add(v[0], v[2]));
+    py::object y2 = py::reinterpret_steal<py::object>(PyNumber_Add(v[1], v[3]));
+    py::object area = py::reinterpret_steal<py::object>(PyNumber_Multiply(v[2], v[3]));
+    if (!x2 || !y2 || !area) fail(d, "bbox is not numbers");
+    if (!PyDict_Contains(ann, k_segmentation.ptr())) {
+      PyObject* const ring_values[8] = {v[0], v[1], v[0], y2.ptr(), x2.ptr(), y2.ptr(), x2.ptr(), v[1]};
+      PyObject* ring = PyList_New(8);
+      for (int j = 0; j < 8; ++j) {
+        Py_INCREF(ring_values[j]);
+        PyList_SET_ITEM(ring, j, ring_values[j]);
+      }
+      PyObject* segmentation = PyList_New(1);
+      PyList_SET_ITEM(segmentation, 0, ring);
+      PyDict_SetItem(ann, k_segmentation.ptr(), segmentation);
+      Py_DECREF(segmentation);
+    }
+    PyObject* number_id = PyLong_FromSize_t(d + 1);
+    PyDict_SetItem(ann, k_area.ptr(), area.ptr());
+    PyDict_SetItem(ann, k_id.ptr(), number_id);
+    PyDict_SetItem(ann, k_iscrowd.ptr(), zero.ptr());
+    Py_DECREF(number_id);
+  }
+  return py::make_tuple(image_ids, category_ids, scores, boxes);
+}
+
+// COCO.createIndex over `annotations`: anns[id] = ann, imgToAnns[image_id] += [ann],
+// catToImgs[category_id] += [image_id] (when `by_category`), into the dicts given (a
+// defaultdict's entries are made here as plain lists, as its factory would).
+void IndexAnnotations(const py::list& annotations, const py::dict& anns, const py::dict& img_to_anns,
+                      const py::dict& cat_to_imgs, bool by_category) {
+  const py::str k_id("id"), k_image("image_id"), k_category("category_id");
+  auto append = [](PyObject* dict, PyObject* key, PyObject* value) {
+    PyObject* list = PyDict_GetItem(dict, key);
+    if (!list) {
+      py::object made = py::reinterpret_steal<py::object>(PyList_New(0));
+      PyDict_SetItem(dict, key, made.ptr());
+      list = made.ptr();
+    }
+    PyList_Append(list, value);
+  };
+  const size_t n = annotations.size();
+  for (size_t i = 0; i < n; ++i) {
+    PyObject* ann = PyList_GET_ITEM(annotations.ptr(), static_cast<py::ssize_t>(i));
+    if (!PyDict_Check(ann)) throw py::type_error("annotation " + std::to_string(i + 1) + " is not a dict");
+    PyObject* id = PyDict_GetItem(ann, k_id.ptr());
+    PyObject* image = PyDict_GetItem(ann, k_image.ptr());
+    if (!id || !image) throw py::key_error(!id ? "id" : "image_id");
+    append(img_to_anns.ptr(), image, ann);
+    PyDict_SetItem(anns.ptr(), id, ann);
+  }
+  for (size_t i = 0; i < n && by_category; ++i) {
+    PyObject* ann = PyList_GET_ITEM(annotations.ptr(), static_cast<py::ssize_t>(i));
+    PyObject* category = PyDict_GetItem(ann, k_category.ptr());
+    if (!category) throw py::key_error("category_id");
+    append(cat_to_imgs.ptr(), category, PyDict_GetItem(ann, k_image.ptr()));
+  }
 }
 
 }  // namespace
@@ -86,6 +262,13 @@ void BindCoco(py::module_& m) {
   m.def("coco_evaluate", &Evaluate, py::arg("gt_json"), py::arg("dt_json"), py::arg("first_has_bbox"),
         py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"), py::arg("threads") = 0,
         "COCOeval's evaluate and accumulate: precision, recall and scores arrays");
+  m.def("coco_evaluate_boxes", &EvaluateBoxes, py::arg("gt_json"), py::arg("image_ids"), py::arg("category_ids"),
+        py::arg("scores"), py::arg("boxes"), py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"),
+        py::arg("threads") = 0, "coco_evaluate for box results held as columns");
+  m.def("coco_prepare_box_results", &PrepareBoxResults, py::arg("results"),
+        "loadRes' pass over box results (in place), returning their columns");
+  m.def("coco_index_annotations", &IndexAnnotations, py::arg("annotations"), py::arg("anns"), py::arg("img_to_anns"),
+        py::arg("cat_to_imgs"), py::arg("by_category"), "createIndex's pass over the annotations");
 }
 
 }  // namespace graspkit::python

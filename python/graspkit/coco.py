@@ -5,13 +5,16 @@ same messages. Masks come from graspkit.mask (graspkit's core/rle.h).
 
     from graspkit import COCO          # instead of: from pycocotools.coco import COCO
 """
+import contextlib
 import copy
+import gc
 import json
 import time
 from collections import defaultdict
 
 import numpy as np
 
+from . import _graspkit as _g
 from . import mask as maskUtils
 
 __all__ = ['COCO']
@@ -19,6 +22,19 @@ __all__ = ['COCO']
 
 def _is_array_like(obj):
     return hasattr(obj, '__iter__') and hasattr(obj, '__len__')
+
+
+@contextlib.contextmanager
+def _collector_paused():
+    """Indexing and loadRes make a container or two per annotation, which would run the
+    cyclic collector over the whole heap again and again; they make no cycles."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 class COCO:
@@ -29,10 +45,11 @@ class COCO:
         # Where the results came from (loadRes): pycocotools takes every result's area from
         # its bbox when the first result had one; graspkit.COCOeval needs to know.
         self._first_result_has_bbox = None
+        self._box_columns = None  # loadRes of box results: (image ids, category ids, scores, boxes)
         if annotation_file is not None:
             print('loading annotations into memory...')
             tic = time.time()
-            with open(annotation_file, 'r') as f:
+            with open(annotation_file, 'r') as f, _collector_paused():
                 dataset = json.load(f)
             assert type(dataset) == dict, 'annotation file format {} not supported'.format(type(dataset))
             print('Done (t={:0.2f}s)'.format(time.time() - tic))
@@ -40,10 +57,17 @@ class COCO:
             self.createIndex()
 
     def createIndex(self):
+        with _collector_paused():
+            self._create_index()
+
+    def _create_index(self):
         print('creating index...')
         anns, cats, imgs = {}, {}, {}
         imgToAnns, catToImgs = defaultdict(list), defaultdict(list)
-        if 'annotations' in self.dataset:
+        if 'annotations' in self.dataset and type(self.dataset['annotations']) == list:
+            _g.coco_index_annotations(self.dataset['annotations'], anns, imgToAnns, catToImgs,
+                                      'categories' in self.dataset)
+        elif 'annotations' in self.dataset:
             for ann in self.dataset['annotations']:
                 imgToAnns[ann['image_id']].append(ann)
                 anns[ann['id']] = ann
@@ -53,7 +77,7 @@ class COCO:
         if 'categories' in self.dataset:
             for cat in self.dataset['categories']:
                 cats[cat['id']] = cat
-        if 'annotations' in self.dataset and 'categories' in self.dataset:
+        if 'annotations' in self.dataset and 'categories' in self.dataset and type(self.dataset['annotations']) != list:
             for ann in self.dataset['annotations']:
                 catToImgs[ann['category_id']].append(ann['image_id'])
         print('index created!')
@@ -131,7 +155,12 @@ class COCO:
         """A COCO of results: a results file (path), a list of result dicts, or an N x 7
         array [image_id, x, y, w, h, score, category_id]; pycocotools' rules: ids 1..N,
         iscrowd 0, a bbox result's area w * h (and its box as the segmentation), a
-        segmentation result's area its pixel count (and its bbox from the mask)."""
+        segmentation result's area its pixel count (and its bbox from the mask). The
+        result dicts are changed in place, as pycocotools changes them."""
+        with _collector_paused():
+            return self._load_res(resFile)
+
+    def _load_res(self, resFile):
         res = COCO()
         res.dataset['images'] = [img for img in self.dataset['images']]
         print('Loading and preparing results...')
@@ -148,7 +177,11 @@ class COCO:
         assert set(annsImgIds) == (set(annsImgIds) & set(self.getImgIds())), \
             'Results do not correspond to current coco set'
         res._first_result_has_bbox = bool(anns) and 'bbox' in anns[0] and not anns[0]['bbox'] == []
-        if len(anns) and 'caption' in anns[0]:
+        if res._first_result_has_bbox and 'caption' not in anns[0]:
+            # Box results: the same pass in C++, keeping the columns COCOeval evaluates.
+            res.dataset['categories'] = copy.deepcopy(self.dataset['categories'])
+            res._box_columns = _g.coco_prepare_box_results(anns)
+        elif len(anns) and 'caption' in anns[0]:
             imgIds = set([img['id'] for img in res.dataset['images']]) & set([ann['image_id'] for ann in anns])
             res.dataset['images'] = [img for img in res.dataset['images'] if img['id'] in imgIds]
             for id, ann in enumerate(anns):

@@ -114,7 +114,7 @@ class COCOeval:
         img_ids = set(int(i) for i in p.imgIds)
         cat_ids = set(int(c) for c in p.catIds)
 
-        def keep(ann):
+        def keep_ann(ann):
             return ann['image_id'] in img_ids and (not p.useCats or ann['category_id'] in cat_ids)
 
         def pooled(anns):
@@ -129,13 +129,33 @@ class COCOeval:
 
         gt = self.cocoGt.dataset
         images = [img for img in gt['images'] if img['id'] in img_ids]
+        columns = self.cocoDt._box_columns
+        if columns is not None and p.iouType == 'bbox':
+            # Box results as loadRes kept them: selected and pooled as columns.
+            image_ids, category_ids, scores, boxes = columns
+            keep = np.isin(image_ids, np.array(sorted(img_ids), dtype=np.int64))
+            if p.useCats:
+                keep &= np.isin(category_ids, np.array(sorted(cat_ids), dtype=np.int64))
+                categories = [c for c in gt['categories'] if c['id'] in cat_ids]
+                annotations = [a for a in gt['annotations'] if keep_ann(a)]
+                selected_categories = category_ids[keep]
+            else:
+                categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
+                annotations = pooled([a for a in gt['annotations'] if keep_ann(a)])
+                selected_categories = np.ones(int(keep.sum()), dtype=np.int64)
+            gt_json = json.dumps({'images': images, 'categories': categories, 'annotations': annotations},
+                                 default=_json_default)
+            return _g.coco_evaluate_boxes(gt_json, image_ids[keep], selected_categories, scores[keep], boxes[keep],
+                                          p.iouType, [list(map(float, r)) for r in p.areaRng],
+                                          [int(m) for m in p.maxDets], int(self.threads))
         if p.useCats:
             categories = [c for c in gt['categories'] if c['id'] in cat_ids]
         else:
             categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
         gt_json = json.dumps({'images': images, 'categories': categories,
-                              'annotations': pooled([a for a in gt['annotations'] if keep(a)])}, default=_json_default)
-        dt_json = json.dumps(pooled([a for a in self.cocoDt.dataset['annotations'] if keep(a)]), default=_json_default)
+                              'annotations': pooled([a for a in gt['annotations'] if keep_ann(a)])}, default=_json_default)
+        dt_json = json.dumps(pooled([a for a in self.cocoDt.dataset['annotations'] if keep_ann(a)]),
+                             default=_json_default)
         first_has_bbox = self.cocoDt._first_result_has_bbox
         if first_has_bbox is None:  # a results COCO not made by loadRes: as its first annotation says
             anns = self.cocoDt.dataset.get('annotations', [])
