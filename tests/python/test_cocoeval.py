@@ -151,6 +151,18 @@ class LoadRes(unittest.TestCase):
         self.assertEqual(len(ann['bbox']), 4)
         self.assertGreater(ann['area'], 0)
 
+    def test_python_arithmetic_on_the_boxes_own_numbers(self):
+        res = quiet(self.gt.loadRes, [{'image_id': 1, 'category_id': 1, 'bbox': (2, 3, 4, 5), 'score': 0.5},
+                                      {'image_id': 2, 'category_id': 2, 'bbox': [1.5, 2, 3, 4], 'score': 0.25}])
+        self.assertEqual(res.anns[1]['area'], 20)
+        self.assertIsInstance(res.anns[1]['area'], int)  # as pycocotools' bb[2] * bb[3]
+        self.assertEqual(res.anns[1]['segmentation'], [[2, 3, 2, 8, 6, 8, 6, 3]])
+        self.assertEqual(res.anns[2]['area'], 12.0)
+        self.assertEqual(res.imgToAnns[2][0]['id'], 2)
+        with self.assertRaises(ValueError):
+            quiet(self.gt.loadRes, [{'image_id': 1, 'category_id': 1, 'bbox': [2, 3, 4, 5], 'score': 0.5},
+                                    {'image_id': 1, 'category_id': 1, 'score': 0.5}])
+
     def test_results_for_unknown_images_are_refused(self):
         with self.assertRaises(AssertionError):
             quiet(self.gt.loadRes, [{'image_id': 999, 'category_id': 1, 'bbox': [0, 0, 1, 1], 'score': 0.5}])
