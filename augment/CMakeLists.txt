@@ -53,3 +53,5 @@ graspkit_add_library(augment
     JPEG::JPEG
     TBB::tbb
 )
+# Linked into the Python extension (a shared object) as well as into the programs.
+set_target_properties(graspkit_augment PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -14,9 +14,11 @@ if(NOT pybind11_FOUND OR NOT Python_FOUND)
 endif()
 set(GRASPKIT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(GRASPKIT_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
-pybind11_add_module(_graspkit NO_EXTRAS module.cc mask_bindings.cc coco_bindings.cc)  # NO_EXTRAS: no LTO (the libraries are not built with it)
+pybind11_add_module(_graspkit NO_EXTRAS module.cc objects.cc mask_bindings.cc coco_bindings.cc dataset_bindings.cc
+  augment_bindings.cc)  # NO_EXTRAS: no LTO (the libraries are not built with it)
 target_include_directories(_graspkit PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(_graspkit PRIVATE graspkit_core graspkit_formats graspkit_infer TBB::tbb graspkit_warnings)
+target_link_libraries(_graspkit PRIVATE graspkit_core graspkit_formats graspkit_augment graspkit_infer TBB::tbb
+  graspkit_warnings)
 set_target_properties(_graspkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/graspkit)
 # The package's Python files, copied at build time so that edits reach the build.
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspkit/*.py)

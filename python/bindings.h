@@ -8,5 +8,7 @@ namespace graspkit::python {
 
 void BindMask(pybind11::module_& m);  // mask_bindings.cc: graspkit.mask's kernels
 void BindCoco(pybind11::module_& m);  // coco_bindings.cc: graspkit.COCOeval's engine
+void BindDatasets(pybind11::module_& m);  // dataset_bindings.cc: read, write, convert, evaluate
+void BindAugment(pybind11::module_& m);   // augment_bindings.cc: Augmenter
 
 }  // namespace graspkit::python

@@ -7,4 +7,6 @@ PYBIND11_MODULE(_graspkit, m) {
   m.doc() = "graspkit's libraries for Python (use the graspkit package, not this module)";
   graspkit::python::BindMask(m);
   graspkit::python::BindCoco(m);
+  graspkit::python::BindDatasets(m);
+  graspkit::python::BindAugment(m);
 }

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+// graspkit.Augmenter: an augment pipeline (the YAML `graspkit augment --config` reads)
+// applied to one image and its objects in memory, for a training loop's __getitem__.
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "augment/config.h"
+#include "augment/pipeline.h"
+#include "core/random.h"
+#include "core/report.h"
+#include "python/bindings.h"
+#include "python/objects.h"
+
+namespace graspkit::python {
+
+namespace py = pybind11;
+
+namespace {
+
+class Augmenter {
+ public:
+  // `config`: a YAML file's path, or YAML text (what has a newline or a colon).
+  explicit Augmenter(const std::string& config) {
+    const bool text = config.find('\n') != std::string::npos || config.find(':') != std::string::npos;
+    Result<augment::PipelineConfig> parsed = text ? augment::ParseConfig(config, "(config)") : augment::ReadConfig(config);
+    if (!parsed) Raise(parsed.error());
+    Result<augment::Pipeline> pipeline = augment::Pipeline::Create(*std::move(parsed));
+    if (!pipeline) Raise(pipeline.error());
+    pipeline_.emplace_back(*std::move(pipeline));
+  }
+
+  // The image (h x w or h x w x c uint8, not changed) and its objects, augmented with the
+  // stream of (seed, key, copy): `key` the image's path in its dataset gives the same draw
+  // as `graspkit augment`. Returns (image, objects, applied steps).
+  py::tuple Call(const py::array_t<uint8_t, py::array::c_style | py::array::forcecast>& image, const py::list& objects,
+                 const std::string& key, int copy) const {
+    if (image.ndim() != 2 && image.ndim() != 3) throw py::value_error("image must be h x w or h x w x c uint8");
+    const int h = static_cast<int>(image.shape(0)), w = static_cast<int>(image.shape(1));
+    const int c = image.ndim() == 3 ? static_cast<int>(image.shape(2)) : 1;
+    if (c < 1 || c > 4) throw py::value_error("image must have 1 to 4 channels");
+    const cv::Mat in(h, w, CV_8UC(c), const_cast<uint8_t*>(image.data()));
+    std::vector<Object> input;
+    size_t k = 0;
+    for (const py::handle& o : objects) input.push_back(ObjectFromPython(o, "objects[" + std::to_string(k++) + "]"));
+    augment::Augmented out;
+    {
+      py::gil_scoped_release free;
+      const augment::Pipeline& pipeline = pipeline_.front();
+      RandomStream rng(pipeline.config().seed, key, static_cast<uint64_t>(copy));
+      Report report;
+      out = pipeline.Apply(in, input, rng, report);
+    }
+    std::vector<py::ssize_t> shape{out.image.rows, out.image.cols};
+    if (image.ndim() == 3) shape.push_back(out.image.channels());
+    py::array_t<uint8_t> result(shape);
+    const cv::Mat continuous = out.image.isContinuous() ? out.image : out.image.clone();
+    std::memcpy(result.mutable_data(), continuous.data, continuous.total() * continuous.elemSize());
+    py::list result_objects;
+    for (const Object& o : out.objects) result_objects.append(ObjectToPython(o));
+    return py::make_tuple(result, result_objects, out.applied);
+  }
+
+ private:
+  std::vector<augment::Pipeline> pipeline_;  // one; a vector because Pipeline has no default constructor
+};
+
+}  // namespace
+
+void BindAugment(py::module_& m) {
+  py::class_<Augmenter>(m, "Augmenter")
+      .def(py::init<const std::string&>(), py::arg("config"))
+      .def("__call__", &Augmenter::Call, py::arg("image"), py::arg("objects"), py::arg("key") = "", py::arg("copy") = 0);
+}
+
+}  // namespace graspkit::python

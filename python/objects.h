@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// graspkit's annotation model as Python data (docs/python.md "Datasets"): a dataset is a
+// dict {'root', 'categories', 'samples'}, a sample a dict {'image_path', 'width', 'height',
+// 'split', 'source_id', 'objects'}, an object a dict holding its category_id, one geometry
+// key ('box' [x0, y0, x1, y1], 'rbox' [cx, cy, w, h, angle_rad], 'polygon' [n x 2 arrays],
+// 'mask' an RLE dict, 'points' n x 2 (+ 'visibility'), 'polyline' n x 2, 'circle'
+// [cx, cy, r], 'grasp' [cx, cy, opening, jaw, angle_rad]) and what else it carries.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include "core/dataset.h"
+#include "core/error.h"
+
+namespace graspkit::python {
+
+pybind11::dict ObjectToPython(const Object& object);
+Object ObjectFromPython(const pybind11::handle& object, const std::string& where);
+pybind11::dict DatasetToPython(const Dataset& dataset);
+Dataset DatasetFromPython(const pybind11::handle& dataset);
+
+// A failed Result as a Python ValueError carrying the file and place ("path:where: message").
+[[noreturn]] void Raise(const Error& error);
+
+}  // namespace graspkit::python
