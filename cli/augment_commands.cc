@@ -7,6 +7,7 @@
 
 #include "augment/augment.h"
 #include "cli/cli_util.h"
+#include "core/memory.h"
 #include "cli/commands.h"
 #include "formats/io.h"
 #include "formats/read_support.h"

@@ -1,16 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "cli/cli_util.h"
 
-#include <malloc.h>
-
 #include <iostream>
 
 namespace graspkit::cli {
-
-void KeepFreedMemory() {
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
-}
 
 void Die(const Error& error) { throw CommandFailure{1, error.ToString()}; }
 void Die(const std::string& message, int code) { throw CommandFailure{code, message}; }

@@ -39,11 +39,6 @@ struct OutputFlags {
 };
 void AddOutputFlags(CLI::App& command, OutputFlags& flags);
 
-// Keeps freed buffers for the next image instead of returning them to the kernel and
-// faulting them in again (measured in bench/augment/RESULTS.md); for commands that
-// process many images.
-void KeepFreedMemory();
-
 // Prints the report to stdout: ToText(), or ToJson() with --json.
 void PrintReport(const Report& report, const OutputFlags& flags);
 

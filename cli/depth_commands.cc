@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "cli/cli_util.h"
+#include "core/memory.h"
 #include "cli/commands.h"
 #include "depth/grasp_run.h"
 #include "depth/scenes_run.h"

@@ -9,6 +9,7 @@
 #include "augment/sequence_run.h"
 #include "augment/video_run.h"
 #include "cli/cli_util.h"
+#include "core/memory.h"
 #include "cli/commands.h"
 #include "formats/io.h"
 #include "formats/read_support.h"

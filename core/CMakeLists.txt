@@ -7,6 +7,7 @@ graspkit_add_library(core
     geometry.cc
     geometry_ops.cc
     image_codecs.cc
+    memory.cc
     progress.cc
     random.cc
     report.cc

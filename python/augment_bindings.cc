@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // graspkit.Augmenter: an augment pipeline (the YAML `graspkit augment --config` reads)
 // applied to one image and its objects in memory, for a training loop's __getitem__.
+#include <chrono>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 
 #include "augment/config.h"
 #include "augment/pipeline.h"
+#include "core/memory.h"
 #include "core/random.h"
 #include "core/report.h"
 #include "python/bindings.h"
@@ -52,28 +55,65 @@ class Augmenter {
       const augment::Pipeline& pipeline = pipeline_.front();
       RandomStream rng(pipeline.config().seed, key, static_cast<uint64_t>(copy));
       Report report;
+      const auto start = std::chrono::steady_clock::now();
       out = pipeline.Apply(in, input, rng, report);
+      apply_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
-    std::vector<py::ssize_t> shape{out.image.rows, out.image.cols};
-    if (image.ndim() == 3) shape.push_back(out.image.channels());
-    py::array_t<uint8_t> result(shape);
-    const cv::Mat continuous = out.image.isContinuous() ? out.image : out.image.clone();
-    std::memcpy(result.mutable_data(), continuous.data, continuous.total() * continuous.elemSize());
+    // The pipeline's own image, handed to numpy without a copy (a fresh array per call
+    // would be written page by page into newly mapped memory).
+    auto* owned = new cv::Mat(out.image.isContinuous() ? out.image : out.image.clone());
+    py::capsule owner(owned, [](void* m) { delete static_cast<cv::Mat*>(m); });
+    std::vector<py::ssize_t> shape{owned->rows, owned->cols};
+    std::vector<py::ssize_t> strides{static_cast<py::ssize_t>(owned->step[0]), static_cast<py::ssize_t>(owned->elemSize())};
+    if (image.ndim() == 3) shape.push_back(owned->channels()), strides.push_back(1);
+    py::array_t<uint8_t> result(shape, strides, owned->data, owner);
     py::list result_objects;
     for (const Object& o : out.objects) result_objects.append(ObjectToPython(o));
     return py::make_tuple(result, result_objects, out.applied);
   }
 
+  // Seconds spent inside the pipeline over every call.
+  double apply_seconds() const { return apply_seconds_; }
+
+  // The augmentation alone, for measuring what the binding adds (bench/python): `n` calls
+  // of the pipeline from C++ on this image and these objects with copies 0..n-1 (each
+  // result made and freed, as a caller's would be); seconds for all.
+  double TimeWithoutPython(const py::array_t<uint8_t, py::array::c_style | py::array::forcecast>& image,
+                           const py::list& objects, const std::string& key, int n) const {
+    if (image.ndim() != 3) throw py::value_error("image must be h x w x c uint8");
+    const cv::Mat in(static_cast<int>(image.shape(0)), static_cast<int>(image.shape(1)),
+                     CV_8UC(static_cast<int>(image.shape(2))), const_cast<uint8_t*>(image.data()));
+    std::vector<Object> input;
+    for (const py::handle& o : objects) input.push_back(ObjectFromPython(o, "objects"));
+    py::gil_scoped_release free;
+    const augment::Pipeline& pipeline = pipeline_.front();
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      RandomStream rng(pipeline.config().seed, key, static_cast<uint64_t>(i));
+      Report report;
+      const augment::Augmented out = pipeline.Apply(in, input, rng, report);
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
  private:
   std::vector<augment::Pipeline> pipeline_;  // one; a vector because Pipeline has no default constructor
+  mutable double apply_seconds_ = 0;
 };
 
 }  // namespace
 
 void BindAugment(py::module_& m) {
+  m.def("keep_freed_memory", &KeepFreedMemory,
+        "What graspkit's image commands do: freed buffers are kept for the next image instead of returned to the "
+        "kernel and faulted in again (glibc malloc, process-wide). Augmentation from Python ran about 2x faster with "
+        "it (bench/python/RESULTS.md).");
   py::class_<Augmenter>(m, "Augmenter")
       .def(py::init<const std::string&>(), py::arg("config"))
-      .def("__call__", &Augmenter::Call, py::arg("image"), py::arg("objects"), py::arg("key") = "", py::arg("copy") = 0);
+      .def("__call__", &Augmenter::Call, py::arg("image"), py::arg("objects"), py::arg("key") = "", py::arg("copy") = 0)
+      .def_property_readonly("apply_seconds", &Augmenter::apply_seconds)
+      .def("time_without_python", &Augmenter::TimeWithoutPython, py::arg("image"), py::arg("objects"), py::arg("key"),
+           py::arg("n"));
 }
 
 }  // namespace graspkit::python

@@ -2,7 +2,6 @@
 // The floor of `graspkit augment`: read, decode and re-encode (JPEG quality 95) every
 // image of a folder with OpenCV and nothing else, on THREADS threads.
 // usage: augment_codec_floor IN_FOLDER OUT_FOLDER THREADS
-#include <malloc.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -13,6 +12,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "core/memory.h"
 #include "core/files.h"
 
 int main(int argc, char** argv) {
@@ -20,9 +20,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: augment_codec_floor IN_FOLDER OUT_FOLDER THREADS\n";
     return 2;
   }
-  // The same allocator setting as `graspkit augment` (cli/augment_commands.cc).
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  graspkit::KeepFreedMemory();  // as `graspkit augment` and `graspkit grasp` run
   const auto files = graspkit::ListFiles(argv[1], {".jpg"});
   if (!files) return 1;
   std::filesystem::create_directories(argv[2]);

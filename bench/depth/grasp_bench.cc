@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <malloc.h>
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -21,6 +20,7 @@
 #include <fmt/format.h>
 #include <tbb/global_control.h>
 
+#include "core/memory.h"
 #include "depth/camera_rays.h"
 #include "depth/grasp_estimate.h"
 #include "depth/normals.h"
@@ -58,10 +58,8 @@ struct Prepared {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // As `graspkit grasp` runs (cli KeepFreedMemory): freed buffers are kept for the next
-  // object instead of being returned to the kernel and faulted in again.
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // As `graspkit grasp` runs: freed buffers kept for the next object.
+  graspkit::KeepFreedMemory();
   int scenes = 200, repeats = 5;
   std::string config_path;
   for (int i = 1; i + 1 < argc; i += 2) {

@@ -12,8 +12,8 @@ Bad input raises ValueError naming the file and the place in it, as the command 
 prints it; the work runs with the interpreter released.
 """
 from . import mask  # noqa: F401
-from ._graspkit import Augmenter, convert, detect, evaluate, read, write
+from ._graspkit import Augmenter, convert, detect, evaluate, keep_freed_memory, read, write
 from .coco import COCO
 from .cocoeval import COCOeval, Params
 
-__all__ = ['COCO', 'COCOeval', 'Params', 'mask', 'read', 'write', 'detect', 'convert', 'evaluate', 'Augmenter']
+__all__ = ['COCO', 'COCOeval', 'Params', 'mask', 'read', 'write', 'detect', 'convert', 'evaluate', 'Augmenter', 'keep_freed_memory']
