@@ -20,8 +20,10 @@ target_include_directories(_graspkit PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_graspkit PRIVATE graspkit_core graspkit_formats graspkit_augment graspkit_infer TBB::tbb
   graspkit_warnings)
 set_target_properties(_graspkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/graspkit)
-# The package's Python files, copied at build time so that edits reach the build.
-file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspkit/*.py)
+# The package's Python files and type hints (.pyi, py.typed), copied at build time so that
+# edits reach the build.
+file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/graspkit/*.py ${CMAKE_CURRENT_SOURCE_DIR}/graspkit/*.pyi
+  ${CMAKE_CURRENT_SOURCE_DIR}/graspkit/py.typed)
 foreach(file ${package_files})
   get_filename_component(name ${file} NAME)
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/graspkit/${name}
