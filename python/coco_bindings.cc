@@ -2,6 +2,7 @@
 // graspkit.COCOeval's engine: the ground truth and the results as COCO JSON text (what
 // graspkit.COCO holds, serialised), evaluated by infer/coco_eval.h, the evaluator
 // `graspkit eval --metric coco` runs, returning accumulate()'s arrays.
+#include <algorithm>
 #include <array>
 #include <optional>
 #include <stdexcept>
@@ -32,28 +33,31 @@ T OrRaise(Result<T> result) {
   return *std::move(result);
 }
 
-py::array_t<double> Array(const std::vector<double>& values, std::vector<py::ssize_t> shape) {
-  py::array_t<double> out(shape);
-  std::copy(values.begin(), values.end(), out.mutable_data());
-  return out;
-}
-
 struct Settings {
   infer::IouType type = infer::IouType::kBbox;
+  std::vector<double> sigmas;  // keypoints
   infer::CocoParams params;
+  size_t areas = 4, limits = 3;  // the caller's area ranges and maxDets, of the evaluator's four and three
   int threads = 0;
 };
 
+// Up to four area ranges (the evaluator's slots beyond them hold an empty range, which no
+// object is in) and up to three ascending maxDets (the first repeated in front: a limit
+// twice gives the same curves twice).
 Settings SettingsOf(const std::string& iou_type, const std::vector<std::array<double, 2>>& area_ranges,
-                    const std::vector<int>& max_dets, int threads) {
-  if (area_ranges.size() != 4 || max_dets.size() != 3)
-    throw py::value_error("graspkit.COCOeval evaluates four area ranges and three maxDets (as pycocotools' defaults)");
+                    const std::vector<int>& max_dets, const std::vector<double>& sigmas, int threads) {
+  if (area_ranges.empty() || area_ranges.size() > 4 || max_dets.empty() || max_dets.size() > 3)
+    throw py::value_error("graspkit.COCOeval evaluates one to four areaRng and one to three maxDets");
+  if (!std::is_sorted(max_dets.begin(), max_dets.end())) throw py::value_error("maxDets must be ascending");
   Settings s;
   if (iou_type == "bbox") s.type = infer::IouType::kBbox;
   else if (iou_type == "segm") s.type = infer::IouType::kSegm;
-  else throw py::value_error("iouType '" + iou_type + "': graspkit.COCOeval evaluates 'bbox' and 'segm'");
-  for (int a = 0; a < 4; ++a) s.params.ranges[a] = area_ranges[a];
-  for (int m = 0; m < 3; ++m) s.params.max_dets[m] = max_dets[m];
+  else if (iou_type == "keypoints") s.type = infer::IouType::kKeypoints;
+  else throw py::value_error("iouType '" + iou_type + "': graspkit.COCOeval evaluates 'bbox', 'segm' and 'keypoints'");
+  s.sigmas = sigmas;
+  s.areas = area_ranges.size(), s.limits = max_dets.size();
+  for (size_t a = 0; a < 4; ++a) s.params.ranges[a] = a < s.areas ? area_ranges[a] : std::array<double, 2>{1, 0};
+  for (size_t m = 0; m < 3; ++m) s.params.max_dets[m] = max_dets[m + s.limits < 3 ? 0 : m + s.limits - 3];
   s.params.keep_curves = true;
   s.threads = threads;
   return s;
@@ -72,15 +76,25 @@ py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const S
     infer::EvalSetOptions options;
     options.detections_path = "cocoDt";
     const infer::EvalSet set = OrRaise(infer::BuildEvalSet(truth, table, options, report));
-    const std::unique_ptr<infer::IouModel> model = OrRaise(infer::MakeIouModel(set, s.type));
+    const std::unique_ptr<infer::IouModel> model = OrRaise(infer::MakeIouModel(set, s.type, s.sigmas));
     evaluation = infer::EvaluateCoco(set, *model, s.params);
     class_ids = set.class_ids;
   }
+  // The caller's cells of the evaluator's [.., 4, 3]: the first areas, the last limits.
   const py::ssize_t T = infer::kCocoIouThresholds, R = infer::kCocoRecallPoints, K = static_cast<py::ssize_t>(class_ids.size());
+  const py::ssize_t A = static_cast<py::ssize_t>(s.areas), M = static_cast<py::ssize_t>(s.limits);
+  auto cut = [&](const std::vector<double>& full, py::ssize_t rows) {
+    py::array_t<double> out(rows == R ? std::vector<py::ssize_t>{T, R, K, A, M} : std::vector<py::ssize_t>{T, K, A, M});
+    double* o = out.mutable_data();
+    for (py::ssize_t row = 0; row < T * rows * K; ++row)
+      for (py::ssize_t a = 0; a < A; ++a)
+        for (py::ssize_t m = 0; m < M; ++m) *o++ = full[(row * 4 + a) * 3 + (3 - M) + m];
+    return out;
+  };
   py::dict out;
-  out["precision"] = Array(evaluation.precision, {T, R, K, 4, 3});
-  out["recall"] = Array(evaluation.recall, {T, K, 4, 3});
-  out["scores"] = Array(evaluation.scores, {T, R, K, 4, 3});
+  out["precision"] = cut(evaluation.precision, R);
+  out["recall"] = cut(evaluation.recall, 1);
+  out["scores"] = cut(evaluation.scores, R);
   out["cat_ids"] = class_ids;
   return out;
 }
@@ -94,8 +108,9 @@ Dataset ParseTruth(const std::string& gt_json) {
 // `first_has_bbox`: whether the results' first entry had a bbox before loadRes filled in
 // the others' (pycocotools then takes every result's area from its bbox).
 py::dict Evaluate(const std::string& gt_json, const std::string& dt_json, bool first_has_bbox, const std::string& iou_type,
-                  const std::vector<std::array<double, 2>>& area_ranges, const std::vector<int>& max_dets, int threads) {
-  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, threads);
+                  const std::vector<std::array<double, 2>>& area_ranges, const std::vector<int>& max_dets,
+                  const std::vector<double>& sigmas, int threads) {
+  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, sigmas, threads);
   const Dataset truth = ParseTruth(gt_json);
   formats::DetectionTable table;
   {
@@ -115,7 +130,7 @@ using Ints = py::array_t<int64_t, py::array::c_style | py::array::forcecast>;
 py::dict EvaluateBoxes(const std::string& gt_json, const Ints& image_ids, const Ints& category_ids, const Doubles& scores,
                        const Doubles& boxes, const std::string& iou_type, const std::vector<std::array<double, 2>>& area_ranges,
                        const std::vector<int>& max_dets, int threads) {
-  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, threads);
+  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, {}, threads);
   const size_t n = static_cast<size_t>(image_ids.size());
   if (static_cast<size_t>(category_ids.size()) != n || static_cast<size_t>(scores.size()) != n ||
       boxes.ndim() != 2 || static_cast<size_t>(boxes.shape(0)) != n || boxes.shape(1) != 4)
@@ -260,8 +275,8 @@ void IndexAnnotations(const py::list& annotations, const py::dict& anns, const p
 
 void BindCoco(py::module_& m) {
   m.def("coco_evaluate", &Evaluate, py::arg("gt_json"), py::arg("dt_json"), py::arg("first_has_bbox"),
-        py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"), py::arg("threads") = 0,
-        "COCOeval's evaluate and accumulate: precision, recall and scores arrays");
+        py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"), py::arg("sigmas") = std::vector<double>{},
+        py::arg("threads") = 0, "COCOeval's evaluate and accumulate: precision, recall and scores arrays");
   m.def("coco_evaluate_boxes", &EvaluateBoxes, py::arg("gt_json"), py::arg("image_ids"), py::arg("category_ids"),
         py::arg("scores"), py::arg("boxes"), py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"),
         py::arg("threads") = 0, "coco_evaluate for box results held as columns");

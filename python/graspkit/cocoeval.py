@@ -8,9 +8,10 @@ the interpreter released; summarize() is pycocotools' own arithmetic on those ar
 
     from graspkit import COCOeval      # instead of: from pycocotools.cocoeval import COCOeval
 
-What this version evaluates: iouType 'bbox' and 'segm' with the default iouThrs and
-recThrs, four area ranges and three maxDets (any values). Other settings raise
-NotImplementedError; so does reading evalImgs (the per-image records are not built).
+What this version evaluates: iouType 'bbox', 'segm' and 'keypoints' (kpt_oks_sigmas) with
+the default iouThrs and recThrs, one to four area ranges and one to three maxDets (any
+values). Other settings raise NotImplementedError; so does reading evalImgs (the
+per-image records are not built).
 """
 import copy
 import datetime
@@ -99,13 +100,13 @@ class COCOeval:
 
     def _check_supported(self, p):
         default = Params(iouType='bbox')
-        if p.iouType not in ('bbox', 'segm'):
-            raise NotImplementedError("graspkit.COCOeval evaluates iouType 'bbox' and 'segm' (not '{}')".format(p.iouType))
+        if p.iouType not in ('bbox', 'segm', 'keypoints'):
+            raise Exception('iouType not supported')
         if not np.array_equal(np.asarray(p.iouThrs, dtype=float), default.iouThrs) or \
                 not np.array_equal(np.asarray(p.recThrs, dtype=float), default.recThrs):
             raise NotImplementedError('graspkit.COCOeval evaluates the default iouThrs and recThrs')
-        if len(p.areaRng) != 4 or len(p.maxDets) != 3:
-            raise NotImplementedError('graspkit.COCOeval evaluates four areaRng and three maxDets')
+        if not 1 <= len(p.areaRng) <= 4 or not 1 <= len(p.maxDets) <= 3:
+            raise NotImplementedError('graspkit.COCOeval evaluates one to four areaRng and one to three maxDets')
 
     def _run(self, p):
         """The engine over p's images and categories: gt and results restricted to them (all
@@ -147,7 +148,7 @@ class COCOeval:
                                  default=_json_default)
             return _g.coco_evaluate_boxes(gt_json, image_ids[keep], selected_categories, scores[keep], boxes[keep],
                                           p.iouType, [list(map(float, r)) for r in p.areaRng],
-                                          [int(m) for m in p.maxDets], int(self.threads))
+                                          sorted(int(m) for m in p.maxDets), int(self.threads))
         if p.useCats:
             categories = [c for c in gt['categories'] if c['id'] in cat_ids]
         else:
@@ -160,8 +161,10 @@ class COCOeval:
         if first_has_bbox is None:  # a results COCO not made by loadRes: as its first annotation says
             anns = self.cocoDt.dataset.get('annotations', [])
             first_has_bbox = bool(anns) and 'bbox' in anns[0] and not anns[0]['bbox'] == []
+        sigmas = [float(v) for v in p.kpt_oks_sigmas] if p.iouType == 'keypoints' else []
         return _g.coco_evaluate(gt_json, dt_json, first_has_bbox, p.iouType,
-                                [list(map(float, r)) for r in p.areaRng], [int(m) for m in p.maxDets], int(self.threads))
+                                [list(map(float, r)) for r in p.areaRng], sorted(int(m) for m in p.maxDets), sigmas,
+                                int(self.threads))
 
     def evaluate(self):
         """Matches every image's results to its ground truth (pycocotools' evaluateImg
@@ -259,11 +262,28 @@ class COCOeval:
             stats[11] = _summarize(0, areaRng='large', maxDets=self.params.maxDets[2])
             return stats
 
+        def _summarizeKps():
+            stats = np.zeros((10,))
+            stats[0] = _summarize(1, maxDets=20)
+            stats[1] = _summarize(1, maxDets=20, iouThr=.5)
+            stats[2] = _summarize(1, maxDets=20, iouThr=.75)
+            stats[3] = _summarize(1, maxDets=20, areaRng='medium')
+            stats[4] = _summarize(1, maxDets=20, areaRng='large')
+            stats[5] = _summarize(0, maxDets=20)
+            stats[6] = _summarize(0, maxDets=20, iouThr=.5)
+            stats[7] = _summarize(0, maxDets=20, iouThr=.75)
+            stats[8] = _summarize(0, maxDets=20, areaRng='medium')
+            stats[9] = _summarize(0, maxDets=20, areaRng='large')
+            return stats
+
         if not self.eval:
             raise Exception('Please run accumulate() first')
-        if self.params.iouType not in ('segm', 'bbox'):
-            raise NotImplementedError('graspkit.COCOeval summarizes bbox and segm evaluations')
-        self.stats = _summarizeDets()
+        iouType = self.params.iouType
+        if iouType == 'segm' or iouType == 'bbox':
+            summarize = _summarizeDets
+        elif iouType == 'keypoints':
+            summarize = _summarizeKps
+        self.stats = summarize()
 
     def __str__(self):
         self.summarize()

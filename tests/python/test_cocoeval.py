@@ -9,6 +9,7 @@ import io
 import json
 import os
 import sys
+import tempfile
 import unittest
 
 import numpy as np
@@ -98,6 +99,40 @@ class Arrays(unittest.TestCase):
         quiet(E.accumulate, p)
         np.testing.assert_allclose(E.eval['precision'], expected[0][:, :, 1:3], atol=1e-10)
         self.assertEqual(E.eval['counts'][2], 2)
+
+    def test_fewer_area_ranges_and_max_dets(self):
+        gt = load_json(os.path.join(DATA, 'small_gt.json'))
+        results = load_json(os.path.join(DATA, 'small_bbox_results.json'))
+        area_rng = [[0, 1e10], [32 ** 2, 1e10]]
+        expected = reference.evaluate(gt, copy.deepcopy(results), 'bbox', (4, 10), area_rng)
+
+        def setup(p):
+            p.areaRng, p.areaRngLbl, p.maxDets = area_rng, ['all', 'not small'], [4, 10]
+        E = run(os.path.join(DATA, 'small_gt.json'), copy.deepcopy(results), 'bbox', setup)
+        self.assertEqual(E.eval['precision'].shape, (10, 101, 4, 2, 2))
+        self.assertArraysEqual(E, dict(zip(('precision', 'recall', 'scores'), expected)))
+
+    def test_keypoints_oks_as_pycocotools(self):
+        # tests/infer/eval_cli_test.cc's case, worked by hand there: OKS 0.7344 matches at
+        # five of the ten thresholds; the truth without labelled keypoints is ignored.
+        gt = {'images': [{'id': 1, 'file_name': 'a.jpg', 'width': 100, 'height': 100}],
+              'categories': [{'id': 1, 'name': 'person', 'keypoints': ['a', 'b']}],
+              'annotations': [{'id': 1, 'image_id': 1, 'category_id': 1, 'iscrowd': 0, 'area': 2000,
+                               'bbox': [10, 10, 40, 50], 'num_keypoints': 2, 'keypoints': [10, 10, 2, 20, 20, 2]},
+                              {'id': 2, 'image_id': 1, 'category_id': 1, 'iscrowd': 0, 'area': 500,
+                               'bbox': [60, 60, 20, 25], 'num_keypoints': 0, 'keypoints': [0, 0, 0, 0, 0, 0]}]}
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, 'gt.json')
+            with open(path, 'w') as f:
+                json.dump(gt, f)
+
+            def setup(p):
+                p.kpt_oks_sigmas = np.array([0.1, 0.1])
+            E = run(path, [{'image_id': 1, 'category_id': 1, 'score': 0.9, 'keypoints': [16, 10, 1, 20, 28, 1]}],
+                    'keypoints', setup)
+        self.assertEqual(E.eval['precision'].shape, (10, 101, 1, 3, 1))
+        quiet(E.summarize)
+        np.testing.assert_allclose(E.stats, [0.5, 1, 0, 0.5, -1, 0.5, 1, 0, 0.5, -1], atol=1e-12)
 
     @unittest.skipUnless(os.path.isdir(SHARED), 'the shared data (../shared/data) is not here')
     def test_coco_fake_results_equal_the_reference_and_pycocotools_stats(self):
