@@ -8,9 +8,9 @@ the interpreter released; summarize() is pycocotools' own arithmetic on those ar
 
     from graspkit import COCOeval      # instead of: from pycocotools.cocoeval import COCOeval
 
-What this version evaluates: iouType 'bbox', 'segm' and 'keypoints' (kpt_oks_sigmas) with
-the default iouThrs and recThrs, one to four area ranges and one to three maxDets (any
-values). Other settings raise NotImplementedError; so does reading evalImgs (the
+What this version evaluates: iouType 'bbox', 'segm' and 'keypoints' (kpt_oks_sigmas), iouThrs
+and recThrs among the default ones (any subset, e.g. [0.5]), one to four area ranges and
+one to three maxDets (any values). Other settings raise NotImplementedError; so does reading evalImgs (the
 per-image records are not built).
 """
 import copy
@@ -102,16 +102,30 @@ class COCOeval:
         default = Params(iouType='bbox')
         if p.iouType not in ('bbox', 'segm', 'keypoints'):
             raise Exception('iouType not supported')
-        if not np.array_equal(np.asarray(p.iouThrs, dtype=float), default.iouThrs) or \
-                not np.array_equal(np.asarray(p.recThrs, dtype=float), default.recThrs):
-            raise NotImplementedError('graspkit.COCOeval evaluates the default iouThrs and recThrs')
+        for name, values, defaults in (('iouThrs', p.iouThrs, default.iouThrs), ('recThrs', p.recThrs, default.recThrs)):
+            if not all(np.any(v == defaults) for v in np.asarray(values, dtype=float).ravel()):
+                raise NotImplementedError('graspkit.COCOeval evaluates {} among the default ones '
+                                          '(np.linspace values, compared with ==)'.format(name))
         if not 1 <= len(p.areaRng) <= 4 or not 1 <= len(p.maxDets) <= 3:
             raise NotImplementedError('graspkit.COCOeval evaluates one to four areaRng and one to three maxDets')
 
     def _run(self, p):
-        """The engine over p's images and categories: gt and results restricted to them (all
-        categories as one when useCats is 0), as JSON."""
+        """The curves for p: the engine's (default thresholds and recall points) with the rows
+        of p's iouThrs and recThrs (each threshold is matched on its own, each recall point
+        read on its own, so a subset is exact)."""
         self._check_supported(p)
+        curves = self._run_engine(p)
+        default = Params(iouType='bbox')
+        t = [int(np.where(default.iouThrs == v)[0][0]) for v in np.asarray(p.iouThrs, dtype=float).ravel()]
+        r = [int(np.where(default.recThrs == v)[0][0]) for v in np.asarray(p.recThrs, dtype=float).ravel()]
+        if t != list(range(len(default.iouThrs))) or r != list(range(len(default.recThrs))):
+            curves = dict(curves, precision=curves['precision'][t][:, r], scores=curves['scores'][t][:, r],
+                          recall=curves['recall'][t])
+        return curves
+
+    def _run_engine(self, p):
+        """The engine over p's images and categories: gt and results restricted to them (all
+        categories as one when useCats is 0)."""
         img_ids = set(int(i) for i in p.imgIds)
         cat_ids = set(int(c) for c in p.catIds)
 

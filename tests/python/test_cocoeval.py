@@ -112,6 +112,25 @@ class Arrays(unittest.TestCase):
         self.assertEqual(E.eval['precision'].shape, (10, 101, 4, 2, 2))
         self.assertArraysEqual(E, dict(zip(('precision', 'recall', 'scores'), expected)))
 
+    def test_iou_and_recall_thresholds_among_the_defaults(self):
+        gt_file = os.path.join(DATA, 'small_gt.json')
+        full = run(gt_file, os.path.join(DATA, 'small_bbox_results.json'), 'bbox')
+
+        def setup(p):
+            p.iouThrs = p.iouThrs[[0, 5]]
+            p.recThrs = p.recThrs[::10]
+        E = run(gt_file, os.path.join(DATA, 'small_bbox_results.json'), 'bbox', setup)
+        self.assertEqual(E.eval['counts'][:2], [2, 11])
+        np.testing.assert_array_equal(E.eval['precision'], full.eval['precision'][[0, 5]][:, ::10])
+        np.testing.assert_array_equal(E.eval['recall'], full.eval['recall'][[0, 5]])
+        quiet(E.summarize)
+        self.assertEqual(E.stats[1], np.mean(E.eval['precision'][0, :, :, 0, 2][E.eval['precision'][0, :, :, 0, 2] > -1]))
+
+        def other(p):
+            p.iouThrs = np.array([0.52, 0.58])
+        with self.assertRaises(NotImplementedError):
+            run(gt_file, os.path.join(DATA, 'small_bbox_results.json'), 'bbox', other)
+
     def test_keypoints_oks_as_pycocotools(self):
         # tests/infer/eval_cli_test.cc's case, worked by hand there: OKS 0.7344 matches at
         # five of the ten thresholds; the truth without labelled keypoints is ignored.
@@ -220,7 +239,7 @@ class Refusals(unittest.TestCase):
         gt = quiet(COCO, os.path.join(DATA, 'small_gt.json'))
         dt = quiet(gt.loadRes, os.path.join(DATA, 'small_bbox_results.json'))
         E = COCOeval(gt, dt, 'bbox')
-        E.params.iouThrs = np.array([0.5])
+        E.params.iouThrs = np.array([0.52])
         with self.assertRaises(NotImplementedError):
             quiet(E.evaluate)
         with self.assertRaises(NotImplementedError):
