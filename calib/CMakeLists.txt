@@ -37,3 +37,5 @@ graspkit_add_library(calib
     fmt::fmt
     TBB::tbb
 )
+# Linked into the Python extension (a shared object) as well as into the programs.
+set_target_properties(graspkit_calib PROPERTIES POSITION_INDEPENDENT_CODE ON)

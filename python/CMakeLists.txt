@@ -15,9 +15,9 @@ endif()
 set(GRASPKIT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(GRASPKIT_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 pybind11_add_module(_graspkit NO_EXTRAS module.cc objects.cc mask_bindings.cc coco_bindings.cc dataset_bindings.cc
-  augment_bindings.cc)  # NO_EXTRAS: no LTO (the libraries are not built with it)
+  augment_bindings.cc calib_bindings.cc)  # NO_EXTRAS: no LTO (the libraries are not built with it)
 target_include_directories(_graspkit PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(_graspkit PRIVATE graspkit_core graspkit_formats graspkit_augment graspkit_infer TBB::tbb
+target_link_libraries(_graspkit PRIVATE graspkit_core graspkit_formats graspkit_augment graspkit_calib graspkit_infer TBB::tbb
   graspkit_warnings)
 set_target_properties(_graspkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/graspkit)
 # The package's Python files and type hints (.pyi, py.typed), copied at build time so that

@@ -10,5 +10,6 @@ void BindMask(pybind11::module_& m);  // mask_bindings.cc: graspkit.mask's kerne
 void BindCoco(pybind11::module_& m);  // coco_bindings.cc: graspkit.COCOeval's engine
 void BindDatasets(pybind11::module_& m);  // dataset_bindings.cc: read, write, convert, evaluate
 void BindAugment(pybind11::module_& m);   // augment_bindings.cc: Augmenter
+void BindCalib(pybind11::module_& m);     // calib_bindings.cc: the calibration runs
 
 }  // namespace graspkit::python

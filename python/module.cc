@@ -9,4 +9,5 @@ PYBIND11_MODULE(_graspkit, m) {
   graspkit::python::BindCoco(m);
   graspkit::python::BindDatasets(m);
   graspkit::python::BindAugment(m);
+  graspkit::python::BindCalib(m);
 }

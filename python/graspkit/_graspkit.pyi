@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 """Type hints of the compiled half of graspkit (use the package's names, not these)."""
-from typing import Any, Optional
+from typing import Any, Optional, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -49,3 +49,19 @@ def coco_evaluate_boxes(gt_json: str, image_ids: npt.ArrayLike, category_ids: np
 def coco_prepare_box_results(results: list[dict[str, Any]]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]: ...
 def coco_index_annotations(annotations: list[dict[str, Any]], anns: dict, img_to_anns: dict, cat_to_imgs: dict,
                            by_category: bool) -> None: ...
+
+
+def calibrate_intrinsics(images: str, board: str, glob: str = '*', model: str = 'pinhole',
+                         fix_principal_point: bool = False, fix_aspect_ratio: bool = False, zero_tangent: bool = False,
+                         fix_k3: bool = False, outlier_factor: float = 2.0, min_views: int = 3,
+                         output: Optional[str] = None, ros_output: Optional[str] = None,
+                         overwrite: bool = False) -> dict[str, Any]: ...
+def calibrate_hand_eye(poses: str, setup: str = 'eye-in-hand', images: Optional[str] = None, board: str = '',
+                       intrinsics: Optional[str] = None, corners: Optional[str] = None,
+                       target_poses: Optional[str] = None, robot_noise: Union[str, tuple[float, float]] = 'none',
+                       loss: str = 'huber', outlier_factor: float = 3.0, keep_outliers: bool = False,
+                       refine_intrinsics: bool = False, output: Optional[str] = None,
+                       json_output: Optional[str] = None, overwrite: bool = False) -> dict[str, Any]: ...
+def register_points(camera_points: str, base_points: str, unit: str = 'm', loss: str = 'huber',
+                    outlier_factor: float = 3.0, output: Optional[str] = None,
+                    overwrite: bool = False) -> dict[str, Any]: ...
