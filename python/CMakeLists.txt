@@ -15,7 +15,7 @@ endif()
 set(GRASPKIT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
 set(GRASPKIT_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)
 pybind11_add_module(_graspkit NO_EXTRAS module.cc objects.cc mask_bindings.cc coco_bindings.cc dataset_bindings.cc
-  augment_bindings.cc calib_bindings.cc)  # NO_EXTRAS: no LTO (the libraries are not built with it)
+  augment_bindings.cc calib_bindings.cc infer_bindings.cc)  # NO_EXTRAS: no LTO (the libraries are not built with it)
 target_include_directories(_graspkit PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_graspkit PRIVATE graspkit_core graspkit_formats graspkit_augment graspkit_calib graspkit_infer TBB::tbb
   graspkit_warnings)

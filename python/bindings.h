@@ -11,5 +11,6 @@ void BindCoco(pybind11::module_& m);  // coco_bindings.cc: graspkit.COCOeval's e
 void BindDatasets(pybind11::module_& m);  // dataset_bindings.cc: read, write, convert, evaluate
 void BindAugment(pybind11::module_& m);   // augment_bindings.cc: Augmenter
 void BindCalib(pybind11::module_& m);     // calib_bindings.cc: the calibration runs
+void BindInfer(pybind11::module_& m);     // infer_bindings.cc: a network over images
 
 }  // namespace graspkit::python

@@ -10,4 +10,5 @@ PYBIND11_MODULE(_graspkit, m) {
   graspkit::python::BindDatasets(m);
   graspkit::python::BindAugment(m);
   graspkit::python::BindCalib(m);
+  graspkit::python::BindInfer(m);
 }

@@ -65,3 +65,6 @@ def calibrate_hand_eye(poses: str, setup: str = 'eye-in-hand', images: Optional[
 def register_points(camera_points: str, base_points: str, unit: str = 'm', loss: str = 'huber',
                     outlier_factor: float = 3.0, output: Optional[str] = None,
                     overwrite: bool = False) -> dict[str, Any]: ...
+def infer(model: str, images: str, head: str = 'auto', classes: list[str] = [], conf: Optional[float] = None,
+          iou: Optional[float] = None, max_det: Optional[int] = None, agnostic: bool = False, threads: int = 0,
+          lenient: bool = False) -> tuple[Dataset, dict[str, Any]]: ...
