@@ -137,16 +137,18 @@ EvalSet TruthSide(const Dataset& truth, const ImageIndex& images, std::unordered
   return set;
 }
 
-std::string ScoreProblem(std::optional<double> score) {
+std::string ScoreProblem(std::optional<double> score, bool any_finite) {
   if (!score) return "detection has no score";
-  if (!(*score >= 0 && *score <= 1)) return fmt::format("score {} is outside [0, 1]", *score);
+  if (any_finite && !std::isfinite(*score)) return fmt::format("score {} is not a finite number", *score);
+  if (!any_finite && !(*score >= 0 && *score <= 1)) return fmt::format("score {} is outside [0, 1]", *score);
   return {};
 }
 
 // A detection's first problem (score, then geometry), empty when it is sound; `score_bad`
 // tells which kind it was.
-std::string DetectionProblem(std::optional<double> score, const Geometry& geometry, bool& score_bad) {
-  std::string problem = ScoreProblem(score);
+std::string DetectionProblem(std::optional<double> score, const Geometry& geometry, bool any_finite_score,
+                             bool& score_bad) {
+  std::string problem = ScoreProblem(score, any_finite_score);
   score_bad = !problem.empty();
   return score_bad ? problem : GeometryProblem(geometry);
 }
@@ -232,7 +234,8 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const Dataset& detections,
       }
       bool score_bad = false;
       const std::optional<double> score = o.score ? o.score : options.unscored;
-      if (std::string problem = DetectionProblem(score, o.geometry, score_bad); !problem.empty()) {
+      if (std::string problem = DetectionProblem(score, o.geometry, options.any_finite_score, score_bad);
+          !problem.empty()) {
         if (!options.lenient) return Fail(problem, options.detections_path, where());
         ++(score_bad ? skipped.score : skipped.geometry);
         continue;
@@ -276,7 +279,7 @@ Result<EvalSet> BuildEvalSet(const Dataset& truth, const formats::DetectionTable
     std::string problem;
     if (!sound_box || !boxes_only) {
       scratch = box;
-      problem = DetectionProblem(score, shape ? *shape : scratch, score_bad);
+      problem = DetectionProblem(score, shape ? *shape : scratch, options.any_finite_score, score_bad);
       if (problem.empty() && !boxes_only) problem = GeometryProblem(box);
     }
     if (!problem.empty()) {

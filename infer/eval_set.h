@@ -52,6 +52,8 @@ struct EvalSetOptions {
   // score gets this one (predicted-grasp files such as Jacquard's carry none).
   bool class_agnostic = false;
   std::optional<double> unscored;
+  // Any finite score, not only [0, 1] (pycocotools only sorts them: graspkit.COCOeval).
+  bool any_finite_score = false;
   // kPycocotools: a detection's area-range area is its box's when the first detection has
   // a box (loadRes' rule); kShape: its mask's or polygon's own area (a deliberate deviation).
   enum class DetectionArea { kPycocotools, kShape } detection_area = DetectionArea::kPycocotools;

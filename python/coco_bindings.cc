@@ -75,6 +75,7 @@ py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const S
     Report report;
     infer::EvalSetOptions options;
     options.detections_path = "cocoDt";
+    options.any_finite_score = true;  // pycocotools only sorts scores (logits, > 1, < 0 are fine)
     const infer::EvalSet set = OrRaise(infer::BuildEvalSet(truth, table, options, report));
     const std::unique_ptr<infer::IouModel> model = OrRaise(infer::MakeIouModel(set, s.type, s.sigmas));
     evaluation = infer::EvaluateCoco(set, *model, s.params);

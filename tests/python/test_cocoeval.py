@@ -234,7 +234,28 @@ class LoadRes(unittest.TestCase):
         self.assertEqual(m.sum(), ann['area'])
 
 
+class Scores(unittest.TestCase):
+    def test_any_finite_score_as_pycocotools_which_only_sorts_them(self):
+        results = load_json(os.path.join(DATA, 'small_bbox_results.json'))
+        logits = [dict(r, score=r['score'] * 10 - 3) for r in results]  # the same order, outside [0, 1]
+        plain = run(os.path.join(DATA, 'small_gt.json'), copy.deepcopy(results), 'bbox')
+        shifted = run(os.path.join(DATA, 'small_gt.json'), logits, 'bbox')
+        np.testing.assert_array_equal(plain.eval['precision'], shifted.eval['precision'])
+        np.testing.assert_array_equal(plain.eval['recall'], shifted.eval['recall'])
+
+
 class Refusals(unittest.TestCase):
+    def test_bad_results_name_the_result(self):
+        gt = os.path.join(DATA, 'small_gt.json')
+        for bad, says in [({'score': float('nan')}, 'not a finite number'), ({'bbox': [1, 2, -3, 4]}, 'negative size'),
+                          ({'bbox': [float('nan'), 2, 3, 4]}, 'non-finite'), ({'bbox': ['a', 2, 3, 4]}, 'result 1'),
+                          ({'score': 'high'}, 'result 1')]:
+            result = dict({'image_id': 1, 'category_id': 1, 'bbox': [1, 2, 3, 4], 'score': 0.5}, **bad)
+            with self.subTest(bad):
+                with self.assertRaises(ValueError) as e:
+                    run(gt, [result], 'bbox')
+                self.assertIn(says, str(e.exception))
+
     def test_unsupported_settings_say_so(self):
         gt = quiet(COCO, os.path.join(DATA, 'small_gt.json'))
         dt = quiet(gt.loadRes, os.path.join(DATA, 'small_bbox_results.json'))
