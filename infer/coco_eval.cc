@@ -38,7 +38,10 @@ class ImageMatcher {
                const CocoParams& params)
       : set_(set), model_(model), thresholds_(thresholds), ranges_(params.ranges), max_dets_(params.max_dets.back()) {}
 
-  void Match(std::vector<int>& detections, const std::vector<int>& truths, std::vector<Outcome>& outcomes) {
+  // With `matches` (set.detections.size() x kA x kT, -1 filled): the truth each detection
+  // matched, per area range and threshold.
+  void Match(std::vector<int>& detections, const std::vector<int>& truths, std::vector<Outcome>& outcomes,
+             std::vector<int>* matches) {
     // Score order, stable (COCOeval's mergesort), cut to maxDets[-1] before any IoU.
     std::stable_sort(detections.begin(), detections.end(), [&](int a, int b) {
       return set_.detections[a].score > set_.detections[b].score;
@@ -80,6 +83,7 @@ class ImageMatcher {
           if (m == -1) continue;
           taken_[m] = 1;
           flags[d] |= 1u << ti;
+          if (matches) (*matches)[(size_t(detections[d]) * kA + a) * kT + ti] = truths[order_[m]];
           if (ignored_[order_[m]]) flags[d] |= 1u << (16 + ti);
         }
       }
@@ -114,7 +118,7 @@ void GroupByClass(const std::vector<EvalObject>& objects, int begin, int end, st
 }
 
 void EvaluateImages(const EvalSet& set, const IouModel& model, const std::array<double, kT>& thresholds,
-                    const CocoParams& params, std::vector<Outcome>& outcomes) {
+                    const CocoParams& params, std::vector<Outcome>& outcomes, std::vector<int>* matches) {
   const std::vector<int> truth_at = ImageOffsets(set.truths, set.images.size());
   const std::vector<int> detection_at = ImageOffsets(set.detections, set.images.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, set.images.size(), 16), [&](const tbb::blocked_range<size_t>& range) {
@@ -132,7 +136,7 @@ void EvaluateImages(const EvalSet& set, const IouModel& model, const std::array<
         while (ti < truths.size() && set.truths[truths[ti]].category == c) group_truths.push_back(truths[ti++]);
         while (di < detections.size() && set.detections[detections[di]].category == c)
           group_detections.push_back(detections[di++]);
-        matcher.Match(group_detections, group_truths, outcomes);
+        matcher.Match(group_detections, group_truths, outcomes, matches);
       }
     }
   });
@@ -287,7 +291,16 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
   const int K = int(set.classes.size());
 
   std::vector<Outcome> outcomes(set.detections.size());
-  EvaluateImages(set, model, thresholds, params, outcomes);
+  CocoEvaluation out;
+  if (params.keep_matches) out.matches.assign(set.detections.size() * kA * kT, -1);
+  EvaluateImages(set, model, thresholds, params, outcomes, params.keep_matches ? &out.matches : nullptr);
+  if (params.keep_matches) {
+    out.ranks.resize(outcomes.size()), out.flags.resize(outcomes.size() * kA);
+    for (size_t d = 0; d < outcomes.size(); ++d) {
+      out.ranks[d] = outcomes[d].rank;
+      for (int a = 0; a < kA; ++a) out.flags[d * kA + a] = outcomes[d].flags[a];
+    }
+  }
 
   std::vector<std::array<int, kA>> truths_not_ignored(K, std::array<int, kA>{});
   for (int g = 0; g < int(set.truths.size()); ++g) {
@@ -320,7 +333,6 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
   };
   std::array<MeanAboveMinusOne, 12> stats;
   MeanAboveMinusOne ar50, ar75;  // all areas, the last maxDets (the keypoint summary's)
-  CocoEvaluation out;
   for (int k = 0; k < K; ++k) {
     ar50.Add(curves[k].recall[(0 * kA + 0) * kM + 2]);
     ar75.Add(curves[k].recall[(5 * kA + 0) * kM + 2]);

@@ -51,6 +51,13 @@ struct CocoEvaluation {
   // With CocoParams::keep_curves, COCOeval.accumulate()'s eval arrays in numpy C order:
   // precision and scores [T][R][K][A][M], recall [T][K][A][M] (K: EvalSet::classes).
   std::vector<double> precision, scores, recall;
+  // With CocoParams::keep_matches, evaluateImg's records per detection (EvalSet order):
+  // its rank among its (image, class) detections by score (-1 past the last maxDets), per
+  // area range its flags (bit t matched at threshold t, bit 16 + t ignored there), and per
+  // area range and threshold the truth it matched (EvalSet index, -1: none):
+  // matches[(d * 4 + a) * 10 + t].
+  std::vector<int> ranks, matches;
+  std::vector<uint32_t> flags;
 };
 
 // The IoU thresholds and recall points exactly as COCOeval's np.linspace makes them.
@@ -68,7 +75,8 @@ inline constexpr CocoAreaRanges kCocoAreaRanges = {
 struct CocoParams {
   CocoAreaRanges ranges = kCocoAreaRanges;
   std::array<int, 3> max_dets{1, 10, 100};
-  bool keep_curves = false;  // fill CocoEvaluation's precision, scores and recall
+  bool keep_curves = false;   // fill CocoEvaluation's precision, scores and recall
+  bool keep_matches = false;  // fill CocoEvaluation's ranks, flags and matches
 };
 
 // Runs COCOeval's evaluate, accumulate and summarize over `set` with overlaps from

@@ -39,6 +39,7 @@ struct Settings {
   infer::CocoParams params;
   size_t areas = 4, limits = 3;  // the caller's area ranges and maxDets, of the evaluator's four and three
   int threads = 0;
+  bool matches = false;  // also evaluateImg's records (COCOeval.evalImgs)
 };
 
 // Up to four area ranges (the evaluator's slots beyond them hold an empty range, which no
@@ -63,11 +64,39 @@ Settings SettingsOf(const std::string& iou_type, const std::vector<std::array<do
   return s;
 }
 
+// What COCOeval.evalImgs is rebuilt from in Python: per detection its image, class and
+// place in the input; per truth its image, class and, per area range, whether evaluateImg
+// ignores it (crowd, outside the range, no labelled keypoints).
+struct MatchRecords {
+  std::vector<int> det_image, det_category, det_input, gt_image, gt_category, gt_ignore;
+  std::vector<double> det_score;
+  std::vector<int64_t> image_ids;
+};
+
+MatchRecords Records(const infer::EvalSet& set, const infer::IouModel& model, const infer::CocoParams& params,
+                     const infer::CocoEvaluation&) {
+  MatchRecords r;
+  for (const infer::EvalObject& d : set.detections)
+    r.det_image.push_back(d.image), r.det_category.push_back(d.category), r.det_input.push_back(d.input),
+        r.det_score.push_back(d.score);
+  for (size_t g = 0; g < set.truths.size(); ++g) {
+    const infer::EvalObject& t = set.truths[g];
+    r.gt_image.push_back(t.image), r.gt_category.push_back(t.category);
+    const double area = model.TruthArea(static_cast<int>(g));
+    for (const auto& range : params.ranges)
+      r.gt_ignore.push_back(t.object->iscrowd || model.TruthIgnored(static_cast<int>(g)) || area < range[0] ||
+                            area > range[1]);
+  }
+  for (const Sample* sample : set.images) r.image_ids.push_back(sample->source_id.value_or(-1));
+  return r;
+}
+
 // The evaluation of `table` (read against `truth`), with the interpreter released by the
 // caller; accumulate()'s arrays as numpy.
 py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const Settings& s) {
   infer::CocoEvaluation evaluation;
   std::vector<int> class_ids;
+  MatchRecords records;
   {
     py::gil_scoped_release free;
     std::optional<tbb::global_control> limit;
@@ -78,8 +107,11 @@ py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const S
     options.any_finite_score = true;  // pycocotools only sorts scores (logits, > 1, < 0 are fine)
     const infer::EvalSet set = OrRaise(infer::BuildEvalSet(truth, table, options, report));
     const std::unique_ptr<infer::IouModel> model = OrRaise(infer::MakeIouModel(set, s.type, s.sigmas));
-    evaluation = infer::EvaluateCoco(set, *model, s.params);
+    infer::CocoParams params = s.params;
+    params.keep_matches = s.matches;
+    evaluation = infer::EvaluateCoco(set, *model, params);
     class_ids = set.class_ids;
+    if (s.matches) records = Records(set, *model, params, evaluation);
   }
   // The caller's cells of the evaluator's [.., 4, 3]: the first areas, the last limits.
   const py::ssize_t T = infer::kCocoIouThresholds, R = infer::kCocoRecallPoints, K = static_cast<py::ssize_t>(class_ids.size());
@@ -97,6 +129,27 @@ py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const S
   out["recall"] = cut(evaluation.recall, 1);
   out["scores"] = cut(evaluation.scores, R);
   out["cat_ids"] = class_ids;
+  if (s.matches) {
+    auto ints = [](const std::vector<int>& v, std::vector<py::ssize_t> shape) {
+      py::array_t<int64_t> a(shape);
+      std::copy(v.begin(), v.end(), a.mutable_data());
+      return a;
+    };
+    const py::ssize_t N = static_cast<py::ssize_t>(records.det_image.size());
+    const py::ssize_t G = static_cast<py::ssize_t>(records.gt_image.size());
+    out["det_image"] = ints(records.det_image, {N});
+    out["det_category"] = ints(records.det_category, {N});
+    out["det_input"] = ints(records.det_input, {N});
+    out["det_rank"] = ints(evaluation.ranks, {N});
+    out["det_score"] = py::array_t<double>(N, records.det_score.data());
+    std::vector<int> flags(evaluation.flags.begin(), evaluation.flags.end());
+    out["det_flags"] = ints(flags, {N, 4});
+    out["det_match"] = ints(evaluation.matches, {N, 4, static_cast<py::ssize_t>(infer::kCocoIouThresholds)});
+    out["gt_image"] = ints(records.gt_image, {G});
+    out["gt_category"] = ints(records.gt_category, {G});
+    out["gt_ignore"] = ints(records.gt_ignore, {G, 4});
+    out["image_ids"] = records.image_ids;
+  }
   return out;
 }
 
@@ -110,8 +163,9 @@ Dataset ParseTruth(const std::string& gt_json) {
 // the others' (pycocotools then takes every result's area from its bbox).
 py::dict Evaluate(const std::string& gt_json, const std::string& dt_json, bool first_has_bbox, const std::string& iou_type,
                   const std::vector<std::array<double, 2>>& area_ranges, const std::vector<int>& max_dets,
-                  const std::vector<double>& sigmas, int threads) {
-  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, sigmas, threads);
+                  const std::vector<double>& sigmas, int threads, bool matches) {
+  Settings settings = SettingsOf(iou_type, area_ranges, max_dets, sigmas, threads);
+  settings.matches = matches;
   const Dataset truth = ParseTruth(gt_json);
   formats::DetectionTable table;
   {
@@ -130,8 +184,9 @@ using Ints = py::array_t<int64_t, py::array::c_style | py::array::forcecast>;
 // and n x 4 boxes; every result's area its box's.
 py::dict EvaluateBoxes(const std::string& gt_json, const Ints& image_ids, const Ints& category_ids, const Doubles& scores,
                        const Doubles& boxes, const std::string& iou_type, const std::vector<std::array<double, 2>>& area_ranges,
-                       const std::vector<int>& max_dets, int threads) {
-  const Settings settings = SettingsOf(iou_type, area_ranges, max_dets, {}, threads);
+                       const std::vector<int>& max_dets, int threads, bool matches) {
+  Settings settings = SettingsOf(iou_type, area_ranges, max_dets, {}, threads);
+  settings.matches = matches;
   const size_t n = static_cast<size_t>(image_ids.size());
   if (static_cast<size_t>(category_ids.size()) != n || static_cast<size_t>(scores.size()) != n ||
       boxes.ndim() != 2 || static_cast<size_t>(boxes.shape(0)) != n || boxes.shape(1) != 4)
@@ -277,10 +332,12 @@ void IndexAnnotations(const py::list& annotations, const py::dict& anns, const p
 void BindCoco(py::module_& m) {
   m.def("coco_evaluate", &Evaluate, py::arg("gt_json"), py::arg("dt_json"), py::arg("first_has_bbox"),
         py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"), py::arg("sigmas") = std::vector<double>{},
-        py::arg("threads") = 0, "COCOeval's evaluate and accumulate: precision, recall and scores arrays");
+        py::arg("threads") = 0, py::arg("matches") = false,
+        "COCOeval's evaluate and accumulate: precision, recall and scores arrays (and, with matches, the records "
+        "evalImgs is rebuilt from)");
   m.def("coco_evaluate_boxes", &EvaluateBoxes, py::arg("gt_json"), py::arg("image_ids"), py::arg("category_ids"),
         py::arg("scores"), py::arg("boxes"), py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"),
-        py::arg("threads") = 0, "coco_evaluate for box results held as columns");
+        py::arg("threads") = 0, py::arg("matches") = false, "coco_evaluate for box results held as columns");
   m.def("coco_prepare_box_results", &PrepareBoxResults, py::arg("results"),
         "loadRes' pass over box results (in place), returning their columns");
   m.def("coco_index_annotations", &IndexAnnotations, py::arg("annotations"), py::arg("anns"), py::arg("img_to_anns"),

@@ -82,7 +82,9 @@ def mask_iou(d, g, crowd):
 
 
 def evaluate(gt, results, iou_type, max_dets=(1, 10, 100),
-             area_rng=((0, 1e10), (0, 32 ** 2), (32 ** 2, 96 ** 2), (96 ** 2, 1e10))):
+             area_rng=((0, 1e10), (0, 32 ** 2), (32 ** 2, 96 ** 2), (96 ** 2, 1e10)), with_images=False):
+    """precision, recall, scores (and, with_images, evalImgs in COCOeval's order: for each
+    category, each area range, each image)."""
     iou_thrs = np.linspace(.5, 0.95, int(np.round((0.95 - .5) / .05)) + 1, endpoint=True)
     rec_thrs = np.linspace(.0, 1.00, int(np.round((1.00 - .0) / .01)) + 1, endpoint=True)
     img_ids = sorted(i['id'] for i in gt['images'])
@@ -154,8 +156,12 @@ def evaluate(gt, results, iou_type, max_dets=(1, 10, 100),
                     gtm[t_i, m] = dd['id']
         out_of_range = np.array([x['area'] < a_rng[0] or x['area'] > a_rng[1] for x in d]).reshape((1, len(d)))
         dt_ig = np.logical_or(dt_ig, np.logical_and(dtm == 0, np.repeat(out_of_range, T, 0)))
-        return {'dtMatches': dtm, 'dtScores': [x['score'] for x in d], 'gtIgnore': gt_ig, 'dtIgnore': dt_ig}
+        return {'image_id': i, 'category_id': c, 'aRng': a_rng, 'maxDet': max_det,
+                'dtIds': [x['id'] for x in d], 'gtIds': [x['id'] for x in g], 'dtMatches': dtm, 'gtMatches': gtm,
+                'dtScores': [x['score'] for x in d], 'gtIgnore': gt_ig, 'dtIgnore': dt_ig}
 
+    if with_images:
+        eval_imgs = [evaluate_img(i, c, a_rng, max_dets[-1]) for c in cat_ids for a_rng in area_rng for i in img_ids]
     T, R, K, A, M = len(iou_thrs), len(rec_thrs), len(cat_ids), len(area_rng), len(max_dets)
     precision, recall, scores = -np.ones((T, R, K, A, M)), -np.ones((T, K, A, M)), -np.ones((T, R, K, A, M))
     for k, c in enumerate(cat_ids):
@@ -198,6 +204,8 @@ def evaluate(gt, results, iou_type, max_dets=(1, 10, 100),
                         pass
                     precision[t, :, k, a, m] = np.array(q)
                     scores[t, :, k, a, m] = np.array(ss)
+    if with_images:
+        return precision, recall, scores, eval_imgs
     return precision, recall, scores
 
 

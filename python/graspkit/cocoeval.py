@@ -10,8 +10,8 @@ the interpreter released; summarize() is pycocotools' own arithmetic on those ar
 
 What this version evaluates: iouType 'bbox', 'segm' and 'keypoints' (kpt_oks_sigmas), iouThrs
 and recThrs among the default ones (any subset, e.g. [0.5]), one to four area ranges and
-one to three maxDets (any values). Other settings raise NotImplementedError; so does reading evalImgs (the
-per-image records are not built).
+one to three maxDets (any values). Other settings raise NotImplementedError. evalImgs (evaluateImg's records) are
+built on first access.
 """
 import copy
 import datetime
@@ -89,14 +89,79 @@ class COCOeval:
         self.ious = {}
         self.threads = 0  # graspkit: worker threads (0: one per core); results do not depend on it
         self._curves = None
+        self._eval_imgs = None
         if cocoGt is not None:
             self.params.imgIds = sorted(cocoGt.getImgIds())
             self.params.catIds = sorted(cocoGt.getCatIds())
 
     @property
     def evalImgs(self):
-        raise NotImplementedError('graspkit.COCOeval does not build the per-image records (evalImgs); '
-                                  'eval, stats and summarize() are as pycocotools')
+        """evaluateImg's records, as pycocotools lists them (for each category, area range and
+        image: None, or a dict with image_id, category_id, aRng, maxDet, dtIds, gtIds,
+        dtMatches, gtMatches, dtScores, gtIgnore, dtIgnore). Built on first access (the
+        evaluation is run again keeping its matches); [] before evaluate()."""
+        if self._curves is None:
+            return []
+        if self._eval_imgs is None:
+            self._eval_imgs = self._build_eval_imgs()
+        return self._eval_imgs
+
+    def _build_eval_imgs(self):
+        p = self._paramsEval
+        engine, gt_anns, dt_ids = self._run_engine(p, matches=True)
+        default = Params(iouType='bbox')
+        rows = [int(np.where(default.iouThrs == v)[0][0]) for v in np.asarray(p.iouThrs, dtype=float).ravel()]
+        # The evaluator's truths: by image (its order, sorted ids), then in the order given.
+        by_image = {}
+        for ann in gt_anns:
+            by_image.setdefault(ann['image_id'], []).append(ann)
+        truths = [ann for img in engine['image_ids'] for ann in by_image.get(img, [])]
+        if len(truths) != len(engine['gt_image']):
+            raise RuntimeError('graspkit.COCOeval: the evaluator read {} truths of {}'.format(
+                len(engine['gt_image']), len(truths)))
+        image_index = {int(img): i for i, img in enumerate(engine['image_ids'])}
+        gts, dts = {}, {}
+        for g, key in enumerate(zip(engine['gt_image'].tolist(), engine['gt_category'].tolist())):
+            gts.setdefault(key, []).append(g)
+        ranks = engine['det_rank'].tolist()
+        for d, key in enumerate(zip(engine['det_image'].tolist(), engine['det_category'].tolist())):
+            if ranks[d] >= 0:
+                dts.setdefault(key, []).append(d)
+        for key in dts:
+            dts[key].sort(key=lambda d: ranks[d])
+        match, flags, ignore = engine['det_match'], engine['det_flags'], engine['gt_ignore']
+        inputs, scores = engine['det_input'].tolist(), engine['det_score'].tolist()
+        categories = p.catIds if p.useCats else [-1]
+        max_det = p.maxDets[-1]
+        records = []
+        for k, category in enumerate(categories):
+            for a, area in enumerate(p.areaRng):
+                for img in p.imgIds:
+                    i = image_index.get(int(img))
+                    g_list = gts.get((i, k), []) if i is not None else []
+                    d_list = dts.get((i, k), []) if i is not None else []
+                    if not g_list and not d_list:
+                        records.append(None)
+                        continue
+                    g_list = sorted(g_list, key=lambda g: ignore[g, a])  # not ignored first, stable
+                    place = {g: j for j, g in enumerate(g_list)}
+                    dt_id = [dt_ids[inputs[d]] for d in d_list]
+                    dtm = np.zeros((len(rows), len(d_list)))
+                    gtm = np.zeros((len(rows), len(g_list)))
+                    dt_ignore = np.zeros((len(rows), len(d_list)), dtype=bool)
+                    for j, d in enumerate(d_list):
+                        for ti, t in enumerate(rows):
+                            g = match[d, a, t]
+                            if g >= 0:
+                                dtm[ti, j] = truths[g]['id']
+                                gtm[ti, place[g]] = dt_id[j]
+                            dt_ignore[ti, j] = bool((flags[d, a] >> (16 + t)) & 1)
+                    records.append({'image_id': img, 'category_id': category, 'aRng': area, 'maxDet': max_det,
+                                    'dtIds': dt_id, 'gtIds': [truths[g]['id'] for g in g_list],
+                                    'dtMatches': dtm, 'gtMatches': gtm, 'dtScores': [scores[d] for d in d_list],
+                                    'gtIgnore': np.array([int(ignore[g, a]) for g in g_list]),
+                                    'dtIgnore': dt_ignore})
+        return records
 
     def _check_supported(self, p):
         default = Params(iouType='bbox')
@@ -114,7 +179,7 @@ class COCOeval:
         of p's iouThrs and recThrs (each threshold is matched on its own, each recall point
         read on its own, so a subset is exact)."""
         self._check_supported(p)
-        curves = self._run_engine(p)
+        curves = self._run_engine(p)[0]
         default = Params(iouType='bbox')
         t = [int(np.where(default.iouThrs == v)[0][0]) for v in np.asarray(p.iouThrs, dtype=float).ravel()]
         r = [int(np.where(default.recThrs == v)[0][0]) for v in np.asarray(p.recThrs, dtype=float).ravel()]
@@ -123,9 +188,10 @@ class COCOeval:
                           recall=curves['recall'][t])
         return curves
 
-    def _run_engine(self, p):
+    def _run_engine(self, p, matches=False):
         """The engine over p's images and categories: gt and results restricted to them (all
-        categories as one when useCats is 0)."""
+        categories as one when useCats is 0). Returns its figures, the ground-truth
+        annotations it was given (in order) and the ids of the results it was given."""
         img_ids = set(int(i) for i in p.imgIds)
         cat_ids = set(int(c) for c in p.catIds)
 
@@ -160,25 +226,28 @@ class COCOeval:
                 selected_categories = np.ones(int(keep.sum()), dtype=np.int64)
             gt_json = json.dumps({'images': images, 'categories': categories, 'annotations': annotations},
                                  default=_json_default)
-            return _g.coco_evaluate_boxes(gt_json, image_ids[keep], selected_categories, scores[keep], boxes[keep],
-                                          p.iouType, [list(map(float, r)) for r in p.areaRng],
-                                          sorted(int(m) for m in p.maxDets), int(self.threads))
+            figures = _g.coco_evaluate_boxes(gt_json, image_ids[keep], selected_categories, scores[keep], boxes[keep],
+                                             p.iouType, [list(map(float, r)) for r in p.areaRng],
+                                             sorted(int(m) for m in p.maxDets), int(self.threads), matches)
+            return figures, annotations, (np.nonzero(keep)[0] + 1).tolist()  # loadRes' ids: 1..N in order
         if p.useCats:
             categories = [c for c in gt['categories'] if c['id'] in cat_ids]
         else:
             categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
-        gt_json = json.dumps({'images': images, 'categories': categories,
-                              'annotations': pooled([a for a in gt['annotations'] if keep_ann(a)])}, default=_json_default)
-        dt_json = json.dumps(pooled([a for a in self.cocoDt.dataset['annotations'] if keep_ann(a)]),
+        gt_annotations = pooled([a for a in gt['annotations'] if keep_ann(a)])
+        dt_annotations = pooled([a for a in self.cocoDt.dataset['annotations'] if keep_ann(a)])
+        gt_json = json.dumps({'images': images, 'categories': categories, 'annotations': gt_annotations},
                              default=_json_default)
+        dt_json = json.dumps(dt_annotations, default=_json_default)
         first_has_bbox = self.cocoDt._first_result_has_bbox
         if first_has_bbox is None:  # a results COCO not made by loadRes: as its first annotation says
             anns = self.cocoDt.dataset.get('annotations', [])
             first_has_bbox = bool(anns) and 'bbox' in anns[0] and not anns[0]['bbox'] == []
         sigmas = [float(v) for v in p.kpt_oks_sigmas] if p.iouType == 'keypoints' else []
-        return _g.coco_evaluate(gt_json, dt_json, first_has_bbox, p.iouType,
-                                [list(map(float, r)) for r in p.areaRng], sorted(int(m) for m in p.maxDets), sigmas,
-                                int(self.threads))
+        figures = _g.coco_evaluate(gt_json, dt_json, first_has_bbox, p.iouType,
+                                   [list(map(float, r)) for r in p.areaRng], sorted(int(m) for m in p.maxDets), sigmas,
+                                   int(self.threads), matches)
+        return figures, gt_annotations, [a['id'] for a in dt_annotations]
 
     def evaluate(self):
         """Matches every image's results to its ground truth (pycocotools' evaluateImg
@@ -196,6 +265,7 @@ class COCOeval:
         p.maxDets = sorted(p.maxDets)
         self.params = p
         self._curves = self._run(p)
+        self._eval_imgs = None
         self._paramsEval = copy.deepcopy(self.params)
         print('DONE (t={:0.2f}s).'.format(time.time() - tic))
 

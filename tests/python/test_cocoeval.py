@@ -234,6 +234,36 @@ class LoadRes(unittest.TestCase):
         self.assertEqual(m.sum(), ann['area'])
 
 
+class EvalImgs(unittest.TestCase):
+    def assertRecordsEqual(self, mine, theirs):
+        self.assertEqual(len(mine), len(theirs))
+        for n, (a, b) in enumerate(zip(mine, theirs)):
+            if b is None:
+                self.assertIsNone(a, n)
+                continue
+            self.assertIsNotNone(a, n)
+            for key in ('image_id', 'category_id', 'maxDet', 'dtIds', 'gtIds', 'dtScores'):
+                self.assertEqual(a[key], b[key], (n, key))
+            self.assertEqual(list(a['aRng']), list(b['aRng']))
+            for key in ('dtMatches', 'gtMatches', 'gtIgnore', 'dtIgnore'):
+                np.testing.assert_array_equal(np.asarray(a[key]), np.asarray(b[key]), err_msg='%d %s' % (n, key))
+
+    def test_records_equal_the_reference(self):
+        gt_file = os.path.join(DATA, 'small_gt.json')
+        for results, iou_type in (('small_bbox_results.json', 'bbox'), ('small_segm_results.json', 'segm')):
+            with self.subTest(iou_type):
+                E = run(gt_file, os.path.join(DATA, results), iou_type)
+                theirs = reference.evaluate(load_json(gt_file), load_json(os.path.join(DATA, results)), iou_type,
+                                            with_images=True)[3]
+                self.assertEqual(len(E.evalImgs), 4 * 4 * 12)
+                self.assertRecordsEqual(E.evalImgs, theirs)
+
+    def test_empty_before_evaluate(self):
+        gt = quiet(COCO, os.path.join(DATA, 'small_gt.json'))
+        dt = quiet(gt.loadRes, os.path.join(DATA, 'small_bbox_results.json'))
+        self.assertEqual(COCOeval(gt, dt, 'bbox').evalImgs, [])
+
+
 class Scores(unittest.TestCase):
     def test_any_finite_score_as_pycocotools_which_only_sorts_them(self):
         results = load_json(os.path.join(DATA, 'small_bbox_results.json'))
@@ -263,8 +293,6 @@ class Refusals(unittest.TestCase):
         E.params.iouThrs = np.array([0.52])
         with self.assertRaises(NotImplementedError):
             quiet(E.evaluate)
-        with self.assertRaises(NotImplementedError):
-            E.evalImgs
         with self.assertRaises(Exception):
             COCOeval(gt, dt, 'nonsense')
         E = COCOeval(gt, dt, 'bbox')
