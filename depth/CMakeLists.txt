@@ -14,7 +14,9 @@ graspkit_add_library(depth
     grasp_run.cc
     json_geometry.cc
     normals.cc
+    object_points.cc
     object_region.cc
+    outline_fits.cc
     pick_order.cc
     scene.cc
     scene_config.cc
@@ -22,6 +24,7 @@ graspkit_add_library(depth
     scenes_run.cc
     solids.cc
     table_plane.cc
+    upper_face.cc
     yaml_fields.cc
   PUBLIC_LINK_LIBS
     graspkit_core
