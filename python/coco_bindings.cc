@@ -73,8 +73,7 @@ struct MatchRecords {
   std::vector<int64_t> image_ids;
 };
 
-MatchRecords Records(const infer::EvalSet& set, const infer::IouModel& model, const infer::CocoParams& params,
-                     const infer::CocoEvaluation&) {
+MatchRecords Records(const infer::EvalSet& set, const infer::IouModel& model, const infer::CocoParams& params) {
   MatchRecords r;
   for (const infer::EvalObject& d : set.detections)
     r.det_image.push_back(d.image), r.det_category.push_back(d.category), r.det_input.push_back(d.input),
@@ -111,7 +110,7 @@ py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const S
     params.keep_matches = s.matches;
     evaluation = infer::EvaluateCoco(set, *model, params);
     class_ids = set.class_ids;
-    if (s.matches) records = Records(set, *model, params, evaluation);
+    if (s.matches) records = Records(set, *model, params);
   }
   // The caller's cells of the evaluator's [.., 4, 3]: the first areas, the last limits.
   const py::ssize_t T = infer::kCocoIouThresholds, R = infer::kCocoRecallPoints, K = static_cast<py::ssize_t>(class_ids.size());

@@ -3,6 +3,7 @@
 // conventions): RLEs as pycocotools' dicts {'size': [h, w], 'counts': bytes}, masks as
 // h x w x n uint8 arrays in column-major (Fortran) order, all through core/rle.h.
 #include "python/bindings.h"
+#include "python/objects.h"
 
 #include <algorithm>
 #include <string>
@@ -19,39 +20,11 @@ namespace py = pybind11;
 
 namespace {
 
-// A Python RLE: its compressed counts (bytes or str) or, as frPyObjects takes them, a
-// list of uncompressed counts.
-Mask MaskFromPython(const py::handle& object) {
-  if (!py::isinstance<py::dict>(object)) throw py::type_error("an RLE must be a dict with 'size' and 'counts'");
-  const py::dict rle = py::reinterpret_borrow<py::dict>(object);
-  if (!rle.contains("size") || !rle.contains("counts")) throw py::value_error("an RLE needs 'size' and 'counts'");
-  const auto size = rle["size"].cast<std::vector<int>>();
-  if (size.size() != 2 || size[0] < 0 || size[1] < 0) throw py::value_error("an RLE's 'size' must be [height, width]");
-  const py::object counts = rle["counts"];
-  if (py::isinstance<py::bytes>(counts) || py::isinstance<py::str>(counts)) {
-    const std::string text = py::isinstance<py::bytes>(counts) ? std::string(counts.cast<py::bytes>())
-                                                                 : counts.cast<std::string>();
-    Result<Mask> mask = rle::Decompress(text, size[0], size[1]);
-    if (!mask) throw py::value_error(mask.error().ToString());
-    return *std::move(mask);
-  }
-  Mask mask{size[0], size[1], counts.cast<std::vector<uint32_t>>()};
-  if (Status ok = rle::Validate(mask); !ok) throw py::value_error(ok.error().ToString());
-  return mask;
-}
-
 std::vector<Mask> MasksFromPython(const py::list& objects) {
   std::vector<Mask> masks;
   masks.reserve(objects.size());
   for (const py::handle& o : objects) masks.push_back(MaskFromPython(o));
   return masks;
-}
-
-py::dict MaskToPython(const Mask& mask) {
-  py::dict rle;
-  rle["size"] = py::list(py::make_tuple(mask.height, mask.width));
-  rle["counts"] = py::bytes(rle::Compress(mask));
-  return rle;
 }
 
 py::list MasksToPython(const std::vector<Mask>& masks) {

@@ -52,6 +52,34 @@ Box BoxFrom(const py::handle& value, const std::string& where) {
 
 void Raise(const Error& error) { throw py::value_error(error.ToString()); }
 
+// A Python RLE: its compressed counts (bytes or str) or, as frPyObjects takes them, a
+// list of uncompressed counts.
+Mask MaskFromPython(const py::handle& object) {
+  if (!py::isinstance<py::dict>(object)) throw py::type_error("an RLE must be a dict with 'size' and 'counts'");
+  const py::dict rle = py::reinterpret_borrow<py::dict>(object);
+  if (!rle.contains("size") || !rle.contains("counts")) throw py::value_error("an RLE needs 'size' and 'counts'");
+  const auto size = rle["size"].cast<std::vector<int>>();
+  if (size.size() != 2 || size[0] < 0 || size[1] < 0) throw py::value_error("an RLE's 'size' must be [height, width]");
+  const py::object counts = rle["counts"];
+  if (py::isinstance<py::bytes>(counts) || py::isinstance<py::str>(counts)) {
+    const std::string text = py::isinstance<py::bytes>(counts) ? std::string(counts.cast<py::bytes>())
+                                                                 : counts.cast<std::string>();
+    Result<Mask> mask = rle::Decompress(text, size[0], size[1]);
+    if (!mask) throw py::value_error(mask.error().ToString());
+    return *std::move(mask);
+  }
+  Mask mask{size[0], size[1], counts.cast<std::vector<uint32_t>>()};
+  if (Status ok = rle::Validate(mask); !ok) throw py::value_error(ok.error().ToString());
+  return mask;
+}
+
+py::dict MaskToPython(const Mask& mask) {
+  py::dict rle;
+  rle["size"] = py::list(py::make_tuple(mask.height, mask.width));
+  rle["counts"] = py::bytes(rle::Compress(mask));
+  return rle;
+}
+
 py::dict ObjectToPython(const Object& o) {
   py::dict d;
   d["category_id"] = o.category_id;
@@ -67,10 +95,7 @@ py::dict ObjectToPython(const Object& o) {
           for (const auto& ring : g.rings) rings.append(Points(ring));
           d["polygon"] = rings;
         } else if constexpr (std::is_same_v<T, Mask>) {
-          py::dict rle;
-          rle["size"] = py::list(py::make_tuple(g.height, g.width));
-          rle["counts"] = py::bytes(rle::Compress(g));
-          d["mask"] = rle;
+          d["mask"] = MaskToPython(g);
         } else if constexpr (std::is_same_v<T, Polyline>) {
           d["polyline"] = Points(g.points);
         } else if constexpr (std::is_same_v<T, PointSet>) {
@@ -123,17 +148,13 @@ Object ObjectFromPython(const py::handle& handle, const std::string& where) {
     o.geometry = p, ++kinds;
   }
   if (d.contains("mask")) {
-    const py::dict rle = d["mask"].cast<py::dict>();
-    const auto size = rle["size"].cast<std::vector<int>>();
-    if (size.size() != 2) throw py::value_error(where + ": mask size must be [height, width]");
-    const py::object counts = rle["counts"];
-    Result<Mask> mask = py::isinstance<py::bytes>(counts) || py::isinstance<py::str>(counts)
-                            ? rle::Decompress(py::isinstance<py::bytes>(counts) ? std::string(counts.cast<py::bytes>())
-                                                                                 : counts.cast<std::string>(),
-                                              size[0], size[1])
-                            : Result<Mask>(Mask{size[0], size[1], counts.cast<std::vector<uint32_t>>()});
-    if (!mask) throw py::value_error(where + ": " + mask.error().message);
-    o.geometry = *mask, ++kinds;
+    try {
+      o.geometry = MaskFromPython(d["mask"]), ++kinds;
+    } catch (const py::error_already_set&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw py::value_error(where + ": mask: " + e.what());
+    }
   }
   if (d.contains("polyline")) o.geometry = Polyline{PointsFrom(d["polyline"], where)}, ++kinds;
   if (d.contains("points")) {

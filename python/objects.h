@@ -14,6 +14,11 @@
 
 namespace graspkit::python {
 
+// A pycocotools RLE dict ({'size': [h, w], 'counts': bytes or str, or a list of run
+// lengths}) and back (compressed counts as bytes). Raises ValueError / TypeError.
+Mask MaskFromPython(const pybind11::handle& rle);
+pybind11::dict MaskToPython(const Mask& mask);
+
 pybind11::dict ObjectToPython(const Object& object);
 Object ObjectFromPython(const pybind11::handle& object, const std::string& where);
 pybind11::dict DatasetToPython(const Dataset& dataset);
