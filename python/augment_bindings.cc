@@ -27,7 +27,12 @@ namespace {
 class Augmenter {
  public:
   // `config`: a YAML file's path, or YAML text (what has a newline or a colon).
-  explicit Augmenter(const std::string& config) {
+  // `keep_freed_memory`: the allocator setting of `graspkit augment` (core/memory.h), on
+  // by default because a loader holds each result while the next is made, and glibc then
+  // maps and faults in every image-sized buffer afresh (half again the augmentation's
+  // time, bench/python/RESULTS.md).
+  Augmenter(const std::string& config, bool keep_freed_memory) {
+    if (keep_freed_memory) KeepFreedMemory();
     const bool text = config.find('\n') != std::string::npos || config.find(':') != std::string::npos;
     Result<augment::PipelineConfig> parsed = text ? augment::ParseConfig(config, "(config)") : augment::ReadConfig(config);
     if (!parsed) Raise(parsed.error());
@@ -106,10 +111,10 @@ class Augmenter {
 void BindAugment(py::module_& m) {
   m.def("keep_freed_memory", &KeepFreedMemory,
         "What graspkit's image commands do: freed buffers are kept for the next image instead of returned to the "
-        "kernel and faulted in again (glibc malloc, process-wide). Augmentation from Python ran about 2x faster with "
-        "it (bench/python/RESULTS.md).");
+        "kernel and faulted in again (glibc malloc, process-wide). Augmenter sets it unless made with "
+        "keep_freed_memory=False: calls from a loader ran 1.5x faster with it (bench/python/RESULTS.md).");
   py::class_<Augmenter>(m, "Augmenter")
-      .def(py::init<const std::string&>(), py::arg("config"))
+      .def(py::init<const std::string&, bool>(), py::arg("config"), py::arg("keep_freed_memory") = true)
       .def("__call__", &Augmenter::Call, py::arg("image"), py::arg("objects"), py::arg("key") = "", py::arg("copy") = 0)
       .def_property_readonly("apply_seconds", &Augmenter::apply_seconds)
       .def("time_without_python", &Augmenter::TimeWithoutPython, py::arg("image"), py::arg("objects"), py::arg("key"),

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -91,8 +92,9 @@ MatchRecords Records(const infer::EvalSet& set, const infer::IouModel& model, co
 }
 
 // The evaluation of `table` (read against `truth`), with the interpreter released by the
-// caller; accumulate()'s arrays as numpy.
-py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const Settings& s) {
+// caller; accumulate()'s arrays as numpy. A table of plain boxes is freed once the set holds
+// them (nothing points into it), so that the two never peak together.
+py::dict Run(const Dataset& truth, formats::DetectionTable table, const Settings& s) {
   infer::CocoEvaluation evaluation;
   std::vector<int> class_ids;
   MatchRecords records;
@@ -105,6 +107,7 @@ py::dict Run(const Dataset& truth, const formats::DetectionTable& table, const S
     options.detections_path = "cocoDt";
     options.any_finite_score = true;  // pycocotools only sorts scores (logits, > 1, < 0 are fine)
     const infer::EvalSet set = OrRaise(infer::BuildEvalSet(truth, table, options, report));
+    if (table.shape.empty()) table = formats::DetectionTable{};
     const std::unique_ptr<infer::IouModel> model = OrRaise(infer::MakeIouModel(set, s.type, s.sigmas));
     infer::CocoParams params = s.params;
     params.keep_matches = s.matches;
@@ -173,7 +176,7 @@ py::dict Evaluate(const std::string& gt_json, const std::string& dt_json, bool f
     table = OrRaise(formats::ParseCocoDetections(dt_json, "cocoDt", truth, formats::ReadOptions{}, report));
   }
   table.first_has_bbox = first_has_bbox;
-  return Run(truth, table, settings);
+  return Run(truth, std::move(table), settings);
 }
 
 using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
@@ -212,7 +215,7 @@ py::dict EvaluateBoxes(const std::string& gt_json, const Ints& image_ids, const 
     }
     table.first_has_bbox = true;
   }
-  return Run(truth, table, settings);
+  return Run(truth, std::move(table), settings);
 }
 
 // loadRes' pass over box results, in place as pycocotools makes it (area w * h, id 1..n,

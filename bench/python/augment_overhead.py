@@ -7,7 +7,7 @@ clock starts), the sorting paper's pipeline; per photo N calls from Python (copi
 of the pipeline from C++ (Augmenter.time_without_python: the same work, results made and
 freed, no Python). Alternating, best of three.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python/augment_overhead.py [N=300] [--keep-freed-memory]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python/augment_overhead.py [N=300] [--glibc-default]
 """
 import os
 import sys
@@ -21,10 +21,10 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..')
 
 
 class AugmentedSamples:  # what a torch.utils.data.Dataset would hold
-    def __init__(self, labels, config):
+    def __init__(self, labels, config, keep_freed_memory):
         self.ds = graspkit.read(labels)
         self.images = [cv2.imread(os.path.join(self.ds['root'], s['image_path'])) for s in self.ds['samples']]
-        self.augment = graspkit.Augmenter(config)
+        self.augment = graspkit.Augmenter(config, keep_freed_memory=keep_freed_memory)
 
     def __len__(self):
         return len(self.ds['samples'])
@@ -36,10 +36,9 @@ class AugmentedSamples:  # what a torch.utils.data.Dataset would hold
 
 def main():
     n = int(sys.argv[1]) if len(sys.argv) > 1 and sys.argv[1].isdigit() else 300
-    if '--keep-freed-memory' in sys.argv:
-        graspkit.keep_freed_memory()
+    glibc = '--glibc-default' in sys.argv
     data = AugmentedSamples(os.path.join(ROOT, 'samples', 'tabletop', 'labelme'),
-                            os.path.join(ROOT, 'samples', 'sorting_paper.yaml'))
+                            os.path.join(ROOT, 'samples', 'sorting_paper.yaml'), keep_freed_memory=not glibc)
     best_python, best_cpp = float('inf'), float('inf')
     for _ in range(3):
         start = time.perf_counter()
@@ -56,9 +55,10 @@ def main():
     calls = n * len(data)
     h, w = data.images[0].shape[:2]
     objects = sum(len(s['objects']) for s in data.ds['samples']) / len(data)
-    print('%s%d calls on %d x %d photos (%.1f objects each): from Python %.3f ms per call, the pipeline from C++ '
+    setting = "Augmenter(config, keep_freed_memory=False), glibc's default" if glibc else 'Augmenter(config)'
+    print('%s: %d calls on %d x %d photos (%.1f objects each): from Python %.3f ms per call, the pipeline from C++ '
           '%.3f ms; the binding adds %.3f ms = %.1f %% of the augmentation' %
-          ('keep_freed_memory(): ' if '--keep-freed-memory' in sys.argv else 'default allocator: ', calls, w, h, objects, best_python / calls * 1e3, best_cpp / calls * 1e3,
+          (setting, calls, w, h, objects, best_python / calls * 1e3, best_cpp / calls * 1e3,
            (best_python - best_cpp) / calls * 1e3, 100 * (best_python - best_cpp) / best_cpp))
 
 

@@ -14,9 +14,9 @@ for _ in 1 2 3; do
 done
 /usr/bin/time -f "graspkit eval --metric coco (reads both files): %e s, %M KB" \
   build/cli/graspkit eval --metric coco --gt "$work/gt.json" --det "$work/dt.json" --json > /dev/null
-# What the binding adds to an augmentation call, with the default allocator and with
-# graspkit.keep_freed_memory() (python3-opencv decodes the photos).
-for setting in "" --keep-freed-memory; do
+# What the binding adds to an augmentation call, as Augmenter(config) sets the allocator
+# and with glibc's default (python3-opencv decodes the photos).
+for setting in "" --glibc-default; do
   # shellcheck disable=SC2086
   PYTHONPATH=build/python /usr/bin/python3 bench/python/augment_overhead.py 300 $setting
 done

@@ -37,9 +37,29 @@ def _collector_paused():
             gc.enable()
 
 
+def _index_part(name):
+    """One of createIndex's dicts; a results COCO (loadRes) builds them on first use."""
+    def get(self):
+        if self._index_deferred:
+            self._index_deferred = False
+            with _collector_paused():
+                self._build_index()
+        return self.__dict__['_' + name]
+
+    def set(self, value):
+        if self._index_deferred:
+            get(self)  # a deferred index first, so that it cannot replace the value later
+        self.__dict__['_' + name] = value
+    return property(get, set)
+
+
 class COCO:
+    anns, imgs, cats = _index_part('anns'), _index_part('imgs'), _index_part('cats')
+    imgToAnns, catToImgs = _index_part('imgToAnns'), _index_part('catToImgs')
+
     def __init__(self, annotation_file=None):
         """Loads a COCO annotation file (a path) and indexes it."""
+        self._index_deferred = False
         self.dataset, self.anns, self.cats, self.imgs = dict(), dict(), dict(), dict()
         self.imgToAnns, self.catToImgs = defaultdict(list), defaultdict(list)
         # Where the results came from (loadRes): pycocotools takes every result's area from
@@ -57,11 +77,20 @@ class COCO:
             self.createIndex()
 
     def createIndex(self):
-        with _collector_paused():
-            self._create_index()
-
-    def _create_index(self):
         print('creating index...')
+        self._index_deferred = False
+        with _collector_paused():
+            self._build_index()
+        print('index created!')
+
+    def _defer_index(self):
+        """createIndex's messages, its dicts built when first used: 500,000 results make
+        30 MB of them that COCOeval does not need (it evaluates loadRes' columns)."""
+        print('creating index...')
+        self._index_deferred = True
+        print('index created!')
+
+    def _build_index(self):
         anns, cats, imgs = {}, {}, {}
         imgToAnns, catToImgs = defaultdict(list), defaultdict(list)
         if 'annotations' in self.dataset and type(self.dataset['annotations']) == list:
@@ -80,7 +109,6 @@ class COCO:
         if 'annotations' in self.dataset and 'categories' in self.dataset and type(self.dataset['annotations']) != list:
             for ann in self.dataset['annotations']:
                 catToImgs[ann['category_id']].append(ann['image_id'])
-        print('index created!')
         self.anns, self.imgToAnns, self.catToImgs, self.imgs, self.cats = anns, imgToAnns, catToImgs, imgs, cats
 
     def info(self):
@@ -219,7 +247,7 @@ class COCO:
             res.dataset['categories'] = copy.deepcopy(self.dataset.get('categories', []))
         print('DONE (t={:0.2f}s)'.format(time.time() - tic))
         res.dataset['annotations'] = anns
-        res.createIndex()
+        res._defer_index()
         return res
 
     def loadNumpyAnnotations(self, data):

@@ -219,14 +219,16 @@ class COCOeval:
                 keep &= np.isin(category_ids, np.array(sorted(cat_ids), dtype=np.int64))
                 categories = [c for c in gt['categories'] if c['id'] in cat_ids]
                 annotations = [a for a in gt['annotations'] if keep_ann(a)]
-                selected_categories = category_ids[keep]
             else:
                 categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
                 annotations = pooled([a for a in gt['annotations'] if keep_ann(a)])
-                selected_categories = np.ones(int(keep.sum()), dtype=np.int64)
+            if not keep.all():  # a selection: copies of its rows (else the columns themselves)
+                image_ids, category_ids, scores, boxes = image_ids[keep], category_ids[keep], scores[keep], boxes[keep]
+            if not p.useCats:
+                category_ids = np.ones(len(scores), dtype=np.int64)
             gt_json = json.dumps({'images': images, 'categories': categories, 'annotations': annotations},
                                  default=_json_default)
-            figures = _g.coco_evaluate_boxes(gt_json, image_ids[keep], selected_categories, scores[keep], boxes[keep],
+            figures = _g.coco_evaluate_boxes(gt_json, image_ids, category_ids, scores, boxes,
                                              p.iouType, [list(map(float, r)) for r in p.areaRng],
                                              sorted(int(m) for m in p.maxDets), int(self.threads), matches)
             return figures, annotations, (np.nonzero(keep)[0] + 1).tolist()  # loadRes' ids: 1..N in order

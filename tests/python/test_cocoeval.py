@@ -217,6 +217,21 @@ class LoadRes(unittest.TestCase):
             quiet(self.gt.loadRes, [{'image_id': 1, 'category_id': 1, 'bbox': [2, 3, 4, 5], 'score': 0.5},
                                     {'image_id': 1, 'category_id': 1, 'score': 0.5}])
 
+    def test_results_index_is_built_when_first_used(self):
+        results = copy.deepcopy(self.results)
+        res = quiet(self.gt.loadRes, results)
+        self.assertEqual(res.__dict__['_anns'], {})  # deferred: COCOeval does not need it
+        self.assertIs(res.anns[1], results[0])
+        self.assertEqual(sum(len(v) for v in res.imgToAnns.values()), len(results))
+        self.assertEqual(sorted(set(res.catToImgs)), sorted(set(r['category_id'] for r in results)))
+        # A value set before first use stays; createIndex() rebuilds from dataset as ever.
+        other = quiet(self.gt.loadRes, copy.deepcopy(self.results))
+        other.imgToAnns = {}
+        self.assertEqual(other.imgToAnns, {})
+        self.assertEqual(len(other.anns), len(results))
+        quiet(other.createIndex)
+        self.assertEqual(sum(len(v) for v in other.imgToAnns.values()), len(results))
+
     def test_results_for_unknown_images_are_refused(self):
         with self.assertRaises(AssertionError):
             quiet(self.gt.loadRes, [{'image_id': 999, 'category_id': 1, 'bbox': [0, 0, 1, 1], 'score': 0.5}])
