@@ -286,8 +286,8 @@ std::array<double, kCocoRecallPoints> CocoRecallPoints() {
 
 CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoParams& params) {
   const CocoAreaRanges& ranges = params.ranges;
-  const auto thresholds = CocoIouThresholds();
-  const auto recall_points = CocoRecallPoints();
+  const auto& thresholds = params.iou_thresholds;
+  const auto& recall_points = params.recall_points;
   const int K = int(set.classes.size());
 
   std::vector<Outcome> outcomes(set.detections.size());

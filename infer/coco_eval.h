@@ -71,10 +71,16 @@ inline constexpr CocoAreaRanges kCocoAreaRanges = {
     {{0, 1e10}, {0, 32.0 * 32}, {32.0 * 32, 96.0 * 96}, {96.0 * 96, 1e10}}};
 
 // COCOeval's params that graspkit lets change: areaRng (each range evaluated on its own)
-// and maxDets (per image and class; detections past the last are cut before matching).
+// and maxDets (per image and class; detections past the last are cut before matching);
+// for graspkit.COCOeval also iouThrs and recThrs (each threshold matched on its own, each
+// recall point read on its own; recall points ascending). stats, the per-class figures and
+// the image counts take thresholds 0 and 5 as IoU 0.50 and 0.75: they mean what they say
+// with the default thresholds only.
 struct CocoParams {
   CocoAreaRanges ranges = kCocoAreaRanges;
   std::array<int, 3> max_dets{1, 10, 100};
+  std::array<double, kCocoIouThresholds> iou_thresholds = CocoIouThresholds();
+  std::array<double, kCocoRecallPoints> recall_points = CocoRecallPoints();
   bool keep_curves = false;   // fill CocoEvaluation's precision, scores and recall
   bool keep_matches = false;  // fill CocoEvaluation's ranks, flags and matches
 };

@@ -39,18 +39,24 @@ struct Settings {
   std::vector<double> sigmas;  // keypoints
   infer::CocoParams params;
   size_t areas = 4, limits = 3;  // the caller's area ranges and maxDets, of the evaluator's four and three
+  size_t thresholds = 10, recall_points = 101;  // the caller's, of the evaluator's ten and 101
   int threads = 0;
   bool matches = false;  // also evaluateImg's records (COCOeval.evalImgs)
 };
 
 // Up to four area ranges (the evaluator's slots beyond them hold an empty range, which no
 // object is in) and up to three ascending maxDets (the first repeated in front: a limit
-// twice gives the same curves twice).
+// twice gives the same curves twice); up to ten IoU thresholds and 101 ascending recall
+// points (empty: COCO's; the last repeated in the slots beyond them).
 Settings SettingsOf(const std::string& iou_type, const std::vector<std::array<double, 2>>& area_ranges,
-                    const std::vector<int>& max_dets, const std::vector<double>& sigmas, int threads) {
+                    const std::vector<int>& max_dets, const std::vector<double>& sigmas, int threads,
+                    const std::vector<double>& iou_thresholds, const std::vector<double>& recall_points) {
   if (area_ranges.empty() || area_ranges.size() > 4 || max_dets.empty() || max_dets.size() > 3)
     throw py::value_error("graspkit.COCOeval evaluates one to four areaRng and one to three maxDets");
   if (!std::is_sorted(max_dets.begin(), max_dets.end())) throw py::value_error("maxDets must be ascending");
+  if (iou_thresholds.size() > infer::kCocoIouThresholds || recall_points.size() > infer::kCocoRecallPoints)
+    throw py::value_error("the engine takes up to 10 iouThrs and 101 recThrs at a time");
+  if (!std::is_sorted(recall_points.begin(), recall_points.end())) throw py::value_error("recThrs must be ascending");
   Settings s;
   if (iou_type == "bbox") s.type = infer::IouType::kBbox;
   else if (iou_type == "segm") s.type = infer::IouType::kSegm;
@@ -60,6 +66,16 @@ Settings SettingsOf(const std::string& iou_type, const std::vector<std::array<do
   s.areas = area_ranges.size(), s.limits = max_dets.size();
   for (size_t a = 0; a < 4; ++a) s.params.ranges[a] = a < s.areas ? area_ranges[a] : std::array<double, 2>{1, 0};
   for (size_t m = 0; m < 3; ++m) s.params.max_dets[m] = max_dets[m + s.limits < 3 ? 0 : m + s.limits - 3];
+  if (!iou_thresholds.empty()) {
+    s.thresholds = iou_thresholds.size();
+    for (size_t t = 0; t < infer::kCocoIouThresholds; ++t)
+      s.params.iou_thresholds[t] = iou_thresholds[std::min(t, s.thresholds - 1)];
+  }
+  if (!recall_points.empty()) {
+    s.recall_points = recall_points.size();
+    for (size_t r = 0; r < infer::kCocoRecallPoints; ++r)
+      s.params.recall_points[r] = recall_points[std::min(r, s.recall_points - 1)];
+  }
   s.params.keep_curves = true;
   s.threads = threads;
   return s;
@@ -115,21 +131,27 @@ py::dict Run(const Dataset& truth, formats::DetectionTable table, const Settings
     class_ids = set.class_ids;
     if (s.matches) records = Records(set, *model, params);
   }
-  // The caller's cells of the evaluator's [.., 4, 3]: the first areas, the last limits.
-  const py::ssize_t T = infer::kCocoIouThresholds, R = infer::kCocoRecallPoints, K = static_cast<py::ssize_t>(class_ids.size());
+  // The caller's cells of the evaluator's [10, 101, K, 4, 3]: the first thresholds, recall
+  // points and areas, the last limits.
+  constexpr py::ssize_t kR = infer::kCocoRecallPoints;
+  const py::ssize_t T = static_cast<py::ssize_t>(s.thresholds), R = static_cast<py::ssize_t>(s.recall_points);
+  const py::ssize_t K = static_cast<py::ssize_t>(class_ids.size());
   const py::ssize_t A = static_cast<py::ssize_t>(s.areas), M = static_cast<py::ssize_t>(s.limits);
-  auto cut = [&](const std::vector<double>& full, py::ssize_t rows) {
-    py::array_t<double> out(rows == R ? std::vector<py::ssize_t>{T, R, K, A, M} : std::vector<py::ssize_t>{T, K, A, M});
+  auto cut = [&](const std::vector<double>& full, bool per_recall_point) {
+    const py::ssize_t rows = per_recall_point ? R : 1, full_rows = per_recall_point ? kR : 1;
+    py::array_t<double> out(per_recall_point ? std::vector<py::ssize_t>{T, R, K, A, M} : std::vector<py::ssize_t>{T, K, A, M});
     double* o = out.mutable_data();
-    for (py::ssize_t row = 0; row < T * rows * K; ++row)
-      for (py::ssize_t a = 0; a < A; ++a)
-        for (py::ssize_t m = 0; m < M; ++m) *o++ = full[(row * 4 + a) * 3 + (3 - M) + m];
+    for (py::ssize_t t = 0; t < T; ++t)
+      for (py::ssize_t r = 0; r < rows; ++r)
+        for (py::ssize_t k = 0; k < K; ++k)
+          for (py::ssize_t a = 0; a < A; ++a)
+            for (py::ssize_t m = 0; m < M; ++m) *o++ = full[(((t * full_rows + r) * K + k) * 4 + a) * 3 + (3 - M) + m];
     return out;
   };
   py::dict out;
-  out["precision"] = cut(evaluation.precision, R);
-  out["recall"] = cut(evaluation.recall, 1);
-  out["scores"] = cut(evaluation.scores, R);
+  out["precision"] = cut(evaluation.precision, true);
+  out["recall"] = cut(evaluation.recall, false);
+  out["scores"] = cut(evaluation.scores, true);
   out["cat_ids"] = class_ids;
   if (s.matches) {
     auto ints = [](const std::vector<int>& v, std::vector<py::ssize_t> shape) {
@@ -165,8 +187,9 @@ Dataset ParseTruth(const std::string& gt_json) {
 // the others' (pycocotools then takes every result's area from its bbox).
 py::dict Evaluate(const std::string& gt_json, const std::string& dt_json, bool first_has_bbox, const std::string& iou_type,
                   const std::vector<std::array<double, 2>>& area_ranges, const std::vector<int>& max_dets,
-                  const std::vector<double>& sigmas, int threads, bool matches) {
-  Settings settings = SettingsOf(iou_type, area_ranges, max_dets, sigmas, threads);
+                  const std::vector<double>& sigmas, int threads, bool matches,
+                  const std::vector<double>& iou_thresholds, const std::vector<double>& recall_points) {
+  Settings settings = SettingsOf(iou_type, area_ranges, max_dets, sigmas, threads, iou_thresholds, recall_points);
   settings.matches = matches;
   const Dataset truth = ParseTruth(gt_json);
   formats::DetectionTable table;
@@ -186,8 +209,9 @@ using Ints = py::array_t<int64_t, py::array::c_style | py::array::forcecast>;
 // and n x 4 boxes; every result's area its box's.
 py::dict EvaluateBoxes(const std::string& gt_json, const Ints& image_ids, const Ints& category_ids, const Doubles& scores,
                        const Doubles& boxes, const std::string& iou_type, const std::vector<std::array<double, 2>>& area_ranges,
-                       const std::vector<int>& max_dets, int threads, bool matches) {
-  Settings settings = SettingsOf(iou_type, area_ranges, max_dets, {}, threads);
+                       const std::vector<int>& max_dets, int threads, bool matches,
+                       const std::vector<double>& iou_thresholds, const std::vector<double>& recall_points) {
+  Settings settings = SettingsOf(iou_type, area_ranges, max_dets, {}, threads, iou_thresholds, recall_points);
   settings.matches = matches;
   const size_t n = static_cast<size_t>(image_ids.size());
   if (static_cast<size_t>(category_ids.size()) != n || static_cast<size_t>(scores.size()) != n ||
@@ -334,12 +358,14 @@ void IndexAnnotations(const py::list& annotations, const py::dict& anns, const p
 void BindCoco(py::module_& m) {
   m.def("coco_evaluate", &Evaluate, py::arg("gt_json"), py::arg("dt_json"), py::arg("first_has_bbox"),
         py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"), py::arg("sigmas") = std::vector<double>{},
-        py::arg("threads") = 0, py::arg("matches") = false,
+        py::arg("threads") = 0, py::arg("matches") = false, py::arg("iou_thresholds") = std::vector<double>{},
+        py::arg("recall_points") = std::vector<double>{},
         "COCOeval's evaluate and accumulate: precision, recall and scores arrays (and, with matches, the records "
         "evalImgs is rebuilt from)");
   m.def("coco_evaluate_boxes", &EvaluateBoxes, py::arg("gt_json"), py::arg("image_ids"), py::arg("category_ids"),
         py::arg("scores"), py::arg("boxes"), py::arg("iou_type"), py::arg("area_ranges"), py::arg("max_dets"),
-        py::arg("threads") = 0, py::arg("matches") = false, "coco_evaluate for box results held as columns");
+        py::arg("threads") = 0, py::arg("matches") = false, py::arg("iou_thresholds") = std::vector<double>{},
+        py::arg("recall_points") = std::vector<double>{}, "coco_evaluate for box results held as columns");
   m.def("coco_prepare_box_results", &PrepareBoxResults, py::arg("results"),
         "loadRes' pass over box results (in place), returning their columns");
   m.def("coco_index_annotations", &IndexAnnotations, py::arg("annotations"), py::arg("anns"), py::arg("img_to_anns"),

@@ -82,11 +82,15 @@ def mask_iou(d, g, crowd):
 
 
 def evaluate(gt, results, iou_type, max_dets=(1, 10, 100),
-             area_rng=((0, 1e10), (0, 32 ** 2), (32 ** 2, 96 ** 2), (96 ** 2, 1e10)), with_images=False):
+             area_rng=((0, 1e10), (0, 32 ** 2), (32 ** 2, 96 ** 2), (96 ** 2, 1e10)), with_images=False,
+             iou_thrs=None, rec_thrs=None):
     """precision, recall, scores (and, with_images, evalImgs in COCOeval's order: for each
-    category, each area range, each image)."""
-    iou_thrs = np.linspace(.5, 0.95, int(np.round((0.95 - .5) / .05)) + 1, endpoint=True)
-    rec_thrs = np.linspace(.0, 1.00, int(np.round((1.00 - .0) / .01)) + 1, endpoint=True)
+    category, each area range, each image); iou_thrs and rec_thrs: Params' (None: its defaults)."""
+    if iou_thrs is None:
+        iou_thrs = np.linspace(.5, 0.95, int(np.round((0.95 - .5) / .05)) + 1, endpoint=True)
+    if rec_thrs is None:
+        rec_thrs = np.linspace(.0, 1.00, int(np.round((1.00 - .0) / .01)) + 1, endpoint=True)
+    iou_thrs, rec_thrs = np.asarray(iou_thrs, dtype=float), np.asarray(rec_thrs, dtype=float)
     img_ids = sorted(i['id'] for i in gt['images'])
     cat_ids = sorted(c['id'] for c in gt['categories'])
     # loadRes: ids 1..N, areas by the first result's kind.

@@ -8,9 +8,10 @@ the interpreter released; summarize() is pycocotools' own arithmetic on those ar
 
     from graspkit import COCOeval      # instead of: from pycocotools.cocoeval import COCOeval
 
-What this version evaluates: iouType 'bbox', 'segm' and 'keypoints' (kpt_oks_sigmas), iouThrs
-and recThrs among the default ones (any subset, e.g. [0.5]), one to four area ranges and
-one to three maxDets (any values). Other settings raise NotImplementedError. evalImgs (evaluateImg's records) are
+What this version evaluates: iouType 'bbox', 'segm' and 'keypoints' (kpt_oks_sigmas), any
+iouThrs and recThrs (the defaults in one run of the evaluator, others in groups of ten
+thresholds and 101 recall points), one to four area ranges and one to three maxDets (any
+values). Other settings raise NotImplementedError. evalImgs (evaluateImg's records) are
 built on first access.
 """
 import copy
@@ -23,6 +24,9 @@ import numpy as np
 from . import _graspkit as _g
 
 __all__ = ['COCOeval', 'Params']
+
+# What the engine (infer/coco_eval.h) evaluates in one run.
+_ENGINE_THRESHOLDS, _ENGINE_RECALL_POINTS = 10, 101
 
 
 class Params:
@@ -108,9 +112,12 @@ class COCOeval:
 
     def _build_eval_imgs(self):
         p = self._paramsEval
-        engine, gt_anns, dt_ids = self._run_engine(p, matches=True)
-        default = Params(iouType='bbox')
-        rows = [int(np.where(default.iouThrs == v)[0][0]) for v in np.asarray(p.iouThrs, dtype=float).ravel()]
+        thresholds = [float(v) for v in np.asarray(p.iouThrs, dtype=float).ravel()]
+        groups = [self._run_engine(p, matches=True, thresholds=thresholds[t0:t0 + _ENGINE_THRESHOLDS])
+                  for t0 in range(0, len(thresholds), _ENGINE_THRESHOLDS)] or [self._run_engine(p, matches=True)]
+        engine, gt_anns, dt_ids = groups[0]
+        # Threshold ti of p: slot ti % 10 of group ti // 10.
+        rows = [(groups[ti // _ENGINE_THRESHOLDS][0], ti % _ENGINE_THRESHOLDS) for ti in range(len(thresholds))]
         # The evaluator's truths: by image (its order, sorted ids), then in the order given.
         by_image = {}
         for ann in gt_anns:
@@ -129,7 +136,7 @@ class COCOeval:
                 dts.setdefault(key, []).append(d)
         for key in dts:
             dts[key].sort(key=lambda d: ranks[d])
-        match, flags, ignore = engine['det_match'], engine['det_flags'], engine['gt_ignore']
+        ignore = engine['gt_ignore']
         inputs, scores = engine['det_input'].tolist(), engine['det_score'].tolist()
         categories = p.catIds if p.useCats else [-1]
         max_det = p.maxDets[-1]
@@ -150,12 +157,12 @@ class COCOeval:
                     gtm = np.zeros((len(rows), len(g_list)))
                     dt_ignore = np.zeros((len(rows), len(d_list)), dtype=bool)
                     for j, d in enumerate(d_list):
-                        for ti, t in enumerate(rows):
-                            g = match[d, a, t]
+                        for ti, (group, t) in enumerate(rows):
+                            g = group['det_match'][d, a, t]
                             if g >= 0:
                                 dtm[ti, j] = truths[g]['id']
                                 gtm[ti, place[g]] = dt_id[j]
-                            dt_ignore[ti, j] = bool((flags[d, a] >> (16 + t)) & 1)
+                            dt_ignore[ti, j] = bool((group['det_flags'][d, a] >> (16 + t)) & 1)
                     records.append({'image_id': img, 'category_id': category, 'aRng': area, 'maxDet': max_det,
                                     'dtIds': dt_id, 'gtIds': [truths[g]['id'] for g in g_list],
                                     'dtMatches': dtm, 'gtMatches': gtm, 'dtScores': [scores[d] for d in d_list],
@@ -164,34 +171,52 @@ class COCOeval:
         return records
 
     def _check_supported(self, p):
-        default = Params(iouType='bbox')
         if p.iouType not in ('bbox', 'segm', 'keypoints'):
             raise Exception('iouType not supported')
-        for name, values, defaults in (('iouThrs', p.iouThrs, default.iouThrs), ('recThrs', p.recThrs, default.recThrs)):
-            if not all(np.any(v == defaults) for v in np.asarray(values, dtype=float).ravel()):
-                raise NotImplementedError('graspkit.COCOeval evaluates {} among the default ones '
-                                          '(np.linspace values, compared with ==)'.format(name))
         if not 1 <= len(p.areaRng) <= 4 or not 1 <= len(p.maxDets) <= 3:
             raise NotImplementedError('graspkit.COCOeval evaluates one to four areaRng and one to three maxDets')
 
     def _run(self, p):
-        """The curves for p: the engine's (default thresholds and recall points) with the rows
-        of p's iouThrs and recThrs (each threshold is matched on its own, each recall point
-        read on its own, so a subset is exact)."""
+        """The curves for p. The engine takes ten thresholds and 101 ascending recall points
+        at a time (each threshold is matched on its own, each recall point read on its own),
+        so p's iouThrs and recThrs, any number in any order, are evaluated in groups of those
+        sizes and put back in p's order; the defaults take one run."""
         self._check_supported(p)
-        curves = self._run_engine(p)[0]
-        default = Params(iouType='bbox')
-        t = [int(np.where(default.iouThrs == v)[0][0]) for v in np.asarray(p.iouThrs, dtype=float).ravel()]
-        r = [int(np.where(default.recThrs == v)[0][0]) for v in np.asarray(p.recThrs, dtype=float).ravel()]
-        if t != list(range(len(default.iouThrs))) or r != list(range(len(default.recThrs))):
-            curves = dict(curves, precision=curves['precision'][t][:, r], scores=curves['scores'][t][:, r],
-                          recall=curves['recall'][t])
+        thresholds = [float(v) for v in np.asarray(p.iouThrs, dtype=float).ravel()]
+        points = np.asarray(p.recThrs, dtype=float).ravel()
+        order = np.argsort(points, kind='stable')
+        sorted_points = [float(v) for v in points[order]]
+        precision, scores, recall = [], [], []
+        for t0 in range(0, max(len(thresholds), 1), _ENGINE_THRESHOLDS):
+            rows_p, rows_s = [], []
+            for r0 in range(0, max(len(sorted_points), 1), _ENGINE_RECALL_POINTS):
+                curves = self._run_engine(p, thresholds=thresholds[t0:t0 + _ENGINE_THRESHOLDS],
+                                          recall_points=sorted_points[r0:r0 + _ENGINE_RECALL_POINTS])[0]
+                rows_p.append(curves['precision'])
+                rows_s.append(curves['scores'])
+            precision.append(np.concatenate(rows_p, axis=1))
+            scores.append(np.concatenate(rows_s, axis=1))
+            recall.append(curves['recall'])
+        T, R = len(thresholds), len(sorted_points)  # an empty list ran the defaults: none of it kept
+        curves = dict(curves, precision=np.concatenate(precision, axis=0)[:T, :R],
+                      scores=np.concatenate(scores, axis=0)[:T, :R], recall=np.concatenate(recall, axis=0)[:T])
+        if len(points) and not np.array_equal(order, np.arange(len(points))):
+            back = np.empty_like(order)
+            back[order] = np.arange(len(order))
+            precision, scores = curves['precision'][:, back], curves['scores'][:, back]
+            # pycocotools reads the points in the given order and stops at the first one the
+            # curve does not reach (its caught IndexError), so every later point stays 0.
+            unreached = points[None, :, None, None, None] > curves['recall'][:, None]
+            stopped = np.logical_or.accumulate(unreached, axis=1) & (precision != -1)
+            precision[stopped], scores[stopped] = 0, 0
+            curves['precision'], curves['scores'] = precision, scores
         return curves
 
-    def _run_engine(self, p, matches=False):
+    def _run_engine(self, p, matches=False, thresholds=(), recall_points=()):
         """The engine over p's images and categories: gt and results restricted to them (all
-        categories as one when useCats is 0). Returns its figures, the ground-truth
-        annotations it was given (in order) and the ids of the results it was given."""
+        categories as one when useCats is 0), with up to ten IoU thresholds and 101 ascending
+        recall points (empty: COCO's). Returns its figures, the ground-truth annotations it
+        was given (in order) and the ids of the results it was given."""
         img_ids = set(int(i) for i in p.imgIds)
         cat_ids = set(int(c) for c in p.catIds)
 
@@ -230,7 +255,8 @@ class COCOeval:
                                  default=_json_default)
             figures = _g.coco_evaluate_boxes(gt_json, image_ids, category_ids, scores, boxes,
                                              p.iouType, [list(map(float, r)) for r in p.areaRng],
-                                             sorted(int(m) for m in p.maxDets), int(self.threads), matches)
+                                             sorted(int(m) for m in p.maxDets), int(self.threads), matches,
+                                             list(thresholds), list(recall_points))
             return figures, annotations, (np.nonzero(keep)[0] + 1).tolist()  # loadRes' ids: 1..N in order
         if p.useCats:
             categories = [c for c in gt['categories'] if c['id'] in cat_ids]
@@ -248,7 +274,7 @@ class COCOeval:
         sigmas = [float(v) for v in p.kpt_oks_sigmas] if p.iouType == 'keypoints' else []
         figures = _g.coco_evaluate(gt_json, dt_json, first_has_bbox, p.iouType,
                                    [list(map(float, r)) for r in p.areaRng], sorted(int(m) for m in p.maxDets), sigmas,
-                                   int(self.threads), matches)
+                                   int(self.threads), matches, list(thresholds), list(recall_points))
         return figures, gt_annotations, [a['id'] for a in dt_annotations]
 
     def evaluate(self):

@@ -126,10 +126,25 @@ class Arrays(unittest.TestCase):
         quiet(E.summarize)
         self.assertEqual(E.stats[1], np.mean(E.eval['precision'][0, :, :, 0, 2][E.eval['precision'][0, :, :, 0, 2] > -1]))
 
-        def other(p):
-            p.iouThrs = np.array([0.52, 0.58])
-        with self.assertRaises(NotImplementedError):
-            run(gt_file, os.path.join(DATA, 'small_bbox_results.json'), 'bbox', other)
+
+    def test_any_iou_and_recall_thresholds(self):
+        # Twelve thresholds (two runs of the engine's ten), some outside the defaults, one
+        # twice, out of order; eleven recall points out of order: pycocotools' arrays.
+        gt = load_json(os.path.join(DATA, 'small_gt.json'))
+        iou_thrs = np.array([0.3, 0.52, 0.5, 0.58, 0.1, 0.66, 0.72, 0.8, 0.85, 0.9, 0.97, 0.52])
+        rec_thrs = np.linspace(0, 1, 11)[[3, 0, 1, 2, 10, 4, 5, 6, 7, 8, 9]]
+        for iou_type, results_file in (('bbox', 'small_bbox_results.json'), ('segm', 'small_segm_results.json')):
+            with self.subTest(iou_type):
+                results = load_json(os.path.join(DATA, results_file))
+                expected = reference.evaluate(gt, copy.deepcopy(results), iou_type, iou_thrs=iou_thrs,
+                                              rec_thrs=rec_thrs, with_images=True)
+
+                def setup(p):
+                    p.iouThrs, p.recThrs = iou_thrs, rec_thrs
+                E = run(os.path.join(DATA, 'small_gt.json'), copy.deepcopy(results), iou_type, setup)
+                self.assertEqual(E.eval['precision'].shape, (12, 11, 4, 4, 3))
+                self.assertArraysEqual(E, dict(zip(('precision', 'recall', 'scores'), expected[:3])))
+                EvalImgs.assertRecordsEqual(self, E.evalImgs, expected[3])
 
     def test_keypoints_oks_as_pycocotools(self):
         # tests/infer/eval_cli_test.cc's case, worked by hand there: OKS 0.7344 matches at
@@ -305,7 +320,7 @@ class Refusals(unittest.TestCase):
         gt = quiet(COCO, os.path.join(DATA, 'small_gt.json'))
         dt = quiet(gt.loadRes, os.path.join(DATA, 'small_bbox_results.json'))
         E = COCOeval(gt, dt, 'bbox')
-        E.params.iouThrs = np.array([0.52])
+        E.params.areaRng = E.params.areaRng * 2
         with self.assertRaises(NotImplementedError):
             quiet(E.evaluate)
         with self.assertRaises(Exception):
