@@ -200,7 +200,8 @@ class CocoWriter {
   static void AppendAttributes(std::string& out, const Attributes& attributes, const char* const* written,
                                size_t count) {
     for (const auto& [name, value] : attributes) {
-      if (IsPrivateHintKey(name) || std::any_of(written, written + count, [&](const char* k) { return name == k; }))
+      const std::string& key = name;  // clang before 16 cannot capture a structured binding in a lambda
+      if (IsPrivateHintKey(name) || std::any_of(written, written + count, [&](const char* k) { return key == k; }))
         continue;
       out += ',';
       AppendJsonString(out, name);

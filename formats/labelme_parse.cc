@@ -150,9 +150,9 @@ class FileParser {
   template <typename Where>
   Status ExpectFlags(const json& flags, Where&& where) {
     GRASPKIT_RETURN_IF_ERROR(ExpectType(flags, json::value_t::object, path_, where));
-    for (const auto& [name, value] : flags.items())
+    for (const auto& item : flags.items())  // not a structured binding: clang before 16 cannot capture one in a lambda
       GRASPKIT_RETURN_IF_ERROR(
-          ExpectType(value, json::value_t::boolean, path_, [&] { return JsonKey(where(), name); }));
+          ExpectType(item.value(), json::value_t::boolean, path_, [&] { return JsonKey(where(), item.key()); }));
     return {};
   }
 
