@@ -70,7 +70,16 @@ bool WriteImage(const std::string& path, cv::InputArray image, const std::vector
   return Load().imwrite(path, image, params);
 }
 
-cv::Mat DecodeImage(cv::InputArray bytes, int flags) { return Load().imdecode(bytes, flags); }
+cv::Mat DecodeImage(cv::InputArray bytes, int flags) {
+  // imdecode asserts (throws) on an empty buffer, as some of its decoders do on corrupt
+  // data: to every caller both are "not an image" (found by fuzz/image_header_fuzz.cc).
+  if (bytes.empty()) return {};
+  try {
+    return Load().imdecode(bytes, flags);
+  } catch (const cv::Exception&) {
+    return {};
+  }
+}
 
 bool EncodeImage(const std::string& extension, cv::InputArray image, std::vector<uchar>& bytes,
                  const std::vector<int>& params) {

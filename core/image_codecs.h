@@ -18,8 +18,10 @@
 
 namespace graspkit {
 
-// The same results as cv::imread, imwrite, imdecode and imencode. Throws std::runtime_error
-// naming the library when it cannot be opened (a broken installation, not bad input).
+// The same results as cv::imread, imwrite, imdecode and imencode (DecodeImage: an empty
+// Mat for empty or undecodable bytes, where imdecode would throw). Throws
+// std::runtime_error naming the library when it cannot be opened (a broken installation,
+// not bad input).
 cv::Mat ReadImage(const std::string& path, int flags = cv::IMREAD_COLOR);
 bool WriteImage(const std::string& path, cv::InputArray image, const std::vector<int>& params = {});
 cv::Mat DecodeImage(cv::InputArray bytes, int flags);

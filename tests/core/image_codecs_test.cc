@@ -41,6 +41,9 @@ TEST(ImageCodecs, FailuresAreEmptyResultsAsInOpenCV) {
   EXPECT_TRUE(ReadImage("/nonexistent/graspkit/none.png").empty());
   const std::vector<uchar> garbage = {1, 2, 3, 4, 5};
   EXPECT_TRUE(DecodeImage(garbage, cv::IMREAD_COLOR).empty());
+  // OpenCV's imdecode throws on an empty buffer (an empty image file): empty here too.
+  EXPECT_TRUE(DecodeImage(std::vector<uchar>{}, cv::IMREAD_COLOR).empty());
+  EXPECT_TRUE(DecodeImage(cv::Mat(), cv::IMREAD_UNCHANGED).empty());
   std::vector<int> quality = {cv::IMWRITE_JPEG_QUALITY, 90};
   std::vector<uchar> jpeg;
   ASSERT_TRUE(EncodeImage(".jpg", Pattern(), jpeg, quality));
