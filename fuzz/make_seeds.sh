@@ -43,20 +43,20 @@ text text_labels 3 $'0 0.1 0.1 0.6 0.1 0.6 0.7 0.1 0.7\n'
 text text_labels 4 $'253.0 319.7\n309.4 307.9\n328.5 380.5\n275.1 392.4\nNaN NaN\nNaN NaN\nNaN NaN\nNaN NaN\n'
 text text_labels 5 $'512.3;480.0;-30.5;60.0;22.0\n100;100;0;10;5\n'
 text text_labels 6 $'img_001.png cup 10 20 110 220 bowl 5 5 50 50\n'
-text text_labels 7 $'1,1,10,20,30,40,1,1,1\n2,1,12,21,30,40,1,1,1\n2,2,50,50,10,10,1,1,1\n'
+text mot_text 0 $'1,1,10,20,30,40,1,1,1\n2,1,12,21,30,40,1,1,1\n2,2,50,50,10,10,1,1,1\n'
+text mot_text 1 $'1,-1,10,20,30,40,0.9,-1,-1,-1\n1,-1,11,20,30,40,0.8,-1,-1,-1\n'
+seed mot_text 0 tests/motion/data/*.txt
 
 for f in samples/**/*.yaml; do
   case $f in
-    *sorting_paper*|*fetch_thesis*) c=0 ;;
-    *composite*) c=1 ;;
-    *videos*) c=3 ;;
-    *sequences*) c=2 ;;
-    *scenes*) c=4 ;;
-    *rules*) c=5 ;;
-    *arm*) c=6 ;;
-    *) continue ;;
+    *sorting_paper*|*fetch_thesis*) seed augment_yaml 0 "$f" ;;
+    *composite*) seed augment_yaml 1 "$f" ;;
+    *videos*) seed augment_yaml 3 "$f" ;;
+    *sequences*) seed augment_yaml 2 "$f" ;;
+    *scenes*) seed depth_yaml 0 "$f" ;;
+    *rules*) seed depth_yaml 1 "$f" ;;
+    *arm*) seed depth_yaml 2 "$f" ;;
   esac
-  seed config_yaml $c "$f"
 done
 
 seed image_header 0 samples/tabletop/images/tabletop_01.jpg "$shared"/dota/images/* \

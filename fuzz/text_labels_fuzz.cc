@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // The line-based label files: DOTA labelTxt, YOLO (detect, seg, OBB), Cornell and
-// Jacquard grasp lists, the box lists grasping labs use, and MOTChallenge tracks. Choice:
-// bits 0-2 the reader, bit 3 lenient (where the reader has it), bit 4 a class count.
+// Jacquard grasp lists and the box lists grasping labs use (MOTChallenge tracks:
+// mot_text_fuzz.cc). Choice: bits 0-2 the reader, bit 3 lenient (where the reader has
+// it), bit 4 a class count.
 #include "formats/dota.h"
 #include "formats/grasp_lists.h"
 #include "formats/yolo.h"
 #include "fuzz/fuzz_input.h"
-#include "motion/track_table.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace graspkit::formats;
@@ -21,10 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 3: (void)ParseYoloLabel(in.bytes, "a.txt", Format::kYoloObb, 4000, 3, classes, lenient); break;
     case 4: (void)ParseCornellRectangles(in.bytes, "pcd0100cpos.txt", nan_blocks); break;
     case 5: (void)ParseJacquardGrasps(in.bytes, "0_grasps.txt"); break;
-    case 6: (void)ParseBoxList(in.bytes, "boxes.txt"); break;
-    default:
-      (void)graspkit::motion::ParseMot(in.bytes, "gt.txt",
-                                       lenient ? graspkit::motion::MotRole::kResults : graspkit::motion::MotRole::kTruth);
+    default: (void)ParseBoxList(in.bytes, "boxes.txt");
   }
   return 0;
 }
