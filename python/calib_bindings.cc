@@ -19,13 +19,6 @@ namespace py = pybind11;
 
 namespace {
 
-py::object ReportOf(Result<Report> report) {
-  if (!report) Raise(report.error());
-  py::object out = py::module_::import("json").attr("loads")(report->ToJson().dump());
-  out["text"] = report->text();
-  return out;
-}
-
 template <typename Options>
 py::object Run(const Options& options, Result<Report> (*run)(const Options&)) {
   if (Status ok = options.Validate(); !ok) Raise(ok.error());
@@ -34,7 +27,8 @@ py::object Run(const Options& options, Result<Report> (*run)(const Options&)) {
     py::gil_scoped_release free;
     report = run(options);
   }
-  return ReportOf(std::move(report));
+  if (!report) Raise(report.error());
+  return ReportToPython(*report);
 }
 
 calib::Loss LossOf(const std::string& name) {

@@ -10,6 +10,7 @@
 #include "core/report.h"
 #include "formats/convert.h"
 #include "formats/format.h"
+#include "formats/io.h"
 #include "infer/evaluate.h"
 #include "python/bindings.h"
 #include "python/objects.h"
@@ -27,13 +28,10 @@ formats::Format FormatOf(const std::string& name) {
 }
 
 formats::ImageMode ImagesOf(const std::string& name) {
-  if (name == "copy") return formats::ImageMode::kCopy;
-  if (name == "link") return formats::ImageMode::kLink;
-  if (name == "none") return formats::ImageMode::kNone;
-  throw py::value_error("images: '" + name + "' (known: copy, link, none)");
+  Result<formats::ImageMode> mode = formats::ParseImageMode(name);
+  if (!mode) Raise(mode.error());
+  return *mode;
 }
-
-py::object FromJsonText(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
 
 py::dict Read(const std::string& path, const std::optional<std::string>& format, bool lenient) {
   formats::ReadOptions options;
@@ -86,7 +84,7 @@ py::object Convert(const std::string& source, const std::string& destination, co
     status = formats::Convert(source, destination, options, report);
   }
   if (!status) Raise(status.error());
-  return FromJsonText(report.ToJson().dump());
+  return JsonToPython(report.ToJson());
 }
 
 py::object Evaluate(const std::string& metric, const std::string& gt, const std::string& det, const std::string& iou_type,
@@ -109,9 +107,7 @@ py::object Evaluate(const std::string& metric, const std::string& gt, const std:
     status = infer::Evaluate(options, report);
   }
   if (!status) Raise(status.error());
-  py::object out = FromJsonText(report.ToJson().dump());
-  out["text"] = report.text();
-  return out;
+  return ReportToPython(report);
 }
 
 }  // namespace

@@ -46,9 +46,7 @@ py::tuple Infer(const std::string& model, const std::string& images, const std::
     }
   }
   if (!run) Raise(run.error());
-  py::object figures = py::module_::import("json").attr("loads")(report.ToJson().dump());
-  figures["text"] = report.text();
-  return py::make_tuple(DatasetToPython(run->detections), figures);
+  return py::make_tuple(DatasetToPython(run->detections), ReportToPython(report));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <pybind11/stl.h>
 
 #include "core/rle.h"
+#include "infer/box_iou.h"
 
 namespace graspkit::python {
 
@@ -114,24 +115,13 @@ py::dict Merge(const py::list& objects, bool intersect) {
   return MaskToPython(rle::Merge(masks, intersect ? rle::MergeOp::kIntersection : rle::MergeOp::kUnion));
 }
 
-// pycocotools' bbIou: o[d][g] = intersection / (crowd g ? area d : union), 0 without overlap.
+// pycocotools' bbIou for every pair: o[d * g_count + g].
 void BoxIou(const std::vector<std::array<double, 4>>& dt, const std::vector<std::array<double, 4>>& gt,
             const std::vector<uint8_t>& crowd, double* o) {
-  const size_t m = dt.size();
-  for (size_t g = 0; g < gt.size(); ++g) {
-    const auto& G = gt[g];
-    const double ga = G[2] * G[3];
-    for (size_t d = 0; d < m; ++d) {
-      const auto& D = dt[d];
-      double& out = o[d * gt.size() + g];
-      out = 0;
-      const double w = std::min(D[2] + D[0], G[2] + G[0]) - std::max(D[0], G[0]);
-      if (w <= 0) continue;
-      const double h = std::min(D[3] + D[1], G[3] + G[1]) - std::max(D[1], G[1]);
-      if (h <= 0) continue;
-      const double da = D[2] * D[3], i = w * h;
-      out = i / (crowd[g] ? da : da + ga - i);
-    }
+  for (size_t d = 0; d < dt.size(); ++d) {
+    const infer::Xywh D{dt[d][0], dt[d][1], dt[d][2], dt[d][3]};
+    for (size_t g = 0; g < gt.size(); ++g)
+      o[d * gt.size() + g] = infer::CocoBoxIou(D, infer::Xywh{gt[g][0], gt[g][1], gt[g][2], gt[g][3]}, crowd[g]);
   }
 }
 

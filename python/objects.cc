@@ -52,6 +52,14 @@ Box BoxFrom(const py::handle& value, const std::string& where) {
 
 void Raise(const Error& error) { throw py::value_error(error.ToString()); }
 
+py::object JsonToPython(const nlohmann::ordered_json& json) { return py::module_::import("json").attr("loads")(json.dump()); }
+
+py::object ReportToPython(const Report& report) {
+  py::object out = JsonToPython(report.ToJson());
+  out["text"] = report.text();
+  return out;
+}
+
 // A Python RLE: its compressed counts (bytes or str) or, as frPyObjects takes them, a
 // list of uncompressed counts.
 Mask MaskFromPython(const py::handle& object) {

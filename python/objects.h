@@ -11,6 +11,7 @@
 
 #include "core/dataset.h"
 #include "core/error.h"
+#include "core/report.h"
 
 namespace graspkit::python {
 
@@ -23,6 +24,11 @@ pybind11::dict ObjectToPython(const Object& object);
 Object ObjectFromPython(const pybind11::handle& object, const std::string& where);
 pybind11::dict DatasetToPython(const Dataset& dataset);
 Dataset DatasetFromPython(const pybind11::handle& dataset);
+
+// A command's report as its --json has it (a dict, through Python's json), and with
+// ReportToPython also its text under "text".
+pybind11::object JsonToPython(const nlohmann::ordered_json& json);
+pybind11::object ReportToPython(const Report& report);
 
 // A failed Result as a Python ValueError carrying the file and place ("path:where: message").
 [[noreturn]] void Raise(const Error& error);
