@@ -235,6 +235,15 @@ class COCOeval:
 
         gt = self.cocoGt.dataset
         images = [img for img in gt['images'] if img['id'] in img_ids]
+        if p.useCats:
+            categories = [c for c in gt['categories'] if c['id'] in cat_ids]
+        else:
+            categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
+        gt_annotations = pooled([a for a in gt['annotations'] if keep_ann(a)])
+        gt_json = json.dumps({'images': images, 'categories': categories, 'annotations': gt_annotations},
+                             default=_json_default)
+        area_ranges = [list(map(float, r)) for r in p.areaRng]
+        max_dets = sorted(int(m) for m in p.maxDets)
         columns = self.cocoDt._box_columns
         if columns is not None and p.iouType == 'bbox':
             # Box results as loadRes kept them: selected and pooled as columns.
@@ -242,38 +251,21 @@ class COCOeval:
             keep = np.isin(image_ids, np.array(sorted(img_ids), dtype=np.int64))
             if p.useCats:
                 keep &= np.isin(category_ids, np.array(sorted(cat_ids), dtype=np.int64))
-                categories = [c for c in gt['categories'] if c['id'] in cat_ids]
-                annotations = [a for a in gt['annotations'] if keep_ann(a)]
-            else:
-                categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
-                annotations = pooled([a for a in gt['annotations'] if keep_ann(a)])
             if not keep.all():  # a selection: copies of its rows (else the columns themselves)
                 image_ids, category_ids, scores, boxes = image_ids[keep], category_ids[keep], scores[keep], boxes[keep]
             if not p.useCats:
                 category_ids = np.ones(len(scores), dtype=np.int64)
-            gt_json = json.dumps({'images': images, 'categories': categories, 'annotations': annotations},
-                                 default=_json_default)
-            figures = _g.coco_evaluate_boxes(gt_json, image_ids, category_ids, scores, boxes,
-                                             p.iouType, [list(map(float, r)) for r in p.areaRng],
-                                             sorted(int(m) for m in p.maxDets), int(self.threads), matches,
-                                             list(thresholds), list(recall_points))
-            return figures, annotations, (np.nonzero(keep)[0] + 1).tolist()  # loadRes' ids: 1..N in order
-        if p.useCats:
-            categories = [c for c in gt['categories'] if c['id'] in cat_ids]
-        else:
-            categories = [{'id': 1, 'name': 'all', 'supercategory': 'all'}]
-        gt_annotations = pooled([a for a in gt['annotations'] if keep_ann(a)])
+            figures = _g.coco_evaluate_boxes(gt_json, image_ids, category_ids, scores, boxes, p.iouType, area_ranges,
+                                             max_dets, int(self.threads), matches, list(thresholds), list(recall_points))
+            return figures, gt_annotations, (np.nonzero(keep)[0] + 1).tolist()  # loadRes' ids: 1..N in order
         dt_annotations = pooled([a for a in self.cocoDt.dataset['annotations'] if keep_ann(a)])
-        gt_json = json.dumps({'images': images, 'categories': categories, 'annotations': gt_annotations},
-                             default=_json_default)
         dt_json = json.dumps(dt_annotations, default=_json_default)
         first_has_bbox = self.cocoDt._first_result_has_bbox
         if first_has_bbox is None:  # a results COCO not made by loadRes: as its first annotation says
             anns = self.cocoDt.dataset.get('annotations', [])
             first_has_bbox = bool(anns) and 'bbox' in anns[0] and not anns[0]['bbox'] == []
         sigmas = [float(v) for v in p.kpt_oks_sigmas] if p.iouType == 'keypoints' else []
-        figures = _g.coco_evaluate(gt_json, dt_json, first_has_bbox, p.iouType,
-                                   [list(map(float, r)) for r in p.areaRng], sorted(int(m) for m in p.maxDets), sigmas,
+        figures = _g.coco_evaluate(gt_json, dt_json, first_has_bbox, p.iouType, area_ranges, max_dets, sigmas,
                                    int(self.threads), matches, list(thresholds), list(recall_points))
         return figures, gt_annotations, [a['id'] for a in dt_annotations]
 
