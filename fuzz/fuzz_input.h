@@ -5,7 +5,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <unistd.h>
 
 namespace graspkit::fuzz {
 
@@ -20,6 +23,19 @@ inline FuzzInput Split(const uint8_t* data, size_t size) {
   in.choice = data[0];
   in.bytes.assign(reinterpret_cast<const char*>(data) + 1, size - 1);
   return in;
+}
+
+// For readers that take a path: `bytes` written to `name` in a folder of this process's
+// own (under the temp folder), replaced on every call. Returns the file's path.
+inline std::filesystem::path WriteInput(const std::string& bytes, const std::string& name) {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("graspkit-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  const std::filesystem::path file = dir / name;
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return file;
 }
 
 }  // namespace graspkit::fuzz

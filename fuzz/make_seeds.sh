@@ -59,6 +59,27 @@ for f in samples/**/*.yaml; do
   esac
 done
 
+calib=samples/calib/eye-in-hand-charuco
+seed calib_files 0 $calib/camera.yaml "$shared"/handeye-charuco/cal_data.yaml
+seed calib_files 3 $calib/poses/0.yaml $calib/poses/1.yaml "$shared"/handeye-charuco/poses/1.yaml
+seed calib_files 9 $calib/truth.yaml
+seed calib_files 11 $calib/corners.json
+text calib_files 1 $'<?xml version="1.0"?>\n<opencv_storage>\n<camera_matrix type_id="opencv-matrix"><rows>3</rows><cols>3</cols><dt>d</dt><data>500. 0. 320. 0. 500. 240. 0. 0. 1.</data></camera_matrix>\n<distortion_coefficients type_id="opencv-matrix"><rows>1</rows><cols>5</cols><dt>d</dt><data>0. 0. 0. 0. 0.</data></distortion_coefficients></opencv_storage>\n'
+text calib_files 2 '{"camera_matrix": {"type_id": "opencv-matrix", "rows": 3, "cols": 3, "dt": "d", "data": [500, 0, 320, 0, 500, 240, 0, 0, 1]}, "distortion_coefficients": {"type_id": "opencv-matrix", "rows": 1, "cols": 5, "dt": "d", "data": [0, 0, 0, 0, 0]}}'
+text calib_files 4 $'name,x,y,z,qx,qy,qz,qw\na.png,0.1,0.2,0.3,0,0,0,1\nb.png,0.1,0.25,0.3,0,0,0.7071068,0.7071068\n'
+text calib_files 20 $'0,100,200,300,1,0,0,0\n1,110,200,300,0.7071068,0,0.7071068,0\n'
+text calib_files 5 '{"poses": [{"name": "a", "position": [0.1, 0.2, 0.3], "quaternion": [0, 0, 0, 1]}, {"x": 1, "y": 2, "z": 3, "qx": 0, "qy": 0, "qz": 0, "qw": 1}]}'
+text calib_files 6 $'name, x, y, z\np1, 0.1, 0.2, 0.3\n# a comment\np2, 0.4, 0.5, 0.6\n'
+text calib_files 7 '{"points": [[0.1, 0.2, 0.3], {"name": "q", "x": 1, "y": 2, "z": 3}]}'
+text calib_files 8 $'- [0.1, 0.2, 0.3]\n- {name: q, x: 1, y: 2, z: 3}\n'
+text calib_files 10 '{"transformation": {"x": 0.1, "y": 0, "z": 0.5, "qx": 0, "qy": 0, "qz": 0, "qw": 1}}'
+text file_readers 0 $'path: .\ntrain: images/train\nval: images/val\nnames:\n  0: cup\n  1: box\nnc: 2\n'
+text file_readers 0 $'train: [a, b]\nnames: [cup, box]\ndownload: https://example.com/x.zip\n'
+seed file_readers 1 "$shared"/labelme/instance_segmentation/data_dataset_voc/SegmentationClass/* \
+  "$shared"/labelme/instance_segmentation/data_dataset_voc/SegmentationObject/*
+text file_readers 2 $'P0001 0.9 10 10 50 10 50 40 10 40\nP0002 0.5 1.5 2.5 100 2 100 80 1 80\n'
+text file_readers 6 $'P0001 0.9 10 10 50 10 50 40\nP0003 0.5 1 2 3 4 5 6 7 8\n'
+
 seed image_header 0 samples/tabletop/images/tabletop_01.jpg "$shared"/dota/images/* \
   "$shared"/labelme/instance_segmentation/data_dataset_voc/SegmentationClass/* "$shared"/opencv-chessboard/*
 for f in "$out"/image_header/*; do truncate -s '<4096' "$f"; done  # a header is in the first bytes
