@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "annotate/io_support.h"
+#include "core/files.h"
 #include "formats/io.h"
 
 namespace graspkit::annotate {
@@ -66,7 +67,7 @@ void VocLists(const Dataset& dataset, const SplitPlan& plan, const fs::path& roo
     for (size_t i : samples) list += dataset.samples[i].Stem() + "\n";
     files.Add(dir / (split + ".txt"), list);
     for (const Category& category : dataset.categories) {
-      if (category.name.empty() || category.name.find_first_of("/\\") != std::string::npos) continue;
+      if (!UnsafeFileNameReason(category.name).empty()) continue;
       std::string flags;
       for (size_t i : samples) {
         int flag = -1;

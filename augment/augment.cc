@@ -58,7 +58,8 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   GRASPKIT_TRY(std::unique_ptr<formats::SampleSource> input, formats::SampleSource::Open(source, read, read_report));
   report.Merge(read_report);
 
-  const ScratchFolder scratch(ScratchPathFor(destination, "augment"));
+  GRASPKIT_TRY(const fs::path scratch_path, ScratchPathBeside(destination, "augment"));
+  const ScratchFolder scratch(scratch_path);
   fs::create_directories(scratch.path(), ec);
   if (ec) return Fail("cannot create a temporary folder: " + ec.message(), scratch.path());
   std::optional<AtomicOutput> previews;

@@ -132,7 +132,8 @@ Status Composite(const fs::path& destination, const CompositeOptions& options, R
     return Fail(std::move(e));
   }
 
-  const ScratchFolder scratch(ScratchPathFor(destination, "composite"));
+  GRASPKIT_TRY(const fs::path scratch_path, ScratchPathBeside(destination, "composite"));
+  const ScratchFolder scratch(scratch_path);
   GRASPKIT_TRY(AtomicOutput graphs, AtomicOutput::Create(StackingPathFor(destination), Overwrite::kYes));
   Report make_report;
   GRASPKIT_TRY(Dataset output, MakeComposites(*maker, source.categories, {options.count, options.threads, options.progress},

@@ -8,6 +8,8 @@
 
 #include <jpeglib.h>
 
+#include "core/image_codecs.h"
+
 namespace graspkit::augment {
 
 namespace {
@@ -41,7 +43,10 @@ bool DecodeInto(std::string_view bytes, cv::Mat& out, std::vector<JSAMPROW>& row
   jpeg_create_decompress(&info);
   jpeg_mem_src(&info, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
   jpeg_read_header(&info, TRUE);
-  if (info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK) {
+  // CMYK, and images over the pixel limit (OpenCV's decoder, tried next, refuses those
+  // from their header and says why).
+  if (info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK ||
+      size_t{info.image_width} * info.image_height > MaxImagePixels()) {
     jpeg_destroy_decompress(&info);
     return false;
   }

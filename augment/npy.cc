@@ -54,8 +54,8 @@ Status WriteNpy(const std::filesystem::path& path, const std::vector<int64_t>& s
   const size_t bytes = static_cast<size_t>(Elements(shape));
   if (std::fwrite(header.data(), 1, header.size(), file.get()) != header.size() ||
       std::fwrite(data, 1, bytes, file.get()) != bytes)
-    return Fail("cannot write file (disk full?)", path);
-  if (std::fclose(file.release()) != 0) return Fail("cannot write file (disk full?)", path);
+    return Fail(std::string("cannot write file: ") + std::strerror(errno), path);
+  if (std::fclose(file.release()) != 0) return Fail(std::string("cannot write file: ") + std::strerror(errno), path);
   return {};
 }
 

@@ -8,7 +8,8 @@
 
 namespace graspkit::augment {
 
-// A folder that is removed with everything in it when the object dies.
+// A folder that is removed with everything in it when the object dies (its path from
+// core/files.h ScratchPathBeside).
 class ScratchFolder {
  public:
   explicit ScratchFolder(std::filesystem::path path) : path_(std::move(path)) {}
@@ -21,7 +22,5 @@ class ScratchFolder {
   std::filesystem::path path_;
 };
 
-// A fresh hidden path beside `destination`: ".<name>.<command>-<pid>-<n>".
-std::filesystem::path ScratchPathFor(const std::filesystem::path& destination, const std::string& command);
 
 }  // namespace graspkit::augment

@@ -58,7 +58,10 @@ Status Process(const Pipeline& pipeline, const Sample& sample, const std::vector
       jpeg ? std::move(*jpeg)
            : DecodeImage(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data())),
                           cv::IMREAD_UNCHANGED);
-  if (image.empty()) return Fail("cannot decode the image", sample.image_path);
+  if (image.empty()) {
+    const std::string why = LastImageFailure();
+    return Fail("cannot decode the image" + (why.empty() ? std::string() : ": " + why), sample.image_path);
+  }
   if (image.depth() != CV_8U) return Fail("augment works on 8-bit images; this one has more bits per channel", sample.image_path);
   if ((sample.width && sample.width != image.cols) || (sample.height && sample.height != image.rows))
     return Fail(fmt::format("the labels are for a {}x{} image but the image is {}x{}", sample.width, sample.height,

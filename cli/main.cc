@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // graspkit: the one binary. Holds the one catch that turns failures into
 // "graspkit: error: ..." and an exit code (1 data or file problem, 2 usage).
+#include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -70,6 +71,9 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported with
+  // the file's name, instead of killing the process with no message.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     return Run(argc, argv);
   } catch (const graspkit::cli::CommandFailure& failure) {

@@ -35,6 +35,9 @@ inline tl::unexpected<Error> Fail(std::string message, const std::filesystem::pa
 }
 inline tl::unexpected<Error> Fail(Error error) { return tl::unexpected<Error>(std::move(error)); }
 
+// `text` as a message can show it: control characters (NUL included) as \xNN.
+std::string Printable(const std::string& text);
+
 // Thrown for broken preconditions inside the code (a caller's bug), never for bad data.
 class InvalidArgument : public std::logic_error {
  public:

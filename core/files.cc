@@ -4,12 +4,16 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string_view>
 
 #include <dirent.h>
+#include <signal.h>
+#include <stdio.h>  // renameat2
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -97,6 +101,32 @@ std::string LowerExtension(const fs::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
+}
+
+std::string PortableStem(const std::string& path) {
+  const size_t slash = path.find_last_of("/\\");
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  if (name == "." || name == "..") return name;
+  const size_t dot = name.rfind('.');
+  if (dot != std::string::npos && dot > 0) name.resize(dot);
+  return name;
+}
+
+std::string UnsafeFileNameReason(const std::string& name) {
+  if (name.empty()) return "it is empty";
+  if (name == "." || name == "..") return "it is '" + name + "'";
+  for (const char ch : name) {
+    if (ch == '/' || ch == '\\') return std::string("it contains '") + ch + "'";
+    if (ch == '\0') return "it contains a NUL byte";
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) return "it contains a control character";
+  }
+  return "";
+}
+
+std::string FoldCase(std::string name) {
+  for (char& ch : name)
+    if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+  return name;
 }
 
 namespace {
@@ -264,19 +294,89 @@ AtomicOutput::~AtomicOutput() {
   fs::remove_all(staging_, ec);
 }
 
+namespace {
+
+// What a staging path's name starts with: ".<target name>.partial-".
+std::string StagingPrefix(const fs::path& target) {
+  fs::path name = target.filename();
+  if (name.empty() || name == "." || name == "..") name = "output";
+  std::string prefix = ".";  // (in steps: GCC 12 warns falsely on "." + string)
+  prefix += name.string();
+  prefix += ".partial-";
+  return prefix;
+}
+
+// This machine's name, in staging names: a process number means something only on the
+// machine that made it (outputs on a shared file system are written from many).
+const std::string& HostName() {
+  static const std::string host = [] {
+    char buffer[256] = {};
+    if (::gethostname(buffer, sizeof buffer - 1) != 0) return std::string("host");
+    return std::string(buffer);
+  }();
+  return host;
+}
+
+// Removes the staging paths that killed runs on this machine left beside `target`
+// (".<name>.partial-<pid>-<n>@<host>" whose process no longer runs). Live runs' staging,
+// and other machines', are left alone.
+void RemoveStaleStaging(const fs::path& parent, const fs::path& target) {
+  const std::string prefix = StagingPrefix(target);
+  const std::string host = "@" + HostName();
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const size_t at = name.find('@', prefix.size());
+    if (at == std::string::npos || name.compare(at, host.size(), host) != 0) continue;
+    if (name.size() != at + host.size() && name.compare(at + host.size(), std::string::npos, ".old") != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    const bool alive = pid == ::getpid() || (pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM));
+    if (alive) continue;
+    std::error_code ignored;
+    fs::remove_all(it->path(), ignored);
+  }
+}
+
+// rename(2) with RENAME_NOREPLACE or RENAME_EXCHANGE: 0, or the errno. EINVAL means the
+// file system cannot do it (then the caller falls back to plain renames).
+int RenameAtomically(const fs::path& from, const fs::path& to, unsigned int flags) {
+  return ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), flags) == 0 ? 0 : errno;
+}
+
+
+// The target's folder, created, checked writable (refused now, before any work, rather
+// than at the first file written), and cleared of killed runs' staging.
+Result<fs::path> PrepareParent(const fs::path& target) {
+  std::error_code ec;
+  fs::path parent = target.parent_path();
+  if (parent.empty()) parent = ".";
+  fs::create_directories(parent, ec);
+  if (ec) return Fail("cannot create folder: " + ec.message(), parent);
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    return Fail(std::string("cannot write in this folder: ") + std::strerror(errno), parent);
+  RemoveStaleStaging(parent, target);
+  return parent;
+}
+
+std::atomic<int> staging_counter{0};
+
+}  // namespace
+
+Result<fs::path> ScratchPathBeside(const fs::path& target, const std::string& tag) {
+  if (target.empty()) return Fail("empty output path");
+  GRASPKIT_TRY(const fs::path parent, PrepareParent(target));
+  return parent / fmt::format("{}{}-{}{}@{}", StagingPrefix(target), ::getpid(), tag, staging_counter++, HostName());
+}
+
 Result<AtomicOutput> AtomicOutput::Create(const fs::path& target, Overwrite overwrite) {
   std::error_code ec;
   if (target.empty()) return Fail("empty output path");
   if (fs::exists(target, ec) && overwrite == Overwrite::kNo)
     return Fail("output exists (use --overwrite to replace it)", target);
-  fs::path parent = target.parent_path();
-  if (parent.empty()) parent = ".";
-  fs::create_directories(parent, ec);
-  if (ec) return Fail("cannot create folder: " + ec.message(), parent);
-  static std::atomic<int> counter{0};
-  fs::path name = target.filename();
-  if (name.empty() || name == "." || name == "..") name = "output";
-  const fs::path staging = parent / fmt::format(".{}.partial-{}-{}", name.native(), ::getpid(), counter++);
+  GRASPKIT_TRY(const fs::path parent, PrepareParent(target));
+  const fs::path staging =
+      parent / fmt::format("{}{}-{}@{}", StagingPrefix(target), ::getpid(), staging_counter++, HostName());
   fs::remove_all(staging, ec);
   return AtomicOutput(target, staging, overwrite);
 }
@@ -291,9 +391,23 @@ Status AtomicOutput::MakeDirectory() const {
 Status AtomicOutput::Commit() {
   std::error_code ec;
   if (!fs::exists(staging_, ec)) return Fail("nothing was written", target_);
-  if (fs::exists(target_, ec)) {
-    if (overwrite_ == Overwrite::kNo) return Fail("output appeared while writing", target_);
-    // Move the old target aside first so a failure in between never loses both.
+  const bool exists = fs::exists(target_, ec);
+  if (exists && overwrite_ == Overwrite::kNo) return Fail("output appeared while writing", target_);
+  // One system call each way, so that a kill at any moment leaves the old output or the
+  // new one, and of two runs racing for a new target exactly one wins.
+  const int error = RenameAtomically(staging_, target_, exists ? RENAME_EXCHANGE : RENAME_NOREPLACE);
+  if (error == 0) {
+    if (exists) fs::remove_all(staging_, ec);  // now the old output
+    committed_ = true;
+    return {};
+  }
+  if (error == EEXIST) return Fail("output appeared while writing", target_);
+  if (error == ENOENT && exists) return Fail("output vanished while writing", target_);
+  if (error != EINVAL && error != ENOSYS)
+    return Fail(std::string("cannot move output into place: ") + std::strerror(error), target_);
+  // A file system without renameat2's flags: two renames, the old output moved aside first
+  // so that a failure in between never loses both.
+  if (exists) {
     const fs::path old = staging_.string() + ".old";
     fs::rename(target_, old, ec);
     if (ec) return Fail("cannot replace output: " + ec.message(), target_);

@@ -42,11 +42,36 @@ Status WalkFiles(const fs::path& dir, const std::function<bool(const std::string
 // Lower-case extension with the dot (".jpg"), "" when none.
 std::string LowerExtension(const fs::path& path);
 
+// The last part of a path written on any system: after the last '/' or '\\' (LabelMe and
+// COCO files made on Windows carry "C:\\data\\a.jpg"), without its extension.
+std::string PortableStem(const std::string& path);
+
+// Why `name` cannot be one file name inside an output folder ("" when it can): empty,
+// "." or "..", a '/' or '\\', a NUL or another control character. Names read from labels
+// (image names, class names) become file names only through this check, so that no
+// output lands outside its destination.
+std::string UnsafeFileNameReason(const std::string& name);
+
+// ASCII lower case, for finding names that collide on case-insensitive file systems.
+std::string FoldCase(std::string name);
+
 enum class Overwrite { kNo, kYes };
 
-// An output (a file or a whole folder) built beside its target and renamed into place by
-// Commit(). Until then the target is untouched; destroying an uncommitted output removes
-// what was written. An existing target is refused unless Overwrite::kYes.
+// A fresh path beside `target` for work that is not the output itself (a scratch folder
+// images stream to): ".<name>.partial-<pid>-<tag><n>@<host>", so that what a killed run
+// left there is removed as AtomicOutput's staging is. Creates the target's folder, and
+// fails (before any work) when it cannot be made or written.
+Result<fs::path> ScratchPathBeside(const fs::path& target, const std::string& tag);
+
+// An output (a file or a whole folder) built beside its target
+// (".<name>.partial-<pid>-<n>@<host>") and renamed into place by Commit() in one system
+// call (renameat2: RENAME_NOREPLACE for a new target, RENAME_EXCHANGE to replace one), so
+// that a run killed at any moment leaves the old target or the new one, never a mix, and
+// of two runs racing for a new target one wins and the other fails. Until then the target
+// is untouched; destroying an uncommitted output removes what was written; staging left by
+// killed runs on this machine is removed by the next Create() beside the same target. An
+// existing target is refused unless Overwrite::kYes; an unwritable folder is refused by
+// Create(), before any work.
 class AtomicOutput {
  public:
   // Fails when `target` exists and overwrite is kNo, or the staging path cannot be made.

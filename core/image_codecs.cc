@@ -4,8 +4,12 @@
 #include <dlfcn.h>
 
 #include <atomic>
+#include <cstdlib>
+#include <fstream>
 #include <mutex>
 #include <stdexcept>
+
+#include <fmt/format.h>
 
 namespace graspkit {
 namespace {
@@ -36,9 +40,26 @@ Fn Resolve(void* library, const char* symbol, const char* name) {
   return reinterpret_cast<Fn>(address);
 }
 
+thread_local std::string last_failure;
+
+constexpr const char* kNotAnImage = "not a JPEG, PNG, BMP, TIFF or WebP file";
+
+// OpenCV checks an image's size against OPENCV_IO_MAX_IMAGE_PIXELS from its header, before
+// allocating; it reads the variable when the library is loaded.
+void SetPixelLimit() { ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", std::to_string(MaxImagePixels()).c_str(), 1); }
+
+// What OpenCV's exception means to a user (its size checks assert).
+std::string FailureOf(const cv::Exception& e) {
+  if (e.err.find("CV_IO_MAX_IMAGE") != std::string::npos)
+    return fmt::format("the image is larger than the limit of {} pixels (GRASPKIT_MAX_IMAGE_PIXELS raises it)",
+                       MaxImagePixels());
+  return "OpenCV: " + e.err;
+}
+
 // Opened once; never closed (OpenCV keeps state in it until exit).
 const Codecs& Load() {
   static const Codecs codecs = [] {
+    SetPixelLimit();
     void* library = dlopen(GRASPKIT_IMGCODECS_SONAME, RTLD_NOW | RTLD_LOCAL);
     if (!library)
       throw std::runtime_error(std::string("cannot open OpenCV's image codecs: ") + dlerror() +
@@ -64,7 +85,23 @@ const Codecs& Load() {
 
 }  // namespace
 
-cv::Mat ReadImage(const std::string& path, int flags) { return Load().imread(path, flags); }
+cv::Mat ReadImage(const std::string& path, int flags) {
+  last_failure.clear();
+  char head[16] = {};
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return {};
+  file.read(head, sizeof head);
+  if (SniffImageExtension(std::string_view(head, static_cast<size_t>(file.gcount()))).empty()) {
+    last_failure = kNotAnImage;
+    return {};
+  }
+  try {
+    return Load().imread(path, flags);
+  } catch (const cv::Exception& e) {
+    last_failure = FailureOf(e);
+    return {};
+  }
+}
 
 bool WriteImage(const std::string& path, cv::InputArray image, const std::vector<int>& params) {
   return Load().imwrite(path, image, params);
@@ -73,10 +110,20 @@ bool WriteImage(const std::string& path, cv::InputArray image, const std::vector
 cv::Mat DecodeImage(cv::InputArray bytes, int flags) {
   // imdecode asserts (throws) on an empty buffer, as some of its decoders do on corrupt
   // data: to every caller both are "not an image" (found by fuzz/image_header_fuzz.cc).
+  last_failure.clear();
   if (bytes.empty()) return {};
+  const cv::Mat buffer = bytes.getMat();
+  const size_t size = buffer.total() * buffer.elemSize();
+  if (!buffer.isContinuous() ||
+      SniffImageExtension(std::string_view(reinterpret_cast<const char*>(buffer.data), std::min<size_t>(size, 16)))
+          .empty()) {
+    last_failure = kNotAnImage;
+    return {};
+  }
   try {
-    return Load().imdecode(bytes, flags);
-  } catch (const cv::Exception&) {
+    return Load().imdecode(buffer, flags);
+  } catch (const cv::Exception& e) {
+    last_failure = FailureOf(e);
     return {};
   }
 }
@@ -87,5 +134,30 @@ bool EncodeImage(const std::string& extension, cv::InputArray image, std::vector
 }
 
 bool ImageCodecsLoaded() { return loaded; }
+
+std::string LastImageFailure() { return last_failure; }
+
+size_t MaxImagePixels() {
+  static const size_t limit = [] {
+    const char* text = std::getenv("GRASPKIT_MAX_IMAGE_PIXELS");
+    if (text && *text) {
+      char* end = nullptr;
+      const unsigned long long value = std::strtoull(text, &end, 10);
+      if (*end == '\0' && value > 0) return static_cast<size_t>(value);
+    }
+    return size_t{1} << 30;
+  }();
+  return limit;
+}
+
+std::string SniffImageExtension(std::string_view b) {
+  auto starts = [&](std::string_view signature) { return b.substr(0, signature.size()) == signature; };
+  if (starts("\xFF\xD8\xFF")) return ".jpg";
+  if (starts("\x89PNG\r\n\x1a\n")) return ".png";
+  if (starts("BM")) return ".bmp";
+  if (starts(std::string_view("II*\0", 4)) || starts(std::string_view("MM\0*", 4))) return ".tif";
+  if (b.size() >= 12 && starts("RIFF") && b.substr(8, 4) == "WEBP") return ".webp";
+  return "";
+}
 
 }  // namespace graspkit

@@ -92,6 +92,10 @@ Status WriteDotaTask1(const Dataset& detections, const fs::path& folder, Report&
     }
   }
   report.Count("objects without a score left out of the Task1 files", unscored);
+  for (const auto& [category, text] : lines)
+    if (const std::string why = UnsafeFileNameReason(prepared.CategoryName(category)); !why.empty())
+      return Fail("class '" + Printable(prepared.CategoryName(category)) + "' cannot name a Task1_<class>.txt file: " + why,
+                  folder);
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) return Fail("cannot create folder: " + ec.message(), folder);

@@ -98,7 +98,10 @@ std::optional<ImageSize> HeaderSize(const Bytes& b) {
 Result<ImageSize> Decoded(const Bytes& bytes, const std::string& what) {
   const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
   const cv::Mat image = DecodeImage(buffer, cv::IMREAD_UNCHANGED);
-  if (image.empty()) return Fail("not an image OpenCV can read", what);
+  if (image.empty()) {
+    const std::string why = LastImageFailure();
+    return Fail(why.empty() ? "not an image OpenCV can read" : "cannot read the image: " + why, what);
+  }
   return ImageSize{image.cols, image.rows, image.channels()};
 }
 
@@ -125,15 +128,6 @@ Result<ImageSize> ReadImageSize(const fs::path& path) {
   }
   GRASPKIT_TRY(const std::string bytes, ReadFile(path));
   return Decoded(bytes, path.string());
-}
-
-std::string SniffImageExtension(const std::string& b) {
-  if (b.size() >= 3 && b.compare(0, 3, "\xFF\xD8\xFF") == 0) return ".jpg";
-  if (b.size() >= 8 && b.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) return ".png";
-  if (b.size() >= 2 && b.compare(0, 2, "BM") == 0) return ".bmp";
-  if (b.size() >= 4 && (b.compare(0, 4, "II*\0", 4) == 0 || b.compare(0, 4, "MM\0*", 4) == 0)) return ".tif";
-  if (b.size() >= 12 && b.compare(0, 4, "RIFF") == 0 && b.compare(8, 4, "WEBP") == 0) return ".webp";
-  return "";
 }
 
 bool IsImageExtension(const std::string& extension) {

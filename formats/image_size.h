@@ -22,9 +22,6 @@ Result<ImageSize> ReadImageSize(const std::filesystem::path& path);
 // Of image file bytes held in memory (`what` names them in the error).
 Result<ImageSize> ImageSizeOf(const std::string& bytes, const std::string& what);
 
-// ".jpg", ".png", ".bmp", ".tif" or ".webp" from the leading bytes; "" when unknown.
-std::string SniffImageExtension(const std::string& bytes);
-
 // Whether `extension` (lower case, with the dot) is an image file extension.
 bool IsImageExtension(const std::string& extension);
 

@@ -170,6 +170,7 @@ Status Write(const Dataset& dataset, const fs::path& out, const WriteOptions& op
 Status WriteWithConfig(const Dataset& dataset, const fs::path& out, const WriteOptions& options,
                        const nlohmann::ordered_json& config, Report& report) {
   GRASPKIT_TRY(const FormatEntry* entry, EntryFor(options.format, "write"));
+  for (size_t i = 0; i < dataset.samples.size(); ++i) GRASPKIT_RETURN_IF_ERROR(CheckSplitName(dataset.samples[i], i));
   GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, options.overwrite));
   // The configuration belongs to the output: replaced with it.
   GRASPKIT_TRY(AtomicOutput config_output, AtomicOutput::Create(ConfigPathFor(out), Overwrite::kYes));

@@ -140,6 +140,8 @@ class FileParser {
       } else if (key == "split") {
         GRASPKIT_RETURN_IF_ERROR(ExpectType(value, json::value_t::string, path_, "$.split"));
         sample.split = value.get<std::string>();
+        if (const std::string why = UnsafeFileNameReason(sample.split); !why.empty())
+          return Fail("split '" + Printable(sample.split) + "' cannot be a folder name: " + why, path_, "$.split");
       } else if (!IsOneOf(key, labelme::kTopKeys)) {
         sample.attributes[key] = value;
       }

@@ -37,6 +37,7 @@ Result<std::unique_ptr<StreamWriter>> StreamWriter::Open(const Dataset& header,
 StreamWriter::~StreamWriter() = default;
 
 Status StreamWriter::Add(size_t index, Sample sample) {
+  GRASPKIT_RETURN_IF_ERROR(CheckSplitName(sample, index));
   if (!sink_) {
     if (index >= held_.size()) return Fail("sample index " + std::to_string(index) + " beyond the image paths given");
     held_[index] = std::move(sample);

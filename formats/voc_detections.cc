@@ -118,9 +118,11 @@ Status WriteVocDetections(const Dataset& detections, const fs::path& folder, Voc
   if (unscored) report.Count("objects without a score left out of the VOC detection files", unscored);
   for (const auto& [id, text] : lines) {
     const std::string name = detections.CategoryName(id);
-    if (name.empty() || name.find_first_of("/\\ \t\n") != std::string::npos) {
-      return Fail(fmt::format("class name '{}' cannot name a VOC detection file", name), folder);
-    }
+    // The VOC devkit reads "comp4_det_test_<class>.txt" split at spaces, so no spaces either.
+    std::string why = UnsafeFileNameReason(name);
+    if (why.empty() && name.find(' ') != std::string::npos) why = "it contains a space";
+    if (!why.empty())
+      return Fail(fmt::format("class name '{}' cannot name a VOC detection file: {}", Printable(name), why), folder);
     GRASPKIT_RETURN_IF_ERROR(WriteFile(folder / ("comp4_det_test_" + name + ".txt"), text));
   }
   return {};

@@ -81,11 +81,6 @@ struct ClassFlagFile {
   fs::path path;
 };
 
-bool UsableAsFileName(const std::string& name) {
-  return !name.empty() && name.find('/') == std::string::npos && name.find('\\') == std::string::npos &&
-         name != "." && name != "..";
-}
-
 // The per-class flag of each class a sample has, as ImageSets/Main/<class>_<split>.txt
 // holds it: 1 when some object of the class is not difficult, 0 when all are (a class
 // the sample lacks is -1, and not in the map).
@@ -131,7 +126,7 @@ Status WriteSplits(const fs::path& staging, const Dataset& header, const std::ve
   const fs::path dir = staging / "ImageSets" / "Main";
   int64_t unusable = 0;
   for (const auto& [split, samples] : members) {
-    if (!UsableAsFileName(split)) {
+    if (!UnsafeFileNameReason(split).empty()) {
       ++unusable;
       continue;
     }
@@ -140,7 +135,7 @@ Status WriteSplits(const fs::path& staging, const Dataset& header, const std::ve
     GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / (split + ".txt"), list));
     for (const Category& category : header.categories) {
       if (!used.count(category.id)) continue;
-      if (!UsableAsFileName(category.name)) {
+      if (!UnsafeFileNameReason(category.name).empty()) {
         ++unusable;
         continue;
       }

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/files.h"
+#include "core/image_codecs.h"
 #include "formats/image_size.h"
 
 namespace graspkit::formats {
@@ -13,17 +14,35 @@ namespace graspkit::formats {
 Result<std::vector<std::string>> OutputNames(const std::vector<std::string>& image_paths, bool six_digit,
                                              const std::filesystem::path& out) {
   std::vector<std::string> names(image_paths.size());
-  std::unordered_map<std::string, size_t> taken;
+  std::unordered_map<std::string, size_t> taken;  // by FoldCase(name)
   for (size_t i = 0; i < image_paths.size(); ++i) {
-    names[i] = six_digit || image_paths[i].empty() ? fmt::format("{:06d}", i + 1)
-                                                   : std::filesystem::path(image_paths[i]).stem().string();
-    auto [it, fresh] = taken.emplace(names[i], i);
-    if (!fresh)
-      return Fail("samples '" + image_paths[it->second] + "' and '" + image_paths[i] + "' would both be written as '" +
-                      names[i] + "' (use --six-digit-names)",
+    std::string name = six_digit ? "" : PortableStem(image_paths[i]);
+    if (name.empty() || name == "." || name == "..") name = fmt::format("{:06d}", i + 1);
+    if (const std::string why = UnsafeFileNameReason(name); !why.empty())
+      return Fail(fmt::format("sample {} ('{}') cannot be written under its image's name: {} (use --six-digit-names)",
+                              i + 1, Printable(image_paths[i]), why),
                   out);
+    auto [it, fresh] = taken.emplace(FoldCase(name), i);
+    if (!fresh) {
+      const std::string& other = names[it->second];
+      const std::string as = other == name ? "both be written as '" + name + "'"
+                                           : "be written as '" + other + "' and '" + name +
+                                                 "', one file on case-insensitive file systems";
+      return Fail("samples '" + Printable(image_paths[it->second]) + "' and '" + Printable(image_paths[i]) +
+                      "' would " + as + " (use --six-digit-names)",
+                  out);
+    }
+    names[i] = std::move(name);
   }
   return names;
+}
+
+Status CheckSplitName(const Sample& sample, size_t index) {
+  if (sample.split.empty()) return {};
+  if (const std::string why = UnsafeFileNameReason(sample.split); !why.empty())
+    return Fail(fmt::format("sample {} ('{}'): split '{}' cannot be a folder name: {}", index + 1,
+                            Printable(sample.image_path), Printable(sample.split), why));
+  return {};
 }
 
 Result<std::vector<std::string>> OutputNames(const Dataset& dataset, bool six_digit, const WriteTarget& target) {
@@ -84,7 +103,7 @@ Status PlaceImage(const fs::path& root, const Sample& sample, const fs::path& de
     ec.clear();  // another file system: copy
   }
   fs::copy_file(source, dest, fs::copy_options::overwrite_existing, ec);
-  if (ec) return Fail("cannot copy image: " + ec.message(), source);
+  if (ec) return Fail("cannot copy image " + source.string() + " here: " + ec.message(), dest);
   return {};
 }
 

@@ -12,12 +12,18 @@
 
 namespace graspkit::formats {
 
-// One output name (no extension) per sample: the image stem, or 000001, 000002, ... when
-// `six_digit` or when the sample has no image path. Fails when two samples would share
-// a name, naming both (`out`: the output, for the message).
+// One output name (no extension) per sample: the image's stem after the last '/' or '\\'
+// (so a Windows path or "../../x.jpg" gives "x", never a path), or 000001, 000002, ...
+// when `six_digit` or when there is no stem. Fails when two samples would share a name,
+// also when they differ only in case (one file on case-insensitive file systems), naming
+// both, and on names with a NUL or control character (`out`: the output, for the message).
 Result<std::vector<std::string>> OutputNames(const std::vector<std::string>& image_paths, bool six_digit,
                                              const std::filesystem::path& out);
 Result<std::vector<std::string>> OutputNames(const Dataset& dataset, bool six_digit, const WriteTarget& target);
+
+// Fails when the sample's split cannot be a folder name (layouts write images/<split>/):
+// whatever a label file or a Python caller put there, nothing is written outside the output.
+Status CheckSplitName(const Sample& sample, size_t index);
 
 // The extension of a sample's image: from its path, else sniffed from its embedded
 // bytes, else ".jpg".

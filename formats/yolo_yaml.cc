@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "core/files.h"
 #include "formats/text_numbers.h"
 
 namespace graspkit::formats {
@@ -143,6 +144,9 @@ Result<YoloDataYaml> ReadDataYaml(const fs::path& file, Report& report) {
       const bool split_key = std::find(kSplitKeys.begin(), kSplitKeys.end(), key) != kSplitKeys.end();
       std::vector<fs::path> sources = item.second.IsNull() ? std::vector<fs::path>{} : Sources(item.second, data.root);
       if (!sources.empty()) {
+        if (const std::string why = UnsafeFileNameReason(key); !why.empty())
+          return Fail("'" + Printable(key) + "' names images but cannot be a split (a folder name): " + why, file,
+                      fmt::format("line {}", item.first.Mark().line + 1));
         data.splits.emplace_back(key, std::move(sources));
       } else if (split_key && !item.second.IsNull()) {
         report.Warn("data.yaml " + key + ": '" + YAML::Dump(item.second) + "' does not exist");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,24 @@ struct CommandResult {
 };
 // Runs the built graspkit binary with `args` (no shell quoting issues: each arg is quoted).
 CommandResult RunGraspkit(const std::vector<std::string>& args);
+
+// How to run it for fault injection.
+struct FaultOptions {
+  double kill_after_s = -1;        // SIGKILL after this many seconds (when still running)
+  long long file_size_limit = -1;  // RLIMIT_FSIZE in bytes (ulimit -f)
+  std::string working_dir;         // "" = the test's own
+};
+struct FaultResult {
+  bool killed = false;  // SIGKILL arrived before the run ended
+  int exit_code = -1;   // when not killed
+  double seconds = 0;   // wall time
+  std::string err;
+};
+// Runs graspkit directly (fork and exec, no shell), so that the kill reaches it.
+FaultResult RunGraspkitWithFault(const std::vector<std::string>& args, const FaultOptions& options);
+
+// Every file below `root` (relative path -> bytes), to compare whole outputs.
+std::map<std::string, std::string> TreeOf(const fs::path& root);
 
 std::string ReadText(const fs::path& path);
 void WriteText(const fs::path& path, const std::string& text);
