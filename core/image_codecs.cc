@@ -83,6 +83,22 @@ const Codecs& Load() {
   return codecs;
 }
 
+// Runs OpenCV's decoding on `head` (the first bytes) and `decode`: an empty Mat, and
+// LastImageFailure() saying why, for bytes of other formats and for OpenCV's exceptions.
+template <typename Decode>
+cv::Mat DecodeChecked(std::string_view head, Decode decode) {
+  if (SniffImageExtension(head).empty()) {
+    last_failure = kNotAnImage;
+    return {};
+  }
+  try {
+    return decode();
+  } catch (const cv::Exception& e) {
+    last_failure = FailureOf(e);
+    return {};
+  }
+}
+
 }  // namespace
 
 cv::Mat ReadImage(const std::string& path, int flags) {
@@ -91,16 +107,8 @@ cv::Mat ReadImage(const std::string& path, int flags) {
   std::ifstream file(path, std::ios::binary);
   if (!file) return {};
   file.read(head, sizeof head);
-  if (SniffImageExtension(std::string_view(head, static_cast<size_t>(file.gcount()))).empty()) {
-    last_failure = kNotAnImage;
-    return {};
-  }
-  try {
-    return Load().imread(path, flags);
-  } catch (const cv::Exception& e) {
-    last_failure = FailureOf(e);
-    return {};
-  }
+  return DecodeChecked(std::string_view(head, static_cast<size_t>(file.gcount())),
+                       [&] { return Load().imread(path, flags); });
 }
 
 bool WriteImage(const std::string& path, cv::InputArray image, const std::vector<int>& params) {
@@ -113,19 +121,10 @@ cv::Mat DecodeImage(cv::InputArray bytes, int flags) {
   last_failure.clear();
   if (bytes.empty()) return {};
   const cv::Mat buffer = bytes.getMat();
+  if (!buffer.isContinuous()) return {};
   const size_t size = buffer.total() * buffer.elemSize();
-  if (!buffer.isContinuous() ||
-      SniffImageExtension(std::string_view(reinterpret_cast<const char*>(buffer.data), std::min<size_t>(size, 16)))
-          .empty()) {
-    last_failure = kNotAnImage;
-    return {};
-  }
-  try {
-    return Load().imdecode(buffer, flags);
-  } catch (const cv::Exception& e) {
-    last_failure = FailureOf(e);
-    return {};
-  }
+  return DecodeChecked(std::string_view(reinterpret_cast<const char*>(buffer.data), std::min<size_t>(size, 16)),
+                       [&] { return Load().imdecode(buffer, flags); });
 }
 
 bool EncodeImage(const std::string& extension, cv::InputArray image, std::vector<uchar>& bytes,
