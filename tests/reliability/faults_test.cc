@@ -5,6 +5,9 @@
 // destination holds the old output, none, or the complete new one, never a part.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -136,6 +139,57 @@ TEST(UnwritableDestination, RefusedBeforeAnyWork) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("exists"), std::string::npos) << run.err;
   EXPECT_TRUE(fs::is_empty(tmp / "exists"));
+}
+
+// An image deleted while the run reads the others: named in the error (exit 1, nothing
+// written), or skipped and counted with --lenient.
+TEST(VanishingInput, AnImageDeletedDuringTheRunIsNamed) {
+  TempDir tmp;
+  const fs::path labelme = SourceDir() / "samples" / "tabletop" / "labelme";
+  auto args = [&](const fs::path& in, const fs::path& out, bool lenient) {
+    std::vector<std::string> a = {"augment", in.string(), out.string(), "--config",
+                                  (SourceDir() / "samples" / "sorting_paper.yaml").string(), "--copies", "30",
+                                  "--threads", "2", "--quiet"};
+    if (lenient) a.push_back("--lenient");
+    return a;
+  };
+  fs::copy(labelme, tmp / "reference-in", fs::copy_options::recursive);
+  const FaultResult reference = RunGraspkitWithFault(args(tmp / "reference-in", tmp / "reference", false), {});
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  int named = 0;
+  int k = 0;
+  for (const double fraction : {0.1, 0.25, 0.4}) {
+    for (const bool lenient : {false, true}) {
+      const fs::path in = tmp / ("in" + std::to_string(k));
+      const fs::path out = tmp / ("out" + std::to_string(k++));
+      fs::copy(labelme, in, fs::copy_options::recursive);
+      const fs::path victim = in / "tabletop_10.jpg";  // the last one read
+      std::thread deleter([&] {
+        std::this_thread::sleep_for(std::chrono::duration<double>(reference.seconds * fraction));
+        fs::remove(victim);
+      });
+      const FaultResult run = RunGraspkitWithFault(args(in, out, lenient), {});
+      deleter.join();
+      SCOPED_TRACE(std::string(lenient ? "--lenient, " : "") + "deleted after " + std::to_string(fraction));
+      const std::string message = victim.string() + ": file not found";
+      if (run.err.find(message) == std::string::npos) {
+        EXPECT_EQ(run.exit_code, 0) << run.err;  // read before it went
+        continue;
+      }
+      ++named;
+      if (lenient) {
+        EXPECT_EQ(run.exit_code, 0) << run.err;
+        EXPECT_NE(run.err.find("warning: skipped: " + message), std::string::npos) << run.err;
+        EXPECT_TRUE(fs::exists(out));
+      } else {
+        EXPECT_EQ(run.exit_code, 1) << run.err;
+        EXPECT_NE(run.err.find("graspkit: error: " + message), std::string::npos) << run.err;
+        EXPECT_FALSE(fs::exists(out));
+        EXPECT_EQ(Leftovers(out), std::vector<std::string>{});
+      }
+    }
+  }
+  EXPECT_GE(named, 2) << "the deletions all came too late to be seen";
 }
 
 // Two runs started together on one destination.
