@@ -111,9 +111,10 @@ std::optional<std::string> EncodeJpeg(const cv::Mat& image, int quality) {
   unsigned long size = 0;
   std::vector<JSAMPROW> rows;
   const bool ok = EncodeInto(image, quality, buffer, size, rows);
-  std::optional<std::string> out;
-  if (ok) out.emplace(reinterpret_cast<const char*>(buffer), size);
+  // (No optional filled in a branch: GCC 12 at -O1 takes that for uninitialised.)
+  std::string out = ok ? std::string(reinterpret_cast<const char*>(buffer), size) : std::string();
   std::free(buffer);
+  if (!ok) return std::nullopt;
   return out;
 }
 

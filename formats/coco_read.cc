@@ -45,6 +45,12 @@ class CocoReader {
     element images, annotations, categories;
     bool has_images = false, has_annotations = false, has_categories = false;
     for (auto field : top) {
+      // A key given twice would be read twice or half: refused (records are not checked,
+      // to keep the single pass over files of a million annotations).
+      const bool twice = (field.key == "images" && has_images) || (field.key == "annotations" && has_annotations) ||
+                         (field.key == "categories" && has_categories) ||
+                         dataset_.attributes.contains(std::string(field.key));
+      if (twice) return doc_.Fail(root.Key(field.key), "a key given twice in one object");
       if (field.key == "images") images = field.value, has_images = true;
       else if (field.key == "annotations") annotations = field.value, has_annotations = true;
       else if (field.key == "categories") categories = field.value, has_categories = true;

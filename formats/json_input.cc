@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "formats/json_input.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <memory>
 #include <system_error>
@@ -183,11 +185,43 @@ nlohmann::json ToNlohmann(const element& value) {
 
 namespace graspkit::formats {
 
-std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes) {
+namespace {
+
+// The JSON path of the first key given twice in one object at or below `value`, or "".
+std::string FirstDuplicateKey(const simdjson::dom::element& value, const std::string& path) {
+  if (value.is_object()) {
+    std::vector<std::string_view> keys;
+    for (auto field : simdjson::dom::object(value)) {
+      if (std::find(keys.begin(), keys.end(), field.key) != keys.end())
+        return path + "." + std::string(field.key);
+      keys.push_back(field.key);
+      std::string below = FirstDuplicateKey(field.value, path + "." + std::string(field.key));
+      if (!below.empty()) return below;
+    }
+  } else if (value.is_array()) {
+    size_t index = 0;
+    for (simdjson::dom::element item : simdjson::dom::array(value)) {
+      if (item.is_object() || item.is_array()) {
+        std::string below = FirstDuplicateKey(item, path + "[" + std::to_string(index) + "]");
+        if (!below.empty()) return below;
+      }
+      ++index;
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes, std::string* duplicate_key) {
   // One parser per thread: its buffers are reused from file to file.
   thread_local simdjson::dom::parser parser;
   simdjson::dom::element root;
   if (parser.parse(bytes.data(), bytes.size(), true).get(root)) return std::nullopt;
+  if (duplicate_key) {
+    *duplicate_key = FirstDuplicateKey(root, "$");
+    if (!duplicate_key->empty()) return std::nullopt;
+  }
   return json::ToNlohmann(root);
 }
 

@@ -54,7 +54,9 @@ Result<json> ParseJson(const std::string& bytes, const std::string& path) {
   // simdjson reads the text 3-5x faster than nlohmann's lexer; its tree is then copied
   // into nlohmann's. What simdjson rejects (syntax, NaN, 1e999, integers past 64 bits) is
   // parsed again by nlohmann, so that results and messages stay exactly nlohmann's.
-  if (std::optional<json> parsed = ParseJsonWithSimdjson(bytes)) return std::move(*parsed);
+  std::string duplicate;
+  if (std::optional<json> parsed = ParseJsonWithSimdjson(bytes, &duplicate)) return std::move(*parsed);
+  if (!duplicate.empty()) return Fail("a key given twice in one object", path, duplicate);
   try {
     return json::parse(bytes);
   } catch (const json::parse_error& e) {

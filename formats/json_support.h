@@ -17,11 +17,14 @@
 namespace graspkit::formats {
 
 // Parses `bytes`; a syntax error names "line L, column C" and what was wrong; NaN and
-// Infinity (which Python writes) get their own message.
+// Infinity (which Python writes) get their own message; a key given twice in one object
+// is refused naming its JSON path (parsers disagree on which one counts, and a silently
+// dropped "shapes" list is a wrong result).
 Result<nlohmann::json> ParseJson(const std::string& bytes, const std::string& path);
 // ParseJson's fast path (json_input.cc): simdjson's parse copied into nlohmann's tree, or
-// nullopt for whatever simdjson rejects.
-std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes);
+// nullopt for whatever simdjson rejects, and, when `duplicate_key` is given, for a key
+// given twice (its JSON path then in *duplicate_key).
+std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes, std::string* duplicate_key = nullptr);
 
 // Numbers appended to JSON text exactly as nlohmann's dump() writes them (doubles: the
 // shortest digits that read back to the same value, ".0" on integral values, null for NaN

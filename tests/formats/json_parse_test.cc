@@ -37,7 +37,7 @@ TEST(ParseJson, GivesNlohmannsTreeWithItsNumberTypes) {
       R"({"version": "5.4.1", "shapes": [{"label": "cup", "points": [[1, 2.5], [-3, 4e2], [0.1, 1E-7]],
           "group_id": null, "flags": {"b": true, "a": false}, "shape_type": "polygon"}],
           "imageHeight": 480, "imageWidth": 640, "big": 18446744073709551615, "neg": -9223372036854775808})",
-      R"({"dup": 1, "dup": 2, "text": "caf\u00e9 \"quoted\" \\ \n tab\t", "utf8": "Bürste ✓", "empty": {}, "list": []})",
+      R"({"text": "caf\u00e9 \"quoted\" \\ \n tab\t", "utf8": "Bürste ✓", "empty": {}, "list": []})",
       "\xEF\xBB\xBF{\"bom\": 1}",
       R"([0.1, 0.30000000000000004, 1.7976931348623157e308, 5e-324, 123456789012345678, -1.5, 2.0])",
       "  \r\n\t 42 ",
@@ -51,6 +51,18 @@ TEST(ParseJson, GivesNlohmannsTreeWithItsNumberTypes) {
   const std::string huge = R"({"id": 123456789012345678901234567890})";
   ASSERT_TRUE(ParseJson(huge, "x.json"));
   EXPECT_TRUE(SameTree(*ParseJson(huge, "x.json"), json::parse(huge)));
+}
+
+TEST(ParseJson, RefusesAKeyGivenTwiceNamingItsPath) {
+  // nlohmann keeps the last, simdjson's lookups the first: neither is what the writer meant.
+  Result<json> parsed = ParseJson(R"({"dup": 1, "dup": 2})", "x.json");
+  ASSERT_FALSE(parsed);
+  EXPECT_EQ(parsed.error().ToString(), "x.json:$.dup: a key given twice in one object");
+  parsed = ParseJson(R"({"shapes": [{"label": "a"}, {"label": "b", "points": [], "label": "c"}]})", "x.json");
+  ASSERT_FALSE(parsed);
+  EXPECT_EQ(parsed.error().ToString(), "x.json:$.shapes[1].label: a key given twice in one object");
+  // The same key in different objects is fine.
+  EXPECT_TRUE(ParseJson(R"({"a": {"k": 1}, "b": {"k": 2}, "k": 3})", "x.json"));
 }
 
 TEST(JsonNumbers, AppendedAsNlohmannDumpsThem) {

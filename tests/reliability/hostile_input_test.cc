@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Hostile input through the real binary (docs/reliability.md): names from labels never put
-// a file outside the destination; XML entities, deep JSON, huge numbers, invalid UTF-8
-// and image bombs get a clear message.
+// a file outside the destination; XML entities are not expanded; deep JSON, huge numbers,
+// keys given twice, invalid UTF-8 and image bombs get a clear message.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -132,14 +132,16 @@ TEST(XmlEntities, AreNotExpanded) {
                               "none", "--from", "voc"});
   // Read or refused, but never expanded: no class name of 3,000,000,000 characters.
   if (r.exit_code == 0) {
-    EXPECT_LT(ReadText(tmp / "out" / "annotations" / "instances_default.json").size(), 10000u);
+    const std::string coco = ReadText(tmp / "out" / "annotations" / "instances_default.json");
+    EXPECT_LT(coco.size(), 10000u);
+    EXPECT_NE(coco.find(R"("name":"&lol9;")"), std::string::npos) << "the reference kept as text";
   } else {
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_NE(r.err.find("a.xml"), std::string::npos) << r.err;
   }
 }
 
-TEST(Json, DeepNestingHugeNumbersAndBadUtf8GetClearErrors) {
+TEST(Json, DeepNestingHugeNumbersDuplicateKeysAndBadUtf8GetClearErrors) {
   TempDir tmp;
   const fs::path out = tmp / "out";
   const std::string deep = std::string(200000, '[') + std::string(200000, ']');
@@ -153,6 +155,17 @@ TEST(Json, DeepNestingHugeNumbersAndBadUtf8GetClearErrors) {
                                    CocoWithFileNames({"a.jpg"}).find("[1, 2, 10, 12]"), 14, "[1e999, 2, 10, 12]"));
   ExpectRefused({"convert", (tmp / "huge.json").string(), out.string(), "--to", "voc", "--images", "none"}, out,
                 "huge.json");
+  // A key given twice: parsers keep the first or the last; graspkit refuses it.
+  std::string twice = CocoWithFileNames({"a.jpg"});
+  twice.insert(twice.size() - 1, R"(, "images": [])");
+  WriteText(tmp / "twice.json", twice);
+  ExpectRefused({"convert", (tmp / "twice.json").string(), out.string(), "--to", "voc", "--images", "none"}, out,
+                "twice.json:$.images: a key given twice in one object");
+  WriteText(tmp / "labelme-twice" / "x.json", R"({"version": "5.2.1", "flags": {}, "shapes": [{"label": "cup",
+    "points": [[0, 0], [1, 1]], "group_id": null, "shape_type": "rectangle", "flags": {}}], "shapes": [],
+    "imagePath": "x.jpg", "imageData": null, "imageHeight": 2, "imageWidth": 2})");
+  ExpectRefused({"convert", (tmp / "labelme-twice").string(), out.string(), "--to", "voc", "--images", "none"}, out,
+                "x.json:$.shapes: a key given twice in one object");
   WriteText(tmp / "utf8.json", CocoWithFileNames({"caf\xC3\x28.jpg"}));
   ExpectRefused({"convert", (tmp / "utf8.json").string(), out.string(), "--to", "voc", "--images", "none"}, out,
                 "utf8.json");
