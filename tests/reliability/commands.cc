@@ -45,6 +45,11 @@ std::vector<std::string> HandEye(const std::string& out) {
           "--board", "charuco:7x5:0.04:0.03:DICT_5X5_100", "--intrinsics", calib + "/camera.yaml", "--out", out};
 }
 
+std::vector<std::string> EvalPlots(const std::string& out) {
+  return {"eval", "--model", Sample("models/tabletop-yolov8.onnx"), "--gt", Sample("tabletop/labelme"), "--metric",
+          "coco", "--plots", out, "--quiet"};
+}
+
 }  // namespace
 
 const std::vector<WritingCommand>& WritingCommands() {
@@ -59,6 +64,7 @@ const std::vector<WritingCommand>& WritingCommands() {
       {"grasps", Grasps, true},
       {"calib_simulate", CalibSimulate, false, true},
       {"calib_hand_eye", HandEye, false, false, /*file_output=*/true},
+      {"eval_plots", EvalPlots, true},
   };
   return commands;
 }
