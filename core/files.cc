@@ -359,14 +359,19 @@ Result<fs::path> PrepareParent(const fs::path& target) {
   return parent;
 }
 
-std::atomic<int> staging_counter{0};
+// ".<name>.partial-<pid>-<tag><n>@<host>" in `parent`: unique within this process, and what
+// RemoveStaleStaging recognises.
+fs::path FreshStagingPath(const fs::path& parent, const fs::path& target, const std::string& tag) {
+  static std::atomic<int> counter{0};
+  return parent / fmt::format("{}{}-{}{}@{}", StagingPrefix(target), ::getpid(), tag, counter++, HostName());
+}
 
 }  // namespace
 
 Result<fs::path> ScratchPathBeside(const fs::path& target, const std::string& tag) {
   if (target.empty()) return Fail("empty output path");
   GRASPKIT_TRY(const fs::path parent, PrepareParent(target));
-  return parent / fmt::format("{}{}-{}{}@{}", StagingPrefix(target), ::getpid(), tag, staging_counter++, HostName());
+  return FreshStagingPath(parent, target, tag);
 }
 
 Result<AtomicOutput> AtomicOutput::Create(const fs::path& target, Overwrite overwrite) {
@@ -375,8 +380,7 @@ Result<AtomicOutput> AtomicOutput::Create(const fs::path& target, Overwrite over
   if (fs::exists(target, ec) && overwrite == Overwrite::kNo)
     return Fail("output exists (use --overwrite to replace it)", target);
   GRASPKIT_TRY(const fs::path parent, PrepareParent(target));
-  const fs::path staging =
-      parent / fmt::format("{}{}-{}@{}", StagingPrefix(target), ::getpid(), staging_counter++, HostName());
+  const fs::path staging = FreshStagingPath(parent, target, "");
   fs::remove_all(staging, ec);
   return AtomicOutput(target, staging, overwrite);
 }

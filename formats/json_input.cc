@@ -187,28 +187,31 @@ namespace graspkit::formats {
 
 namespace {
 
-// The JSON path of the first key given twice in one object at or below `value`, or "".
-std::string FirstDuplicateKey(const simdjson::dom::element& value, const std::string& path) {
+// Whether a key is given twice in one object at or below `value`; then `where` is its
+// path below `value` (".shapes[1].label"), built on the way back up so that files without
+// one cost no strings.
+bool FindDuplicateKey(const simdjson::dom::element& value, std::string& where) {
   if (value.is_object()) {
     std::vector<std::string_view> keys;
     for (auto field : simdjson::dom::object(value)) {
-      if (std::find(keys.begin(), keys.end(), field.key) != keys.end())
-        return path + "." + std::string(field.key);
+      const bool twice = std::find(keys.begin(), keys.end(), field.key) != keys.end();
+      if (twice || FindDuplicateKey(field.value, where)) {
+        where = "." + std::string(field.key) + where;
+        return true;
+      }
       keys.push_back(field.key);
-      std::string below = FirstDuplicateKey(field.value, path + "." + std::string(field.key));
-      if (!below.empty()) return below;
     }
   } else if (value.is_array()) {
     size_t index = 0;
     for (simdjson::dom::element item : simdjson::dom::array(value)) {
-      if (item.is_object() || item.is_array()) {
-        std::string below = FirstDuplicateKey(item, path + "[" + std::to_string(index) + "]");
-        if (!below.empty()) return below;
+      if (FindDuplicateKey(item, where)) {
+        where = "[" + std::to_string(index) + "]" + where;
+        return true;
       }
       ++index;
     }
   }
-  return "";
+  return false;
 }
 
 }  // namespace
@@ -219,8 +222,11 @@ std::optional<nlohmann::json> ParseJsonWithSimdjson(const std::string& bytes, st
   simdjson::dom::element root;
   if (parser.parse(bytes.data(), bytes.size(), true).get(root)) return std::nullopt;
   if (duplicate_key) {
-    *duplicate_key = FirstDuplicateKey(root, "$");
-    if (!duplicate_key->empty()) return std::nullopt;
+    std::string where;
+    if (FindDuplicateKey(root, where)) {
+      *duplicate_key = "$" + where;
+      return std::nullopt;
+    }
   }
   return json::ToNlohmann(root);
 }
