@@ -7,11 +7,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 
 #include <cstdio>
 #include <memory>
-#include <regex>
 
 #include <fmt/format.h>
 
@@ -92,21 +92,39 @@ Result<NpyArray> ReadNpy(const std::filesystem::path& path) {
   const size_t length = static_cast<uint8_t>(bytes[8]) | static_cast<size_t>(static_cast<uint8_t>(bytes[9])) << 8;
   if (bytes[6] != 1 || bytes.size() < 10 + length) return Fail("not a version 1.0 .npy file", path);
   const std::string dict(bytes.substr(10, length));
-  static const std::regex kDict(R"(\{'descr': '\|u1', 'fortran_order': False, 'shape': \(([0-9, ]*)\), \}\s*)");
-  std::smatch match;
-  if (!std::regex_match(dict, match, kDict)) return Fail("not a C-order uint8 array: " + dict, path, "header");
+  // The one dict graspkit writes (NpyHeader), read without std::regex: libstdc++'s recurses
+  // once per character and a 64 KiB header overflowed the stack.
+  constexpr std::string_view kStart = "{'descr': '|u1', 'fortran_order': False, 'shape': (", kEnd = "), }";
+  const size_t close = dict.find(')');
+  if (dict.compare(0, kStart.size(), kStart) != 0 || close == std::string::npos ||
+      dict.compare(close, kEnd.size(), kEnd) != 0 ||
+      dict.find_first_not_of(" \t\r\n", close + kEnd.size()) != std::string::npos ||
+      dict.find_first_not_of("0123456789, ", kStart.size()) != close)
+    return Fail("not a C-order uint8 array: " + Printable(dict.substr(0, 200)), path, "header");
   NpyArray array;
-  const std::string dims = match[1];
+  // Each axis checked against what the file holds, so that no product overflows.
+  const std::string dims = dict.substr(kStart.size(), close - kStart.size());
+  const size_t available = bytes.size() - 10 - length;
+  size_t n = 1;
   for (size_t pos = 0; pos < dims.size();) {
-    const size_t end = dims.find(',', pos);
-    const std::string item = dims.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    if (item.find_first_not_of(' ') != std::string::npos) array.shape.push_back(std::stoll(item));
-    if (end == std::string::npos) break;
+    size_t end = dims.find(',', pos);
+    if (end == std::string::npos) end = dims.size();
+    const size_t first = dims.find_first_not_of(' ', pos);
+    if (first < end) {
+      const size_t last = dims.find_last_not_of(' ', end - 1);
+      int64_t axis = 0;
+      const auto [ptr, ec] = std::from_chars(dims.data() + first, dims.data() + last + 1, axis);
+      if (ec != std::errc() || ptr != dims.data() + last + 1)
+        return Fail("the shape (" + dims + ") is not a tuple of whole numbers", path, "header");
+      array.shape.push_back(axis);
+      const size_t size = static_cast<size_t>(axis);
+      n = size == 0 || n == 0 ? 0 : (n > available / size ? available + 1 : n * size);
+    }
     pos = end + 1;
   }
-  const size_t n = static_cast<size_t>(Elements(array.shape));
-  if (bytes.size() != 10 + length + n)
-    return Fail(fmt::format("holds {} bytes of data, its shape needs {}", bytes.size() - 10 - length, n), path);
+  if (available != n)
+    return Fail(fmt::format("holds {} bytes of data, its shape ({}) needs {}", available, dims,
+                            n > available ? "more" : std::to_string(n)), path);
   array.offset = 10 + length;  // the elements stay where the file is mapped
   array.file_size = mapped.second;
   array.file = std::move(mapped.first);

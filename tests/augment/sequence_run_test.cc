@@ -14,6 +14,7 @@ namespace {
 
 using graspkit::testing::ReadText;
 using graspkit::testing::TempDir;
+using graspkit::testing::WriteText;
 using testing::CutoutOf;
 using testing::Rect;
 
@@ -107,6 +108,38 @@ TEST(Npy, RoundTrip) {
   ASSERT_TRUE(back);
   EXPECT_EQ(back->shape, (std::vector<int64_t>{2, 3}));
   EXPECT_EQ(std::vector<uint8_t>(back->data(), back->data() + back->size()), data);
+}
+
+// A header of `dict` and `data` bytes, as a hostile or broken file could carry them.
+std::filesystem::path NpyFile(const std::filesystem::path& dir, const std::string& dict, size_t data) {
+  std::string header = std::string("\x93NUMPY\x01\x00", 8);
+  header += static_cast<char>(dict.size() & 0xff);
+  header += static_cast<char>(dict.size() >> 8);
+  WriteText(dir / "x.npy", header + dict + std::string(data, '\0'));
+  return dir / "x.npy";
+}
+
+TEST(Npy, ShapesThatDoNotFitTheFileAreRefusedWithoutOverflow) {
+  TempDir dir;
+  const std::string start = "{'descr': '|u1', 'fortran_order': False, 'shape': (";
+  for (const std::string& dims : {"99999999999999999999999, 1", "4294967296, 4294967296, 16", "3, 3"}) {
+    const auto read = ReadNpy(NpyFile(dir.path(), start + dims + "), }\n", 6));
+    ASSERT_FALSE(read) << dims;
+    EXPECT_NE(read.error().message.find(dims == "99999999999999999999999, 1" ? "not a tuple of whole numbers" : "needs"),
+              std::string::npos) << read.error().message;
+  }
+  const auto empty_axis = ReadNpy(NpyFile(dir.path(), start + "0, 4294967296, 4294967296), }\n", 0));
+  ASSERT_TRUE(empty_axis) << empty_axis.error().message;
+  EXPECT_EQ(empty_axis->size(), 0u);
+}
+
+TEST(Npy, ALongHeaderIsReadWithoutRecursion) {
+  TempDir dir;
+  const std::string start = "{'descr': '|u1', 'fortran_order': False, 'shape': (";
+  const auto read = ReadNpy(NpyFile(dir.path(), start + std::string(60000, ' ') + "2, 3), }\n", 6));
+  ASSERT_TRUE(read) << read.error().message;
+  EXPECT_EQ(read->shape, (std::vector<int64_t>{2, 3}));
+  EXPECT_FALSE(ReadNpy(NpyFile(dir.path(), "{'descr': '<f4', 'fortran_order': False, 'shape': (6,), }\n", 24)));
 }
 
 }  // namespace
