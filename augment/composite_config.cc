@@ -111,7 +111,7 @@ Result<CompositeConfig> ParseCompositeConfig(const std::string& yaml, const std:
   if (const YAML::Node weights = root[kClassWeights]) {
     if (!weights.IsMap()) return reader.Bad(weights, kClassWeights, "must be a map of class name to weight, such as {cup: 2, box: 1}");
     for (auto it = weights.begin(); it != weights.end(); ++it) {
-      const std::string name = it->first.as<std::string>();
+      GRASPKIT_TRY(const std::string name, reader.Key(it->first, kClassWeights));
       const std::string key_path = std::string(kClassWeights) + "." + name;
       reader.NoteLine(key_path, it->first);
       GRASPKIT_TRY(config.class_weights[name], reader.Number(it->second, key_path));
@@ -121,7 +121,7 @@ Result<CompositeConfig> ParseCompositeConfig(const std::string& yaml, const std:
     if (!regions.IsMap())
       return reader.Bad(regions, kRegions, "must be a map of background file name to a list of polygons [[x, y], ...]");
     for (auto it = regions.begin(); it != regions.end(); ++it) {
-      const std::string name = it->first.as<std::string>();
+      GRASPKIT_TRY(const std::string name, reader.Key(it->first, kRegions));
       const std::string key_path = std::string(kRegions) + "." + name;
       reader.NoteLine(key_path, it->first);
       if (!it->second.IsSequence()) return reader.Bad(it->second, key_path, "must be a list of polygons [[x, y], ...]");

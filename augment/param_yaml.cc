@@ -32,11 +32,16 @@ tl::unexpected<Error> YamlParamReader::Placed(const Error& error) const {
   return Fail(error.message, path_, where);
 }
 
+Result<std::string> YamlParamReader::Key(const YAML::Node& key, const std::string& where) const {
+  if (!key.IsScalar()) return Bad(key, where, "a key must be plain text, not a list or a map");
+  return key.Scalar();
+}
+
 Status YamlParamReader::ReadParams(const YAML::Node& map, const ParamList& params, const std::string& prefix,
                                    const std::vector<std::string>& also_allowed) {
   if (!map.IsMap()) return Bad(map, prefix.empty() ? "(top level)" : prefix.substr(0, prefix.size() - 1), "must be a map of keys");
   for (auto it = map.begin(); it != map.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    GRASPKIT_TRY(const std::string key, Key(it->first, prefix.empty() ? "(top level)" : prefix.substr(0, prefix.size() - 1)));
     const std::string key_path = prefix + key;
     NoteLine(key_path, it->first);
     if (std::find(also_allowed.begin(), also_allowed.end(), key) != also_allowed.end()) continue;

@@ -36,6 +36,10 @@ class YamlParamReader {
   // Remembers the line of key `key_path` (for Placed) without reading it.
   void NoteLine(const std::string& key_path, const YAML::Node& key) { lines_[key_path] = key.Mark().line + 1; }
 
+  // A map's key: plain text (YAML allows a list or a map as a key: `? [a, b]`), `where`
+  // naming the map.
+  Result<std::string> Key(const YAML::Node& key, const std::string& where) const;
+
   // Readers for the shapes ParamList has no type for.
   Result<double> Number(const YAML::Node& node, const std::string& key_path) const;
   Result<std::vector<Point>> Points(const YAML::Node& node, const std::string& key_path) const;

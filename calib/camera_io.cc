@@ -112,7 +112,9 @@ Result<Camera> ReadYaml(const std::string& text, const fs::path& path) {
     camera.fy = k[4];
     camera.cx = k[2];
     camera.cy = k[5];
-    const std::string model = root["distortion_model"] ? root["distortion_model"].as<std::string>() : "plumb_bob";
+    if (root["distortion_model"] && !root["distortion_model"].IsScalar())
+      return Fail("distortion_model must be text", path, "distortion_model");
+    const std::string model = root["distortion_model"] ? root["distortion_model"].Scalar() : "plumb_bob";
     if (model == "equidistant") {
       camera.model = CameraModel::kFisheye;
     } else if (model != "plumb_bob" && model != "rational_polynomial") {
@@ -141,7 +143,7 @@ Result<Camera> ReadYaml(const std::string& text, const fs::path& path) {
   if (plain["distortion"]) {
     GRASPKIT_TRY(camera.distortion, Numbers(plain["distortion"], "distortion", path));
   }
-  if (plain["camera_model"] && plain["camera_model"].as<std::string>() == "fisheye") camera.model = CameraModel::kFisheye;
+  if (plain["camera_model"] && plain["camera_model"].Scalar() == "fisheye") camera.model = CameraModel::kFisheye;
   return Finish(camera, path);
 }
 

@@ -70,8 +70,11 @@ Result<NamedPose> YamlPose(const YAML::Node& map, std::string name, const std::s
   for (int k = 0; k < 7; ++k) {
     GRASPKIT_TRY(raw.v[k], YamlNumber(map, keys[k], path, where));
   }
-  if (map["name"]) name = map["name"].as<std::string>();
-  if (map["image"]) name = StemOf(map["image"].as<std::string>());
+  for (const char* key : {"name", "image"}) {
+    if (!map[key]) continue;
+    if (!map[key].IsScalar()) return Fail(fmt::format("'{}' must be text", key), path, where);
+    name = key == std::string("image") ? StemOf(map[key].Scalar()) : map[key].Scalar();
+  }
   return Finish(raw, std::move(name), path, where, format);
 }
 

@@ -26,7 +26,7 @@ Result<Arm> ParseArm(const std::string& yaml, const std::string& path) {
   Arm arm;
   bool have_links = false, have_joints = false;
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    GRASPKIT_TRY(const std::string key, fields.Key(item.first, "arm"));
     const YAML::Node& v = item.second;
     if (key == "name") {
       arm.name = v.Scalar();
@@ -52,7 +52,7 @@ Result<Arm> ParseArm(const std::string& yaml, const std::string& path) {
         if (!j.IsMap()) return Fail(fmt::format("joints[{}]: must be a map", i), path, Line(j));
         ArmJoint joint;
         for (const auto& f : j) {
-          const std::string fk = f.first.as<std::string>();
+          GRASPKIT_TRY(const std::string fk, fields.Key(f.first, fmt::format("joints[{}]", i)));
           const std::string where = fmt::format("joints[{}].{}", i, fk);
           if (fk == "name") joint.name = f.second.Scalar();
           else if (fk == "min_deg") { GRASPKIT_TRY(joint.min_deg, fields.Number(f.second, where, -720, 720)); }

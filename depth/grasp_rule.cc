@@ -65,7 +65,7 @@ Result<RuleSet> ParseRules(const std::string& yaml, const std::string& path) {
          if (!n.IsMap()) return fields.Bad(n, k, "must map class names to rules");
          rules.classes.clear();
          for (const auto& c : n) {
-           const std::string name = c.first.as<std::string>();
+           GRASPKIT_TRY(const std::string name, fields.Key(c.first, k));
            GRASPKIT_TRY(ClassRule rule, ParseClassRule(fields, c.second, k + "." + name, rules.fallback));
            rules.classes[name] = rule;
          }

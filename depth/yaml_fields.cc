@@ -57,6 +57,11 @@ Result<std::string> YamlFields::Text(const YAML::Node& node, const std::string& 
   return node.Scalar();
 }
 
+Result<std::string> YamlFields::Key(const YAML::Node& key, const std::string& where) const {
+  if (!key.IsScalar()) return Bad(key, where, "a key must be plain text, not a list or a map");
+  return key.Scalar();
+}
+
 Result<bool> YamlFields::Flag(const YAML::Node& node, const std::string& key) const {
   try {
     return node.as<bool>();
@@ -68,7 +73,7 @@ Result<bool> YamlFields::Flag(const YAML::Node& node, const std::string& key) co
 Status YamlMap::Read(const std::map<std::string, Handler>& handlers) const {
   if (!map_.IsMap()) return fields_.Bad(map_, prefix_.empty() ? "configuration" : prefix_, "must be a map");
   for (const auto& item : map_) {
-    const std::string key = item.first.as<std::string>();
+    GRASPKIT_TRY(const std::string key, fields_.Key(item.first, prefix_.empty() ? "configuration" : prefix_));
     auto it = handlers.find(key);
     if (it == handlers.end()) {
       std::string known;

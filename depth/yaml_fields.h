@@ -27,6 +27,9 @@ struct YamlFields {
   Result<std::vector<double>> Numbers(const YAML::Node& node, const std::string& key, size_t n, double lo,
                                       double hi) const;
   Result<std::string> Text(const YAML::Node& node, const std::string& key) const;
+  // A map's key: plain text (YAML allows a list or a map as a key: `? [a, b]`), `where`
+  // naming the map.
+  Result<std::string> Key(const YAML::Node& key, const std::string& where) const;
   Result<bool> Flag(const YAML::Node& node, const std::string& key) const;
 };
 

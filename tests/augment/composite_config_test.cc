@@ -65,6 +65,8 @@ TEST(CompositeConfig, EmptyFileGivesTheDefaults) {
 }
 
 TEST(CompositeConfig, BadValuesNameTheKeyAndTheLine) {
+  EXPECT_EQ(ErrorOf("class_weights: {? [cup]: 2}\n"),
+            "composite.yaml:line 1, class_weights: a key must be plain text, not a list or a map");
   EXPECT_EQ(ErrorOf("objects: [-1, 3]\n"), "composite.yaml:line 1, objects: both ends must be within [0, 250], got [-1, 3]");
   EXPECT_EQ(ErrorOf("seed: 1\nobjects: [2.5, 3]\n"), "composite.yaml:line 2, objects: must be whole numbers, got [2.5, 3]");
   EXPECT_EQ(ErrorOf("objects: [4, 2]\n"), "composite.yaml:line 1, objects: range must be [low, high] with low <= high, got [4, 2]");

@@ -107,6 +107,11 @@ TEST(Config, ErrorsNameTheLineTheKeyPathTheValueAndTheRule) {
   EXPECT_EQ(ErrorOf("transforms: [{type: blur}]\n").substr(0, 60),
             "p.yaml:line 1, transforms[0].type: unknown transform 'blur' ");
   EXPECT_EQ(ErrorOf("transforms: [{type: hflip}\n"), "p.yaml:line 2: not valid YAML: end of sequence flow not found");
+  // YAML allows a list or a map as a key; found by fuzz/augment_yaml (it threw).
+  EXPECT_EQ(ErrorOf("seed: 1\n? [a, b]\n: 2\ntransforms: []\n"),
+            "p.yaml:line 2, (top level): a key must be plain text, not a list or a map");
+  EXPECT_EQ(ErrorOf("transforms:\n  - {type: hflip, ? {p: 1}}\n"),
+            "p.yaml:line 2, transforms[0]: a key must be plain text, not a list or a map");
 }
 
 TEST(Config, ShippedSamplesAreValid) {

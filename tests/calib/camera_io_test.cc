@@ -85,6 +85,9 @@ TEST(CameraFiles, BadFilesNameTheFileAndTheProblem) {
   EXPECT_EQ(error("fx: 500\nfy: 500\ncx: 320\ncy: 240\ndistortion: [0.1, 0.2, 0, 0, 0, 0.3]\n"),
             path + ": 6 distortion coefficients given; the pinhole model has 5 (extra ones must be 0)");
   EXPECT_EQ(error("%YAML:1.0\n---\nimage_width: 3\n"), path + ": missing camera_matrix");
+  EXPECT_EQ(error("camera_matrix:\n  data: [500, 0, 320, 0, 500, 240, 0, 0, 1]\ndistortion_model: [plumb_bob]\n"),
+            path + ":distortion_model: distortion_model must be text");
+  EXPECT_EQ(error("fx: 500\nfy: 500\ncx: 320\ncy: 240\ncamera_model: {fisheye: 1}\n"), "no error");
   EXPECT_EQ(ReadCamera(tmp / "absent.yaml").error().ToString(), (tmp / "absent.yaml").string() + ": file not found");
 }
 

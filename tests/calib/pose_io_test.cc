@@ -137,6 +137,7 @@ TEST(PoseFiles, BadPosesNameTheFileThePlaceAndTheProblem) {
   EXPECT_EQ(error("7.yaml", "x: 0.5\ny: 0\nz: 0\nqx: 0\nqy: 0\nqz: 0\n"), yaml + ": missing key 'qw'");
   EXPECT_EQ(error("7.yaml", "x: 0.5\ny: .nan\nz: 0\nqx: 0\nqy: 0\nqz: 0\nqw: 1\n"), yaml + ": y is nan (not a finite number)");
   EXPECT_EQ(error("7.yaml", "x: [0.5\n"), yaml + ":line 2: end of sequence flow not found");
+  EXPECT_EQ(error("7.yaml", "x: 0.5\ny: 0\nz: 0\nqx: 0\nqy: 0\nqz: 0\nqw: 1\nname: [a, b]\n"), yaml + ": 'name' must be text");
   const std::string json = (tmp / "p.json").string();
   EXPECT_EQ(error("p.json", R"([{"x": 1, "y": 0, "z": 0, "qx": 0, "qy": 0, "qz": 0, "qw": "one"}])"),
             json + ":$[0].qw: \"one\" is not a number");

@@ -5,6 +5,7 @@ graspkit_add_test(depth
     camera_rays_test.cc
     depth_image_test.cc
     grasp_estimate_test.cc
+    grasp_rule_test.cc
     normals_test.cc
     pick_order_test.cc
     scene_test.cc

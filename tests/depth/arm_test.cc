@@ -50,6 +50,9 @@ TEST(Arm, BadFilesNameTheKeyAndLine) {
   auto unknown = ParseArm("links: 1\n", "arm.yaml");
   ASSERT_FALSE(unknown);
   EXPECT_NE(unknown.error().message.find("unknown key 'links'"), std::string::npos);
+  auto key = ParseArm("? [links_m]\n: 1\n", "arm.yaml");
+  ASSERT_FALSE(key);
+  EXPECT_NE(key.error().message.find("arm: a key must be plain text"), std::string::npos) << key.error().message;
 }
 
 }  // namespace

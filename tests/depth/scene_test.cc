@@ -93,6 +93,11 @@ TEST(SceneConfig, ErrorsNameTheKeyAndTheLine) {
   ASSERT_FALSE(up);
   EXPECT_NE(up.error().message.find("image_up"), std::string::npos);
   EXPECT_FALSE(ParseSceneConfig("seed: [1\n", "s.yaml"));
+  // YAML allows a list or a map as a key; found by fuzz/depth_yaml (it threw).
+  auto key = ParseSceneConfig("noise:\n  model: sensor\n  ? dropout_p: 0.002\n", "s.yaml");
+  ASSERT_FALSE(key);
+  EXPECT_NE(key.error().message.find("noise: a key must be plain text"), std::string::npos) << key.error().message;
+  EXPECT_EQ(key.error().where, "line 3");
 }
 
 }  // namespace
