@@ -99,6 +99,9 @@ Result<TrackSequence> ParseMot(std::string_view text, const std::string& path, M
     row.score = v[6];
     if (role == MotRole::kTruth) {
       if (row.id < 0) return Fail("a truth row needs an id, got -1", path, where());
+      if (v[7] != std::floor(v[7]) || v[7] < -1 || v[7] > 2e9)
+        return Fail(fmt::format("class must be a whole number (-1 for none), got {}", formats::FormatNumber(v[7])), path,
+                    where());
       row.category = static_cast<int>(v[7]);
       row.visibility = v[8];
     }

@@ -43,6 +43,10 @@ TEST(TrackTable, BadRowsNameTheLine) {
   check("1,-1,0,0,5,5,1,1,1\n", MotRole::kTruth, "x.txt:line 1: a truth row needs an id, got -1");
   check("1,4,0,0,5,5\n2,4,0,0,5,5\n1,4,3,3,5,5\n", MotRole::kResults, "x.txt:line 3: id 4 appears twice in frame 1");
   check("1,x,0,0,5,5\n", MotRole::kResults, "x.txt:line 1: expected a number, got 'x'");
+  // Found by fuzz/mot_text: a class beyond int was converted anyway (undefined behaviour).
+  check("1,1,0,0,5,5,1,-1.66667e+59,1\n", MotRole::kTruth,
+        "x.txt:line 1: class must be a whole number (-1 for none), got -1.66667e+59");
+  check("1,1,0,0,5,5,1,2.5,1\n", MotRole::kTruth, "x.txt:line 1: class must be a whole number (-1 for none), got 2.5");
 }
 
 }  // namespace
