@@ -27,7 +27,7 @@ include(cmake/GraspkitDependencies.cmake)
 
 # One library per folder, listed in dependency order (DESIGN.md: core -> formats -> the
 # four application libraries -> cli). A folder joins the build once it has a CMakeLists.
-set(graspkit_folders core formats annotate augment calib depth motion infer cli)
+set(graspkit_folders core formats annotate augment calib depth motion infer report cli)
 if(GRASPKIT_FUZZ)
   set(graspkit_folders core formats augment calib depth infer motion)
 endif()

@@ -30,8 +30,13 @@ bool LooksLikeResultsList(const fs::path& file) {
   return false;
 }
 
-// The detections as one sample per truth sample (empty samples where none).
-Result<std::vector<Sample>> ReadDetections(const Dataset& truth, const DrawOptions& options, Report& report) {
+bool Shown(const Dataset& truth, const Object& o, const std::set<std::string>& only) {
+  return only.empty() || only.count(truth.CategoryName(o.category_id));
+}
+
+}  // namespace
+
+Result<std::vector<Sample>> ReadDetectionsFor(const Dataset& truth, const DrawOptions& options, Report& report) {
   formats::ReadOptions read;
   read.format = options.detections_format;
   Dataset found;
@@ -65,9 +70,9 @@ Result<std::vector<Sample>> ReadDetections(const Dataset& truth, const DrawOptio
   return out;
 }
 
-// The image of a sample, turned as its labels expect: OpenCV applies the EXIF
-// orientation; when the labels match the stored pixels instead, it is read unturned.
-cv::Mat LoadImage(const Dataset& dataset, const Sample& s, bool& missing) {
+// OpenCV applies the EXIF orientation; when the labels match the stored pixels instead,
+// the image is read unturned.
+cv::Mat LoadSampleImage(const Dataset& dataset, const Sample& s, bool& missing) {
   cv::Mat image;
   const fs::path file = dataset.root / s.image_path;
   if (!s.image_path.empty()) image = ReadImage(file.string(), cv::IMREAD_COLOR);
@@ -83,12 +88,6 @@ cv::Mat LoadImage(const Dataset& dataset, const Sample& s, bool& missing) {
     image = cv::Mat(std::max(s.height, 64), std::max(s.width, 64), CV_8UC3, cv::Scalar(40, 40, 40));
   return image;
 }
-
-bool Shown(const Dataset& truth, const Object& o, const std::set<std::string>& only) {
-  return only.empty() || only.count(truth.CategoryName(o.category_id));
-}
-
-}  // namespace
 
 Status DrawOptions::Validate() const {
   if (!(iou > 0 && iou <= 1)) return Fail(fmt::format("draw options: iou = {} must be in (0, 1]", iou));
@@ -156,7 +155,7 @@ Status Draw(const fs::path& path, const formats::ReadOptions& read, const DrawOp
   report.Merge(read_report);
   std::vector<Sample> detections;
   if (!options.detections.empty()) {
-    GRASPKIT_TRY(detections, ReadDetections(truth, options, report));
+    GRASPKIT_TRY(detections, ReadDetectionsFor(truth, options, report));
   }
   GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, options.overwrite));
   GRASPKIT_RETURN_IF_ERROR(output.MakeDirectory());
@@ -166,7 +165,7 @@ Status Draw(const fs::path& path, const formats::ReadOptions& read, const DrawOp
   std::atomic<int64_t> missing{0};
   auto render = [&](size_t i) {
     bool absent = false;
-    cv::Mat image = LoadImage(truth, truth.samples[i], absent);
+    cv::Mat image = LoadSampleImage(truth, truth.samples[i], absent);
     if (absent) ++missing;
     DrawSample(image, truth, truth.samples[i], detections.empty() ? nullptr : &detections[i], options, reports[i]);
     return image;

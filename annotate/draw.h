@@ -41,6 +41,14 @@ struct DrawOptions {
 void DrawSample(cv::Mat& image, const Dataset& truth, const Sample& sample, const Sample* detections,
                 const DrawOptions& options, Report& report);
 
+// The detections of `options.detections` as one sample per sample of `truth` (empty where
+// none): matched by image stem, classes by name (others are counted and dropped).
+Result<std::vector<Sample>> ReadDetectionsFor(const Dataset& truth, const DrawOptions& options, Report& report);
+
+// The image of a sample (its file, or the image embedded in the labels), turned as its
+// labels expect. A missing image gives a dark canvas of the label's size and `missing`.
+cv::Mat LoadSampleImage(const Dataset& dataset, const Sample& sample, bool& missing);
+
 // Reads the dataset at `path` (and the detections), draws every sample, and writes the
 // pictures into the folder `out` atomically: <stem><ext> per image, or sheet_0001<ext>,
 // ... with `sheet` images each. Missing images are drawn on a blank canvas of the label's

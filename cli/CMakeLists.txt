@@ -1,6 +1,6 @@
 # The one binary links every library that exists; each command file uses its own.
 set(graspkit_cli_libs graspkit_core)
-foreach(lib formats annotate augment calib depth motion infer)
+foreach(lib formats annotate augment calib depth motion infer report)
   if(TARGET graspkit_${lib})
     list(APPEND graspkit_cli_libs graspkit_${lib})
   endif()
@@ -15,7 +15,9 @@ graspkit_add_executable(graspkit
     calib_commands.cc
     depth_commands.cc
     formats_commands.cc
+    eval_flags.cc
     infer_commands.cc
+    report_commands.cc
     motion_commands.cc
     synth_commands.cc
   LINK_LIBS

@@ -7,7 +7,7 @@
 
 namespace graspkit::infer {
 
-Status EvaluateModel(const EvalModelOptions& options, Report& report) {
+Status EvaluateModel(const EvalModelOptions& options, Report& report, EvalPlots* plots) {
   EvalOptions eval = options.eval;
   eval.detections = options.infer.model.model;  // named in messages about detections
   if (auto valid = eval.Validate(); !valid) return valid;
@@ -38,7 +38,7 @@ Status EvaluateModel(const EvalModelOptions& options, Report& report) {
   GRASPKIT_TRY(const EvalSet set, BuildEvalSet(truth, run.detections, set_options, report));
   Report inference;
   ReportInferRun(run, model, inference);
-  GRASPKIT_RETURN_IF_ERROR(EvaluateSet(eval, set, report));
+  GRASPKIT_RETURN_IF_ERROR(EvaluateSet(eval, set, report, plots));
   report.text() += "\n" + inference.text();
   report.figures()["inference"] = inference.figures();
   return {};

@@ -18,6 +18,6 @@ struct EvalModelOptions {
   DetectionOutput keep;  // where to keep the detections too (out empty: nowhere)
 };
 
-Status EvaluateModel(const EvalModelOptions& options, Report& report);
+Status EvaluateModel(const EvalModelOptions& options, Report& report, EvalPlots* plots = nullptr);
 
 }  // namespace graspkit::infer

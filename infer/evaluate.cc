@@ -255,7 +255,7 @@ void ReportPerImage(const EvalSet& set, const CocoEvaluation& e, double iou, Rep
 
 }  // namespace
 
-Status Evaluate(const EvalOptions& options, Report& report) {
+Status Evaluate(const EvalOptions& options, Report& report, EvalPlots* plots_out) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());
   std::optional<tbb::global_control> thread_limit;
   if (options.threads > 0) thread_limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(options.threads));
@@ -275,11 +275,11 @@ Status Evaluate(const EvalOptions& options, Report& report) {
   }
   Inputs inputs;
   GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, inputs, report));
-  return EvaluateSet(options, set, report);
+  return EvaluateSet(options, set, report, plots_out);
 }
 
-Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& report) {
-  std::vector<std::pair<std::string, PlotCanvas>> plots;
+Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& report, EvalPlots* plots_out) {
+  EvalPlots plots;
   switch (options.metric) {
     case Metric::kCoco: {
       GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type, options.kpt_sigmas));
@@ -330,6 +330,7 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
       return {};
     default: return Fail("unreachable metric");
   }
+  if (plots_out) *plots_out = plots;
   if (options.plots.empty()) return {};
   GRASPKIT_RETURN_IF_ERROR(WritePlots(options.plots, options.overwrite, plots));
   report.Count("plots written to " + options.plots.string() + " (SVG and PNG each)", int64_t(plots.size()));

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -14,6 +16,7 @@
 #include "formats/format.h"
 #include "infer/eval_set.h"
 #include "infer/iou_model.h"
+#include "infer/plot_canvas.h"
 #include "infer/voc_eval.h"
 
 namespace graspkit::infer {
@@ -67,10 +70,15 @@ struct EvalOptions {
   Status Validate() const;
 };
 
-Status Evaluate(const EvalOptions& options, Report& report);
+// The drawings of coco, voc07, voc, dota (a precision-recall curve per class) and fscore
+// (the confusion matrix), each named as --plots names its files ("pr_cup", "confusion").
+using EvalPlots = std::vector<std::pair<std::string, PlotCanvas>>;
+
+// `plots`, when given, receives the drawings whether or not options.plots writes them.
+Status Evaluate(const EvalOptions& options, Report& report, EvalPlots* plots = nullptr);
 
 // The detection metrics (coco, voc07, voc, dota, fscore, grasp) of `set`, truth and
 // detections already brought together (eval --model builds it from a network's output).
-Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& report);
+Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& report, EvalPlots* plots = nullptr);
 
 }  // namespace graspkit::infer

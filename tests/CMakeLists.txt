@@ -9,7 +9,7 @@ target_compile_definitions(graspkit_test_kit PRIVATE
 add_dependencies(graspkit_test_kit graspkit)
 
 # tests/<folder>/ mirrors each library folder; a folder joins once it has a CMakeLists.
-foreach(folder core formats annotate augment calib depth motion infer cli reliability python)
+foreach(folder core formats annotate augment calib depth motion infer report cli reliability python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// Commands of the report library: report eval, report dataset, report calib, report augment.
+#include <memory>
+
+#include "cli/cli_util.h"
+#include "cli/commands.h"
+#include "cli/eval_flags.h"
+#include "formats/io.h"
+#include "report/eval_page.h"
+
+namespace graspkit::cli {
+namespace {
+
+struct PageFlags {
+  report::PageOptions page;
+  OutputFlags output;
+};
+
+void AddPageFlags(CLI::App& command, PageFlags& flags, int default_images) {
+  flags.page.max_images = default_images;
+  command.add_option("--out", flags.page.out, "The page: one self-contained .html file (atomic)")->required();
+  command.add_option("--title", flags.page.title, "The page's title (default: one per kind)");
+  command.add_option("--max-images", flags.page.max_images, "Pictures drawn on the page (>= 0)")->capture_default_str();
+  command.add_option("--thumb-px", flags.page.thumb_px, "Longer side of each picture, px, in [64, 4096]")
+      ->capture_default_str();
+  command.add_option("--jpeg-quality", flags.page.jpeg_quality, "Quality of the embedded JPEG pictures, in [20, 100]")
+      ->capture_default_str();
+}
+
+// The command line as typed, for the page's subtitle.
+std::string CommandLine(int argc, char** argv) {
+  std::string line = "graspkit";
+  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+  return line;
+}
+
+struct ReportEvalFlags {
+  EvalFlags eval;
+  PageFlags page;
+  double min_score = 0.25;
+};
+
+void RunReportEval(ReportEvalFlags& flags) {
+  infer::EvalPlots plots;
+  const Report evaluation = Evaluation(flags.eval, &plots);
+  report::EvalPageInputs in;
+  in.metric = flags.eval.metric;
+  in.evaluation = &evaluation;
+  in.plots = &plots;
+  in.truth = flags.eval.options.truth;
+  in.truth_read.format = flags.eval.options.truth_format;
+  in.truth_read.class_names = flags.eval.options.class_names;
+  in.truth_read.voc_offset = flags.eval.options.voc_offset;
+  in.truth_read.lenient = flags.eval.options.lenient;
+  in.detections = flags.eval.model.model.empty() ? flags.eval.options.detections : std::filesystem::path(flags.eval.save);
+  in.detections_format = flags.eval.options.detections_format;
+  in.iou = flags.eval.iou.value_or(0.5);
+  in.min_score = flags.min_score;
+  report::PageOptions page = flags.page.page;
+  page.threads = flags.eval.options.threads;
+  page.progress = !flags.page.output.quiet;
+  page.overwrite = flags.eval.overwrite ? Overwrite::kYes : Overwrite::kNo;
+  Report report;
+  OrDie(report::WriteEvalPage(in, page, report));
+  report.text() += "wrote " + page.out.string() + "\n";
+  PrintReport(report, flags.page.output);
+}
+
+}  // namespace
+
+void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
+  CLI::App* report = app.add_subcommand(
+      "report",
+      "One self-contained HTML page (inline styles and SVG plots, embedded JPEG pictures, no script, nothing "
+      "fetched) per evaluation, dataset, calibration or augmentation: the numbers the command line prints, the "
+      "curves, and the pictures worth looking at. docs/report.md shows each kind.");
+  report->require_subcommand(1);
+  const std::string command = CommandLine(argc, argv);
+
+  auto eval = std::make_shared<ReportEvalFlags>();
+  CLI::App* e = report->add_subcommand(
+      "eval",
+      "The page of `graspkit eval` with the same flags: the metric table and every figure of --json, per-class AP "
+      "bars and precision-recall curves (the --plots drawings), the F-score confusion matrix, the score "
+      "distribution of true and false positives, and the images with the most misses and false positives, truth "
+      "beside detections (matched as `graspkit draw --det` matches: one image at a time, greedy by score). "
+      "latency and prediction: their tables and per-stage / per-step bars.");
+  AddEvalFlags(*e, eval->eval);
+  AddPageFlags(*e, eval->page, 24);
+  e->add_option("--min-score", eval->min_score,
+                "Detections scoring below are not drawn nor counted in the ranking of the pictures, in [0, 1]")
+      ->capture_default_str();
+  AddOutputFlags(*e, eval->page.output);
+  e->callback([eval, command] {
+    eval->page.page.command = command;
+    eval->eval.output = eval->page.output;
+    RunReportEval(*eval);
+  });
+}
+
+}  // namespace graspkit::cli
