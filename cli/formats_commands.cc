@@ -4,21 +4,13 @@
 
 #include "cli/cli_util.h"
 #include "cli/commands.h"
+#include "cli/read_flags.h"
 #include "formats/convert.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
 
 namespace graspkit::cli {
 namespace {
-
-constexpr const char* kFormatList =
-    "voc, rolabelimg, labelme, dota, coco, yolo, yolo-seg, yolo-obb, cornell, jacquard, boxlist";
-
-std::vector<std::string> FormatNames() {
-  std::vector<std::string> names;
-  for (formats::Format f : formats::AllFormats()) names.push_back(formats::FormatName(f));
-  return names;
-}
 
 constexpr const char* kConventions =
     "Conventions: coordinates are pixels in the continuous frame (origin at the top-left\n"
@@ -28,34 +20,6 @@ constexpr const char* kConventions =
     "on screen. Rotated boxes are kept as w >= h, angle in [-pi/2, pi/2). Geometry a format\n"
     "cannot hold is derived (counted in the output) and fields it cannot carry are dropped\n"
     "(counted); nothing is lost silently.";
-
-// Flags both commands read with.
-struct ReadFlags {
-  std::string from;
-  std::string classes;
-  std::string voc_offset = "one";
-  bool lenient = false;
-};
-
-void AddReadFlags(CLI::App& command, ReadFlags& flags) {
-  command.add_option("--from", flags.from, std::string("Input format (detected when omitted): ") + kFormatList)
-      ->check(CLI::IsMember(FormatNames()));
-  command.add_option("--classes", flags.classes,
-                     "Class list file, one name per line: fixes category ids (1..N in list order) and makes "
-                     "other class names an error; a line __ignore__ leaves objects so labelled out");
-  command.add_option("--voc-offset", flags.voc_offset, "VOC <bndbox> integers: one (1-based, default) or zero")
-      ->check(CLI::IsMember({"one", "zero"}));
-  command.add_flag("--lenient", flags.lenient, "Skip bad records (counted, first reasons shown) instead of failing");
-}
-
-formats::ReadOptions ToReadOptions(const ReadFlags& flags) {
-  formats::ReadOptions options;
-  if (!flags.from.empty()) options.format = OrDie(formats::ParseFormat(flags.from));
-  if (!flags.classes.empty()) options.class_names = OrDie(formats::ReadClassNames(flags.classes));
-  options.voc_offset = OrDie(formats::ParseVocOffset(flags.voc_offset));
-  options.lenient = flags.lenient;
-  return options;
-}
 
 struct ConvertFlags {
   std::string source, destination, to;

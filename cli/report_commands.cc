@@ -5,7 +5,8 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/eval_flags.h"
-#include "formats/io.h"
+#include "cli/read_flags.h"
+#include "report/dataset_page.h"
 #include "report/eval_page.h"
 
 namespace graspkit::cli {
@@ -66,6 +67,29 @@ void RunReportEval(ReportEvalFlags& flags) {
   PrintReport(report, flags.page.output);
 }
 
+struct ReportDatasetFlags {
+  std::string path;
+  ReadFlags read;
+  report::DatasetPageInputs in;
+  PageFlags page;
+  bool overwrite = false;
+  int threads = 0;
+};
+
+void RunReportDataset(ReportDatasetFlags& flags) {
+  report::DatasetPageInputs in = flags.in;
+  in.path = flags.path;
+  in.read = ToReadOptions(flags.read);
+  report::PageOptions page = flags.page.page;
+  page.threads = flags.threads;
+  page.progress = !flags.page.output.quiet;
+  page.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
+  Report report;
+  OrDie(report::WriteDatasetPage(in, page, report));
+  report.text() += "wrote " + page.out.string() + "\n";
+  PrintReport(report, flags.page.output);
+}
+
 }  // namespace
 
 void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
@@ -91,6 +115,25 @@ void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
                 "Detections scoring below are not drawn nor counted in the ranking of the pictures, in [0, 1]")
       ->capture_default_str();
   AddOutputFlags(*e, eval->page.output);
+  auto dataset = std::make_shared<ReportDatasetFlags>();
+  CLI::App* d = report->add_subcommand(
+      "dataset",
+      "The page of a labelled dataset: what `graspkit info` and `graspkit lint` say (class counts as bars, objects "
+      "per image, image sizes, splits, geometry kinds, every finding), the images the findings concern and an even "
+      "sample of the dataset, labels drawn as `graspkit draw` draws them.");
+  d->add_option("PATH", dataset->path, "Dataset: a folder or a label file")->required();
+  AddReadFlags(*d, dataset->read);
+  d->add_option("--min-instances", dataset->in.lint.min_instances, "Classes with fewer objects are marked (0 = off)")
+      ->capture_default_str();
+  d->add_flag("--overwrite", dataset->overwrite, "Replace an existing page");
+  d->add_option("--threads", dataset->threads, "Worker threads (0 = one per core); the page does not depend on it");
+  AddPageFlags(*d, dataset->page, 24);
+  AddOutputFlags(*d, dataset->page.output);
+  d->callback([dataset, command] {
+    dataset->page.page.command = command;
+    RunReportDataset(*dataset);
+  });
+
   e->callback([eval, command] {
     eval->page.page.command = command;
     eval->eval.output = eval->page.output;

@@ -3,6 +3,7 @@
 graspkit_add_library(report
   SRCS
     charts.cc
+    dataset_page.cc
     eval_page.cc
     figure_tiles.cc
     html_page.cc
