@@ -41,11 +41,26 @@ Result<Camera> Finish(Camera camera, const fs::path& path) {
   return camera;
 }
 
+// OpenCV allocates rows x cols before it reads a matrix's data, so both are checked first:
+// a garbled "cols" asked for 51 GB (found by fuzz/calib_files).
+Status CheckMatrixNode(const cv::FileNode& node, const char* name, const fs::path& path) {
+  if (node.empty()) return {};
+  const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
+  if (!node.isMap() || !rows.isInt() || !cols.isInt() || !data.isSeq())
+    return Fail(fmt::format("{} must be an opencv-matrix with whole numbers rows and cols and a data list", name), path);
+  const int r = rows, c = cols;
+  if (r < 0 || c < 0 || r > 64 || c > 64 || data.size() != size_t(r) * size_t(c))
+    return Fail(fmt::format("{} is {} x {} with {} values", name, r, c, data.size()), path);
+  return {};
+}
+
 Result<Camera> ReadOpenCv(const std::string& text, const fs::path& path) {
   Camera camera;
   try {
     cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!storage.isOpened()) return Fail("cannot parse as OpenCV FileStorage", path);
+    GRASPKIT_RETURN_IF_ERROR(CheckMatrixNode(storage["camera_matrix"], "camera_matrix", path));
+    GRASPKIT_RETURN_IF_ERROR(CheckMatrixNode(storage["distortion_coefficients"], "distortion_coefficients", path));
     cv::Mat k, d;
     storage["camera_matrix"] >> k;
     if (k.empty()) return Fail("missing camera_matrix", path);
@@ -65,9 +80,14 @@ Result<Camera> ReadOpenCv(const std::string& text, const fs::path& path) {
     camera.fy = k.at<double>(1, 1);
     camera.cx = k.at<double>(0, 2);
     camera.cy = k.at<double>(1, 2);
-    camera.distortion.assign(d.begin<double>(), d.end<double>());
+    // An absent distortion_coefficients is an empty Mat, whose iterators OpenCV divides by
+    // zero to make (found by fuzz/calib_files).
+    camera.distortion.clear();
+    if (!d.empty()) camera.distortion.assign(d.begin<double>(), d.end<double>());
   } catch (const cv::Exception& e) {
     return Fail(fmt::format("cannot parse as OpenCV FileStorage: {}", e.err), path);
+  } catch (const std::exception& e) {  // its parser can throw std::length_error (found by fuzz/calib_files)
+    return Fail(fmt::format("cannot parse as OpenCV FileStorage: {}", e.what()), path);
   }
   return Finish(camera, path);
 }

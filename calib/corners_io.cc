@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.h"
 #include "core/files.h"
 
 namespace graspkit::calib {
@@ -46,7 +47,7 @@ Result<CornerFile> ReadCorners(const std::filesystem::path& path) {
     for (size_t k = 0; k < ids.size(); ++k) {
       if (!ids[k].is_number_integer() || ids[k].get<int64_t>() < 0 ||
           ids[k].get<int64_t>() >= static_cast<int64_t>(corner_count))
-        return Fail(fmt::format("corner id {} is not in 0..{}", ids[k].dump(), corner_count - 1), path,
+        return Fail(fmt::format("corner id {} is not in 0..{}", JsonText(ids[k]), corner_count - 1), path,
                     fmt::format("{}.ids[{}]", where, k));
       const nlohmann::json& px = pixels[k];
       if (!px.is_array() || px.size() != 2 || !px[0].is_number() || !px[1].is_number() ||

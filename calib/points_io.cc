@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "core/json_text.h"
 #include "core/files.h"
 
 namespace graspkit::calib {
@@ -125,7 +126,7 @@ Result<nlohmann::json> LoadTree(const std::string& text, const fs::path& path) {
 Result<double> TreeNumber(const nlohmann::json& v, const std::string& path, const std::string& where) {
   if (v.is_number()) return v.get<double>();
   if (v.is_null()) return std::nan("");
-  return Fail(fmt::format("{} is not a number", v.dump()), path, where);
+  return Fail(fmt::format("{} is not a number", JsonText(v)), path, where);
 }
 
 Result<PointSet> ReadTree(const nlohmann::json& root_in, const fs::path& path, double scale) {
@@ -153,7 +154,7 @@ Result<PointSet> ReadTree(const nlohmann::json& root_in, const fs::path& path, d
         if (!item.contains(keys[c])) return Fail(fmt::format("missing key '{}'", keys[c]), path, where);
         GRASPKIT_TRY(p[c], TreeNumber(item[keys[c]], path.string(), fmt::format("{}.{}", where, keys[c])));
       }
-      if (item.contains("name")) name = item["name"].is_string() ? item["name"].get<std::string>() : item["name"].dump();
+      if (item.contains("name")) name = item["name"].is_string() ? item["name"].get<std::string>() : JsonText(item["name"]);
     } else {
       return Fail("a point must be [x, y, z] or {name, x, y, z}", path, where);
     }

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "calib/views.h"
+#include "core/json_text.h"
 #include "core/files.h"
 
 namespace graspkit::calib {
@@ -221,7 +222,7 @@ Result<double> JsonNumber(const nlohmann::json& value, const std::string& path, 
     if (ParseDouble(value.get<std::string>(), out) && std::isnan(out)) return out;
   }
   if (value.is_null()) return std::nan("");  // nlohmann writes NaN as null
-  return Fail(fmt::format("{} is not a number", value.dump()), path, where);
+  return Fail(fmt::format("{} is not a number", JsonText(value)), path, where);
 }
 
 Result<NamedPose> JsonPose(const nlohmann::json& item, const std::string& path, const std::string& where,

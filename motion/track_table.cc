@@ -85,8 +85,11 @@ Result<TrackSequence> ParseMot(std::string_view text, const std::string& path, M
       if (!value || !std::isfinite(*value)) return Fail(formats::ParseFinite(cells[c], path, where()).error());
       v[c] = *value;
     }
-    if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > 1e9)
-      return Fail(fmt::format("frame must be a whole number from 1, got {}", formats::FormatNumber(v[0])), path, where());
+    // Frames are indexed densely (and TrackEval's metrics walk every frame): a bound keeps a
+    // typo such as 777777770 from asking for gigabytes (found by fuzz/mot_text).
+    if (v[0] != std::floor(v[0]) || v[0] < 1 || v[0] > kMaxFrame)
+      return Fail(fmt::format("frame must be a whole number from 1 to {}, got {}", kMaxFrame, formats::FormatNumber(v[0])),
+                  path, where());
     if (v[1] != std::floor(v[1]) || v[1] < -1 || v[1] > 2e9)
       return Fail(fmt::format("id must be a whole number (-1 for none), got {}", formats::FormatNumber(v[1])), path, where());
     if (v[4] < 0 || v[5] < 0)

@@ -23,6 +23,9 @@
 
 namespace graspkit::motion {
 
+// The largest frame number read (a 3.8-day video at 30 fps): frames are indexed densely.
+constexpr int kMaxFrame = 10'000'000;
+
 struct TrackBox {
   int frame = 1;  // 1-based
   int id = -1;    // object or track id; -1 = not numbered (a detection)

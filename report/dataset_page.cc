@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "annotate/draw.h"
+#include "core/json_text.h"
 #include "core/progress.h"
 #include "formats/convert.h"
 #include "report/charts.h"
@@ -80,7 +81,7 @@ void AddClassCharts(const ordered_json& info, const annotate::LintOptions& lint,
 std::vector<std::vector<std::string>> KeyValueRows(const ordered_json& object, const std::string& key_name,
                                                    const std::string& value_name) {
   std::vector<std::vector<std::string>> rows = {{key_name, value_name}};
-  for (const auto& [k, v] : object.items()) rows.push_back({k, v.dump()});
+  for (const auto& [k, v] : object.items()) rows.push_back({k, JsonText(v)});
   return rows;
 }
 

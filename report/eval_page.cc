@@ -9,6 +9,7 @@
 
 #include "annotate/detection_match.h"
 #include "annotate/draw.h"
+#include "core/json_text.h"
 #include "core/progress.h"
 #include "report/charts.h"
 #include "report/figure_tiles.h"
@@ -82,7 +83,7 @@ std::vector<Bar> BarsOf(const ordered_json& rows, const std::string& label_key, 
     if (!row.is_object() || !row.contains(value_key) || !row[value_key].is_number()) continue;
     if (!only_key.empty() && (!row.contains(only_key) || row[only_key] != only_value)) continue;
     const auto& label = row.contains(label_key) ? row[label_key] : ordered_json();
-    bars.push_back({label.is_string() ? label.get<std::string>() : label.dump(), row[value_key].get<double>(), false});
+    bars.push_back({label.is_string() ? label.get<std::string>() : JsonText(label), row[value_key].get<double>(), false});
   }
   return bars;
 }

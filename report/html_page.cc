@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/json_text.h"
 #include "formats/base64.h"
 
 namespace graspkit::report {
@@ -54,7 +55,7 @@ std::string Child(const std::string& path, const std::string& key) { return path
 
 std::string ValueCell(const ordered_json& value, const std::string& path) {
   return fmt::format("<td class=\"num\" data-figure=\"{}\" data-value=\"{}\">{}</td>", EscapeHtml(path),
-                     EscapeHtml(value.dump()), EscapeHtml(ShownValue(value)));
+                     EscapeHtml(JsonText(value)), EscapeHtml(ShownValue(value)));
 }
 
 constexpr size_t kMaxRows = 50;  // longer arrays: the first rows, the rest is in --json
@@ -85,15 +86,15 @@ std::string EscapeHtml(const std::string& text) {
 }
 
 std::string ShownValue(const ordered_json& value) {
-  if (value.is_number_integer() || value.is_number_unsigned()) return value.dump();
+  if (value.is_number_integer() || value.is_number_unsigned()) return JsonText(value);
   if (value.is_number_float()) {
     const double v = value.get<double>();
-    if (!std::isfinite(v)) return value.dump();
+    if (!std::isfinite(v)) return JsonText(value);
     return std::abs(v) >= 1e5 ? fmt::format("{:.6g}", v) : fmt::format("{:.4f}", v);
   }
   if (value.is_string()) return value.get<std::string>();
   if (value.is_null()) return "-";
-  return value.dump();
+  return JsonText(value);
 }
 
 HtmlPage::HtmlPage(std::string title, std::string subtitle) : title_(std::move(title)), subtitle_(std::move(subtitle)) {}
@@ -125,7 +126,7 @@ void HtmlPage::Tiles(const std::vector<Tile>& tiles) {
     body_ += fmt::format(
         "<div class=\"tile\"><div class=\"label\">{}</div><div class=\"value\" data-figure=\"{}\" "
         "data-value=\"{}\">{}</div>",
-        EscapeHtml(t.label), EscapeHtml(t.path), EscapeHtml(t.value.dump()), EscapeHtml(ShownValue(t.value)));
+        EscapeHtml(t.label), EscapeHtml(t.path), EscapeHtml(JsonText(t.value)), EscapeHtml(ShownValue(t.value)));
     if (!t.note.empty()) body_ += fmt::format("<div class=\"note\">{}</div>", EscapeHtml(t.note));
     body_ += "</div>\n";
   }

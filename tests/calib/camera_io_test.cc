@@ -68,6 +68,18 @@ TEST(CameraFiles, ReadsIndustrialCalibrationIntrinsics) {
   EXPECT_EQ(camera->distortion, std::vector<double>(5, 0.0));
 }
 
+TEST(CameraFiles, OpenCvFileWithoutDistortionHasNone) {
+  // Found by fuzz/calib_files: the missing coefficients were read through an empty Mat's
+  // iterators, which divide by zero.
+  testing::TempDir tmp;
+  testing::WriteText(tmp / "c.json", R"({"camera_matrix": {"type_id": "opencv-matrix", "rows": 3, "cols": 3, "dt": "d",
+                                        "data": [500, 0, 320, 0, 500, 240, 0, 0, 1]}})");
+  const Result<Camera> camera = ReadCamera(tmp / "c.json");
+  ASSERT_TRUE(camera) << camera.error().ToString();
+  EXPECT_DOUBLE_EQ(camera->cx, 320);
+  EXPECT_EQ(camera->distortion, std::vector<double>(5, 0.0));
+}
+
 TEST(CameraFiles, BadFilesNameTheFileAndTheProblem) {
   testing::TempDir tmp;
   auto error = [&](const std::string& text) {
@@ -85,6 +97,17 @@ TEST(CameraFiles, BadFilesNameTheFileAndTheProblem) {
   EXPECT_EQ(error("fx: 500\nfy: 500\ncx: 320\ncy: 240\ndistortion: [0.1, 0.2, 0, 0, 0, 0.3]\n"),
             path + ": 6 distortion coefficients given; the pinhole model has 5 (extra ones must be 0)");
   EXPECT_EQ(error("%YAML:1.0\n---\nimage_width: 3\n"), path + ": missing camera_matrix");
+  // Found by fuzz/calib_files: OpenCV's parser threw std::length_error on this file (the
+  // fuzz input is a choice byte, then the file).
+  const std::string garbled = testing::ReadText(testing::SourceDir() / "tests/fuzz/calib_files/crash-opencv-length-error");
+  EXPECT_EQ(error(garbled.substr(1)).rfind(path + ": cannot parse as OpenCV FileStorage", 0), 0u) << error(garbled.substr(1));
+  // Found by fuzz/calib_files: OpenCV sized the matrix from a garbled "cols" before reading it.
+  EXPECT_EQ(error("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols:$3\n   dt: d\n"
+                  "   data: [ 1000., 0., 639.5, 0., 1000., 511.5, 0., 0., 1. ]\n"),
+            path + ": camera_matrix must be an opencv-matrix with whole numbers rows and cols and a data list");
+  EXPECT_EQ(error("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 300000000\n   dt: d\n"
+                  "   data: [ 1000., 0., 639.5, 0., 1000., 511.5, 0., 0., 1. ]\n"),
+            path + ": camera_matrix is 3 x 300000000 with 9 values");
   EXPECT_EQ(error("camera_matrix:\n  data: [500, 0, 320, 0, 500, 240, 0, 0, 1]\ndistortion_model: [plumb_bob]\n"),
             path + ":distortion_model: distortion_model must be text");
   EXPECT_EQ(error("fx: 500\nfy: 500\ncx: 320\ncy: 240\ncamera_model: {fisheye: 1}\n"), "no error");

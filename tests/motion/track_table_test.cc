@@ -38,7 +38,10 @@ TEST(TrackTable, BadRowsNameTheLine) {
   check("1,1,0,0,5\n", MotRole::kResults,
         "x.txt:line 1: expected at least 6 values (frame, id, left, top, width, height), got 5");
   check("1,1,0,0,5,5\n1,1,nan,0,5,5\n", MotRole::kResults, "x.txt:line 2: not a finite number: 'nan'");
-  check("0,1,0,0,5,5\n", MotRole::kResults, "x.txt:line 1: frame must be a whole number from 1, got 0");
+  check("0,1,0,0,5,5\n", MotRole::kResults, "x.txt:line 1: frame must be a whole number from 1 to 10000000, got 0");
+  // Found by fuzz/mot_text: a frame of 777777770 asked for 6 GB of index.
+  check("\n\n\n777777770,000.000,565,460.,01,1\n", MotRole::kResults,
+        "x.txt:line 4: frame must be a whole number from 1 to 10000000, got 777777770");
   check("1,1,0,0,-5,5\n", MotRole::kResults, "x.txt:line 1: negative box size -5 x 5");
   check("1,-1,0,0,5,5,1,1,1\n", MotRole::kTruth, "x.txt:line 1: a truth row needs an id, got -1");
   check("1,4,0,0,5,5\n2,4,0,0,5,5\n1,4,3,3,5,5\n", MotRole::kResults, "x.txt:line 3: id 4 appears twice in frame 1");
