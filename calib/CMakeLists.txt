@@ -13,6 +13,7 @@ graspkit_add_library(calib
     hand_eye_command.cc
     hand_eye_refine.cc
     intrinsics.cc
+    json_parse.cc
     intrinsics_run.cc
     motion_check.cc
     output.cc

@@ -7,19 +7,15 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "core/json_text.h"
+#include "calib/json_parse.h"
 #include "core/files.h"
+#include "core/json_text.h"
 
 namespace graspkit::calib {
 
 Result<CornerFile> ReadCorners(const std::filesystem::path& path) {
   GRASPKIT_TRY(const std::string text, ReadFile(path));
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return Fail(fmt::format("invalid JSON: {}", e.what()), path, fmt::format("byte {}", e.byte));
-  }
+  GRASPKIT_TRY(const nlohmann::json root, ParseJsonText(text, path));
   if (!root.is_object()) return Fail("expected an object with board and views", path, "$");
   if (!root.contains("board") || !root["board"].is_string()) return Fail("missing string \"board\"", path, "$");
   CornerFile out;

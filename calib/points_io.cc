@@ -9,8 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
-#include "core/json_text.h"
+#include "calib/json_parse.h"
 #include "core/files.h"
+#include "core/json_text.h"
 
 namespace graspkit::calib {
 namespace {
@@ -110,11 +111,7 @@ nlohmann::json YamlToJson(const YAML::Node& node) {
 
 Result<nlohmann::json> LoadTree(const std::string& text, const fs::path& path) {
   if (LowerExtension(path) == ".json") {
-    try {
-      return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      return Fail(fmt::format("invalid JSON: {}", e.what()), path, fmt::format("byte {}", e.byte));
-    }
+    return ParseJsonText(text, path);
   }
   try {
     return YamlToJson(YAML::Load(text));

@@ -9,9 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "calib/json_parse.h"
 #include "calib/views.h"
-#include "core/json_text.h"
 #include "core/files.h"
+#include "core/json_text.h"
 
 namespace graspkit::calib {
 namespace {
@@ -256,12 +257,7 @@ Result<NamedPose> JsonPose(const nlohmann::json& item, const std::string& path, 
 }
 
 Result<PoseSet> ReadJson(const std::string& text, const fs::path& path, const PoseFormat& format) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return Fail(fmt::format("invalid JSON: {}", e.what()), path, fmt::format("byte {}", e.byte));
-  }
+  GRASPKIT_TRY(nlohmann::json root, ParseJsonText(text, path));
   std::string prefix = "$";
   if (root.is_object() && root.contains("poses")) {
     root = root["poses"];

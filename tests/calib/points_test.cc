@@ -138,6 +138,9 @@ TEST(PointFiles, BadPointFilesNameThePlace) {
   EXPECT_EQ(error("p.csv", "a,1,two,3\n"), (tmp / "p.csv").string() + ":line 1, column 3: 'two' is not a number");
   EXPECT_EQ(error("p.json", R"([[1, 2, 3], {"x": 1, "y": 2}])"), (tmp / "p.json").string() + ":$[1]: missing key 'z'");
   EXPECT_EQ(error("p.yaml", "- [1, .nan, 3]\n"), (tmp / "p.yaml").string() + ":$[0]: a coordinate is not a finite number");
+  // Found by fuzz/calib_files: nlohmann throws out_of_range, not parse_error, on 1e999.
+  EXPECT_EQ(error("p.json", "[[1, 2, 1e999]]"),
+            (tmp / "p.json").string() + ": invalid JSON: [json.exception.out_of_range.406] number overflow parsing '1e999'");
   // Found by fuzz/calib_files: YAML passes bytes that are not UTF-8 through, and the
   // message quoting them threw.
   EXPECT_EQ(error("p.yaml", "- [\xff\xfe, 2, 3]\n"), (tmp / "p.yaml").string() + ":$[0][0]: \"\xEF\xBF\xBD\xEF\xBF\xBD\" is not a number");
