@@ -70,6 +70,7 @@ void Evaluate(const std::vector<ChainView>& views, const std::vector<const HandE
     if (views[i].corners) {
       e.corners = static_cast<int>(views[i].corners->size());
       e.rms_px = Rms(errors[i]);
+      e.residuals_px = CornerResiduals(s.camera, board, *views[i].corners, predicted);
       all_errors.insert(all_errors.end(), errors[i].begin(), errors[i].end());
       if (e.used) used_errors.insert(used_errors.end(), errors[i].begin(), errors[i].end());
     }

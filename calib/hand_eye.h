@@ -102,6 +102,8 @@ struct PoseError {
   double pnp_deg = 0;         // angle(R(chain)^T R(PnP or given))
   bool outlier = false;
   bool used = true;           // false for outliers dropped before the final solve
+  // Per corner through the calibrated chain: detected u, v and projected - detected du, dv (px).
+  std::vector<Eigen::Vector4d> residuals_px;
 };
 
 // How well the robot motions constrain the result (see research note section 3).

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "calib/hand_eye_command.h"
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -199,6 +200,12 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
     item["pnp_deg"] = e.pnp_deg;
     item["outlier"] = e.outlier;
     item["used"] = e.used;
+    if (s.corners_used) {  // u, v, du, dv to 0.001 px: for pictures (graspkit report calib)
+      item["residuals_px"] = nlohmann::ordered_json::array();
+      for (const Eigen::Vector4d& r : e.residuals_px)
+        item["residuals_px"].push_back({std::round(r[0] * 1000) / 1000, std::round(r[1] * 1000) / 1000,
+                                        std::round(r[2] * 1000) / 1000, std::round(r[3] * 1000) / 1000});
+    }
     f["per_pose"].push_back(item);
     if (e.outlier) f["outliers"].push_back(e.name);
   }

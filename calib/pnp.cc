@@ -48,4 +48,18 @@ std::vector<double> ReprojectionErrors(const Camera& camera, const std::vector<E
   return errors;
 }
 
+std::vector<Eigen::Vector4d> CornerResiduals(const Camera& camera, const std::vector<Eigen::Vector3d>& board,
+                                             const BoardObservation& corners, const Rigid& camera_from_target) {
+  std::vector<Eigen::Vector3d> p_in_camera;
+  for (int id : corners.ids) p_in_camera.push_back(camera_from_target * board[id]);
+  const std::vector<Eigen::Vector2d> projected = camera.Project(p_in_camera);
+  std::vector<Eigen::Vector4d> out;
+  for (size_t k = 0; k < projected.size(); ++k) {
+    if (p_in_camera[k].z() <= 0) continue;
+    const Eigen::Vector2d d = projected[k] - corners.pixels[k];
+    out.emplace_back(corners.pixels[k].x(), corners.pixels[k].y(), d.x(), d.y());
+  }
+  return out;
+}
+
 }  // namespace graspkit::calib

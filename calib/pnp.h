@@ -24,4 +24,9 @@ inline constexpr double kBehindCameraPx = 1e6;
 std::vector<double> ReprojectionErrors(const Camera& camera, const std::vector<Eigen::Vector3d>& board,
                                        const BoardObservation& corners, const Rigid& camera_from_target);
 
+// Per corner: the detected pixel (u, v) and projected minus detected (du, dv), for
+// pictures of the residuals; corners behind the camera are left out.
+std::vector<Eigen::Vector4d> CornerResiduals(const Camera& camera, const std::vector<Eigen::Vector3d>& board,
+                                             const BoardObservation& corners, const Rigid& camera_from_target);
+
 }  // namespace graspkit::calib

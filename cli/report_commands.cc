@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/eval_flags.h"
 #include "cli/read_flags.h"
+#include "report/calib_page.h"
 #include "report/dataset_page.h"
 #include "report/eval_page.h"
 
@@ -90,6 +91,22 @@ void RunReportDataset(ReportDatasetFlags& flags) {
   PrintReport(report, flags.page.output);
 }
 
+struct ReportCalibFlags {
+  std::string result;
+  PageFlags page;
+  bool overwrite = false;
+};
+
+void RunReportCalib(ReportCalibFlags& flags) {
+  report::PageOptions page = flags.page.page;
+  page.progress = !flags.page.output.quiet;
+  page.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
+  Report report;
+  OrDie(report::WriteCalibPage(flags.result, page, report));
+  report.text() += "wrote " + page.out.string() + "\n";
+  PrintReport(report, flags.page.output);
+}
+
 }  // namespace
 
 void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
@@ -132,6 +149,22 @@ void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
   d->callback([dataset, command] {
     dataset->page.page.command = command;
     RunReportDataset(*dataset);
+  });
+
+  auto calib = std::make_shared<ReportCalibFlags>();
+  CLI::App* c = report->add_subcommand(
+      "calib",
+      "The page of a calibration from the --json of `graspkit calib hand-eye` or `calib intrinsics` (save it with "
+      "> RESULT.json): the transform or camera and its uncertainty, per-pose (per-image) reprojection error and PnP "
+      "consistency as bars with outliers marked, every corner's residual vector over the image (hand-eye), the "
+      "warnings and every figure.");
+  c->add_option("RESULT", calib->result, "The calib command's --json output")->required();
+  c->add_flag("--overwrite", calib->overwrite, "Replace an existing page");
+  AddPageFlags(*c, calib->page, 0);
+  AddOutputFlags(*c, calib->page.output);
+  c->callback([calib, command] {
+    calib->page.page.command = command;
+    RunReportCalib(*calib);
   });
 
   e->callback([eval, command] {

@@ -2,6 +2,7 @@
 # augmentation, laid out from the figures the other libraries compute.
 graspkit_add_library(report
   SRCS
+    calib_page.cc
     charts.cc
     dataset_page.cc
     eval_page.cc
