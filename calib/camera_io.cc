@@ -173,7 +173,12 @@ Result<Camera> ReadCamera(const fs::path& path) {
   GRASPKIT_TRY(const std::string text, ReadFile(path));
   const bool opencv = text.rfind("%YAML", 0) == 0 || text.find("opencv-matrix") != std::string::npos ||
                       text.rfind("<?xml", 0) == 0 || LowerExtension(path) == ".json";
-  return opencv ? ReadOpenCv(text, path) : ReadYaml(text, path);
+  if (opencv) return ReadOpenCv(text, path);
+  try {
+    return ReadYaml(text, path);
+  } catch (const YAML::Exception& e) {  // a map where a scalar is due: camera_matrix: 3 (found by fuzz/calib_files)
+    return Fail(fmt::format("unexpected structure: {}", e.msg), path, fmt::format("line {}", e.mark.line + 1));
+  }
 }
 
 std::string OpenCvCameraYaml(const Camera& camera, double rms_px) {

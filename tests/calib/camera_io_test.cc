@@ -101,6 +101,8 @@ TEST(CameraFiles, BadFilesNameTheFileAndTheProblem) {
   // fuzz input is a choice byte, then the file).
   const std::string garbled = testing::ReadText(testing::SourceDir() / "tests/fuzz/calib_files/crash-opencv-length-error");
   EXPECT_EQ(error(garbled.substr(1)).rfind(path + ": cannot parse as OpenCV FileStorage", 0), 0u) << error(garbled.substr(1));
+  // Found by fuzz/calib_files: yaml-cpp throws on a subscript of a scalar.
+  EXPECT_EQ(error("camera_matrix: 3\n"), path + ":line 1: unexpected structure: operator[] call on a scalar (key: \"data\")");
   // Found by fuzz/calib_files: OpenCV sized the matrix from a garbled "cols" before reading it.
   EXPECT_EQ(error("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols:$3\n   dt: d\n"
                   "   data: [ 1000., 0., 639.5, 0., 1000., 511.5, 0., 0., 1. ]\n"),
