@@ -118,6 +118,7 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   const StreamOptions stream{options.threads, read.lenient, options.preview};
   Report augment_report;
   GRASPKIT_RETURN_IF_ERROR(AugmentStream(pipeline, flow, io, stream, augment_report));
+  output->RecordInConfig("counts", augment_report.ToJson()["counts"]);  // for graspkit report augment
   Report write_report;
   GRASPKIT_RETURN_IF_ERROR(output->Finish(write_report));
   if (previews) GRASPKIT_RETURN_IF_ERROR(previews->Commit());

@@ -153,6 +153,7 @@ Status Composite(const fs::path& destination, const CompositeOptions& options, R
   effective["write"] = formats::ToJson(write);
   YamlParamReader reader("effective");
   effective["composite"] = YamlToJson(*reader.Load(WriteCompositeConfig(config)));
+  effective["counts"] = make_report.ToJson()["counts"];  // for graspkit report composite
   Report write_report;
   GRASPKIT_RETURN_IF_ERROR(formats::WriteWithConfig(output, destination, write, effective, write_report));
   GRASPKIT_RETURN_IF_ERROR(graphs.Commit());

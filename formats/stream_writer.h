@@ -52,6 +52,10 @@ class StreamWriter {
   // added are left out. Counts what was derived and written in `report`.
   Status Finish(Report& report);
 
+  // Adds `key` to the configuration recorded beside the output; before Finish (a run's
+  // counts, known only once every sample went through).
+  void RecordInConfig(const std::string& key, nlohmann::ordered_json value) { config_[key] = std::move(value); }
+
   // Whether samples are written as they are added (the first kind above).
   bool streams() const { return sink_ != nullptr; }
 
