@@ -9,6 +9,7 @@
 #include "report/calib_page.h"
 #include "report/dataset_page.h"
 #include "report/eval_page.h"
+#include "report/synth_page.h"
 
 namespace graspkit::cli {
 namespace {
@@ -107,6 +108,42 @@ void RunReportCalib(ReportCalibFlags& flags) {
   PrintReport(report, flags.page.output);
 }
 
+struct ReportSynthFlags {
+  report::SynthPageInputs in;
+  PageFlags page;
+  bool overwrite = false;
+  int threads = 0;
+};
+
+void RunReportSynth(ReportSynthFlags& flags) {
+  report::PageOptions page = flags.page.page;
+  page.threads = flags.threads;
+  page.progress = !flags.page.output.quiet;
+  page.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
+  Report report;
+  OrDie(report::WriteSynthPage(flags.in, page, report));
+  report.text() += "wrote " + page.out.string() + "\n";
+  PrintReport(report, flags.page.output);
+}
+
+void AddSynthCommand(CLI::App& report, const std::string& name, const std::string& description,
+                     const std::string& command) {
+  auto flags = std::make_shared<ReportSynthFlags>();
+  CLI::App* cmd = report.add_subcommand(name, description);
+  cmd->add_option("DST", flags->in.output, "What " + name + " wrote (DST.graspkit.json beside it)")->required();
+  if (name == "augment")
+    cmd->add_option("--source", flags->in.source,
+                    "augment's input dataset (default: the source DST.graspkit.json names, relative to where augment ran)");
+  cmd->add_flag("--overwrite", flags->overwrite, "Replace an existing page");
+  cmd->add_option("--threads", flags->threads, "Worker threads (0 = one per core); the page does not depend on it");
+  AddPageFlags(*cmd, flags->page, 24);
+  AddOutputFlags(*cmd, flags->page.output);
+  cmd->callback([flags, command] {
+    flags->page.page.command = command;
+    RunReportSynth(*flags);
+  });
+}
+
 }  // namespace
 
 void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
@@ -166,6 +203,16 @@ void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
     calib->page.page.command = command;
     RunReportCalib(*calib);
   });
+
+  AddSynthCommand(*report, "augment",
+                  "The page of an augment output: each input beside its augmented copies with the labels drawn (so "
+                  "that a box that drifted off its object shows), the run's counts (clipped, dropped, truncated) from "
+                  "DST.graspkit.json, the effective pipeline and what info says of the output.",
+                  command);
+  AddSynthCommand(*report, "composite",
+                  "The page of a composite output: the scenes with their labels drawn, the run's counts from "
+                  "DST.graspkit.json, the effective configuration and what info says of the output.",
+                  command);
 
   e->callback([eval, command] {
     eval->page.page.command = command;

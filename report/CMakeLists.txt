@@ -9,6 +9,7 @@ graspkit_add_library(report
     figure_tiles.cc
     html_page.cc
     page_options.cc
+    synth_page.cc
     thumbnails.cc
   PUBLIC_LINK_LIBS
     graspkit_core

@@ -43,7 +43,7 @@ figcaption { color: var(--muted); font-size: 13px; margin-top: 4px; }
 .wide { display: grid; grid-template-columns: repeat(auto-fill, minmax(480px, 1fr)); gap: 16px; margin-bottom: 16px; }
 pre { background: var(--panel); border-radius: 6px; padding: 10px 12px; overflow-x: auto; font-size: 13px; }
 .grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(200px, 1fr)); gap: 12px; }
-.pairs { display: grid; grid-template-columns: 1fr; gap: 16px; }
+.pairs { display: grid; grid-template-columns: repeat(auto-fill, minmax(480px, 1fr)); gap: 16px; }
 .grid img, .pairs img { width: 100%; height: auto; border-radius: 4px; background: #333; }
 .warn { color: #9a3412; }
 .muted { color: var(--muted); }
