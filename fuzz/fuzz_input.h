@@ -28,12 +28,16 @@ inline FuzzInput Split(const uint8_t* data, size_t size) {
 // For readers that take a path: `bytes` written to `name` in a folder of this process's
 // own (under the temp folder), replaced on every call. Returns the file's path.
 inline std::filesystem::path WriteInput(const std::string& bytes, const std::string& name) {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("graspkit-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  const std::filesystem::path file = dir / name;
+  // Removed when the process ends normally (a crash leaves it, with the input that crashed).
+  static const struct Folder {
+    std::filesystem::path path = std::filesystem::temp_directory_path() / ("graspkit-fuzz-" + std::to_string(::getpid()));
+    Folder() { std::filesystem::create_directories(path); }
+    ~Folder() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  } dir;
+  const std::filesystem::path file = dir.path / name;
   std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   return file;
 }
