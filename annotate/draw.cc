@@ -49,20 +49,27 @@ Result<std::vector<Sample>> ReadDetectionsFor(const Dataset& truth, const DrawOp
   for (size_t i = 0; i < truth.samples.size(); ++i) by_stem.emplace(truth.samples[i].Stem(), i);
   std::vector<Sample> out(truth.samples.size());
   int64_t unknown_images = 0, unknown_classes = 0;
-  for (const Sample& s : found.samples) {
+  std::unordered_map<int, int> truth_id;  // detection category id -> the truth's, -1 when it has none
+  for (Sample& s : found.samples) {  // moved, not copied: a results file can hold 500,000
     auto it = by_stem.find(s.Stem());
     if (it == by_stem.end()) {
       unknown_images += s.objects.empty() ? 0 : 1;
       continue;
     }
-    for (Object o : s.objects) {
-      const Category* c = truth.FindCategory(found.CategoryName(o.category_id));
-      if (!c) {
+    std::vector<Object>& into = out[it->second].objects;
+    into.reserve(into.size() + s.objects.size());
+    for (Object& o : s.objects) {
+      auto [entry, fresh] = truth_id.try_emplace(o.category_id, -1);
+      if (fresh) {
+        const Category* c = truth.FindCategory(found.CategoryName(o.category_id));
+        entry->second = c ? c->id : -1;
+      }
+      if (entry->second < 0) {
         ++unknown_classes;
         continue;
       }
-      o.category_id = c->id;
-      out[it->second].objects.push_back(std::move(o));
+      o.category_id = entry->second;
+      into.push_back(std::move(o));
     }
   }
   report.Count("detection images not in the ground truth (not drawn)", unknown_images);

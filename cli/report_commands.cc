@@ -30,10 +30,21 @@ void AddPageFlags(CLI::App& command, PageFlags& flags, int default_images) {
       ->capture_default_str();
 }
 
-// The command line as typed, for the page's subtitle.
+// The command line as typed, for the page's subtitle, without the flags that change
+// where and how the page is written but not what it shows (so that the page is the same
+// bytes whatever --out and --threads are).
 std::string CommandLine(int argc, char** argv) {
   std::string line = "graspkit";
-  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--quiet" || arg == "--overwrite" || arg == "--json") continue;
+    if (arg == "--out" || arg == "--threads") {
+      ++i;
+      continue;
+    }
+    if (arg.rfind("--out=", 0) == 0 || arg.rfind("--threads=", 0) == 0) continue;
+    line += " " + arg;
+  }
   return line;
 }
 

@@ -50,6 +50,10 @@ std::vector<std::string> EvalPlots(const std::string& out) {
           "coco", "--plots", out, "--quiet"};
 }
 
+std::vector<std::string> ReportDataset(const std::string& out) {
+  return {"report", "dataset", Sample("tabletop/labelme"), "--out", out, "--quiet"};
+}
+
 }  // namespace
 
 const std::vector<WritingCommand>& WritingCommands() {
@@ -65,6 +69,7 @@ const std::vector<WritingCommand>& WritingCommands() {
       {"calib_simulate", CalibSimulate, false, true},
       {"calib_hand_eye", HandEye, false, false, /*file_output=*/true},
       {"eval_plots", EvalPlots, true},
+      {"report_dataset", ReportDataset, true, false, /*file_output=*/true},
   };
   return commands;
 }

@@ -22,7 +22,7 @@ struct WritingCommand {
 inline void PrintTo(const WritingCommand& command, std::ostream* os) { *os << command.name; }
 
 // convert, augment, composite, sequences, split --out, lint --fix, grasps, calib simulate,
-// calib hand-eye --out and eval --plots, with enough work that a kill can land in the
+// calib hand-eye --out, eval --plots and report dataset, with enough work that a kill can land in the
 // middle.
 const std::vector<WritingCommand>& WritingCommands();
 
