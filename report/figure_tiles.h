@@ -11,8 +11,8 @@
 namespace graspkit::report {
 
 // The numbers at the top level of `figures`, then those of its summary object ("stats"
-// of coco, "overall" of fscore, "all" of grasp3d, "pnp_consistency" of calib), at most
-// `max_tiles`, each with its JSON path.
+// of coco, "overall" of fscore, "all" of grasp3d, "combined" of mot, "pnp_consistency" of
+// calib), at most `max_tiles`, each with its JSON path.
 std::vector<HtmlPage::Tile> KeyTiles(const nlohmann::ordered_json& figures, size_t max_tiles = 8);
 
 }  // namespace graspkit::report

@@ -31,6 +31,7 @@ table { border-collapse: collapse; margin: 8px 0 16px; font-variant-numeric: tab
 th, td { border-bottom: 1px solid var(--line); padding: 4px 10px; text-align: left; vertical-align: top; }
 th { background: var(--panel); font-weight: 600; }
 td.num { text-align: right; }
+table.figures { display: block; overflow-x: auto; max-width: 100%; }
 .tiles { display: flex; flex-wrap: wrap; gap: 12px; margin: 12px 0; }
 .tile { background: var(--panel); border-radius: 8px; padding: 8px 14px; min-width: 110px; }
 .tile .label { color: var(--muted); font-size: 13px; }

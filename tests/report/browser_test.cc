@@ -155,6 +155,28 @@ TEST_F(ReportBrowser, EvalLatencyShowsStageBars) {
   EXPECT_NE(dom.find(">median time per stage, all classes<"), std::string::npos);
 }
 
+TEST_F(ReportBrowser, EvalMotShowsTrackEvalsTables) {
+  // A short conveyor video, its truth and its detections numbered by graspkit track.
+  const fs::path videos = Dir() / "videos";
+  ASSERT_EQ(RunGraspkit({"videos", "--objects", (kSamples / "tabletop/labelme").string(), "--config",
+                         (kSamples / "motion/videos-conveyor.yaml").string(), "--count", "1", "--frames", "30", "--out",
+                         videos.string(), "--quiet"}).exit_code, 0);
+  const fs::path sequence = videos / "video_0000";
+  const CommandResult track =
+      RunGraspkit({"track", "--det", videos.string(), "--method", "bytetrack", "--out", (Dir() / "tracks.txt").string()});
+  ASSERT_EQ(track.exit_code, 0) << track.err;
+  const std::vector<std::string> eval = {"--metric", "mot", "--gt", (sequence / "gt/gt.txt").string(), "--det",
+                                         (Dir() / "tracks.txt").string()};
+  std::vector<std::string> run = {"eval"};
+  run.insert(run.end(), eval.begin(), eval.end());
+  run.push_back("--json");
+  const ordered_json expected = JsonOf(RunGraspkit(run))["result"];
+  std::vector<std::string> args = {"eval"};
+  args.insert(args.end(), eval.begin(), eval.end());
+  const std::string dom = MakeAndCheck(args, "eval-mot", expected, 40, 0);
+  EXPECT_NE(dom.find("data-figure=\"combined.HOTA\""), std::string::npos);
+}
+
 TEST_F(ReportBrowser, DatasetShowsInfoLintFindingsAndImages) {
   const std::string dataset = (kSamples / "tabletop/labelme").string();
   ordered_json expected;
