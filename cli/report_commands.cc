@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Commands of the report library: report eval, report dataset, report calib, report augment.
+#include <functional>
 #include <memory>
 
 #include "cli/cli_util.h"
@@ -17,10 +18,18 @@ namespace {
 struct PageFlags {
   report::PageOptions page;
   OutputFlags output;
+  bool overwrite = false;
+  int threads = 0;
 };
 
-void AddPageFlags(CLI::App& command, PageFlags& flags, int default_images) {
+// The flags every kind takes; `own_threads_and_overwrite` false where the command has
+// them already (report eval: eval's).
+void AddPageFlags(CLI::App& command, PageFlags& flags, int default_images, bool own_threads_and_overwrite = true) {
   flags.page.max_images = default_images;
+  if (own_threads_and_overwrite) {
+    command.add_flag("--overwrite", flags.overwrite, "Replace an existing page");
+    command.add_option("--threads", flags.threads, "Worker threads (0 = one per core); the page does not depend on it");
+  }
   command.add_option("--out", flags.page.out, "The page: one self-contained .html file (atomic)")->required();
   command.add_option("--title", flags.page.title, "The page's title (default: one per kind)");
   command.add_option("--max-images", flags.page.max_images, "Pictures drawn on the page (>= 0)")->capture_default_str();
@@ -28,6 +37,7 @@ void AddPageFlags(CLI::App& command, PageFlags& flags, int default_images) {
       ->capture_default_str();
   command.add_option("--jpeg-quality", flags.page.jpeg_quality, "Quality of the embedded JPEG pictures, in [20, 100]")
       ->capture_default_str();
+  AddOutputFlags(command, flags.output);
 }
 
 // The command line as typed, for the page's subtitle, without the flags that change
@@ -48,13 +58,27 @@ std::string CommandLine(int argc, char** argv) {
   return line;
 }
 
+// Writes the page with `write` and prints what it says; `command` is shown under its title.
+void MakePage(const PageFlags& flags, const std::string& command,
+              const std::function<Status(const report::PageOptions&, Report&)>& write) {
+  report::PageOptions page = flags.page;
+  page.command = command;
+  page.threads = flags.threads;
+  page.progress = !flags.output.quiet;
+  page.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
+  Report report;
+  OrDie(write(page, report));
+  report.text() += "wrote " + page.out.string() + "\n";
+  PrintReport(report, flags.output);
+}
+
 struct ReportEvalFlags {
   EvalFlags eval;
   PageFlags page;
   double min_score = 0.25;
 };
 
-void RunReportEval(ReportEvalFlags& flags) {
+void RunReportEval(ReportEvalFlags& flags, const std::string& command) {
   infer::EvalPlots plots;
   const Report evaluation = Evaluation(flags.eval, &plots);
   report::EvalPageInputs in;
@@ -70,14 +94,10 @@ void RunReportEval(ReportEvalFlags& flags) {
   in.detections_format = flags.eval.options.detections_format;
   in.iou = flags.eval.iou.value_or(0.5);
   in.min_score = flags.min_score;
-  report::PageOptions page = flags.page.page;
-  page.threads = flags.eval.options.threads;
-  page.progress = !flags.page.output.quiet;
-  page.overwrite = flags.eval.overwrite ? Overwrite::kYes : Overwrite::kNo;
-  Report report;
-  OrDie(report::WriteEvalPage(in, page, report));
-  report.text() += "wrote " + page.out.string() + "\n";
-  PrintReport(report, flags.page.output);
+  flags.page.threads = flags.eval.options.threads;
+  flags.page.overwrite = flags.eval.overwrite;
+  MakePage(flags.page, command,
+           [&](const report::PageOptions& page, Report& report) { return report::WriteEvalPage(in, page, report); });
 }
 
 struct ReportDatasetFlags {
@@ -85,57 +105,17 @@ struct ReportDatasetFlags {
   ReadFlags read;
   report::DatasetPageInputs in;
   PageFlags page;
-  bool overwrite = false;
-  int threads = 0;
 };
-
-void RunReportDataset(ReportDatasetFlags& flags) {
-  report::DatasetPageInputs in = flags.in;
-  in.path = flags.path;
-  in.read = ToReadOptions(flags.read);
-  report::PageOptions page = flags.page.page;
-  page.threads = flags.threads;
-  page.progress = !flags.page.output.quiet;
-  page.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
-  Report report;
-  OrDie(report::WriteDatasetPage(in, page, report));
-  report.text() += "wrote " + page.out.string() + "\n";
-  PrintReport(report, flags.page.output);
-}
 
 struct ReportCalibFlags {
   std::string result;
   PageFlags page;
-  bool overwrite = false;
 };
-
-void RunReportCalib(ReportCalibFlags& flags) {
-  report::PageOptions page = flags.page.page;
-  page.progress = !flags.page.output.quiet;
-  page.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
-  Report report;
-  OrDie(report::WriteCalibPage(flags.result, page, report));
-  report.text() += "wrote " + page.out.string() + "\n";
-  PrintReport(report, flags.page.output);
-}
 
 struct ReportSynthFlags {
   report::SynthPageInputs in;
   PageFlags page;
-  bool overwrite = false;
-  int threads = 0;
 };
-
-void RunReportSynth(ReportSynthFlags& flags) {
-  report::PageOptions page = flags.page.page;
-  page.threads = flags.threads;
-  page.progress = !flags.page.output.quiet;
-  page.overwrite = flags.overwrite ? Overwrite::kYes : Overwrite::kNo;
-  Report report;
-  OrDie(report::WriteSynthPage(flags.in, page, report));
-  report.text() += "wrote " + page.out.string() + "\n";
-  PrintReport(report, flags.page.output);
-}
 
 void AddSynthCommand(CLI::App& report, const std::string& name, const std::string& description,
                      const std::string& command) {
@@ -145,13 +125,11 @@ void AddSynthCommand(CLI::App& report, const std::string& name, const std::strin
   if (name == "augment")
     cmd->add_option("--source", flags->in.source,
                     "augment's input dataset (default: the source DST.graspkit.json names, relative to where augment ran)");
-  cmd->add_flag("--overwrite", flags->overwrite, "Replace an existing page");
-  cmd->add_option("--threads", flags->threads, "Worker threads (0 = one per core); the page does not depend on it");
   AddPageFlags(*cmd, flags->page, 24);
-  AddOutputFlags(*cmd, flags->page.output);
   cmd->callback([flags, command] {
-    flags->page.page.command = command;
-    RunReportSynth(*flags);
+    MakePage(flags->page, command, [&](const report::PageOptions& page, Report& report) {
+      return report::WriteSynthPage(flags->in, page, report);
+    });
   });
 }
 
@@ -175,11 +153,10 @@ void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
       "beside detections (matched as `graspkit draw --det` matches: one image at a time, greedy by score). "
       "latency and prediction: their tables and per-stage / per-step bars.");
   AddEvalFlags(*e, eval->eval);
-  AddPageFlags(*e, eval->page, 24);
+  AddPageFlags(*e, eval->page, 24, /*own_threads_and_overwrite=*/false);
   e->add_option("--min-score", eval->min_score,
                 "Detections scoring below are not drawn nor counted in the ranking of the pictures, in [0, 1]")
       ->capture_default_str();
-  AddOutputFlags(*e, eval->page.output);
   auto dataset = std::make_shared<ReportDatasetFlags>();
   CLI::App* d = report->add_subcommand(
       "dataset",
@@ -190,13 +167,14 @@ void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
   AddReadFlags(*d, dataset->read);
   d->add_option("--min-instances", dataset->in.lint.min_instances, "Classes with fewer objects are marked (0 = off)")
       ->capture_default_str();
-  d->add_flag("--overwrite", dataset->overwrite, "Replace an existing page");
-  d->add_option("--threads", dataset->threads, "Worker threads (0 = one per core); the page does not depend on it");
   AddPageFlags(*d, dataset->page, 24);
-  AddOutputFlags(*d, dataset->page.output);
   d->callback([dataset, command] {
-    dataset->page.page.command = command;
-    RunReportDataset(*dataset);
+    report::DatasetPageInputs in = dataset->in;
+    in.path = dataset->path;
+    in.read = ToReadOptions(dataset->read);
+    MakePage(dataset->page, command, [&](const report::PageOptions& page, Report& report) {
+      return report::WriteDatasetPage(in, page, report);
+    });
   });
 
   auto calib = std::make_shared<ReportCalibFlags>();
@@ -207,12 +185,11 @@ void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
       "consistency as bars with outliers marked, every corner's residual vector over the image (hand-eye), the "
       "warnings and every figure.");
   c->add_option("RESULT", calib->result, "The calib command's --json output")->required();
-  c->add_flag("--overwrite", calib->overwrite, "Replace an existing page");
   AddPageFlags(*c, calib->page, 0);
-  AddOutputFlags(*c, calib->page.output);
   c->callback([calib, command] {
-    calib->page.page.command = command;
-    RunReportCalib(*calib);
+    MakePage(calib->page, command, [&](const report::PageOptions& page, Report& report) {
+      return report::WriteCalibPage(calib->result, page, report);
+    });
   });
 
   AddSynthCommand(*report, "augment",
@@ -226,9 +203,8 @@ void RegisterReportCommands(CLI::App& app, int argc, char** argv) {
                   command);
 
   e->callback([eval, command] {
-    eval->page.page.command = command;
     eval->eval.output = eval->page.output;
-    RunReportEval(*eval);
+    RunReportEval(*eval, command);
   });
 }
 

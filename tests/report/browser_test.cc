@@ -24,6 +24,16 @@ ordered_json JsonOf(const CommandResult& run) {
   return ordered_json::parse(run.out);
 }
 
+std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// What `graspkit eval FLAGS --json` prints under "result".
+ordered_json EvalFigures(const std::vector<std::string>& flags) {
+  return JsonOf(RunGraspkit(Join(Join({"eval"}, flags), {"--json"})))["result"];
+}
+
 size_t Count(const std::string& text, const std::string& what) {
   size_t n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -118,13 +128,8 @@ TempDir* ReportBrowser::dir_ = nullptr;
 TEST_F(ReportBrowser, EvalCocoShowsEvalsFiguresCurvesScoresAndTheWorstImages) {
   const std::vector<std::string> eval = {"--gt", (Dir() / "scenes").string(), "--det", (Dir() / "det.json").string(),
                                          "--metric", "coco"};
-  std::vector<std::string> run = {"eval"};
-  run.insert(run.end(), eval.begin(), eval.end());
-  run.push_back("--json");
-  const ordered_json expected = JsonOf(RunGraspkit(run))["result"];
-  std::vector<std::string> args = {"eval"};
-  args.insert(args.end(), eval.begin(), eval.end());
-  args.insert(args.end(), {"--max-images", "4"});
+  const ordered_json expected = EvalFigures(eval);
+  const std::vector<std::string> args = Join(Join({"eval"}, eval), {"--max-images", "4"});
   // 12 stats as tiles and tables, 5 classes: AP bars, 5 curves, the score histogram.
   const std::string dom = MakeAndCheck(args, "eval-coco", expected, 30, 1 + 5 + 1);
   for (const char* id : {"id=\"plot-pr_cup\"", "id=\"score-histogram\"", "id=\"worst-0\"", "id=\"worst-3\""})
@@ -136,22 +141,16 @@ TEST_F(ReportBrowser, EvalCocoShowsEvalsFiguresCurvesScoresAndTheWorstImages) {
 TEST_F(ReportBrowser, EvalFscoreShowsTheConfusionMatrix) {
   const std::vector<std::string> eval = {"--gt", (Dir() / "scenes").string(), "--det", (Dir() / "det.json").string(),
                                          "--metric", "fscore"};
-  std::vector<std::string> run = {"eval"};
-  run.insert(run.end(), eval.begin(), eval.end());
-  run.push_back("--json");
-  const ordered_json expected = JsonOf(RunGraspkit(run))["result"];
-  std::vector<std::string> args = {"eval"};
-  args.insert(args.end(), eval.begin(), eval.end());
+  const ordered_json expected = EvalFigures(eval);
+  const std::vector<std::string> args = Join({"eval"}, eval);
   const std::string dom = MakeAndCheck(args, "eval-fscore", expected, 20, 3);
   EXPECT_NE(dom.find("id=\"plot-confusion\""), std::string::npos);
   EXPECT_NE(dom.find("data-figure=\"overall.f\""), std::string::npos);
 }
 
 TEST_F(ReportBrowser, EvalLatencyShowsStageBars) {
-  const ordered_json expected =
-      JsonOf(RunGraspkit({"eval", "--metric", "latency", "--det", (Dir() / "timings.csv").string(), "--json"}))["result"];
-  const std::string dom = MakeAndCheck({"eval", "--metric", "latency", "--det", (Dir() / "timings.csv").string()},
-                                       "eval-latency", expected, 20, 2);
+  const std::vector<std::string> eval = {"--metric", "latency", "--det", (Dir() / "timings.csv").string()};
+  const std::string dom = MakeAndCheck(Join({"eval"}, eval), "eval-latency", EvalFigures(eval), 20, 2);
   EXPECT_NE(dom.find(">median time per stage, all classes<"), std::string::npos);
 }
 
@@ -167,12 +166,8 @@ TEST_F(ReportBrowser, EvalMotShowsTrackEvalsTables) {
   ASSERT_EQ(track.exit_code, 0) << track.err;
   const std::vector<std::string> eval = {"--metric", "mot", "--gt", (sequence / "gt/gt.txt").string(), "--det",
                                          (Dir() / "tracks.txt").string()};
-  std::vector<std::string> run = {"eval"};
-  run.insert(run.end(), eval.begin(), eval.end());
-  run.push_back("--json");
-  const ordered_json expected = JsonOf(RunGraspkit(run))["result"];
-  std::vector<std::string> args = {"eval"};
-  args.insert(args.end(), eval.begin(), eval.end());
+  const ordered_json expected = EvalFigures(eval);
+  const std::vector<std::string> args = Join({"eval"}, eval);
   const std::string dom = MakeAndCheck(args, "eval-mot", expected, 40, 0);
   EXPECT_NE(dom.find("data-figure=\"combined.HOTA\""), std::string::npos);
 }
