@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -83,12 +84,43 @@ const Codecs& Load() {
   return codecs;
 }
 
-// Runs OpenCV's decoding on `head` (the first bytes) and `decode`: an empty Mat, and
-// LastImageFailure() saying why, for bytes of other formats and for OpenCV's exceptions.
+constexpr size_t kHeadBytes = 64;  // enough for every header checked here (BMP's is 54)
+
+// Why an uncompressed BMP cannot hold the pixels its header claims ("" when it can): a
+// 50-byte file claiming 25,957 x 12,544 pixels had OpenCV allocate 977 MB before reading
+// a row (found by fuzz/array_files). Compressed formats cannot be judged by size.
+std::string TruncatedBmp(std::string_view head, size_t file_size) {
+  if (head.size() < 34 || head.substr(0, 2) != "BM") return "";
+  const auto u32 = [&](size_t at) {
+    uint32_t v = 0;
+    std::memcpy(&v, head.data() + at, 4);
+    return v;
+  };
+  const uint32_t offset = u32(10), compression = u32(30);
+  int32_t width = 0, height = 0;
+  uint16_t bits = 0;
+  std::memcpy(&width, head.data() + 18, 4);
+  std::memcpy(&height, head.data() + 22, 4);
+  std::memcpy(&bits, head.data() + 28, 2);
+  if (compression != 0 || width <= 0 || height == 0 || bits == 0 || bits > 32) return "";
+  const uint64_t rows = height < 0 ? uint64_t(-int64_t(height)) : uint64_t(height);
+  const uint64_t stride = (uint64_t(width) * bits + 31) / 32 * 4, needed = uint64_t(offset) + stride * rows;
+  if (file_size >= needed) return "";
+  return fmt::format("truncated: its header claims {} x {} pixels ({} bytes), the file holds {}", width, rows, needed,
+                     file_size);
+}
+
+// Runs OpenCV's decoding on `head` (the first bytes of a file of `file_size`) and `decode`:
+// an empty Mat, and LastImageFailure() saying why, for bytes of other formats, truncated
+// uncompressed files and OpenCV's exceptions.
 template <typename Decode>
-cv::Mat DecodeChecked(std::string_view head, Decode decode) {
+cv::Mat DecodeChecked(std::string_view head, size_t file_size, Decode decode) {
   if (SniffImageExtension(head).empty()) {
     last_failure = kNotAnImage;
+    return {};
+  }
+  if (std::string truncated = TruncatedBmp(head, file_size); !truncated.empty()) {
+    last_failure = std::move(truncated);
     return {};
   }
   try {
@@ -103,11 +135,13 @@ cv::Mat DecodeChecked(std::string_view head, Decode decode) {
 
 cv::Mat ReadImage(const std::string& path, int flags) {
   last_failure.clear();
-  char head[16] = {};
-  std::ifstream file(path, std::ios::binary);
+  char head[kHeadBytes] = {};
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) return {};
+  const auto file_size = static_cast<size_t>(file.tellg());
+  file.seekg(0);
   file.read(head, sizeof head);
-  return DecodeChecked(std::string_view(head, static_cast<size_t>(file.gcount())),
+  return DecodeChecked(std::string_view(head, static_cast<size_t>(file.gcount())), file_size,
                        [&] { return Load().imread(path, flags); });
 }
 
@@ -123,7 +157,7 @@ cv::Mat DecodeImage(cv::InputArray bytes, int flags) {
   const cv::Mat buffer = bytes.getMat();
   if (!buffer.isContinuous()) return {};
   const size_t size = buffer.total() * buffer.elemSize();
-  return DecodeChecked(std::string_view(reinterpret_cast<const char*>(buffer.data), std::min<size_t>(size, 16)),
+  return DecodeChecked(std::string_view(reinterpret_cast<const char*>(buffer.data), std::min(size, kHeadBytes)), size,
                        [&] { return Load().imdecode(buffer, flags); });
 }
 

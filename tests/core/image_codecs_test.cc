@@ -2,6 +2,7 @@
 // core/image_codecs: OpenCV's codecs opened on first use behave as OpenCV's own calls.
 #include "core/image_codecs.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tests/kit/test_kit.h"
@@ -49,6 +50,22 @@ TEST(ImageCodecs, FailuresAreEmptyResultsAsInOpenCV) {
   ASSERT_TRUE(EncodeImage(".jpg", Pattern(), jpeg, quality));
   EXPECT_EQ(jpeg[0], 0xFF);
   EXPECT_EQ(DecodeImage(jpeg, cv::IMREAD_COLOR).size(), cv::Size(7, 5));
+}
+
+TEST(ImageCodecs, AnUncompressedBmpShorterThanItsHeaderClaimsIsRefusedBeforeDecoding) {
+  // Found by fuzz/array_files: a 50-byte BMP claiming 25,957 x 12,544 pixels had OpenCV
+  // allocate 977 MB before it read a row.
+  std::vector<uchar> bmp;
+  ASSERT_TRUE(EncodeImage(".bmp", Pattern(), bmp));
+  EXPECT_EQ(DecodeImage(bmp, cv::IMREAD_COLOR).size(), cv::Size(7, 5));
+  const std::vector<uchar> cut(bmp.begin(), bmp.end() - 1);
+  EXPECT_TRUE(DecodeImage(cut, cv::IMREAD_COLOR).empty());
+  EXPECT_EQ(LastImageFailure(), fmt::format("truncated: its header claims 7 x 5 pixels ({} bytes), the file holds {}",
+                                            bmp.size(), cut.size()));
+  testing::TempDir dir;
+  testing::WriteText(dir / "cut.bmp", std::string(cut.begin(), cut.end()));
+  EXPECT_TRUE(ReadImage((dir / "cut.bmp").string()).empty());
+  EXPECT_NE(LastImageFailure().find("truncated"), std::string::npos);
 }
 
 }  // namespace
