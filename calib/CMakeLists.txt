@@ -16,6 +16,7 @@ graspkit_add_library(calib
     json_parse.cc
     intrinsics_run.cc
     motion_check.cc
+    opencv_storage.cc
     output.cc
     pnp.cc
     points.cc
@@ -35,6 +36,7 @@ graspkit_add_library(calib
   PRIVATE_LINK_LIBS
     Ceres::ceres
     yaml-cpp
+    PkgConfig::TINYXML2
     fmt::fmt
     TBB::tbb
 )

@@ -8,7 +8,9 @@
 #include <opencv2/calib3d.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "calib/opencv_storage.h"
 #include "core/files.h"
+#include "core/json_text.h"
 
 namespace graspkit::calib {
 namespace {
@@ -41,54 +43,57 @@ Result<Camera> Finish(Camera camera, const fs::path& path) {
   return camera;
 }
 
-// OpenCV allocates rows x cols before it reads a matrix's data, so both are checked first:
-// a garbled "cols" asked for 51 GB (found by fuzz/calib_files).
-Status CheckMatrixNode(const cv::FileNode& node, const char* name, const fs::path& path) {
-  if (node.empty()) return {};
-  const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
-  if (!node.isMap() || !rows.isInt() || !cols.isInt() || !data.isSeq())
+// An opencv-matrix of the tree (calib/opencv_storage.h): its values, row by row; empty when
+// `name` is absent. Rows and cols are checked against the values given.
+Result<std::vector<double>> MatrixValues(const nlohmann::json& tree, const char* name, int& rows, int& cols,
+                                         const fs::path& path) {
+  rows = cols = 0;
+  if (!tree.contains(name)) return std::vector<double>{};
+  const nlohmann::json& m = tree[name];
+  if (!m.is_object() || !m.contains("rows") || !m.contains("cols") || !m.contains("data") || !m["rows"].is_number() ||
+      !m["cols"].is_number() || !m["data"].is_array())
     return Fail(fmt::format("{} must be an opencv-matrix with whole numbers rows and cols and a data list", name), path);
-  const int r = rows, c = cols;
-  if (r < 0 || c < 0 || r > 64 || c > 64 || data.size() != size_t(r) * size_t(c))
-    return Fail(fmt::format("{} is {} x {} with {} values", name, r, c, data.size()), path);
-  return {};
+  const double r = m["rows"].get<double>(), c = m["cols"].get<double>();
+  if (r != std::floor(r) || c != std::floor(c) || r < 0 || c < 0 || r > 64 || c > 64 || m["data"].size() != size_t(r * c))
+    return Fail(fmt::format("{} is {:.0f} x {:.0f} with {} values", name, r, c, m["data"].size()), path);
+  std::vector<double> values;
+  for (const auto& v : m["data"]) {
+    if (!v.is_number()) return Fail(fmt::format("{}: {} is not a number", name, JsonText(v)), path);
+    values.push_back(v.get<double>());
+  }
+  rows = int(r);
+  cols = int(c);
+  return values;
 }
 
 Result<Camera> ReadOpenCv(const std::string& text, const fs::path& path) {
+  GRASPKIT_TRY(const nlohmann::json tree, ReadOpenCvStorage(text, path));
+  if (!tree.is_object()) return Fail("expected a map of camera parameters", path);
   Camera camera;
-  try {
-    cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    if (!storage.isOpened()) return Fail("cannot parse as OpenCV FileStorage", path);
-    GRASPKIT_RETURN_IF_ERROR(CheckMatrixNode(storage["camera_matrix"], "camera_matrix", path));
-    GRASPKIT_RETURN_IF_ERROR(CheckMatrixNode(storage["distortion_coefficients"], "distortion_coefficients", path));
-    cv::Mat k, d;
-    storage["camera_matrix"] >> k;
-    if (k.empty()) return Fail("missing camera_matrix", path);
-    if (k.rows != 3 || k.cols != 3) return Fail(fmt::format("camera_matrix is {} x {}, not 3 x 3", k.rows, k.cols), path);
-    k.convertTo(k, CV_64F);
-    storage["distortion_coefficients"] >> d;
-    d.convertTo(d, CV_64F);
-    const std::string model = storage["camera_model"].empty() ? "pinhole" : std::string(storage["camera_model"]);
-    if (model == "fisheye") {
-      camera.model = CameraModel::kFisheye;
-    } else if (model != "pinhole") {
-      return Fail(fmt::format("unknown camera_model '{}' (pinhole or fisheye)", model), path);
-    }
-    if (!storage["image_width"].empty()) camera.width = static_cast<int>(storage["image_width"]);
-    if (!storage["image_height"].empty()) camera.height = static_cast<int>(storage["image_height"]);
-    camera.fx = k.at<double>(0, 0);
-    camera.fy = k.at<double>(1, 1);
-    camera.cx = k.at<double>(0, 2);
-    camera.cy = k.at<double>(1, 2);
-    // An absent distortion_coefficients is an empty Mat, whose iterators OpenCV divides by
-    // zero to make (found by fuzz/calib_files).
-    camera.distortion.clear();
-    if (!d.empty()) camera.distortion.assign(d.begin<double>(), d.end<double>());
-  } catch (const cv::Exception& e) {
-    return Fail(fmt::format("cannot parse as OpenCV FileStorage: {}", e.err), path);
-  } catch (const std::exception& e) {  // its parser can throw std::length_error (found by fuzz/calib_files)
-    return Fail(fmt::format("cannot parse as OpenCV FileStorage: {}", e.what()), path);
+  int rows = 0, cols = 0;
+  GRASPKIT_TRY(const std::vector<double> k, MatrixValues(tree, "camera_matrix", rows, cols, path));
+  if (k.empty()) return Fail("missing camera_matrix", path);
+  if (rows != 3 || cols != 3) return Fail(fmt::format("camera_matrix is {} x {}, not 3 x 3", rows, cols), path);
+  GRASPKIT_TRY(camera.distortion, MatrixValues(tree, "distortion_coefficients", rows, cols, path));
+  const nlohmann::json model = tree.value("camera_model", nlohmann::json("pinhole"));
+  if (model == "fisheye") {
+    camera.model = CameraModel::kFisheye;
+  } else if (model != "pinhole") {
+    return Fail(fmt::format("unknown camera_model '{}' (pinhole or fisheye)",
+                            model.is_string() ? model.get<std::string>() : JsonText(model)),
+                path);
   }
+  for (const auto& [key, size] : {std::pair<const char*, int*>{"image_width", &camera.width}, {"image_height", &camera.height}}) {
+    if (!tree.contains(key)) continue;
+    const nlohmann::json& v = tree[key];
+    if (!v.is_number() || v.get<double>() != std::floor(v.get<double>()) || v.get<double>() < 0 || v.get<double>() > 1e6)
+      return Fail(fmt::format("{} must be a whole number of pixels, got {}", key, JsonText(v)), path);
+    *size = int(v.get<double>());
+  }
+  camera.fx = k[0];
+  camera.fy = k[4];
+  camera.cx = k[2];
+  camera.cy = k[5];
   return Finish(camera, path);
 }
 

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "calib/json_parse.h"
 
+#include <cmath>
+#include <string>
+
 #include <fmt/format.h>
 
 namespace graspkit::calib {
@@ -13,6 +16,32 @@ Result<nlohmann::json> ParseJsonText(const std::string& text, const std::filesys
   } catch (const nlohmann::json::exception& e) {  // 1e999: out_of_range (found by fuzz/calib_files)
     return Fail(fmt::format("invalid JSON: {}", e.what()), path);
   }
+}
+
+nlohmann::json YamlToJson(const YAML::Node& node) {
+  if (node.IsSequence()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const YAML::Node& item : node) out.push_back(YamlToJson(item));
+    return out;
+  }
+  if (node.IsMap()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& item : node) out[item.first.as<std::string>()] = YamlToJson(item.second);
+    return out;
+  }
+  if (node.IsScalar()) {
+    double v = 0;
+    const std::string& s = node.Scalar();
+    if (s == ".nan" || s == ".NaN" || s == "nan") return std::nan("");
+    try {
+      size_t used = 0;
+      v = std::stod(s, &used);
+      if (used == s.size()) return v;
+    } catch (const std::exception&) {
+    }
+    return s;
+  }
+  return nullptr;
 }
 
 }  // namespace graspkit::calib

@@ -7,11 +7,17 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include "core/error.h"
 
 namespace graspkit::calib {
 
 Result<nlohmann::json> ParseJsonText(const std::string& text, const std::filesystem::path& path);
+
+// A YAML tree as JSON, so that both share one reader: scalars that are numbers become
+// numbers (.nan and nan too), others text. Throws YAML::Exception on a key that is not a
+// scalar, as yaml-cpp does; callers catch it with the parse.
+nlohmann::json YamlToJson(const YAML::Node& node);
 
 }  // namespace graspkit::calib

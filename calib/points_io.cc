@@ -87,28 +87,6 @@ Result<PointSet> ReadCsv(const std::string& text, const fs::path& path, double s
   return set;
 }
 
-// JSON and YAML share one reader through nlohmann::json (YAML is converted).
-nlohmann::json YamlToJson(const YAML::Node& node) {
-  if (node.IsSequence()) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const YAML::Node& item : node) out.push_back(YamlToJson(item));
-    return out;
-  }
-  if (node.IsMap()) {
-    nlohmann::json out = nlohmann::json::object();
-    for (const auto& item : node) out[item.first.as<std::string>()] = YamlToJson(item.second);
-    return out;
-  }
-  if (node.IsScalar()) {
-    double v = 0;
-    const std::string& s = node.Scalar();
-    if (s == ".nan" || s == ".NaN" || s == "nan") return std::nan("");
-    if (Number(s, v)) return v;
-    return s;
-  }
-  return nullptr;
-}
-
 Result<nlohmann::json> LoadTree(const std::string& text, const fs::path& path) {
   if (LowerExtension(path) == ".json") {
     return ParseJsonText(text, path);

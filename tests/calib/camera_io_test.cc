@@ -97,14 +97,22 @@ TEST(CameraFiles, BadFilesNameTheFileAndTheProblem) {
   EXPECT_EQ(error("fx: 500\nfy: 500\ncx: 320\ncy: 240\ndistortion: [0.1, 0.2, 0, 0, 0, 0.3]\n"),
             path + ": 6 distortion coefficients given; the pinhole model has 5 (extra ones must be 0)");
   EXPECT_EQ(error("%YAML:1.0\n---\nimage_width: 3\n"), path + ": missing camera_matrix");
-  // Found by fuzz/calib_files: OpenCV's parser threw std::length_error on this file (the
-  // fuzz input is a choice byte, then the file).
-  const std::string garbled = testing::ReadText(testing::SourceDir() / "tests/fuzz/calib_files/crash-opencv-length-error");
-  EXPECT_EQ(error(garbled.substr(1)).rfind(path + ": cannot parse as OpenCV FileStorage", 0), 0u) << error(garbled.substr(1));
+  // Found by fuzz/calib_files: OpenCV's FileStorage parser threw std::length_error on one
+  // file and crashed on a garbled XML one (in CI's fuzz smoke run), so graspkit reads
+  // OpenCV's files with yaml-cpp, tinyxml2 and nlohmann instead (each fuzz input is a choice
+  // byte, then the file).
+  const std::filesystem::path inputs = testing::SourceDir() / "tests/fuzz/calib_files";
+  EXPECT_EQ(error(testing::ReadText(inputs / "crash-opencv-length-error").substr(1)).rfind(path + ":line ", 0), 0u);
+  EXPECT_EQ(error(testing::ReadText(inputs / "crash-opencv-xml-segv").substr(1)).rfind(path + ":line 1: not well-formed XML", 0),
+            0u)
+      << error(testing::ReadText(inputs / "crash-opencv-xml-segv").substr(1));
+  EXPECT_EQ(error("<?xml version=\"1.0\"?>\n<storage><fx>1</fx></storage>\n"),
+            path + ": an OpenCV XML file has <opencv_storage> as its root");
   // Found by fuzz/calib_files: yaml-cpp throws on a subscript of a scalar.
   EXPECT_EQ(error("camera_matrix: 3\n"), path + ":line 1: unexpected structure: operator[] call on a scalar (key: \"data\")");
-  // Found by fuzz/calib_files: OpenCV sized the matrix from a garbled "cols" before reading it.
-  EXPECT_EQ(error("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols:$3\n   dt: d\n"
+  // Found by fuzz/calib_files: OpenCV sized the matrix from a garbled "cols" before reading
+  // it; the sizes are checked against the values given.
+  EXPECT_EQ(error("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: three\n   dt: d\n"
                   "   data: [ 1000., 0., 639.5, 0., 1000., 511.5, 0., 0., 1. ]\n"),
             path + ": camera_matrix must be an opencv-matrix with whole numbers rows and cols and a data list");
   EXPECT_EQ(error("%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 300000000\n   dt: d\n"
