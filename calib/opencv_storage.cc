@@ -55,7 +55,7 @@ Result<nlohmann::json> XmlTree(const std::string& text, const fs::path& path) {
 
 Result<nlohmann::json> YamlTree(std::string text, const fs::path& path) {
   // "%YAML:1.0" is OpenCV's own header (YAML's directive is "%YAML 1.0"): a comment here.
-  if (text.rfind("%YAML:", 0) == 0) text.insert(0, "#");
+  if (text.rfind("%YAML:", 0) == 0) text[0] = '#';
   try {
     return YamlToJson(YAML::Load(text));
   } catch (const YAML::Exception& e) {
