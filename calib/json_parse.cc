@@ -18,6 +18,16 @@ Result<nlohmann::json> ParseJsonText(const std::string& text, const std::filesys
   }
 }
 
+bool ParseWholeNumber(const std::string& s, double& out) {
+  try {
+    size_t used = 0;
+    out = std::stod(s, &used);
+    return used == s.size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 nlohmann::json YamlToJson(const YAML::Node& node) {
   if (node.IsSequence()) {
     nlohmann::json out = nlohmann::json::array();
@@ -33,12 +43,7 @@ nlohmann::json YamlToJson(const YAML::Node& node) {
     double v = 0;
     const std::string& s = node.Scalar();
     if (s == ".nan" || s == ".NaN" || s == "nan") return std::nan("");
-    try {
-      size_t used = 0;
-      v = std::stod(s, &used);
-      if (used == s.size()) return v;
-    } catch (const std::exception&) {
-    }
+    if (ParseWholeNumber(s, v)) return v;
     return s;
   }
   return nullptr;

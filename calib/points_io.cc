@@ -18,16 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool Number(const std::string& s, double& out) {
-  try {
-    size_t used = 0;
-    out = std::stod(s, &used);
-    return used == s.size();
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 std::string Trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r\"");
   const size_t b = s.find_last_not_of(" \t\r\"");
@@ -78,7 +68,7 @@ Result<PointSet> ReadCsv(const std::string& text, const fs::path& path, double s
       return Fail(fmt::format("{} fields; expected [name,] x, y, z", f.size()), path, where);
     Eigen::Vector3d p;
     for (int k = 0; k < 3; ++k)
-      if (!Number(f[x_col + k], p[k]))
+      if (!ParseWholeNumber(f[x_col + k], p[k]))
         return Fail(fmt::format("'{}' is not a number", f[x_col + k]), path,
                     fmt::format("line {}, column {}", number, x_col + k + 1));
     GRASPKIT_RETURN_IF_ERROR(Add(set, name_col >= 0 ? f[name_col] : "", p, scale, path.string(), where));
