@@ -7,6 +7,7 @@ graspkit_add_test(core
     random_test.cc
     report_test.cc
     rle_test.cc
+    shard_test.cc
   LINK_LIBS graspkit_core
 )
 
