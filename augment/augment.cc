@@ -11,6 +11,7 @@
 #include "core/files.h"
 #include "core/image_codecs.h"
 #include "formats/io.h"
+#include "formats/merge.h"
 #include "formats/sample_source.h"
 #include "formats/stream_writer.h"
 
@@ -21,6 +22,7 @@ Status AugmentOptions::Validate() const {
   if (copies && (*copies < 0 || *copies > 10000)) return Fail(fmt::format("copies must be within [0, 10000], got {}", *copies));
   if (threads < 0 || threads > 1024) return Fail(fmt::format("threads must be within [0, 1024], got {}", threads));
   if (preview < 0) return Fail(fmt::format("preview must be at least 0, got {}", preview));
+  GRASPKIT_RETURN_IF_ERROR(shard.Validate());
   if (write.images == formats::ImageMode::kNone) return Fail("write.images = none: augment writes the images it makes");
   return {};
 }
@@ -81,10 +83,18 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   effective["pipeline"] = ConfigJson(pipeline.config());
   Dataset header = input->header();
   header.root = scratch.path();
+  const std::vector<size_t> inputs = options.shard.Select(input->image_paths());
+  const std::vector<std::string> output_paths = OutputImagePaths(input->image_paths(), pipeline.config());
+  if (!options.shard.whole()) {
+    const size_t per_input = OutputsPerInput(pipeline.config());
+    std::vector<std::pair<size_t, std::string>> items;
+    for (size_t i : inputs)
+      for (size_t o = i * per_input; o < (i + 1) * per_input; ++o) items.emplace_back(o, output_paths[o]);
+    effective["shard"] = formats::PartShardRecord(options.shard, effective, items, header);
+  }
   // Labels go to the output as each image is done (formats/stream_writer.h).
   GRASPKIT_TRY(std::unique_ptr<formats::StreamWriter> output,
-               formats::StreamWriter::Open(header, OutputImagePaths(input->image_paths(), pipeline.config()),
-                                           destination, write, effective));
+               formats::StreamWriter::Open(header, output_paths, destination, write, effective));
 
   const fs::path input_root = input->header().root;
   StreamIo io;
@@ -105,6 +115,7 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   std::atomic<int64_t> objects_read{0}, samples_out{0}, objects_out{0};
   SampleFlow flow;
   flow.image_paths = input->image_paths();
+  if (!options.shard.whole()) flow.inputs = inputs;
   flow.take = [&](size_t i) -> Result<Sample> {
     GRASPKIT_TRY(Sample sample, input->Take(i));
     objects_read += static_cast<int64_t>(sample.objects.size());
@@ -126,7 +137,8 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   const PipelineConfig& used = pipeline.config();
   report.figures()["source"] = source.string();
   report.figures()["from"] = formats::FormatName(*read.format);
-  report.figures()["images_read"] = input->size();
+  report.figures()["images_read"] = inputs.size();
+  if (!options.shard.whole()) report.figures()["shard"] = options.shard.ToString();
   report.figures()["objects_read"] = objects_read.load();
   report.figures()["labels_streamed"] = output->streams() && input->streams();
   report.figures()["seed"] = used.seed;
@@ -134,7 +146,9 @@ Status Augment(const fs::path& source, const fs::path& destination, const Augmen
   report.figures()["keep_original"] = used.keep_original;
   report.Merge(augment_report);
   report.Merge(write_report);
-  report.text() += fmt::format("augmented {} images into {} ({} objects) with seed {}: {} ({})\n", input->size(),
+  if (!options.shard.whole())
+    report.text() += fmt::format("shard {}: {} of the {} images\n", options.shard.ToString(), inputs.size(), input->size());
+  report.text() += fmt::format("augmented {} images into {} ({} objects) with seed {}: {} ({})\n", inputs.size(),
                                samples_out.load(), objects_out.load(), used.seed, destination.string(),
                                formats::FormatName(write.format));
   if (previews) report.text() += fmt::format("previews: {}\n", PreviewPathFor(destination).string());

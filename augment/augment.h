@@ -11,6 +11,7 @@
 
 #include "augment/stream.h"
 #include "core/report.h"
+#include "core/shard.h"
 #include "formats/format.h"
 
 namespace graspkit::augment {
@@ -24,15 +25,18 @@ struct AugmentOptions {
   std::optional<int> copies;         // replaces the configuration's copies
   int threads = 0;                   // 0 = all cores
   int preview = 0;                   // before/after pictures of the first N images, to DST.preview/
+  Shard shard;                       // the inputs to augment (core/shard.h); whole by default
   std::function<void(size_t done, size_t total)> progress;  // images finished, in order
 
   // Names the field, the value and the rule it breaks.
   Status Validate() const;
 };
 
-// Augments `source` into `destination` atomically (nothing appears unless everything was
+// Augments `source` (the shard's share of its images) into `destination` atomically (nothing appears unless everything was
 // written), with the effective configuration (seed included) in
-// DESTINATION.graspkit.json and previews in DESTINATION.preview/. Images stream through
+// DESTINATION.graspkit.json and previews in DESTINATION.preview/. A shard's output holds
+// the outputs of its inputs, named as the whole run names them, and its configuration
+// records the shard (ShardRecord) for `graspkit merge`. Images stream through
 // a temporary folder beside the destination, so memory holds labels, not pixels.
 Status Augment(const std::filesystem::path& source, const std::filesystem::path& destination,
                const AugmentOptions& options, Report& report);

@@ -135,16 +135,17 @@ Status AugmentStream(const Pipeline& pipeline, const SampleFlow& flow, const Str
   const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
 
-  const size_t count = flow.image_paths.size();
+  const size_t count = flow.inputs ? flow.inputs->size() : flow.image_paths.size();
   const size_t per_input = OutputsPerInput(pipeline.config());
   const std::vector<std::vector<std::string>> copy_paths = CopyPaths(flow.image_paths, pipeline.config().copies);
   std::optional<Error> first_error;
   std::atomic<bool> stop{false};
   size_t next = 0, done = 0;
   int64_t skipped = 0;
-  auto run = [&](size_t i, ItemResult& result) -> Status {
+  auto run = [&](size_t position, ItemResult& result) -> Status {
+    const size_t i = flow.inputs ? (*flow.inputs)[position] : position;
     GRASPKIT_TRY(const Sample sample, flow.take(i));
-    const bool preview = i < static_cast<size_t>(options.preview);
+    const bool preview = position < static_cast<size_t>(options.preview);
     GRASPKIT_RETURN_IF_ERROR(Process(pipeline, sample, copy_paths[i], io, preview, result));
     for (size_t k = 0; k < result.outputs.size(); ++k)
       GRASPKIT_RETURN_IF_ERROR(flow.put(i * per_input + k, std::move(result.outputs[k])));

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ struct StreamOptions {
 // (the original first when kept, then copies 1..copies).
 struct SampleFlow {
   std::span<const std::string> image_paths;  // of every input, in order (the copies are named from them)
+  // The inputs to augment, ascending (a shard's, core/shard.h); unset: every input. The
+  // output indices stay those of the whole run.
+  std::optional<std::span<const size_t>> inputs;
   std::function<Result<Sample>(size_t input)> take;
   std::function<Status(size_t output, Sample sample)> put;
 };
@@ -66,7 +70,8 @@ std::vector<std::vector<std::string>> CopyPaths(std::span<const std::string> ima
 // The image path of every output, by output index.
 std::vector<std::string> OutputImagePaths(std::span<const std::string> image_paths, const PipelineConfig& config);
 
-// Augments every input of `flow`, at most 2 x threads images in flight. Images are
+// Augments the inputs of `flow`, at most 2 x threads images in flight; the first
+// options.preview of them get a preview. Images are
 // decoded as stored (EXIF orientation not applied); a sample whose recorded size differs
 // from its image fails (with options.lenient: it is skipped, counted, and none of its
 // outputs is put).

@@ -15,6 +15,7 @@ graspkit_add_executable(graspkit
     calib_commands.cc
     depth_commands.cc
     formats_commands.cc
+    merge_commands.cc
     read_flags.cc
     eval_flags.cc
     infer_commands.cc

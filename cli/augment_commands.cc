@@ -35,6 +35,7 @@ constexpr const char* kAugmentFooter =
 struct AugmentFlags {
   std::string source, destination, config, to, from, classes;
   std::string voc_offset = "one";
+  std::string shard;
   std::optional<int> copies;
   std::optional<uint64_t> seed;
   int threads = 0;
@@ -92,9 +93,11 @@ void RegisterAugment(CLI::App& app) {
       ->check(CLI::IsMember({"one", "zero"}));
   command->add_flag("--lenient", flags->lenient, "Skip bad records and images that fail (counted) instead of stopping");
   command->add_flag("--overwrite", flags->overwrite, "Replace DST if it exists");
+  AddShardFlag(*command, flags->shard);
   AddOutputFlags(*command, flags->output);
   command->callback([flags] {
     augment::AugmentOptions options;
+    options.shard = ShardFromFlag(flags->shard);
     options.config = flags->config;
     if (!flags->from.empty()) options.read.format = OrDie(formats::ParseFormat(flags->from));
     if (!flags->classes.empty()) options.read.class_names = OrDie(formats::ReadClassNames(flags->classes));

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/report.h"
+#include "core/shard.h"
 
 namespace graspkit::cli {
 
@@ -38,6 +39,11 @@ struct OutputFlags {
   bool quiet = false;
 };
 void AddOutputFlags(CLI::App& command, OutputFlags& flags);
+
+// --shard, for commands whose work is a list of items (core/shard.h; docs/scale.md).
+void AddShardFlag(CLI::App& command, std::string& shard);
+// The shard --shard names; the whole run when it was not given.
+Shard ShardFromFlag(const std::string& shard);
 
 // Prints the report to stdout: ToText(), or ToJson() with --json.
 void PrintReport(const Report& report, const OutputFlags& flags);

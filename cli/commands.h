@@ -16,5 +16,6 @@ void RegisterDepthCommands(CLI::App& app);     // scenes, grasp
 void RegisterMotionCommands(CLI::App& app);    // track, predict
 void RegisterInferCommands(CLI::App& app);     // eval, ...
 void RegisterReportCommands(CLI::App& app, int argc, char** argv);  // report ... (argv: the command line on the page)
+void RegisterMergeCommands(CLI::App& app);     // merge (cli/merge_commands.cc)
 
 }  // namespace graspkit::cli

@@ -30,6 +30,7 @@ struct ConvertFlags {
   bool embed_image_data = false;
   bool recompute_area = false;
   std::string rle = "as-coco";
+  std::string shard;
   ReadFlags read;
   OutputFlags output;
 };
@@ -63,9 +64,11 @@ void RegisterConvert(CLI::App& app) {
                       "ground truth, others compressed), compressed (pycocotools' strings everywhere) or "
                       "uncompressed (integer lists everywhere)")
       ->check(CLI::IsMember({"as-coco", "compressed", "uncompressed"}));
+  AddShardFlag(*convert, flags->shard);
   AddOutputFlags(*convert, flags->output);
   convert->callback([flags] {
     formats::ConvertOptions options;
+    options.shard = ShardFromFlag(flags->shard);
     options.read = ToReadOptions(flags->read);
     options.write.format = OrDie(formats::ParseFormat(flags->to));
     options.write.images = OrDie(formats::ParseImageMode(flags->images));

@@ -34,6 +34,7 @@ int Run(int argc, char** argv) {
   graspkit::cli::RegisterMotionCommands(app);
   graspkit::cli::RegisterInferCommands(app);
   graspkit::cli::RegisterReportCommands(app, argc, argv);
+  graspkit::cli::RegisterMergeCommands(app);
 
   help->callback([&] {
     CLI::App* topic = &app;

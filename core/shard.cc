@@ -125,6 +125,7 @@ std::string RunHash(const nlohmann::ordered_json& config) {
   nlohmann::ordered_json run = config;
   if (run.is_object()) {
     for (const char* key : {"shard", "counts", "threads"}) run.erase(key);
+    if (run.contains("write") && run["write"].is_object()) run["write"].erase("overwrite");
   }
   return fmt::format("{:016x}", HashKey(run.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace)));
 }

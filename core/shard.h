@@ -46,7 +46,8 @@ const char* ProcessEnvironment(const char* name);
 Result<Shard> ParseShard(const std::string& text, const EnvironmentFn& environment = ProcessEnvironment);
 
 // The hash that tells the runs of parts apart: of `config` without the keys that differ
-// between the shards of one run ("shard", "counts", "threads"), as 16 hex digits.
+// between the shards of one run ("shard", "counts", "threads", "write"."overwrite"), as 16
+// hex digits.
 std::string RunHash(const nlohmann::ordered_json& config);
 
 // The "shard" record a sharded output carries in its configuration file (formats/io.h):

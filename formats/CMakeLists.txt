@@ -28,6 +28,7 @@ graspkit_add_library(formats
     labelme.cc
     labelme_format.cc
     labelme_parse.cc
+    merge.cc
     layout_support.cc
     read_support.cc
     registry.cc

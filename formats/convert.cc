@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "formats/io.h"
+#include "formats/merge.h"
 
 namespace graspkit::formats {
 namespace {
@@ -30,6 +31,7 @@ Result<Format> SourceFormat(const std::filesystem::path& source, const ReadOptio
 
 Status ConvertOptions::Validate() const {
   GRASPKIT_RETURN_IF_ERROR(ValidateClassNames(read.class_names));
+  GRASPKIT_RETURN_IF_ERROR(shard.Validate());
   const Format to = write.format;
   if (write.six_digit_names && to != Format::kVoc && to != Format::kRoLabelImg && to != Format::kLabelMe)
     return Fail(std::string("write.six_digit_names = true: only voc, rolabelimg and labelme outputs rename "
@@ -57,12 +59,29 @@ Status Convert(const std::filesystem::path& source, const std::filesystem::path&
   ReadOptions read = options.read;
   GRASPKIT_TRY(read.format, SourceFormat(source, read));
   Report local;
-  GRASPKIT_TRY(const Dataset dataset, Read(source, read, local));
+  GRASPKIT_TRY(Dataset dataset, Read(source, read, local));
+  const size_t samples_read = dataset.samples.size();
   nlohmann::ordered_json config;
   config["command"] = "convert";
   config["source"] = source.string();
   config["read"] = ToJson(read);
   config["write"] = ToJson(options.write);
+  if (!options.shard.whole()) {
+    std::vector<std::string> keys;
+    keys.reserve(dataset.samples.size());
+    for (const Sample& sample : dataset.samples) keys.push_back(sample.image_path);
+    std::vector<std::pair<size_t, std::string>> items;
+    std::vector<Sample> mine;
+    for (size_t i : options.shard.Select(keys)) {
+      items.emplace_back(i, dataset.samples[i].image_path);
+      mine.push_back(std::move(dataset.samples[i]));
+    }
+    dataset.samples = std::move(mine);
+    config["shard"] = PartShardRecord(options.shard, config, items, dataset);
+    report.figures()["shard"] = options.shard.ToString();
+    report.text() += fmt::format("shard {}: {} of the {} samples\n", options.shard.ToString(), dataset.samples.size(),
+                                 samples_read);
+  }
   Report written;
   GRASPKIT_RETURN_IF_ERROR(WriteWithConfig(dataset, destination, options.write, config, written));
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/report.h"
+#include "core/shard.h"
 #include "formats/format.h"
 
 namespace graspkit::formats {
@@ -13,6 +14,7 @@ namespace graspkit::formats {
 struct ConvertOptions {
   ReadOptions read;
   WriteOptions write;
+  Shard shard;  // the samples to convert (core/shard.h); whole by default
   // Fails naming the field, its value and the rule it breaks: class names must be
   // non-empty and distinct; six_digit_names needs a VOC, roLabelImg or LabelMe output;
   // embed_image_data needs a LabelMe output.
@@ -21,7 +23,8 @@ struct ConvertOptions {
 
 // Reads `source` (format detected unless given) and writes it to `destination`
 // atomically, with the effective options beside it (formats/io.h ConfigPathFor). Bad
-// input fails before anything is written.
+// input fails before anything is written. A shard writes its share of the samples, its
+// configuration recording the shard (ShardRecord) for `graspkit merge`.
 Status Convert(const std::filesystem::path& source, const std::filesystem::path& destination,
                const ConvertOptions& options, Report& report);
 

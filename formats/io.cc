@@ -4,6 +4,7 @@
 #include "formats/io.h"
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <string_view>
 
@@ -15,30 +16,65 @@
 namespace graspkit::formats {
 namespace {
 
+// The file of sample i's image (formats/write_support.h ImageSource); empty: none.
+using ImageFileOf = std::function<fs::path(size_t sample)>;
+
 // Fails on the first sample whose image is needed but is neither on disk nor embedded.
-Status CheckImagesExist(const Dataset& dataset) {
-  for (const Sample& sample : dataset.samples) GRASPKIT_RETURN_IF_ERROR(CheckImageExists(dataset.root, sample));
+Status CheckImagesExist(const Dataset& dataset, const ImageFileOf& image_file) {
+  for (size_t i = 0; i < dataset.samples.size(); ++i)
+    GRASPKIT_RETURN_IF_ERROR(CheckImageExists(image_file(i), dataset.samples[i]));
   return {};
 }
 
-Status PlaceImages(const Dataset& dataset, const std::vector<ImagePlacement>& placements,
+Status PlaceImages(const Dataset& dataset, const ImageFileOf& image_file, const std::vector<ImagePlacement>& placements,
                    const fs::path& staging, ImageMode mode, Report& report) {
   if (mode == ImageMode::kNone) return {};
   // Counted before placing: a moved image is no longer at its source.
   int64_t embedded = 0, absent = 0;
   for (const ImagePlacement& p : placements) {
     const Sample& sample = dataset.samples[p.sample];
-    if (ImageFromLabels(dataset.root, sample)) ++embedded;
+    if (ImageFromLabels(image_file(p.sample))) ++embedded;
     if (sample.image_path.empty() && sample.embedded_image.empty()) ++absent;
   }
   std::vector<Status> results(placements.size());
   tbb::parallel_for(size_t{0}, placements.size(), [&](size_t i) {
     const Sample& sample = dataset.samples[placements[i].sample];
-    results[i] = PlaceImage(dataset.root, sample, staging / placements[i].dest, mode);
+    results[i] = PlaceImage(image_file(placements[i].sample), sample, staging / placements[i].dest, mode);
   });
   for (const Status& status : results)
     if (!status) return status;
   CountPlacedImages(mode, static_cast<int64_t>(placements.size()) - embedded, embedded - absent, report);
+  return {};
+}
+
+Status WriteFrom(const Dataset& dataset, const ImageFileOf& image_file, const fs::path& out, const WriteOptions& options,
+                 const nlohmann::ordered_json& config, const BeforeCommit& before_commit, Report& report) {
+  GRASPKIT_TRY(const FormatEntry* entry, EntryFor(options.format, "write"));
+  for (size_t i = 0; i < dataset.samples.size(); ++i) GRASPKIT_RETURN_IF_ERROR(CheckSplitName(dataset.samples[i], i));
+  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, options.overwrite));
+  // The configuration belongs to the output: replaced with it.
+  GRASPKIT_TRY(AtomicOutput config_output, AtomicOutput::Create(ConfigPathFor(out), Overwrite::kYes));
+  if (options.images != ImageMode::kNone) GRASPKIT_RETURN_IF_ERROR(CheckImagesExist(dataset, image_file));
+
+  Report local;
+  // Most conversions change something; when nothing needs to, the copy is skipped.
+  const Capabilities caps = entry->capabilities();
+  std::optional<Dataset> copy;
+  if (!FitsAlready(dataset, caps, options.format)) copy = PrepareForWrite(dataset, caps, options.format, local);
+  const Dataset& prepared = copy ? *copy : dataset;  // the same samples in the same order
+  GRASPKIT_TRY(const std::vector<ImagePlacement> placements,
+               entry->write(prepared, WriteTarget{output.staging(), out}, options, local));
+  GRASPKIT_RETURN_IF_ERROR(PlaceImages(prepared, image_file, placements, output.staging(), options.images, local));
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(config_output.staging(), config.dump(2) + "\n"));
+  if (before_commit) GRASPKIT_RETURN_IF_ERROR(before_commit(output.staging(), local));
+  GRASPKIT_RETURN_IF_ERROR(output.Commit());
+  GRASPKIT_RETURN_IF_ERROR(config_output.Commit());
+
+  report.figures()["output"] = out.string();
+  report.figures()["to"] = FormatName(options.format);
+  report.figures()["samples_written"] = prepared.samples.size();
+  report.figures()["objects_written"] = prepared.ObjectCount();
+  report.Merge(local);
   return {};
 }
 
@@ -169,32 +205,17 @@ Status Write(const Dataset& dataset, const fs::path& out, const WriteOptions& op
 
 Status WriteWithConfig(const Dataset& dataset, const fs::path& out, const WriteOptions& options,
                        const nlohmann::ordered_json& config, Report& report) {
-  GRASPKIT_TRY(const FormatEntry* entry, EntryFor(options.format, "write"));
-  for (size_t i = 0; i < dataset.samples.size(); ++i) GRASPKIT_RETURN_IF_ERROR(CheckSplitName(dataset.samples[i], i));
-  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, options.overwrite));
-  // The configuration belongs to the output: replaced with it.
-  GRASPKIT_TRY(AtomicOutput config_output, AtomicOutput::Create(ConfigPathFor(out), Overwrite::kYes));
-  if (options.images != ImageMode::kNone) GRASPKIT_RETURN_IF_ERROR(CheckImagesExist(dataset));
+  return WriteFrom(
+      dataset, [&dataset](size_t i) { return ImageSource(dataset.root, dataset.samples[i]); }, out, options, config,
+      {}, report);
+}
 
-  Report local;
-  // Most conversions change something; when nothing needs to, the copy is skipped.
-  const Capabilities caps = entry->capabilities();
-  std::optional<Dataset> copy;
-  if (!FitsAlready(dataset, caps, options.format)) copy = PrepareForWrite(dataset, caps, options.format, local);
-  const Dataset& prepared = copy ? *copy : dataset;
-  GRASPKIT_TRY(const std::vector<ImagePlacement> placements,
-               entry->write(prepared, WriteTarget{output.staging(), out}, options, local));
-  GRASPKIT_RETURN_IF_ERROR(PlaceImages(prepared, placements, output.staging(), options.images, local));
-  GRASPKIT_RETURN_IF_ERROR(WriteFile(config_output.staging(), config.dump(2) + "\n"));
-  GRASPKIT_RETURN_IF_ERROR(output.Commit());
-  GRASPKIT_RETURN_IF_ERROR(config_output.Commit());
-
-  report.figures()["output"] = out.string();
-  report.figures()["to"] = FormatName(options.format);
-  report.figures()["samples_written"] = prepared.samples.size();
-  report.figures()["objects_written"] = prepared.ObjectCount();
-  report.Merge(local);
-  return {};
+Status WriteWithImageFiles(const Dataset& dataset, std::span<const fs::path> image_files, const fs::path& out,
+                      const WriteOptions& options, const nlohmann::ordered_json& config,
+                      const BeforeCommit& before_commit, Report& report) {
+  GRASPKIT_CHECK(image_files.size() == dataset.samples.size(), "one image file per sample");
+  return WriteFrom(
+      dataset, [image_files](size_t i) { return image_files[i]; }, out, options, config, before_commit, report);
 }
 
 }  // namespace graspkit::formats

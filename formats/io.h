@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -33,5 +35,16 @@ bool IsConfigPath(const std::filesystem::path& file);
 // options, seed included); Write() records ToJson(options).
 Status WriteWithConfig(const Dataset& dataset, const std::filesystem::path& out, const WriteOptions& options,
                        const nlohmann::ordered_json& config, Report& report);
+
+// Called with the staging path of a complete output just before it is committed.
+using BeforeCommit = std::function<Status(const std::filesystem::path& staging, Report& report)>;
+
+// WriteWithConfig of a dataset whose images are not at root / image_path: sample i's
+// image is the file image_files[i] (`graspkit merge`: in each part's own output; empty:
+// none); writers that look at image files themselves (LabelMe's imagePath with images
+// none) see dataset.root. `before_commit` (optional) may change the staged output last.
+Status WriteWithImageFiles(const Dataset& dataset, std::span<const std::filesystem::path> image_files,
+                      const std::filesystem::path& out, const WriteOptions& options,
+                      const nlohmann::ordered_json& config, const BeforeCommit& before_commit, Report& report);
 
 }  // namespace graspkit::formats

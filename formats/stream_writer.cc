@@ -45,14 +45,14 @@ Status StreamWriter::Add(size_t index, Sample sample) {
   }
   if (index >= names_.size()) return Fail("sample index " + std::to_string(index) + " beyond the image paths given");
   const ImageMode images = options_.images;
-  if (images != ImageMode::kNone) GRASPKIT_RETURN_IF_ERROR(CheckImageExists(header_.root, sample));
+  if (images != ImageMode::kNone) GRASPKIT_RETURN_IF_ERROR(CheckImageExists(ImageSource(header_.root, sample), sample));
   Report local;
   const Sample prepared = PrepareSample(sample, caps_, options_.format, local);
   GRASPKIT_TRY(const std::optional<fs::path> dest, sink_->Add(index, prepared, names_[index], local));
   if (dest && images != ImageMode::kNone) {
     // Asked before placing: a moved image is no longer at its source.
-    const bool from_labels = ImageFromLabels(header_.root, prepared);
-    GRASPKIT_RETURN_IF_ERROR(PlaceImage(header_.root, prepared, output_->staging() / *dest, images));
+    const bool from_labels = ImageFromLabels(ImageSource(header_.root, prepared));
+    GRASPKIT_RETURN_IF_ERROR(PlaceImage(ImageSource(header_.root, prepared), prepared, output_->staging() / *dest, images));
     CountPlacedImages(images, from_labels ? 0 : 1, from_labels ? 1 : 0, local);
   }
   samples_written_ += 1;

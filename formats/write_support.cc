@@ -65,8 +65,7 @@ fs::path ImageSource(const fs::path& root, const Sample& sample) {
   return root / sample.image_path;
 }
 
-bool ImageFromLabels(const fs::path& root, const Sample& sample) {
-  const fs::path source = ImageSource(root, sample);
+bool ImageFromLabels(const fs::path& source) {
   std::error_code ec;
   return source.empty() || !fs::is_regular_file(source, ec);
 }
@@ -77,19 +76,17 @@ void CountPlacedImages(ImageMode mode, int64_t from_files, int64_t from_labels, 
                from_files);
 }
 
-Status CheckImageExists(const fs::path& root, const Sample& sample) {
-  if (!sample.embedded_image.empty() || sample.image_path.empty()) return {};
+Status CheckImageExists(const fs::path& source, const Sample& sample) {
+  if (!sample.embedded_image.empty() || source.empty()) return {};
   std::error_code ec;
-  const fs::path source = ImageSource(root, sample);
   if (!fs::is_regular_file(source, ec))
     return Fail("image not found (use --images none to convert the labels only)", source);
   return {};
 }
 
-Status PlaceImage(const fs::path& root, const Sample& sample, const fs::path& dest, ImageMode mode) {
+Status PlaceImage(const fs::path& source, const Sample& sample, const fs::path& dest, ImageMode mode) {
   std::error_code ec;
   fs::create_directories(dest.parent_path(), ec);
-  const fs::path source = ImageSource(root, sample);
   const bool on_disk = !source.empty() && fs::is_regular_file(source, ec);
   if (!on_disk) return WriteFile(dest, sample.embedded_image);
   if (mode == ImageMode::kLink) {

@@ -36,18 +36,19 @@ bool HasImage(const Sample& sample);
 std::filesystem::path ImageSource(const std::filesystem::path& root, const Sample& sample);
 
 // Whether the sample's image is written from the bytes its labels embed (no file on disk).
-bool ImageFromLabels(const std::filesystem::path& root, const Sample& sample);
+// `source`: ImageSource (or where a merge found it).
+bool ImageFromLabels(const std::filesystem::path& source);
 
 // Counts placed images as writers report them: `from_labels` written from embedded bytes,
 // `from_files` copied, linked or written (moved) as `mode` says.
 void CountPlacedImages(ImageMode mode, int64_t from_files, int64_t from_labels, Report& report);
 
 // Fails when the sample's image is needed but is neither on disk nor embedded.
-Status CheckImageExists(const std::filesystem::path& root, const Sample& sample);
+Status CheckImageExists(const std::filesystem::path& source, const Sample& sample);
 
-// Puts the sample's image at `dest`: its embedded bytes, else its file copied, linked or
-// moved (ImageMode; a move across file systems copies).
-Status PlaceImage(const std::filesystem::path& root, const Sample& sample, const std::filesystem::path& dest,
+// Puts the sample's image at `dest`: its embedded bytes, else its file `source` copied,
+// linked or moved (ImageMode; a move across file systems copies).
+Status PlaceImage(const std::filesystem::path& source, const Sample& sample, const std::filesystem::path& dest,
                   ImageMode mode);
 
 }  // namespace graspkit::formats
