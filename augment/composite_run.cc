@@ -17,6 +17,7 @@
 #include "core/files.h"
 #include "core/image_codecs.h"
 #include "formats/io.h"
+#include "formats/merge.h"
 
 namespace graspkit::augment {
 
@@ -38,27 +39,29 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
   Dataset dataset;
   dataset.root = image_dir;
   dataset.categories = categories;
-  dataset.samples.resize(static_cast<size_t>(run.count));
+  const int64_t made = run.only ? static_cast<int64_t>(run.only->size()) : run.count;
+  dataset.samples.resize(static_cast<size_t>(made));
   std::vector<std::optional<Error>> errors(dataset.samples.size());
   tbb::enumerable_thread_specific<Report> reports;
-  ProgressBar progress("images", run.count, run.progress);
+  ProgressBar progress("images", made, run.progress);
 
   const ThreadLimit limit(run.threads);
-  tbb::parallel_for(int64_t{0}, run.count, [&](int64_t i) {
+  tbb::parallel_for(int64_t{0}, made, [&](int64_t position) {
+    const int64_t i = run.only ? (*run.only)[static_cast<size_t>(position)] : position;
     Report& local = reports.local();
     std::string background;
     Result<Scene> scene = maker.Make(static_cast<uint64_t>(i), background, local);
     const std::string name = PaddedIndex(i, run.count);
     const std::string file = name + (jpeg ? ".jpg" : ".png");
     if (!scene) {
-      errors[i] = scene.error();
+      errors[position] = scene.error();
       return;
     }
     std::optional<std::string> bytes = jpeg ? EncodeJpeg(scene->image, config.jpeg_quality) : std::nullopt;
     if (!bytes) {
       std::vector<uint8_t> encoded;
       if (!EncodeImage(jpeg ? ".jpg" : ".png", scene->image, encoded, encode_params)) {
-        errors[i] = Error{"cannot encode image", (image_dir / file).string(), ""};
+        errors[position] = Error{"cannot encode image", (image_dir / file).string(), ""};
         return;
       }
       bytes.emplace(encoded.begin(), encoded.end());
@@ -72,10 +75,10 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
     Status written = WriteFile(image_dir / file, *bytes);
     if (written) written = WriteFile(graph_dir / (name + ".json"), graph.dump(1) + "\n");
     if (!written) {
-      errors[i] = written.error();
+      errors[position] = written.error();
       return;
     }
-    Sample& sample = dataset.samples[static_cast<size_t>(i)];
+    Sample& sample = dataset.samples[static_cast<size_t>(position)];
     sample.image_path = file;
     sample.width = scene->image.cols;
     sample.height = scene->image.rows;
@@ -86,7 +89,7 @@ Result<Dataset> MakeComposites(const SceneMaker& maker, const std::vector<Catego
   for (const auto& error : errors)
     if (error) return Fail(*error);
   for (const Report& local : reports) report.Merge(local);
-  report.figures()["images"] = run.count;
+  report.figures()["images"] = made;
   report.figures()["objects"] = dataset.ObjectCount();
   report.figures()["edge"] = EdgeModeName(config.edge);
   return dataset;
@@ -96,6 +99,7 @@ Status CompositeOptions::Validate() const {
   if (count < 1) return Fail(fmt::format("count must be at least 1, got {}", count));
   if (threads < 0 || threads > 1024) return Fail(fmt::format("threads must be within [0, 1024], got {}", threads));
   if (background_cache_mb < 0) return Fail(fmt::format("background cache must be at least 0 MB, got {}", background_cache_mb));
+  GRASPKIT_RETURN_IF_ERROR(shard.Validate());
   if (write.images == formats::ImageMode::kNone) return Fail("write.images = none: composite writes the images it makes");
   return {};
 }
@@ -135,9 +139,17 @@ Status Composite(const fs::path& destination, const CompositeOptions& options, R
   GRASPKIT_TRY(const fs::path scratch_path, ScratchPathBeside(destination, "composite"));
   const ScratchFolder scratch(scratch_path);
   GRASPKIT_TRY(AtomicOutput graphs, AtomicOutput::Create(StackingPathFor(destination), Overwrite::kYes));
+  CompositeRun run{options.count, std::nullopt, options.threads, options.progress};
+  std::vector<std::string> names;
+  if (!options.shard.whole()) {
+    // Keyed by the image names, which do not depend on the encoding.
+    for (int64_t i = 0; i < options.count; ++i) names.push_back(PaddedIndex(i, options.count));
+    run.only.emplace();
+    for (size_t i : options.shard.Select(names)) run.only->push_back(static_cast<int64_t>(i));
+  }
   Report make_report;
-  GRASPKIT_TRY(Dataset output, MakeComposites(*maker, source.categories, {options.count, options.threads, options.progress},
-                                              scratch.path(), graphs.staging(), make_report));
+  GRASPKIT_TRY(Dataset output,
+               MakeComposites(*maker, source.categories, run, scratch.path(), graphs.staging(), make_report));
   output.attributes = source.attributes;
 
   formats::WriteOptions write = options.write;
@@ -154,6 +166,14 @@ Status Composite(const fs::path& destination, const CompositeOptions& options, R
   YamlParamReader reader("effective");
   effective["composite"] = YamlToJson(*reader.Load(WriteCompositeConfig(config)));
   effective["counts"] = make_report.ToJson()["counts"];  // for graspkit report composite
+  if (run.only) {
+    std::vector<std::pair<size_t, std::string>> items;
+    for (size_t k = 0; k < run.only->size(); ++k)
+      items.emplace_back(static_cast<size_t>((*run.only)[k]), output.samples[k].image_path);
+    effective["shard"] = formats::PartShardRecord(options.shard, effective, items, output);
+    report.figures()["shard"] = options.shard.ToString();
+    report.text() += fmt::format("shard {}: {} of the {} images\n", options.shard.ToString(), run.only->size(), options.count);
+  }
   Report write_report;
   GRASPKIT_RETURN_IF_ERROR(formats::WriteWithConfig(output, destination, write, effective, write_report));
   GRASPKIT_RETURN_IF_ERROR(graphs.Commit());

@@ -12,17 +12,19 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/report.h"
+#include "core/shard.h"
 #include "formats/format.h"
 
 namespace graspkit::augment {
 
 struct CompositeRun {
-  int64_t count = 0;      // scenes to make, >= 1
+  int64_t count = 0;      // scenes of the run, >= 1
+  std::optional<std::vector<int64_t>> only;  // the scenes to make (a shard's), ascending; unset: all
   int threads = 0;        // 0 = every core
   bool progress = false;  // progress bar on stderr (only on a terminal)
 };
 
-// Makes scenes 0 .. run.count - 1 and writes scene i as `image_dir`/<i>.jpg (or .png; i
+// Makes scenes 0 .. run.count - 1 (or run.only) and writes scene i as `image_dir`/<i>.jpg (or .png; i
 // zero-padded to at least 6 digits) and its stacking graph as `graph_dir`/<i>.json.
 // Returns their labels as a dataset rooted at `image_dir`, categories taken from
 // `categories` (the sources'). Scene counts, drops and derivations go to `report`.
@@ -43,6 +45,7 @@ struct CompositeOptions {
   int threads = 0;                    // 0 = every core, else 1..1024
   bool progress = false;
   int64_t background_cache_mb = 512;  // decoded backgrounds kept in memory up to this, >= 0
+  Shard shard;                        // the scenes to make (core/shard.h, keyed by image name); all by default
 
   // Names the field, the value and the rule it breaks.
   Status Validate() const;

@@ -66,7 +66,7 @@ class BufferPool {
   std::vector<std::unique_ptr<uint8_t[]>> free_;
 };
 
-struct Shard {
+struct PackedShard {
   int64_t index = 0;
   int64_t first = 0;  // global index of its first sample
   std::shared_ptr<uint8_t[]> masks;  // samples.size() * SampleBytes()
@@ -76,9 +76,9 @@ struct Shard {
 
 std::string ShardName(int64_t shard) { return fmt::format("shard_{:05d}", shard); }
 
-Shard MakeShard(const SequenceMaker& maker, int64_t shard, int64_t count, BufferPool& pool) {
+PackedShard MakeShard(const SequenceMaker& maker, int64_t shard, int64_t count, BufferPool& pool) {
   const int64_t size = maker.config().shard_size;
-  Shard out;
+  PackedShard out;
   out.index = shard;
   out.first = shard * size;
   const int64_t n = std::min(size, count - out.first);
@@ -93,7 +93,7 @@ Shard MakeShard(const SequenceMaker& maker, int64_t shard, int64_t count, Buffer
   return out;
 }
 
-Status WritePngs(const SequenceConfig& config, const Shard& shard, int64_t count, const fs::path& dir) {
+Status WritePngs(const SequenceConfig& config, const PackedShard& shard, int64_t count, const fs::path& dir) {
   const double gain = 255.0 / config.objects.hi;  // ids spread over the grey levels
   const size_t frame_bytes = static_cast<size_t>(config.size.area());
   for (size_t i = 0; i < shard.samples.size(); ++i) {
@@ -106,7 +106,7 @@ Status WritePngs(const SequenceConfig& config, const Shard& shard, int64_t count
   return {};
 }
 
-Status WriteShard(const SequenceConfig& config, const Shard& shard, int64_t count, const fs::path& dir) {
+Status WriteShard(const SequenceConfig& config, const PackedShard& shard, int64_t count, const fs::path& dir) {
   const std::string name = ShardName(shard.index);
   const std::vector<int64_t> shape = {static_cast<int64_t>(shard.samples.size()), config.frames, config.size.height,
                                       config.size.width};
@@ -171,8 +171,14 @@ Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const 
   }
 
   const int64_t shards = (run.count + config.shard_size - 1) / config.shard_size;
+  const int64_t packs = run.only ? static_cast<int64_t>(run.only->size()) : shards;
+  int64_t samples = 0;
+  for (int64_t k = 0; k < packs; ++k) {
+    const int64_t pack = run.only ? (*run.only)[static_cast<size_t>(k)] : k;
+    samples += std::min<int64_t>(config.shard_size, run.count - pack * config.shard_size);
+  }
   const ThreadLimit limit(run.threads);
-  ProgressBar progress("samples", run.count, run.progress);
+  ProgressBar progress("samples", samples, run.progress);
   BufferPool pool(static_cast<size_t>(std::min<int64_t>(config.shard_size, run.count)) * maker.SampleBytes());
   std::optional<Error> failure;
   std::atomic<bool> failed{false};
@@ -182,16 +188,17 @@ Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const 
       2,
       tbb::make_filter<void, int64_t>(tbb::filter_mode::serial_in_order,
                                       [&](tbb::flow_control& fc) -> int64_t {
-                                        if (next >= shards || failed) {
+                                        if (next >= packs || failed) {
                                           fc.stop();
                                           return 0;
                                         }
-                                        return next++;
+                                        const int64_t k = next++;
+                                        return run.only ? (*run.only)[static_cast<size_t>(k)] : k;
                                       }) &
-          tbb::make_filter<int64_t, std::shared_ptr<Shard>>(
+          tbb::make_filter<int64_t, std::shared_ptr<PackedShard>>(
               tbb::filter_mode::parallel,
-              [&](int64_t shard) { return std::make_shared<Shard>(MakeShard(maker, shard, run.count, pool)); }) &
-          tbb::make_filter<std::shared_ptr<Shard>, void>(tbb::filter_mode::serial_in_order, [&](std::shared_ptr<Shard> shard) {
+              [&](int64_t shard) { return std::make_shared<PackedShard>(MakeShard(maker, shard, run.count, pool)); }) &
+          tbb::make_filter<std::shared_ptr<PackedShard>, void>(tbb::filter_mode::serial_in_order, [&](std::shared_ptr<PackedShard> shard) {
             if (failed) return;
             if (Status written = WriteShard(config, *shard, run.count, dir); !written) {
               failure = written.error();
@@ -205,8 +212,8 @@ Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const 
 
   GRASPKIT_RETURN_IF_ERROR(output.Commit());
   report.figures()["output"] = out.string();
-  report.figures()["samples"] = run.count;
-  report.figures()["shards"] = shards;
+  report.figures()["samples"] = samples;
+  report.figures()["shards"] = packs;
   report.figures()["platform"] = PlatformName(config.platform.kind);
   report.figures()["mask_shape"] = {config.frames, config.size.height, config.size.width};
   return {};
@@ -231,6 +238,7 @@ Status Sequences(const fs::path& destination, const SequenceOptions& options, Re
     return Fail(std::move(e));
   }
   if (options.run.count < 1) return Fail(fmt::format("count must be at least 1, got {}", options.run.count));
+  GRASPKIT_RETURN_IF_ERROR(options.shard.Validate());
   std::error_code ec;
   if (fs::exists(destination, ec) && options.run.overwrite == Overwrite::kNo)
     return Fail("the output exists (use --overwrite to replace it)", destination);
@@ -252,9 +260,26 @@ Status Sequences(const fs::path& destination, const SequenceOptions& options, Re
   effective["threads"] = options.run.threads;
   YamlParamReader reader("effective");
   effective["sequences"] = YamlToJson(*reader.Load(WriteSequenceConfig(config)));
+  SequenceRun run = options.run;
+  if (!options.shard.whole()) {
+    std::vector<std::string> names;
+    for (int64_t n = 0; n * config.shard_size < run.count; ++n) names.push_back(ShardName(n));
+    run.only.emplace();
+    std::vector<std::pair<size_t, std::string>> items;
+    for (size_t n : options.shard.Select(names)) {
+      run.only->push_back(static_cast<int64_t>(n));
+      items.emplace_back(n, names[n]);
+    }
+    nlohmann::ordered_json record = ShardRecord(options.shard, effective, items);
+    record["merge"] = "files";  // each part holds whole files of the run's output
+    effective["shard"] = std::move(record);
+    report.figures()["shard"] = options.shard.ToString();
+    report.text() += fmt::format("shard {}: {} of the {} packed shards\n", options.shard.ToString(), items.size(),
+                                 names.size());
+  }
   GRASPKIT_RETURN_IF_ERROR(WriteFile(config_output.staging(), effective.dump(2) + "\n"));
   Report run_report;
-  GRASPKIT_RETURN_IF_ERROR(WriteSequences(maker, options.run, destination, run_report));
+  GRASPKIT_RETURN_IF_ERROR(WriteSequences(maker, run, destination, run_report));
   GRASPKIT_RETURN_IF_ERROR(config_output.Commit());
 
   report.figures()["objects"] = options.objects.string();
@@ -262,7 +287,7 @@ Status Sequences(const fs::path& destination, const SequenceOptions& options, Re
   report.figures()["seed"] = config.seed;
   report.Merge(run_report);
   report.text() += fmt::format("made {} {} sequences of {} frames at {}x{} px with {} future steps, seed {}: {}\n",
-                               options.run.count, PlatformName(config.platform.kind), config.frames, config.size.width,
+                               run_report.figures()["samples"].get<int64_t>(), PlatformName(config.platform.kind), config.frames, config.size.width,
                                config.size.height, config.horizon, config.seed, destination.string());
   return {};
 }

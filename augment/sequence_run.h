@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -16,20 +17,22 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/report.h"
+#include "core/shard.h"
 #include "formats/format.h"
 
 namespace graspkit::augment {
 
 struct SequenceRun {
-  int64_t count = 0;      // samples, >= 1
+  int64_t count = 0;      // samples of the run, >= 1
+  std::optional<std::vector<int64_t>> only;  // the packed shards to write (a --shard's), ascending; unset: all
   int threads = 0;        // 0 = every core
   bool progress = false;  // progress bar on stderr (only on a terminal)
   Overwrite overwrite = Overwrite::kNo;
 };
 
 // Writes the folder `out` atomically: shard_<n>.npy and shard_<n>.json for each shard
-// of config.shard_size samples (the last may be smaller), and png/<sample>_f<t>.png when
-// config.png.
+// of config.shard_size samples (the last may be smaller; run.only: those shards), and
+// png/<sample>_f<t>.png when config.png.
 Status WriteSequences(const SequenceMaker& maker, const SequenceRun& run, const std::filesystem::path& out, Report& report);
 
 // The labels of one shard. `first` is the global index of its first sample, `count` the
@@ -49,6 +52,9 @@ struct SequenceOptions {
   std::optional<uint64_t> seed;
   std::optional<bool> png;
   SequenceRun run;
+  // The packed shards (shard_<n>) this process writes, keyed by their names (core/shard.h):
+  // the processes of a job array split whole files, which `graspkit merge` gathers.
+  Shard shard;
 };
 
 // Reads the objects' masks and writes run.count samples to `destination` (WriteSequences)

@@ -71,7 +71,7 @@ struct ReadFlags {
 };
 
 struct CompositeFlags {
-  std::string objects, backgrounds, out, config, to;
+  std::string objects, backgrounds, out, config, to, shard;
   int64_t count = 0;
   std::optional<uint64_t> seed;
   int threads = 0;
@@ -97,6 +97,7 @@ void RegisterComposite(CLI::App& app) {
   command->add_option("--background-cache-mb", flags->cache_mb, "Decoded backgrounds kept in memory, MB (default 512)");
   command->add_flag("--overwrite", flags->overwrite, "Replace DST if it exists");
   flags->read.Add(*command);
+  AddShardFlag(*command, flags->shard);
   AddOutputFlags(*command, flags->output);
   command->callback([flags] {
     augment::CompositeOptions options;
@@ -112,6 +113,7 @@ void RegisterComposite(CLI::App& app) {
     options.threads = flags->threads;
     options.progress = !flags->output.quiet;
     options.background_cache_mb = flags->cache_mb;
+    options.shard = ShardFromFlag(flags->shard);
     KeepFreedMemory();
     Report report;
     OrDie(augment::Composite(flags->out, options, report));
@@ -126,7 +128,7 @@ std::optional<augment::PlatformKind> PlatformFlag(const std::string& name) {
 }
 
 struct SequenceFlags {
-  std::string objects, out, config, platform;
+  std::string objects, out, config, platform, shard;
   int64_t count = 0;
   std::optional<int> frames, horizon, interval, size, shard_size;
   std::optional<uint64_t> seed;
@@ -158,6 +160,9 @@ void RegisterSequences(CLI::App& app) {
   command->add_flag("--png", flags->png, "Also write one PNG per mask, for inspection");
   command->add_flag("--overwrite", flags->overwrite, "Replace DST if it exists");
   flags->read.Add(*command);
+  command->add_option("--shard", flags->shard,
+                      "Write only the packed shards (shard_<n>) that process K of N holds, to gather later with "
+                      "graspkit merge; auto / auto/N: from the job array's variables (docs/scale.md)");
   AddOutputFlags(*command, flags->output);
   command->callback([flags] {
     augment::SequenceOptions options;
@@ -176,6 +181,7 @@ void RegisterSequences(CLI::App& app) {
     options.run.threads = flags->threads;
     options.run.progress = !flags->output.quiet;
     options.run.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    options.shard = ShardFromFlag(flags->shard);
     KeepFreedMemory();
     Report report;
     OrDie(augment::Sequences(flags->out, options, report));

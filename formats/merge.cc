@@ -28,6 +28,7 @@ struct ShardOf {
   std::vector<size_t> positions;                              // the output indices, ascending
   std::unordered_map<size_t, std::string> key_at;             // the image path of each output index
   std::vector<std::string> categories;                        // the run's category names, in order
+  bool whole_files = false;  // "merge": "files": the part holds whole files of the run's output
 };
 
 struct Part {
@@ -81,6 +82,7 @@ Status ReadPartConfig(Part& part) {
       shard.categories.push_back(name.get<std::string>());
     }
   }
+  shard.whole_files = r.contains("merge") && r["merge"] == "files";
   part.shard = std::move(shard);
   return {};
 }
@@ -249,6 +251,76 @@ Status PlaceOwnFiles(const std::vector<Part>& parts, const std::vector<std::pair
   return {};
 }
 
+// Copies every file under `folders` into `staging`, each file in one folder only.
+Result<int64_t> CopyDisjointFiles(const std::vector<fs::path>& folders, const fs::path& staging) {
+  std::unordered_map<std::string, size_t> folder_of;
+  int64_t files = 0;
+  for (size_t p = 0; p < folders.size(); ++p) {
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(folders[p], ec); !ec && it != fs::end(it); it.increment(ec)) {
+      if (!it->is_regular_file(ec)) continue;
+      const std::string relative = it->path().lexically_relative(folders[p]).generic_string();
+      const auto [seen, fresh] = folder_of.emplace(relative, p);
+      if (!fresh)
+        return Fail(fmt::format("merge: the file {} is in {} and in {}", relative, folders[seen->second].string(),
+                                folders[p].string()));
+      const fs::path dest = staging / relative;
+      fs::create_directories(dest.parent_path(), ec);
+      fs::copy_file(it->path(), dest, ec);
+      if (ec) return Fail("cannot copy the shard's file: " + ec.message(), dest);
+      ++files;
+    }
+    if (ec) return Fail("cannot list the part: " + ec.message(), folders[p]);
+  }
+  return files;
+}
+
+// The shards of a run whose parts hold whole files of its output (sequences' packed
+// shards): every file of every part.
+Status MergeFiles(const std::vector<Part>& parts, const fs::path& out, Overwrite overwrite, Report& report) {
+  GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, overwrite));
+  GRASPKIT_RETURN_IF_ERROR(output.MakeDirectory());
+  GRASPKIT_TRY(AtomicOutput config_output, AtomicOutput::Create(ConfigPathFor(out), Overwrite::kYes));
+  std::vector<fs::path> folders;
+  for (const Part& part : parts) folders.push_back(part.path);
+  GRASPKIT_TRY(const int64_t files, CopyDisjointFiles(folders, output.staging()));
+  GRASPKIT_RETURN_IF_ERROR(WriteFile(config_output.staging(), MergedShardConfig(parts).dump(2) + "\n"));
+  GRASPKIT_RETURN_IF_ERROR(output.Commit());
+  GRASPKIT_RETURN_IF_ERROR(config_output.Commit());
+  report.figures()["parts"] = parts.size();
+  report.figures()["shards"] = true;
+  report.figures()["files"] = files;
+  report.text() += fmt::format("merged {} shards of run {} ({} files) into {}\n", parts.size(),
+                               parts.front().shard->run, files, out.string());
+  return {};
+}
+
+// PART<suffix> beside a dataset (composite's .stacking graphs, one file per image).
+fs::path Beside(const fs::path& path, const std::string& suffix) {
+  fs::path name = path.filename();
+  if (name.empty()) name = path.parent_path().filename();
+  return path.parent_path() / (name.string() + suffix);
+}
+
+// Gathers the folders the shards keep beside their datasets into one beside `out`.
+Status MergeCompanions(const std::vector<Part>& parts, const fs::path& out, Report& report) {
+  for (const std::string suffix : {".stacking"}) {
+    std::vector<fs::path> folders;
+    for (const Part& part : parts) {
+      std::error_code ec;
+      if (fs::is_directory(Beside(part.path, suffix), ec)) folders.push_back(Beside(part.path, suffix));
+    }
+    if (folders.empty()) continue;
+    GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(Beside(out, suffix), Overwrite::kYes));
+    GRASPKIT_RETURN_IF_ERROR(output.MakeDirectory());
+    GRASPKIT_TRY(const int64_t files, CopyDisjointFiles(folders, output.staging()));
+    GRASPKIT_RETURN_IF_ERROR(output.Commit());
+    report.text() += fmt::format("{} files of the shards' {} folders gathered in {}\n", files, suffix,
+                                 Beside(out, suffix).string());
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<ClassMap> ReadClassMap(const fs::path& path) {
@@ -297,6 +369,7 @@ Status MergeDatasets(std::span<const fs::path> paths, const fs::path& out, const
   const bool shards = parts.front().shard.has_value();
   if (shards)
     std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.shard->index < b.shard->index; });
+  if (shards && parts.front().shard->whole_files) return MergeFiles(parts, out, options.write.overwrite, report);
 
   std::vector<Status> read(parts.size());
   tbb::parallel_for(size_t{0}, parts.size(), [&](size_t i) {
@@ -424,6 +497,7 @@ Status MergeDatasets(std::span<const fs::path> paths, const fs::path& out, const
   }
   Report write_report;
   GRASPKIT_RETURN_IF_ERROR(WriteWithImageFiles(merged, image_files, out, write, config, reuse, write_report));
+  if (shards) GRASPKIT_RETURN_IF_ERROR(MergeCompanions(parts, out, report));
   report.figures()["parts"] = parts.size();
   report.figures()["shards"] = shards;
   report.figures()["samples"] = merged.samples.size();
