@@ -5,6 +5,7 @@
 
 #include "annotate/io_support.h"
 #include "formats/io.h"
+#include "formats/merge.h"
 #include "formats/registry.h"
 
 namespace graspkit::annotate {
@@ -25,8 +26,8 @@ Status DeriveGraspLabels(const std::filesystem::path& path, const formats::ReadO
     return Fail(std::string("format ") + formats::FormatName(to) + " cannot hold grasps; write one of: " +
                 (holding.empty() ? std::string("(none in this build)") : holding) + " (--to)");
   }
+  GRASPKIT_RETURN_IF_ERROR(output.shard.Validate());
   GRASPKIT_TRY(Dataset dataset, formats::Read(path, reading, report));
-  DeriveGrasps(dataset, rule, report);
   const formats::WriteOptions write = WriteOptionsFor(to, output.images, output.overwrite, read.voc_offset);
   nlohmann::ordered_json config = formats::ToJson(write);
   config["grasps"] = {{"rule", GraspRuleName(rule.rule)},
@@ -34,6 +35,8 @@ Status DeriveGraspLabels(const std::filesystem::path& path, const formats::ReadO
                       {"clearance_px", rule.clearance_px},
                       {"jaw_px", rule.jaw_px},
                       {"replace_existing", rule.replace_existing}};
+  formats::KeepShard(output.shard, dataset, config, report);
+  DeriveGrasps(dataset, rule, report);
   return formats::WriteWithConfig(dataset, output.out, write, config, report);
 }
 

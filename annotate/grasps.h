@@ -8,6 +8,7 @@
 
 #include "annotate/grasp_rules.h"
 #include "core/files.h"
+#include "core/shard.h"
 #include "formats/format.h"
 
 namespace graspkit::annotate {
@@ -19,6 +20,7 @@ struct GraspsOutput {
   std::optional<formats::Format> to;
   formats::ImageMode images = formats::ImageMode::kCopy;
   Overwrite overwrite = Overwrite::kNo;
+  Shard shard;  // the samples to label (core/shard.h, keyed by image path); all by default
 };
 
 // Reads `path`, derives a grasp for every object (formats::Read options as given), and

@@ -271,7 +271,7 @@ void RegisterDraw(CLI::App& app) {
 
 struct GraspsFlags {
   DatasetFlags dataset;
-  std::string out, to, rule;
+  std::string out, to, rule, shard;
   double max_opening = 0;
   double clearance = 0;
   double jaw = 10;
@@ -303,6 +303,7 @@ void RegisterGrasps(CLI::App& app) {
       ->check(CLI::IsMember({"copy", "link", "none"}));
   grasps->add_flag("--overwrite", flags->overwrite, "Replace OUT if it exists");
   grasps->add_flag("--lenient", flags->lenient, "Skip bad records (counted) instead of failing");
+  AddShardFlag(*grasps, flags->shard);
   AddOutputFlags(*grasps, flags->output);
   grasps->callback([flags] {
     ThreadLimit threads(flags->dataset.threads);
@@ -317,6 +318,7 @@ void RegisterGrasps(CLI::App& app) {
     if (!flags->to.empty()) output.to = OrDie(formats::ParseFormat(flags->to));
     output.images = OrDie(formats::ParseImageMode(flags->images));
     output.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    output.shard = ShardFromFlag(flags->shard);
     Report report;
     OrDie(annotate::DeriveGraspLabels(flags->dataset.path, ToReadOptions(flags->dataset, flags->lenient), rule, output,
                                       report));

@@ -60,28 +60,12 @@ Status Convert(const std::filesystem::path& source, const std::filesystem::path&
   GRASPKIT_TRY(read.format, SourceFormat(source, read));
   Report local;
   GRASPKIT_TRY(Dataset dataset, Read(source, read, local));
-  const size_t samples_read = dataset.samples.size();
   nlohmann::ordered_json config;
   config["command"] = "convert";
   config["source"] = source.string();
   config["read"] = ToJson(read);
   config["write"] = ToJson(options.write);
-  if (!options.shard.whole()) {
-    std::vector<std::string> keys;
-    keys.reserve(dataset.samples.size());
-    for (const Sample& sample : dataset.samples) keys.push_back(sample.image_path);
-    std::vector<std::pair<size_t, std::string>> items;
-    std::vector<Sample> mine;
-    for (size_t i : options.shard.Select(keys)) {
-      items.emplace_back(i, dataset.samples[i].image_path);
-      mine.push_back(std::move(dataset.samples[i]));
-    }
-    dataset.samples = std::move(mine);
-    config["shard"] = PartShardRecord(options.shard, config, items, dataset);
-    report.figures()["shard"] = options.shard.ToString();
-    report.text() += fmt::format("shard {}: {} of the {} samples\n", options.shard.ToString(), dataset.samples.size(),
-                                 samples_read);
-  }
+  KeepShard(options.shard, dataset, config, report);
   Report written;
   GRASPKIT_RETURN_IF_ERROR(WriteWithConfig(dataset, destination, options.write, config, written));
 

@@ -357,6 +357,24 @@ nlohmann::ordered_json PartShardRecord(const Shard& shard, const nlohmann::order
   return record;
 }
 
+void KeepShard(const Shard& shard, Dataset& dataset, nlohmann::ordered_json& config, Report& report) {
+  if (shard.whole()) return;
+  std::vector<std::string> keys;
+  keys.reserve(dataset.samples.size());
+  for (const Sample& sample : dataset.samples) keys.push_back(sample.image_path);
+  std::vector<std::pair<size_t, std::string>> items;
+  std::vector<Sample> mine;
+  for (size_t i : shard.Select(keys)) {
+    items.emplace_back(i, dataset.samples[i].image_path);
+    mine.push_back(std::move(dataset.samples[i]));
+  }
+  const size_t all = dataset.samples.size();
+  dataset.samples = std::move(mine);
+  config["shard"] = PartShardRecord(shard, config, items, dataset);
+  report.figures()["shard"] = shard.ToString();
+  report.text() += fmt::format("shard {}: {} of the {} samples\n", shard.ToString(), dataset.samples.size(), all);
+}
+
 Status MergeDatasets(std::span<const fs::path> paths, const fs::path& out, const MergeOptions& options,
                      Report& report) {
   if (paths.empty()) return Fail("merge: no parts given");

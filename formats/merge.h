@@ -53,6 +53,11 @@ struct MergeOptions {
 nlohmann::ordered_json PartShardRecord(const Shard& shard, const nlohmann::ordered_json& config,
                                        std::span<const std::pair<size_t, std::string>> items, const Dataset& header);
 
+// For commands that read a whole dataset and write one sample per sample (convert,
+// grasps): keeps the shard's samples of `dataset` (keyed by image path), records the
+// shard in `config` and says so in `report`. Nothing changes for the whole run.
+void KeepShard(const Shard& shard, Dataset& dataset, nlohmann::ordered_json& config, Report& report);
+
 // Merges `parts` into `out` atomically. Fails naming the parts on: parts of different
 // runs, a shard count that differs, a shard missing or given twice, a mix of shards and
 // other datasets, an image in a part that its shard record does not list.
