@@ -27,11 +27,7 @@ Status AugmentOptions::Validate() const {
   return {};
 }
 
-fs::path PreviewPathFor(const fs::path& destination) {
-  fs::path name = destination.filename();
-  if (name.empty()) name = destination.parent_path().filename();
-  return destination.parent_path() / (name.string() + ".preview");
-}
+fs::path PreviewPathFor(const fs::path& destination) { return formats::PathBeside(destination, ".preview"); }
 
 Status Augment(const fs::path& source, const fs::path& destination, const AugmentOptions& options, Report& report) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());

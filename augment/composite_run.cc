@@ -104,11 +104,7 @@ Status CompositeOptions::Validate() const {
   return {};
 }
 
-fs::path StackingPathFor(const fs::path& destination) {
-  fs::path name = destination.filename();
-  if (name.empty()) name = destination.parent_path().filename();
-  return destination.parent_path() / (name.string() + ".stacking");
-}
+fs::path StackingPathFor(const fs::path& destination) { return formats::PathBeside(destination, ".stacking"); }
 
 Status Composite(const fs::path& destination, const CompositeOptions& options, Report& report) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());

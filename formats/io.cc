@@ -143,11 +143,12 @@ nlohmann::ordered_json ToJson(const WriteOptions& options) {
 
 constexpr std::string_view kConfigSuffix = ".graspkit.json";
 
-fs::path ConfigPathFor(const fs::path& out) {
-  fs::path name = out.filename();
-  if (name.empty()) name = out.parent_path().filename();
-  return out.parent_path() / (name.string() + std::string(kConfigSuffix));
+fs::path PathBeside(const fs::path& out, const std::string& suffix) {
+  const fs::path trimmed = out.has_filename() ? out : out.parent_path();  // "dst/" is the folder dst
+  return trimmed.parent_path() / (trimmed.filename().string() + suffix);
 }
+
+fs::path ConfigPathFor(const fs::path& out) { return PathBeside(out, std::string(kConfigSuffix)); }
 
 bool IsConfigPath(const fs::path& file) {
   const std::string name = file.filename().string();

@@ -26,6 +26,10 @@ Result<VocOffset> ParseVocOffset(const std::string& name);
 nlohmann::ordered_json ToJson(const ReadOptions& options);
 nlohmann::ordered_json ToJson(const WriteOptions& options);
 
+// "<out><suffix>" beside `out` (a trailing '/' names the same folder): where an output's
+// companions go (its configuration, augment's previews, composite's stacking graphs).
+std::filesystem::path PathBeside(const std::filesystem::path& out, const std::string& suffix);
+
 // The effective-configuration file written beside every output: "<out>.graspkit.json".
 std::filesystem::path ConfigPathFor(const std::filesystem::path& out);
 // Whether `file` is named as such a file (JSON, never a dataset: detectors skip it).

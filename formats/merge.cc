@@ -295,28 +295,21 @@ Status MergeFiles(const std::vector<Part>& parts, const fs::path& out, Overwrite
   return {};
 }
 
-// PART<suffix> beside a dataset (composite's .stacking graphs, one file per image).
-fs::path Beside(const fs::path& path, const std::string& suffix) {
-  fs::path name = path.filename();
-  if (name.empty()) name = path.parent_path().filename();
-  return path.parent_path() / (name.string() + suffix);
-}
-
 // Gathers the folders the shards keep beside their datasets into one beside `out`.
 Status MergeCompanions(const std::vector<Part>& parts, const fs::path& out, Report& report) {
   for (const std::string suffix : {".stacking"}) {
     std::vector<fs::path> folders;
     for (const Part& part : parts) {
       std::error_code ec;
-      if (fs::is_directory(Beside(part.path, suffix), ec)) folders.push_back(Beside(part.path, suffix));
+      if (fs::is_directory(PathBeside(part.path, suffix), ec)) folders.push_back(PathBeside(part.path, suffix));
     }
     if (folders.empty()) continue;
-    GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(Beside(out, suffix), Overwrite::kYes));
+    GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(PathBeside(out, suffix), Overwrite::kYes));
     GRASPKIT_RETURN_IF_ERROR(output.MakeDirectory());
     GRASPKIT_TRY(const int64_t files, CopyDisjointFiles(folders, output.staging()));
     GRASPKIT_RETURN_IF_ERROR(output.Commit());
     report.text() += fmt::format("{} files of the shards' {} folders gathered in {}\n", files, suffix,
-                                 Beside(out, suffix).string());
+                                 PathBeside(out, suffix).string());
   }
   return {};
 }
@@ -377,12 +370,20 @@ void KeepShard(const Shard& shard, Dataset& dataset, nlohmann::ordered_json& con
 
 Status MergeDatasets(std::span<const fs::path> paths, const fs::path& out, const MergeOptions& options,
                      Report& report) {
-  if (paths.empty()) return Fail("merge: no parts given");
-  std::vector<Part> parts(paths.size());
-  for (size_t i = 0; i < paths.size(); ++i) {
-    parts[i].path = paths[i];
-    GRASPKIT_RETURN_IF_ERROR(ReadPartConfig(parts[i]));
+  std::vector<Part> parts;
+  int64_t configs = 0;
+  for (const fs::path& path : paths) {
+    // A glob such as part-* also names each part's configuration file.
+    if (IsConfigPath(path)) {
+      ++configs;
+      continue;
+    }
+    Part& part = parts.emplace_back();
+    part.path = path.has_filename() ? path : path.parent_path();
+    GRASPKIT_RETURN_IF_ERROR(ReadPartConfig(part));
   }
+  if (parts.empty()) return Fail("merge: no parts given");
+  report.Count("configuration files given as parts skipped (each part's own is read beside it)", configs);
   GRASPKIT_RETURN_IF_ERROR(CheckShards(parts));
   const bool shards = parts.front().shard.has_value();
   if (shards)
