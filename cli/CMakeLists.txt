@@ -18,6 +18,7 @@ graspkit_add_executable(graspkit
     read_flags.cc
     eval_flags.cc
     infer_commands.cc
+    merge_commands.cc
     report_commands.cc
     motion_commands.cc
     synth_commands.cc

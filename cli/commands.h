@@ -15,6 +15,7 @@ void RegisterCalibCommands(CLI::App& app);     // calib ...
 void RegisterDepthCommands(CLI::App& app);     // scenes, grasp
 void RegisterMotionCommands(CLI::App& app);    // track, predict
 void RegisterInferCommands(CLI::App& app);     // eval, ...
+void RegisterMergeCommands(CLI::App& app);     // merge
 void RegisterReportCommands(CLI::App& app, int argc, char** argv);  // report ... (argv: the command line on the page)
 
 }  // namespace graspkit::cli

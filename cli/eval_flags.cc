@@ -10,7 +10,9 @@
 #include "formats/io.h"
 #include "formats/read_support.h"
 #include "formats/yolo_yaml.h"
+#include "core/shard.h"
 #include "infer/eval_model.h"
+#include "infer/eval_partial.h"
 #include "motion/mot_eval.h"
 
 namespace graspkit::cli {
@@ -149,6 +151,9 @@ Report MotEvaluation(const EvalFlags& flags) {
 }  // namespace
 
 Report Evaluation(EvalFlags& flags, infer::EvalPlots* plots) {
+  const bool sharded = !flags.shard.empty() || !flags.partial.empty();
+  if (sharded && (flags.metric == "grasp3d" || flags.metric == "mot"))
+    Die("--shard and --partial are for coco, voc07, voc, dota, fscore, grasp and prediction, not " + flags.metric, 2);
   if (flags.metric == "grasp3d") return Grasp3dEvaluation(flags);
   if (flags.metric == "mot") return MotEvaluation(flags);
   infer::EvalOptions& o = flags.options;
@@ -171,6 +176,15 @@ Report Evaluation(EvalFlags& flags, infer::EvalPlots* plots) {
   o.detection_area = flags.det_area == "shape" ? infer::EvalSetOptions::DetectionArea::kShape
                                                : infer::EvalSetOptions::DetectionArea::kPycocotools;
   Report report;
+  if (sharded) {
+    if (flags.partial.empty()) Die("--shard needs --partial PART.json: where the shard writes what `graspkit merge` reads", 2);
+    if (!flags.model.model.empty())
+      Die("--partial scores detections (--det); run the network per shard with `graspkit infer --shard K/N` first", 2);
+    if (o.detections.empty()) Die("--det is required", 2);
+    const Shard shard = flags.shard.empty() ? Shard{} : OrDie(ParseShard(flags.shard));
+    OrDie(infer::EvaluatePart(o, shard, flags.partial, report));
+    return report;
+  }
   if (!flags.model.model.empty()) {
     if (!o.detections.empty()) Die("give --det (detections made elsewhere) or --model (run the network), not both", 2);
     infer::EvalModelOptions m;
@@ -186,6 +200,19 @@ Report Evaluation(EvalFlags& flags, infer::EvalPlots* plots) {
   return report;
 }
 
+
+void AddEvalShardFlags(CLI::App& command, EvalFlags& flags) {
+  command.add_option("--shard", flags.shard,
+                     "Evaluate only this shard's images: K/N (K in 0..N-1) | auto (GRASPKIT_SHARD and "
+                     "GRASPKIT_SHARDS, else a Slurm job array's task) | auto/N (N shards, the index from "
+                     "GRASPKIT_SHARD, Slurm or Kubernetes' JOB_COMPLETION_INDEX). Images are split by the hash of "
+                     "their path in the truth; needs --partial");
+  command.add_option("--partial", flags.partial,
+                     "Write this shard's matching to PART.json (atomic; --overwrite replaces one) instead of the "
+                     "figures; `graspkit merge PART...` of every shard's part prints what one eval prints. Without "
+                     "--shard: one part of the whole run. Metrics coco, voc07, voc, dota, fscore, grasp, prediction; "
+                     "not with --plots or --model");
+}
 
 void AddEvalFlags(CLI::App& command, EvalFlags& flags) {
   flags.model.options.conf = 0.001f;  // Ultralytics' val: every candidate counts towards AP (--det-conf overrides)
@@ -252,7 +279,7 @@ void AddEvalFlags(CLI::App& command, EvalFlags& flags) {
   command.add_option("--plots", flags.options.plots,
                    "Folder for plots, SVG and PNG: per-class precision-recall curves (coco, voc07, voc, dota), "
                    "the confusion matrix (fscore)");
-  command.add_flag("--overwrite", flags.overwrite, "Replace an existing --plots folder");
+  command.add_flag("--overwrite", flags.overwrite, "Replace an existing --plots folder (eval: or --partial file)");
   command.add_option("--threads", flags.options.threads, "Worker threads (0 = one per core); results do not depend on it")
       ->capture_default_str();
   command.add_flag("--lenient", flags.options.lenient,

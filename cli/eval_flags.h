@@ -43,13 +43,17 @@ struct EvalFlags {
   std::string save, save_to = "coco-results";
   std::vector<double> kpt_sigmas;
   double tolerance_mm = 4, order_margin_mm = 10;  // grasp3d
+  std::string shard, partial;  // eval --shard K/N --partial PART.json (infer/eval_partial.h)
 };
 
-// Every flag of eval but the output flags (--json, --quiet).
+// Every flag of eval but the output flags (--json, --quiet) and the shard flags.
 void AddEvalFlags(CLI::App& command, EvalFlags& flags);
+// eval's --shard and --partial.
+void AddEvalShardFlags(CLI::App& command, EvalFlags& flags);
 
-// What eval computes for `flags` (every metric, --model too); ends the command on an
-// error. `plots`, when given, receives the drawings of --plots.
+// What eval computes for `flags` (every metric, --model too; with --partial the shard's
+// part, whose report says what was written); ends the command on an error. `plots`, when
+// given, receives the drawings of --plots.
 Report Evaluation(EvalFlags& flags, infer::EvalPlots* plots = nullptr);
 
 }  // namespace graspkit::cli

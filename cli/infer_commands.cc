@@ -117,6 +117,7 @@ void RegisterInferCommands(CLI::App& app) {
       "frame: origin at the top-left image corner, x right, y down; "
       "VOC integers are 1-based inclusive (read shifted by -1). Angles in degrees, clockwise on screen.");
   AddEvalFlags(*eval, *flags);
+  AddEvalShardFlags(*eval, *flags);
   AddOutputFlags(*eval, flags->output);
   eval->callback([flags] { PrintReport(Evaluation(*flags), flags->output); });
 }

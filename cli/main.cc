@@ -33,6 +33,7 @@ int Run(int argc, char** argv) {
   graspkit::cli::RegisterDepthCommands(app);
   graspkit::cli::RegisterMotionCommands(app);
   graspkit::cli::RegisterInferCommands(app);
+  graspkit::cli::RegisterMergeCommands(app);
   graspkit::cli::RegisterReportCommands(app, argc, argv);
 
   help->callback([&] {

@@ -12,6 +12,7 @@ graspkit_add_library(core
     random.cc
     report.cc
     rle.cc
+    shard.cc
   PUBLIC_LINK_LIBS
     tl::expected
     nlohmann_json::nlohmann_json

@@ -8,6 +8,7 @@ graspkit_add_library(infer
     detection_writer.cc
     dota_poly_iou.cc
     eval_model.cc
+    eval_partial.cc
     eval_plots.cc
     eval_report.cc
     eval_set.cc

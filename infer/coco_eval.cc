@@ -163,7 +163,7 @@ std::array<int, kR> TruePositivesNeeded(int npig, const std::array<double, kR>& 
   return needed;
 }
 
-void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, const std::vector<int>& detections,
+void AccumulateClass(const std::vector<CocoKeptDetection>& all, const std::vector<int>& detections,
                      const std::array<int, kA>& truths_not_ignored, const std::array<double, kR>& recall_points,
                      const std::array<int, kM>& max_dets, ClassCurves& curves) {
   // COCOeval concatenates the images' score-sorted lists in image order and mergesorts
@@ -175,8 +175,7 @@ void AccumulateClass(const EvalSet& set, const std::vector<Outcome>& outcomes, c
   };
   std::vector<Key> keys;
   keys.reserve(detections.size());
-  for (int d : detections)
-    keys.push_back(Key{set.detections[d].score, set.detections[d].image, outcomes[d].rank, outcomes[d].flags});
+  for (int d : detections) keys.push_back(Key{all[d].score, all[d].image, all[d].rank, all[d].flags});
   std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
     if (x.score != y.score) return x.score > y.score;
     if (x.image != y.image) return x.image < y.image;
@@ -284,38 +283,68 @@ std::array<double, kCocoRecallPoints> CocoRecallPoints() {
   return r;
 }
 
-CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoParams& params) {
-  const CocoAreaRanges& ranges = params.ranges;
-  const auto& thresholds = params.iou_thresholds;
-  const auto& recall_points = params.recall_points;
-  const int K = int(set.classes.size());
+namespace {
 
+// The records of every detection evaluate() kept, and the truth counts, from its outcomes.
+CocoMatches MatchesOf(const EvalSet& set, const IouModel& model, const CocoParams& params,
+                      const std::vector<Outcome>& outcomes) {
+  CocoMatches out;
+  const int K = int(set.classes.size());
+  out.truths_not_ignored.assign(K, std::array<int, kA>{});
+  out.image_truths.assign(set.images.size(), 0);
+  for (int g = 0; g < int(set.truths.size()); ++g) {
+    const EvalObject& t = set.truths[g];
+    if (t.object->iscrowd || model.TruthIgnored(g)) continue;
+    ++out.image_truths[t.image];
+    for (int a = 0; a < kA; ++a)
+      if (!OutOfRange(model.TruthArea(g), params.ranges, a)) ++out.truths_not_ignored[t.category][a];
+  }
+  for (int d = 0; d < int(set.detections.size()); ++d) {
+    if (outcomes[d].rank < 0) continue;
+    const EvalObject& o = set.detections[d];
+    out.detections.push_back(CocoKeptDetection{o.image, o.category, outcomes[d].rank, o.score, outcomes[d].flags});
+  }
+  return out;
+}
+
+}  // namespace
+
+CocoMatches MatchCoco(const EvalSet& set, const IouModel& model, const CocoParams& params) {
   std::vector<Outcome> outcomes(set.detections.size());
-  CocoEvaluation out;
-  if (params.keep_matches) out.matches.assign(set.detections.size() * kA * kT, -1);
-  EvaluateImages(set, model, thresholds, params, outcomes, params.keep_matches ? &out.matches : nullptr);
+  EvaluateImages(set, model, params.iou_thresholds, params, outcomes, nullptr);
+  return MatchesOf(set, model, params, outcomes);
+}
+
+CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoParams& params) {
+  std::vector<Outcome> outcomes(set.detections.size());
+  std::vector<int> matches;
+  if (params.keep_matches) matches.assign(set.detections.size() * kA * kT, -1);
+  EvaluateImages(set, model, params.iou_thresholds, params, outcomes,
+                 params.keep_matches ? &matches : nullptr);
+  CocoEvaluation out = AccumulateCoco(MatchesOf(set, model, params, outcomes), set.classes, params);
   if (params.keep_matches) {
+    out.matches = std::move(matches);
     out.ranks.resize(outcomes.size()), out.flags.resize(outcomes.size() * kA);
     for (size_t d = 0; d < outcomes.size(); ++d) {
       out.ranks[d] = outcomes[d].rank;
       for (int a = 0; a < kA; ++a) out.flags[d * kA + a] = outcomes[d].flags[a];
     }
   }
+  return out;
+}
 
-  std::vector<std::array<int, kA>> truths_not_ignored(K, std::array<int, kA>{});
-  for (int g = 0; g < int(set.truths.size()); ++g) {
-    const EvalObject& t = set.truths[g];
-    if (t.object->iscrowd || model.TruthIgnored(g)) continue;
-    for (int a = 0; a < kA; ++a)
-      if (!OutOfRange(model.TruthArea(g), ranges, a)) ++truths_not_ignored[t.category][a];
-  }
+CocoEvaluation AccumulateCoco(const CocoMatches& matches, const std::vector<std::string>& classes,
+                              const CocoParams& params) {
+  const auto& recall_points = params.recall_points;
+  const int K = int(classes.size());
+  const auto& truths_not_ignored = matches.truths_not_ignored;
+  CocoEvaluation out;
   std::vector<std::vector<int>> kept(K);
-  for (int d = 0; d < int(set.detections.size()); ++d)
-    if (outcomes[d].rank >= 0) kept[set.detections[d].category].push_back(d);
+  for (int d = 0; d < int(matches.detections.size()); ++d) kept[matches.detections[d].category].push_back(d);
 
   std::vector<ClassCurves> curves(K);
   tbb::parallel_for(0, K, [&](int k) {
-    AccumulateClass(set, outcomes, kept[k], truths_not_ignored[k], recall_points, params.max_dets, curves[k]);
+    AccumulateClass(matches.detections, kept[k], truths_not_ignored[k], recall_points, params.max_dets, curves[k]);
   });
 
   // Means over the entries > -1 (COCOeval's _summarize), overall and per class. IoU 0.50
@@ -349,7 +378,7 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
     add_precision(own[2], k, 5, 0);
     add_recall(own[3], k, 0, 2);
     CocoClassFigures c;
-    c.name = set.classes[k];
+    c.name = classes[k];
     c.ap = own[0].Value();
     c.ap50 = own[1].Value();
     c.ap75 = own[2].Value();
@@ -380,17 +409,13 @@ CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const Coc
   }
   out.ar50 = ar50.Value();
   out.ar75 = ar75.Value();
-  out.images.resize(set.images.size());
-  for (int g = 0; g < int(set.truths.size()); ++g) {
-    out.images[set.truths[g].image].truths += !set.truths[g].object->iscrowd && !model.TruthIgnored(g);
-  }
-  for (int d = 0; d < int(set.detections.size()); ++d) {
-    if (outcomes[d].rank < 0) continue;
-    const uint32_t flags = outcomes[d].flags[0];
-    CocoImageCounts& counts = out.images[set.detections[d].image];
+  out.images.resize(matches.image_truths.size());
+  for (size_t i = 0; i < matches.image_truths.size(); ++i) out.images[i].truths = matches.image_truths[i];
+  for (const CocoKeptDetection& d : matches.detections) {
+    CocoImageCounts& counts = out.images[d.image];
     for (int t = 0; t < kT; ++t) {
-      if (flags & (1u << (16 + t))) continue;  // ignored
-      ++((flags & (1u << t)) ? counts.true_positives[t] : counts.false_positives[t]);
+      if (d.flags[0] & (1u << (16 + t))) continue;  // ignored
+      ++((d.flags[0] & (1u << t)) ? counts.true_positives[t] : counts.false_positives[t]);
     }
   }
   return out;

@@ -89,6 +89,33 @@ struct CocoParams {
 // `model` (built for the same set). Parallel over images, then over classes.
 CocoEvaluation EvaluateCoco(const EvalSet& set, const IouModel& model, const CocoParams& params = {});
 
+// What accumulate() reads of evaluateImg's records, for one detection kept within the last
+// maxDets of its (image, class): so that images matched apart (shards of one run,
+// infer/eval_partial.h) accumulate to the figures of one run.
+struct CocoKeptDetection {
+  int image = 0;     // EvalSet::images index
+  int category = 0;  // EvalSet::classes index
+  int rank = 0;      // place among its (image, class) detections by score
+  double score = 0;
+  // Per area range: bit t matched at threshold t, bit 16 + t ignored there.
+  std::array<uint32_t, 4> flags{};
+};
+
+struct CocoMatches {
+  std::vector<CocoKeptDetection> detections;  // in EvalSet::detections order
+  std::vector<std::array<int, 4>> truths_not_ignored;  // per class and area range (accumulate's npig)
+  std::vector<int> image_truths;  // per EvalSet image: truths neither crowd nor ignored
+};
+
+// evaluate() over every image of `set`.
+CocoMatches MatchCoco(const EvalSet& set, const IouModel& model, const CocoParams& params);
+
+// accumulate() and summarize() of `matches` (of every image of a run: one MatchCoco, or the
+// union of the shards' in EvalSet order), `classes` in EvalSet order. ranks, flags and
+// matches stay empty.
+CocoEvaluation AccumulateCoco(const CocoMatches& matches, const std::vector<std::string>& classes,
+                              const CocoParams& params);
+
 // iouType 'keypoints': COCOeval's params (maxDets 20; areas all, medium, large) and its
 // ten stats (AP, AP50, AP75, APm, APl, AR, AR50, AR75, ARm, ARl) from an evaluation run
 // with them, and the ten lines _summarizeKps prints.

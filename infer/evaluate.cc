@@ -51,13 +51,6 @@ bool IsTask1(const std::filesystem::path& path) {
   return false;
 }
 
-// The inputs of the detection metrics. `truth` and `table` (or `detections`) keep the
-// objects the EvalSet points into.
-struct Inputs {
-  Dataset truth, detections;
-  formats::DetectionTable table;
-};
-
 // Whether the JSON file's first non-blank character opens an object (read from its start only).
 bool JsonFileIsObject(const std::filesystem::path& file) {
   std::FILE* f = std::fopen(file.c_str(), "rb");
@@ -69,7 +62,9 @@ bool JsonFileIsObject(const std::filesystem::path& file) {
   return c == '{';
 }
 
-Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& report) {
+}  // namespace
+
+Result<EvalSet> ReadEvalSet(const EvalOptions& options, EvalInputs& in, Report& report) {
   formats::ReadOptions read;
   read.class_names = options.class_names;
   read.lenient = options.lenient;
@@ -117,8 +112,6 @@ Result<EvalSet> ReadEvalSet(const EvalOptions& options, Inputs& in, Report& repo
   if (in.detections.ObjectCount() == 0) return Fail("no detections", options.detections);
   return BuildEvalSet(in.truth, in.detections, set_options, report);
 }
-
-}  // namespace
 
 const char* MetricName(Metric metric) {
   for (const auto& [m, name] : kMetrics)
@@ -206,20 +199,14 @@ Result<std::vector<AreaRange>> ParseAreaRanges(const std::string& text) {
 
 namespace {
 
-// COCOeval with each custom range in one of the three ranged slots; the rows are that
-// slot's AP and AR100.
-void ReportAreaRanges(const EvalSet& set, const IouModel& model, const std::vector<AreaRange>& ranges,
-                      const CocoParams& base, Report& report) {
+// The area-range rows: in each group's evaluation the custom ranges sit in the three ranged
+// slots; the rows are that slot's AP and AR100.
+void ReportAreaRanges(const std::vector<AreaRange>& ranges, const std::vector<CocoEvaluation>& groups,
+                      Report& report) {
   auto& rows = report.figures()["area_ranges"] = nlohmann::ordered_json::array();
   report.text() += fmt::format("\n{:<16} {:>12} {:>12} {:>8} {:>8}\n", "area range", "min px2", "max px2", "AP", "AR100");
-  for (size_t first = 0; first < ranges.size(); first += 3) {
-    CocoParams params = base;
-    for (int s = 0; s < 3; ++s) {
-      const size_t k = first + s;
-      params.ranges[1 + s] = k < ranges.size() ? std::array<double, 2>{ranges[k].min_px2, ranges[k].max_px2}
-                                               : std::array<double, 2>{1, 0};  // holds nothing
-    }
-    const CocoEvaluation e = EvaluateCoco(set, model, params);
+  for (size_t first = 0, group = 0; first < ranges.size() && group < groups.size(); first += 3, ++group) {
+    const CocoEvaluation& e = groups[group];
     for (int s = 0; s < 3 && first + s < ranges.size(); ++s) {
       const AreaRange& r = ranges[first + s];
       rows.push_back({{"name", r.name}, {"min_px2", r.min_px2}, {"max_px2", r.max_px2}, {"AP", e.stats[3 + s]},
@@ -231,7 +218,7 @@ void ReportAreaRanges(const EvalSet& set, const IouModel& model, const std::vect
 }
 
 // Per image at one IoU threshold: what error analysis and the report page read.
-void ReportPerImage(const EvalSet& set, const CocoEvaluation& e, double iou, Report& report) {
+void ReportPerImage(const std::vector<CocoImageName>& images, const CocoEvaluation& e, double iou, Report& report) {
   const auto thresholds = CocoIouThresholds();
   int t = 0;
   for (int k = 0; k < kCocoIouThresholds; ++k) {
@@ -240,11 +227,11 @@ void ReportPerImage(const EvalSet& set, const CocoEvaluation& e, double iou, Rep
   auto& rows = report.figures()["per_image"] = nlohmann::ordered_json::object();
   rows["iou"] = thresholds[t];
   rows["images"] = nlohmann::ordered_json::array();
-  for (size_t i = 0; i < set.images.size(); ++i) {
+  for (size_t i = 0; i < images.size() && i < e.images.size(); ++i) {
     const CocoImageCounts& c = e.images[i];
     nlohmann::ordered_json row;
-    row["image"] = set.images[i]->image_path;
-    if (set.images[i]->source_id) row["image_id"] = *set.images[i]->source_id;
+    row["image"] = images[i].path;
+    if (images[i].id) row["image_id"] = *images[i].id;
     row["true_positives"] = c.true_positives[t];
     row["false_positives"] = c.false_positives[t];
     row["missed"] = c.truths - c.true_positives[t];
@@ -254,6 +241,47 @@ void ReportPerImage(const EvalSet& set, const CocoEvaluation& e, double iou, Rep
 }
 
 }  // namespace
+
+VocOptions VocOptionsOf(const EvalOptions& options) {
+  VocOptions voc;
+  voc.iou_threshold = options.iou.value_or(0.5);
+  voc.test = options.iou_test.value_or(IouTest::kGreater);
+  voc.ties = options.ties;
+  voc.mode = options.metric == Metric::kVoc ? ApMode::kAllPoint : ApMode::kElevenPoint;
+  voc.overlap = options.metric == Metric::kDota ? Overlap::kDotaPolygon : Overlap::kBox;
+  return voc;
+}
+
+FScoreOptions FScoreOptionsOf(const EvalOptions& options) {
+  return FScoreOptions{options.iou_type, options.iou.value_or(0.5), options.confidence, options.beta};
+}
+
+GraspOptions GraspOptionsOf(const EvalOptions& options) {
+  return GraspOptions{options.max_angle_deg, options.iou.value_or(0.25)};
+}
+
+CocoParams CocoParamsOf(const EvalOptions& options) {
+  return options.iou_type == IouType::kKeypoints ? CocoKeypointParams() : CocoParams{};
+}
+
+CocoParams CocoAreaRangeParams(const EvalOptions& options, size_t group) {
+  CocoParams params = CocoParamsOf(options);
+  const std::vector<AreaRange>& ranges = options.area_ranges;
+  for (size_t s = 0; s < 3; ++s) {
+    const size_t k = group * 3 + s;
+    params.ranges[1 + s] = k < ranges.size() ? std::array<double, 2>{ranges[k].min_px2, ranges[k].max_px2}
+                                             : std::array<double, 2>{1, 0};  // holds nothing
+  }
+  return params;
+}
+
+void ReportCocoRun(const EvalOptions& options, const CocoEvaluation& main,
+                   const std::vector<CocoEvaluation>& range_groups, const std::vector<CocoImageName>& images,
+                   Report& report) {
+  ReportCoco(main, report, options.iou_type == IouType::kKeypoints);
+  if (!options.area_ranges.empty()) ReportAreaRanges(options.area_ranges, range_groups, report);
+  if (options.per_image_iou) ReportPerImage(images, main, *options.per_image_iou, report);
+}
 
 Status Evaluate(const EvalOptions& options, Report& report, EvalPlots* plots_out) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());
@@ -273,7 +301,7 @@ Status Evaluate(const EvalOptions& options, Report& report, EvalPlots* plots_out
     ReportPredictions(e, options.cm_per_px, report);
     return {};
   }
-  Inputs inputs;
+  EvalInputs inputs;
   GRASPKIT_TRY(EvalSet set, ReadEvalSet(options, inputs, report));
   return EvaluateSet(options, set, report, plots_out);
 }
@@ -283,12 +311,14 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
   switch (options.metric) {
     case Metric::kCoco: {
       GRASPKIT_TRY(std::unique_ptr<IouModel> model, MakeIouModel(set, options.iou_type, options.kpt_sigmas));
-      const bool keypoints = options.iou_type == IouType::kKeypoints;
-      const CocoParams params = keypoints ? CocoKeypointParams() : CocoParams{};
-      CocoEvaluation e = EvaluateCoco(set, *model, params);
-      ReportCoco(e, report, keypoints);
-      if (!options.area_ranges.empty()) ReportAreaRanges(set, *model, options.area_ranges, params, report);
-      if (options.per_image_iou) ReportPerImage(set, e, *options.per_image_iou, report);
+      CocoEvaluation e = EvaluateCoco(set, *model, CocoParamsOf(options));
+      std::vector<CocoEvaluation> range_groups;
+      for (size_t group = 0; group * 3 < options.area_ranges.size(); ++group)
+        range_groups.push_back(EvaluateCoco(set, *model, CocoAreaRangeParams(options, group)));
+      std::vector<CocoImageName> images;
+      if (options.per_image_iou)
+        for (const Sample* sample : set.images) images.push_back({sample->image_path, sample->source_id});
+      ReportCocoRun(options, e, range_groups, images, report);
       const auto recall = CocoRecallPoints();
       for (const CocoClassFigures& c : e.classes) {
         if (c.ap50 < 0) continue;  // no truths
@@ -302,12 +332,7 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
     case Metric::kVoc07:
     case Metric::kVoc:
     case Metric::kDota: {
-      VocOptions voc;
-      voc.iou_threshold = options.iou.value_or(0.5);
-      voc.test = options.iou_test.value_or(IouTest::kGreater);
-      voc.ties = options.ties;
-      voc.mode = options.metric == Metric::kVoc ? ApMode::kAllPoint : ApMode::kElevenPoint;
-      voc.overlap = options.metric == Metric::kDota ? Overlap::kDotaPolygon : Overlap::kBox;
+      const VocOptions voc = VocOptionsOf(options);
       VocEvaluation e = EvaluateVoc(set, voc);
       ReportVoc(e, MetricName(options.metric), report);
       for (const VocClassResult& c : e.classes)
@@ -317,8 +342,7 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
       break;
     }
     case Metric::kFScore: {
-      FScoreOptions f{options.iou_type, options.iou.value_or(0.5), options.confidence, options.beta};
-      FScoreEvaluation e = EvaluateFScore(set, f);
+      FScoreEvaluation e = EvaluateFScore(set, FScoreOptionsOf(options));
       ReportFScore(e, set.classes, report);
       std::vector<std::string> labels = set.classes;
       labels.push_back("background");
@@ -326,7 +350,7 @@ Status EvaluateSet(const EvalOptions& options, const EvalSet& set, Report& repor
       break;
     }
     case Metric::kGrasp:
-      ReportGrasps(EvaluateGrasps(set, GraspOptions{options.max_angle_deg, options.iou.value_or(0.25)}), report);
+      ReportGrasps(EvaluateGrasps(set, GraspOptionsOf(options)), report);
       return {};
     default: return Fail("unreachable metric");
   }

@@ -13,8 +13,12 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/report.h"
+#include "formats/detections.h"
 #include "formats/format.h"
+#include "infer/coco_eval.h"
 #include "infer/eval_set.h"
+#include "infer/fscore.h"
+#include "infer/grasp_eval.h"
 #include "infer/iou_model.h"
 #include "infer/plot_canvas.h"
 #include "infer/voc_eval.h"
@@ -73,6 +77,34 @@ struct EvalOptions {
 // The drawings of coco, voc07, voc, dota (a precision-recall curve per class) and fscore
 // (the confusion matrix), each named as --plots names its files ("pr_cup", "confusion").
 using EvalPlots = std::vector<std::pair<std::string, PlotCanvas>>;
+
+// The inputs of the detection metrics as Evaluate reads them (the EvalSet points into them).
+struct EvalInputs {
+  Dataset truth, detections;
+  formats::DetectionTable table;
+};
+// Reads options.truth and options.detections for the detection metrics (coco, voc07,
+// voc, dota, fscore, grasp); what reading counts goes to `report`.
+Result<EvalSet> ReadEvalSet(const EvalOptions& options, EvalInputs& inputs, Report& report);
+
+// The image names coco's per-image rows carry, in EvalSet::images order.
+struct CocoImageName {
+  std::string path;
+  std::optional<int64_t> id;
+};
+// How eval reports coco: the summary and class table of `main`, then (options.area_ranges)
+// the rows of `range_groups` (one evaluation per three ranges, in order, each run with
+// the ranges in the three ranged slots), then (options.per_image_iou) the per-image rows.
+void ReportCocoRun(const EvalOptions& options, const CocoEvaluation& main,
+                   const std::vector<CocoEvaluation>& range_groups, const std::vector<CocoImageName>& images,
+                   Report& report);
+// Each metric's options as eval sets them from EvalOptions.
+VocOptions VocOptionsOf(const EvalOptions& options);  // voc07, voc, dota
+FScoreOptions FScoreOptionsOf(const EvalOptions& options);
+GraspOptions GraspOptionsOf(const EvalOptions& options);
+// The CocoParams of the options (keypoints: COCOeval's), and of the k-th area-range group.
+CocoParams CocoParamsOf(const EvalOptions& options);
+CocoParams CocoAreaRangeParams(const EvalOptions& options, size_t group);
 
 // `plots`, when given, receives the drawings whether or not options.plots writes them.
 Status Evaluate(const EvalOptions& options, Report& report, EvalPlots* plots = nullptr);

@@ -9,19 +9,21 @@
 namespace graspkit::infer {
 namespace {
 
-enum class Outcome : char { kFalsePositive, kTruePositive, kIgnored };
+using Outcome = FScoreOutcome;
 
 bool Ignored(const Object& truth) { return truth.iscrowd || truth.difficult; }
 
 // Greedy one-to-one matching over all images; matched[d] is the truth a detection took
 // (-1 for none). Detections below `confidence` are left out (matched -2).
-std::vector<int> Match(const EvalSet& set, const FScoreOptions& options, double confidence, bool by_class) {
+std::vector<int> Match(const EvalSet& set, const FScoreOptions& options, double confidence, bool by_class,
+                       const std::vector<char>* held) {
   std::vector<int> matched(set.detections.size(), -2);
   const std::vector<int> truth_at = ImageOffsets(set.truths, set.images.size());
   const std::vector<int> det_at = ImageOffsets(set.detections, set.images.size());
   std::vector<char> taken;
   std::vector<int> order;
   for (size_t i = 0; i < set.images.size(); ++i) {
+    if (held && !held->at(i)) continue;
     order.clear();
     for (int d = det_at[i]; d < det_at[i + 1]; ++d)
       if (set.detections[d].score >= confidence) order.push_back(d);
@@ -88,22 +90,57 @@ double FBeta(double precision, double recall, double beta) {
 }
 
 FScoreEvaluation EvaluateFScore(const EvalSet& set, const FScoreOptions& options) {
+  return AccumulateFScore(MatchFScore(set, options), set.classes, options);
+}
+
+FScoreMatches MatchFScore(const EvalSet& set, const FScoreOptions& options, const std::vector<char>* held) {
   const int K = int(set.classes.size());
-  FScoreEvaluation out;
-  out.classes.resize(K);
-  std::vector<int> npos(K, 0);
-  for (const EvalObject& t : set.truths) npos[t.category] += !Ignored(*t.object);
+  auto holds = [&](int image) { return !held || (*held)[image]; };
+  FScoreMatches out;
+  out.npos.assign(K, 0);
+  for (const EvalObject& t : set.truths) out.npos[t.category] += holds(t.image) && !Ignored(*t.object);
 
   // One matching of every detection serves every confidence: greedy matching in score
   // order gives the higher-scored detections the same matches whatever follows them.
-  const std::vector<int> matched = Match(set, options, 0.0, /*by_class=*/true);
-  std::vector<std::vector<std::pair<double, Outcome>>> scored(K);
-  std::vector<std::pair<double, Outcome>> all;
+  const std::vector<int> matched = Match(set, options, 0.0, /*by_class=*/true, held);
   for (size_t d = 0; d < set.detections.size(); ++d) {
     const EvalObject& det = set.detections[d];
+    if (!holds(det.image)) continue;
     Outcome o = matched[d] < 0                                   ? Outcome::kFalsePositive
                 : Ignored(*set.truths[matched[d]].object) ? Outcome::kIgnored
                                                                  : Outcome::kTruePositive;
+    out.detections.push_back(FScoreMatchedDetection{int(d), det.category, det.score, o});
+  }
+
+  out.confusion.assign(K + 1, std::vector<int>(K + 1, 0));
+  const std::vector<int> any_class = Match(set, options, options.confidence, /*by_class=*/false, held);
+  std::vector<char> found(set.truths.size(), 0);
+  for (size_t d = 0; d < set.detections.size(); ++d) {
+    const int g = any_class[d];
+    if (g == -2) continue;  // below the confidence, or not held
+    if (g == -1) {
+      ++out.confusion[K][set.detections[d].category];
+    } else if (!Ignored(*set.truths[g].object)) {
+      ++out.confusion[set.truths[g].category][set.detections[d].category];
+      found[g] = 1;
+    }
+  }
+  for (size_t g = 0; g < set.truths.size(); ++g)
+    if (holds(set.truths[g].image) && !found[g] && !Ignored(*set.truths[g].object))
+      ++out.confusion[set.truths[g].category][K];
+  return out;
+}
+
+FScoreEvaluation AccumulateFScore(const FScoreMatches& matches, const std::vector<std::string>& classes,
+                                  const FScoreOptions& options) {
+  const int K = int(classes.size());
+  const std::vector<int>& npos = matches.npos;
+  FScoreEvaluation out;
+  out.classes.resize(K);
+  std::vector<std::vector<std::pair<double, Outcome>>> scored(K);
+  std::vector<std::pair<double, Outcome>> all;
+  for (const FScoreMatchedDetection& det : matches.detections) {
+    const Outcome o = det.outcome;
     scored[det.category].emplace_back(det.score, o);
     all.emplace_back(det.score, o);
     if (det.score < options.confidence) continue;
@@ -115,7 +152,7 @@ FScoreEvaluation EvaluateFScore(const EvalSet& set, const FScoreOptions& options
   int macro_n = 0;
   for (int k = 0; k < K; ++k) {
     FScoreCounts& c = out.classes[k];
-    c.name = set.classes[k];
+    c.name = classes[k];
     c.fn = npos[k] - c.tp;
     Finish(c, options.beta);
     FindBestConfidence(scored[k], npos[k], options.beta, c);
@@ -131,22 +168,7 @@ FScoreEvaluation EvaluateFScore(const EvalSet& set, const FScoreOptions& options
   Finish(out.overall, options.beta);
   FindBestConfidence(all, std::accumulate(npos.begin(), npos.end(), 0), options.beta, out.overall);
   out.macro_f = macro_n == 0 ? 0 : macro / macro_n;
-
-  out.confusion.assign(K + 1, std::vector<int>(K + 1, 0));
-  const std::vector<int> any_class = Match(set, options, options.confidence, /*by_class=*/false);
-  std::vector<char> found(set.truths.size(), 0);
-  for (size_t d = 0; d < set.detections.size(); ++d) {
-    const int g = any_class[d];
-    if (g == -2) continue;  // below the confidence
-    if (g == -1) {
-      ++out.confusion[K][set.detections[d].category];
-    } else if (!Ignored(*set.truths[g].object)) {
-      ++out.confusion[set.truths[g].category][set.detections[d].category];
-      found[g] = 1;
-    }
-  }
-  for (size_t g = 0; g < set.truths.size(); ++g)
-    if (!found[g] && !Ignored(*set.truths[g].object)) ++out.confusion[set.truths[g].category][K];
+  out.confusion = matches.confusion;
   return out;
 }
 

@@ -45,6 +45,28 @@ struct FScoreEvaluation {
 
 FScoreEvaluation EvaluateFScore(const EvalSet& set, const FScoreOptions& options);
 
+// The matchings of each detection, what the counts are made from: so that images matched
+// apart (shards of one run, infer/eval_partial.h) give the figures of one run.
+enum class FScoreOutcome : int { kFalsePositive = 0, kTruePositive = 1, kIgnored = 2 };
+struct FScoreMatchedDetection {
+  int index = 0;     // EvalSet::detections index
+  int category = 0;  // EvalSet::classes index
+  double score = 0;
+  FScoreOutcome outcome = FScoreOutcome::kFalsePositive;  // matched within its class at confidence 0
+};
+struct FScoreMatches {
+  std::vector<int> npos;  // per class: truths neither crowd nor difficult
+  std::vector<FScoreMatchedDetection> detections;  // in EvalSet::detections order
+  std::vector<std::vector<int>> confusion;  // as FScoreEvaluation::confusion (sums over images)
+};
+
+// The matchings over the images whose `held` entry is non-zero (every image when null).
+FScoreMatches MatchFScore(const EvalSet& set, const FScoreOptions& options, const std::vector<char>* held = nullptr);
+
+// The figures of `matches` (of every image of a run), `classes` in EvalSet order.
+FScoreEvaluation AccumulateFScore(const FScoreMatches& matches, const std::vector<std::string>& classes,
+                                  const FScoreOptions& options);
+
 // (1 + beta^2) P R / (beta^2 P + R), 0 when P = R = 0.
 double FBeta(double precision, double recall, double beta);
 

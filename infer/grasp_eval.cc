@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "infer/grasp_eval.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -27,7 +28,7 @@ double GraspAngleGap(double a_rad, double b_rad) {
   return std::fabs(m - pi / 2);
 }
 
-GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options) {
+GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options, const std::vector<char>* held) {
   std::vector<std::vector<Grasp>> truths(set.images.size());
   for (const EvalObject& t : set.truths)
     if (set.classes.empty() || set.classes[t.category] != kNegativeGraspClass) CollectGrasps(t, truths[t.image]);
@@ -43,14 +44,17 @@ GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options) 
     }
   }
   const double max_gap = options.max_angle_deg * std::numbers::pi / 180;
-  GraspEvaluation out;
+  int images_without_truth = 0;
+  std::vector<GraspImageResult> per_image;
   for (size_t i = 0; i < set.images.size(); ++i) {
+    if (held && !(*held)[i]) continue;
     if (truths[i].empty()) {
-      ++out.images_without_truth;
+      ++images_without_truth;
       continue;
     }
     GraspImageResult r;
     r.image = set.images[i]->Stem();
+    r.index = int(i);
     r.predicted = top[i].has_value();
     if (r.predicted) {
       for (const Grasp& g : truths[i]) {
@@ -64,11 +68,22 @@ GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options) 
       }
       r.success = r.best_iou > options.min_iou;
     }
+    per_image.push_back(std::move(r));
+  }
+  return GraspEvaluationOf(std::move(per_image), images_without_truth);
+}
+
+GraspEvaluation GraspEvaluationOf(std::vector<GraspImageResult> per_image, int images_without_truth) {
+  std::stable_sort(per_image.begin(), per_image.end(),
+                   [](const GraspImageResult& a, const GraspImageResult& b) { return a.index < b.index; });
+  GraspEvaluation out;
+  out.images_without_truth = images_without_truth;
+  for (const GraspImageResult& r : per_image) {
     ++out.images;
     out.successes += r.success;
-    out.per_image.push_back(std::move(r));
   }
   out.accuracy = out.images == 0 ? 0 : double(out.successes) / out.images;
+  out.per_image = std::move(per_image);
   return out;
 }
 

@@ -22,6 +22,7 @@ struct GraspOptions {
 
 struct GraspImageResult {
   std::string image;          // stem
+  int index = 0;              // EvalSet::images index
   bool predicted = false;     // the image has a predicted grasp
   bool success = false;
   double best_iou = 0;        // best IoU among truths within the angle gap (0 without)
@@ -39,7 +40,13 @@ struct GraspEvaluation {
 // Grasps are objects whose geometry is a Grasp, and the `grasps` of any object; ground
 // truth of class "negative" (Cornell's cneg rectangles) is left out. Detections are
 // class-agnostic (the evaluator builds the set so).
-GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options);
+// `held`: only the images whose entry is non-zero (every image when null).
+GraspEvaluation EvaluateGrasps(const EvalSet& set, const GraspOptions& options,
+                               const std::vector<char>* held = nullptr);
+
+// The evaluation of per-image results (of images scored apart: shards of one run, in any
+// order) and the count of images without truth.
+GraspEvaluation GraspEvaluationOf(std::vector<GraspImageResult> per_image, int images_without_truth);
 
 // |((a - b + pi/2) mod pi) - pi/2| in radians, mod with a non-negative result.
 double GraspAngleGap(double a_rad, double b_rad);

@@ -47,27 +47,36 @@ struct ClassTruths {
   std::vector<int> images;  // image of each id, for equal_range
 };
 
-VocClassResult EvaluateClass(const EvalSet& set, const std::vector<Shape>& truth_shapes,
-                             const std::vector<Shape>& detection_shapes, const ClassTruths& truths,
-                             std::vector<int> detections, const VocOptions& options) {
-  VocClassResult out;
-  for (int g : truths.ids) out.npos += !set.truths[g].object->difficult;
-  if (options.ties == TieOrder::kNumpy) {
-    std::sort(detections.begin(), detections.end(),
-              [&](int a, int b) { return set.detections[a].input < set.detections[b].input; });
-    std::vector<double> negated(detections.size());
-    for (size_t k = 0; k < detections.size(); ++k) negated[k] = -set.detections[detections[k]].score;
+// The score order of a class's detections: stable over `ids` (in EvalSet order), or as
+// np.argsort(-score) leaves it over them in input order.
+template <typename Score, typename Input>
+void OrderByScore(std::vector<int>& ids, TieOrder ties, const Score& score, const Input& input) {
+  if (ties == TieOrder::kNumpy) {
+    std::sort(ids.begin(), ids.end(), [&](int a, int b) { return input(a) < input(b); });
+    std::vector<double> negated(ids.size());
+    for (size_t k = 0; k < ids.size(); ++k) negated[k] = -score(ids[k]);
     std::vector<int> sorted;
-    for (int k : NumpyArgsort(negated)) sorted.push_back(detections[static_cast<size_t>(k)]);
-    detections = std::move(sorted);
+    sorted.reserve(ids.size());
+    for (int k : NumpyArgsort(negated)) sorted.push_back(ids[static_cast<size_t>(k)]);
+    ids = std::move(sorted);
   } else {
-    std::stable_sort(detections.begin(), detections.end(),
-                     [&](int a, int b) { return set.detections[a].score > set.detections[b].score; });
+    std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) { return score(a) > score(b); });
   }
+}
+
+// Matches one class's detections of the held images in score order; npos of its held truths.
+void MatchClass(const EvalSet& set, const std::vector<Shape>& truth_shapes, const std::vector<Shape>& detection_shapes,
+                const ClassTruths& truths, std::vector<int> detections, const VocOptions& options,
+                const std::vector<char>* held, int& npos, std::vector<VocOutcome>& outcomes) {
+  npos = 0;
+  for (int g : truths.ids) npos += (!held || (*held)[set.truths[g].image]) && !set.truths[g].object->difficult;
+  OrderByScore(
+      detections, options.ties, [&](int d) { return set.detections[d].score; },
+      [&](int d) { return set.detections[d].input; });
   std::vector<char> taken(truths.ids.size(), 0);
-  double tp = 0, fp = 0;
   for (int d : detections) {
     const int image = set.detections[d].image;
+    if (held && !(*held)[image]) continue;
     auto [lo, hi] = std::equal_range(truths.images.begin(), truths.images.end(), image);
     double ovmax = -std::numeric_limits<double>::infinity();
     int jmax = -1;
@@ -93,18 +102,33 @@ VocClassResult EvaluateClass(const EvalSet& set, const std::vector<Shape>& truth
     }
     const bool over = options.test == IouTest::kGreater ? ovmax > options.iou_threshold
                                                         : ovmax >= options.iou_threshold;
+    VocOutcome& o = outcomes[d];
     if (over) {
       if (set.truths[truths.ids[jmax]].object->difficult) {
-        // neither TP nor FP
+        o = VocOutcome::kIgnored;  // neither TP nor FP
       } else if (!taken[jmax]) {
-        tp += 1;
+        o = VocOutcome::kTruePositive;
         taken[jmax] = 1;
       } else {
-        fp += 1;
+        o = VocOutcome::kFalsePositive;
       }
     } else {
-      fp += 1;
+      o = VocOutcome::kFalsePositive;
     }
+  }
+}
+
+// The PR curve of one class: its detections (indices into `all`, in EvalSet order).
+VocClassResult AccumulateClass(const std::vector<VocMatchedDetection>& all, std::vector<int> detections, int npos,
+                               const VocOptions& options) {
+  VocClassResult out;
+  out.npos = npos;
+  OrderByScore(
+      detections, options.ties, [&](int d) { return all[d].score; }, [&](int d) { return all[d].input; });
+  double tp = 0, fp = 0;
+  for (int d : detections) {
+    if (all[d].outcome == VocOutcome::kTruePositive) tp += 1;
+    if (all[d].outcome == VocOutcome::kFalsePositive) fp += 1;
     // Ignored detections keep their place in the curve with unchanged counts, as in
     // voc_eval's cumulative sums.
     out.recall.push_back(tp / double(out.npos));
@@ -150,12 +174,18 @@ double AllPointAp(const std::vector<double>& recall, const std::vector<double>& 
 }
 
 VocEvaluation EvaluateVoc(const EvalSet& set, const VocOptions& options) {
+  return AccumulateVoc(MatchVoc(set, options), set.classes, options);
+}
+
+VocMatches MatchVoc(const EvalSet& set, const VocOptions& options, const std::vector<char>* held) {
   const int K = int(set.classes.size());
   std::vector<Shape> truth_shapes(set.truths.size()), detection_shapes(set.detections.size());
-  tbb::parallel_for(size_t(0), set.truths.size(),
-                    [&](size_t i) { truth_shapes[i] = ShapeOf(set.truths[i], options.overlap); });
-  tbb::parallel_for(size_t(0), set.detections.size(),
-                    [&](size_t i) { detection_shapes[i] = ShapeOf(set.detections[i], options.overlap); });
+  tbb::parallel_for(size_t(0), set.truths.size(), [&](size_t i) {
+    if (!held || (*held)[set.truths[i].image]) truth_shapes[i] = ShapeOf(set.truths[i], options.overlap);
+  });
+  tbb::parallel_for(size_t(0), set.detections.size(), [&](size_t i) {
+    if (!held || (*held)[set.detections[i].image]) detection_shapes[i] = ShapeOf(set.detections[i], options.overlap);
+  });
 
   std::vector<ClassTruths> truths(K);
   for (int g = 0; g < int(set.truths.size()); ++g) {  // set.truths is in (image, file) order
@@ -165,11 +195,31 @@ VocEvaluation EvaluateVoc(const EvalSet& set, const VocOptions& options) {
   std::vector<std::vector<int>> detections(K);
   for (int d = 0; d < int(set.detections.size()); ++d) detections[set.detections[d].category].push_back(d);
 
+  VocMatches out;
+  out.npos.resize(K);
+  std::vector<VocOutcome> outcomes(set.detections.size(), VocOutcome::kFalsePositive);
+  tbb::parallel_for(0, K, [&](int k) {
+    MatchClass(set, truth_shapes, detection_shapes, truths[k], std::move(detections[k]), options, held, out.npos[k],
+               outcomes);
+  });
+  for (int d = 0; d < int(set.detections.size()); ++d) {
+    const EvalObject& o = set.detections[d];
+    if (held && !(*held)[o.image]) continue;
+    out.detections.push_back(VocMatchedDetection{d, o.input, o.category, o.score, outcomes[d]});
+  }
+  return out;
+}
+
+VocEvaluation AccumulateVoc(const VocMatches& matches, const std::vector<std::string>& classes,
+                            const VocOptions& options) {
+  const int K = int(classes.size());
+  std::vector<std::vector<int>> detections(K);
+  for (int d = 0; d < int(matches.detections.size()); ++d) detections[matches.detections[d].category].push_back(d);
   VocEvaluation out;
   out.classes.resize(K);
   tbb::parallel_for(0, K, [&](int k) {
-    out.classes[k] = EvaluateClass(set, truth_shapes, detection_shapes, truths[k], std::move(detections[k]), options);
-    out.classes[k].name = set.classes[k];
+    out.classes[k] = AccumulateClass(matches.detections, std::move(detections[k]), matches.npos[k], options);
+    out.classes[k].name = classes[k];
   });
   double sum = 0;
   int n = 0;

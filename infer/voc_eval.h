@@ -64,6 +64,30 @@ struct VocEvaluation {
 // Ties in score keep (image order, file order).
 VocEvaluation EvaluateVoc(const EvalSet& set, const VocOptions& options);
 
+// The matching of one detection, what its class's PR curve is built from: so that images
+// matched apart (shards of one run, infer/eval_partial.h) give the figures of one run.
+enum class VocOutcome : int { kFalsePositive = 0, kTruePositive = 1, kIgnored = 2 };
+struct VocMatchedDetection {
+  int index = 0;     // EvalSet::detections index
+  int input = 0;     // EvalObject::input (the numpy tie order reads it)
+  int category = 0;  // EvalSet::classes index
+  double score = 0;
+  VocOutcome outcome = VocOutcome::kFalsePositive;
+};
+struct VocMatches {
+  std::vector<int> npos;  // per class: non-difficult truths
+  std::vector<VocMatchedDetection> detections;  // in EvalSet::detections order
+};
+
+// The matching over the images whose `held` entry is non-zero (every image when null).
+// Each class's detections are matched in the score order of all of them, so that ties
+// resolved by numpy's argsort fall as in one run.
+VocMatches MatchVoc(const EvalSet& set, const VocOptions& options, const std::vector<char>* held = nullptr);
+
+// The PR curves and APs of `matches` (of every image of a run), `classes` in EvalSet order.
+VocEvaluation AccumulateVoc(const VocMatches& matches, const std::vector<std::string>& classes,
+                            const VocOptions& options);
+
 // The two AP formulas on a PR curve, exactly as voc_ap() computes them.
 double ElevenPointAp(const std::vector<double>& recall, const std::vector<double>& precision);
 double AllPointAp(const std::vector<double>& recall, const std::vector<double>& precision);
