@@ -2,6 +2,7 @@ graspkit_add_test(infer
   SRCS
     coco_eval_test.cc
     dota_poly_iou_test.cc
+    eval_partial_test.cc
     eval_plots_test.cc
     eval_set_test.cc
     fscore_test.cc
