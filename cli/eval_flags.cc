@@ -191,7 +191,7 @@ Report Evaluation(EvalFlags& flags, infer::EvalPlots* plots) {
     m.eval = o;
     flags.model.options.threads = o.threads;
     m.infer = ResolveModelFlags(flags.model, flags.output.quiet);
-    m.keep = {flags.save_to, flags.save, o.overwrite, flags.model.timings};
+    m.keep = {flags.save_to, flags.save, o.overwrite, flags.model.timings, {}};
     OrDie(infer::EvaluateModel(m, report, plots));
     return report;
   }

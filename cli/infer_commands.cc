@@ -8,6 +8,7 @@
 #include "cli/cli_util.h"
 #include "cli/commands.h"
 #include "cli/eval_flags.h"
+#include "core/shard.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
 #include "infer/detection_writer.h"
@@ -19,7 +20,7 @@ namespace {
 
 struct InferFlags {
   ModelFlags model;
-  std::string images, out, to = "coco-results", from, check, dataset_classes, export_cut;
+  std::string images, out, to = "coco-results", from, check, dataset_classes, export_cut, shard;
   bool overwrite = false;
   OutputFlags output;
 };
@@ -52,11 +53,21 @@ void RunInfer(InferFlags& flags) {
   if (!flags.from.empty()) o.images_format = OrDie(formats::ParseFormat(flags.from));
   if (!flags.dataset_classes.empty()) o.dataset_classes = OrDie(formats::ReadClassNames(flags.dataset_classes));
   infer::DetectionOutput out{flags.to, flags.out, flags.overwrite ? Overwrite::kYes : Overwrite::kNo,
-                             flags.model.timings};
+                             flags.model.timings, {}};
   OrDie(infer::ValidateOutput(out));
   Report report;
   auto model = OrDie(infer::Model::Open(o.model, report));
-  const Dataset source = OrDie(infer::ReadImageSource(o, report));
+  Dataset source = OrDie(infer::ReadImageSource(o, report));
+  if (!flags.shard.empty()) {
+    const Shard shard = OrDie(ParseShard(flags.shard));
+    std::vector<std::pair<size_t, std::string>> items;
+    const size_t all = source.samples.size();
+    source = infer::ShardOfSource(source, shard, items);
+    out.config = infer::InferConfiguration(o, flags.to);
+    out.config["shard"] = ShardRecord(shard, out.config, items);
+    report.figures()["shard"] = shard.ToString();
+    report.text() += fmt::format("shard {}: {} of {} images\n", shard.ToString(), items.size(), all);
+  }
   auto writer = OrDie(infer::DetectionWriter::Open(out, source));
   const infer::InferRun run = OrDie(infer::RunInference(o, model, source, report, writer->Stream(report)));
   OrDie(writer->Finish(run, report));
@@ -98,6 +109,10 @@ void RegisterInferCommand(CLI::App& app) {
                   "With --check: write the graph as OpenCV runs it (Identity initializers folded, decode cut off) to "
                   "this .onnx file, for other OpenCV-based runners; its outputs are the raw head maps");
   cmd->add_flag("--overwrite", flags->overwrite, "Replace existing outputs");
+  cmd->add_option("--shard", flags->shard,
+                  "Run on this shard's images only: K/N | auto | auto/N (as eval --shard; split by the hash of each "
+                  "image's path). The output holds those images' detections, exactly as one run gives them (COCO "
+                  "image ids included), and OUT.graspkit.json records the shard (index, count, run hash, images)");
   AddModelFlags(*cmd, flags->model);
   cmd->get_option("--model")->required(false);
   AddOutputFlags(*cmd, flags->output);

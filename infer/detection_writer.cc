@@ -87,6 +87,14 @@ Status DetectionWriter::Finish(const InferRun& run, Report& report) {
     timings.emplace(std::move(staged));
     GRASPKIT_RETURN_IF_ERROR(WriteFile(timings->staging(), TimingCsv(run.timings)));
   }
+  // The configuration of the kinds formats::Write does not record (it does its own).
+  std::optional<AtomicOutput> config;
+  const bool dataset_kind = output_.to != "coco-results" && output_.to != "dota-task1" && output_.to != "voc-det";
+  if (!output_.config.is_null() && !dataset_kind) {
+    GRASPKIT_TRY(AtomicOutput staged, AtomicOutput::Create(formats::ConfigPathFor(output_.out), Overwrite::kYes));
+    config.emplace(std::move(staged));
+    GRASPKIT_RETURN_IF_ERROR(WriteFile(config->staging(), output_.config.dump(2) + "\n"));
+  }
   if (file_) {
     if (!streaming_) {
       for (size_t i = 0; i < run.detections.samples.size(); ++i) {
@@ -112,8 +120,15 @@ Status DetectionWriter::Finish(const InferRun& run, Report& report) {
     GRASPKIT_TRY(write.format, formats::ParseFormat(output_.to));
     write.images = formats::ImageMode::kNone;
     write.overwrite = output_.overwrite;
-    GRASPKIT_RETURN_IF_ERROR(formats::Write(run.detections, output_.out, write, report));
+    if (output_.config.is_null()) {
+      GRASPKIT_RETURN_IF_ERROR(formats::Write(run.detections, output_.out, write, report));
+    } else {
+      nlohmann::ordered_json recorded = output_.config;
+      recorded["write"] = formats::ToJson(write);
+      GRASPKIT_RETURN_IF_ERROR(formats::WriteWithConfig(run.detections, output_.out, write, recorded, report));
+    }
   }
+  if (config) GRASPKIT_RETURN_IF_ERROR(config->Commit());
   if (timings) GRASPKIT_RETURN_IF_ERROR(timings->Commit());
   return {};
 }

@@ -26,6 +26,9 @@ struct DetectionOutput {
   std::filesystem::path out;
   Overwrite overwrite = Overwrite::kNo;
   std::filesystem::path timings;  // CSV image,stage,milliseconds,class (eval --metric latency reads it); empty: none
+  // Not null: recorded as ConfigPathFor(out) beside the output, whatever its kind, and
+  // replaced with it (a sharded run's configuration carries its shard record).
+  nlohmann::ordered_json config;
 };
 // Fails on an unknown kind, or an output that exists without Overwrite::kYes.
 Status ValidateOutput(const DetectionOutput& output);

@@ -15,6 +15,7 @@
 #include "core/angle_conventions.h"
 #include "core/image_codecs.h"
 #include "core/progress.h"
+#include "formats/coco.h"
 #include "infer/eval_report.h"
 #include "infer/mask_assembly.h"
 
@@ -409,6 +410,50 @@ void ReportInferRun(const InferRun& run, const Model& model, Report& report) {
   ReportLatency(SummariseLatency(run.timings), latency);
   report.text() += latency.text();
   figures["latency"] = latency.figures()["rows"];
+}
+
+Dataset ShardOfSource(const Dataset& source, const Shard& shard, std::vector<std::pair<size_t, std::string>>& items) {
+  std::vector<std::string> keys;
+  keys.reserve(source.samples.size());
+  for (const Sample& s : source.samples) keys.push_back(s.image_path);
+  const std::vector<int64_t> ids = formats::CocoImageIds(source);
+  Dataset out;
+  out.root = source.root;
+  out.categories = source.categories;
+  out.attributes = source.attributes;
+  for (size_t i : shard.Select(keys)) {
+    out.samples.push_back(source.samples[i]);
+    out.samples.back().source_id = ids[i];
+    items.emplace_back(i, keys[i]);
+  }
+  return out;
+}
+
+nlohmann::ordered_json InferConfiguration(const InferOptions& options, const std::string& to) {
+  nlohmann::ordered_json c;
+  c["command"] = "infer";
+  c["model"] = options.model.model.string();
+  c["model_config"] = options.model.config.string();
+  c["head"] = HeadName(options.model.head);
+  c["imgsz"] = {options.model.width, options.model.height};
+  c["classes"] = options.model.class_names;
+  c["images"] = options.images.string();
+  c["images_format"] = options.images_format ? nlohmann::ordered_json(formats::FormatName(*options.images_format))
+                                             : nlohmann::ordered_json();
+  c["dataset_classes"] = options.dataset_classes;
+  c["to"] = to;
+  auto optional = [](const auto& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(); };
+  c["conf"] = optional(options.conf);
+  c["iou"] = optional(options.iou);
+  c["max_det"] = optional(options.max_det);
+  c["agnostic"] = options.agnostic;
+  c["resize"] = options.model.resize ? nlohmann::ordered_json(*options.model.resize == Resize::kStretch ? "stretch" : "letterbox")
+                                     : nlohmann::ordered_json();
+  c["mean"] = optional(options.model.mean);
+  c["std"] = optional(options.model.std);
+  c["lenient"] = options.lenient;
+  c["threads"] = options.threads;
+  return c;
 }
 
 }  // namespace graspkit::infer

@@ -21,6 +21,7 @@
 #include "core/error.h"
 #include "core/files.h"
 #include "core/report.h"
+#include "core/shard.h"
 #include "formats/format.h"
 #include "infer/latency_eval.h"
 #include "infer/model.h"
@@ -71,6 +72,17 @@ using DetectionStream = std::function<Status(size_t index, const Sample& detecti
 // photo, has no area are dropped and counted (they can match nothing).
 Result<InferRun> RunInference(const InferOptions& options, Model& model, const Dataset& source, Report& report,
                               const DetectionStream& stream = {});
+
+// The images of `source` that `shard` holds (core/shard.h; keyed by image path), in source
+// order, each carrying the COCO image id it has in the whole source (so that a shard's
+// coco-results name images as one run's do); `items` receives [position in source, key]
+// of each, for the shard record.
+Dataset ShardOfSource(const Dataset& source, const Shard& shard, std::vector<std::pair<size_t, std::string>>& items);
+
+// What a run was asked to do, for the configuration file of a sharded run's output (its
+// RunHash tells the runs of shards apart): the model, the images, the output kind and the
+// post-processing given.
+nlohmann::ordered_json InferConfiguration(const InferOptions& options, const std::string& to);
 
 // The per-stage latency table and the throughput figures in `report`.
 void ReportInferRun(const InferRun& run, const Model& model, Report& report);
