@@ -1,6 +1,7 @@
 graspkit_add_test(cli
   SRCS
     basics_test.cc
+    merge_cli_test.cc
   LABELS cli
 )
 

@@ -2,6 +2,8 @@
 // `graspkit infer` and `graspkit eval --model` end to end: outputs, the timing log that
 // eval --metric latency reads, model-assisted labels, and bad input (corrupt models,
 // images that do not decode, wrong sizes and class lists) refused with nothing written.
+#include <set>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -200,6 +202,53 @@ TEST(InferCli, BundledModelScoresOnUnseenScenesAndEvalModelEqualsInferThenEval) 
   for (const char* key : {"AP", "AP50", "AP75", "AR100"}) {
     EXPECT_NEAR(one[key].get<double>(), two[key].get<double>(), 1e-9) << key;
   }
+}
+
+}  // namespace
+}  // namespace graspkit
+
+namespace graspkit {
+namespace {
+
+// Two shards' coco-results hold exactly the detections of one run (image ids included),
+// each a valid results list of its own images, and each records its shard beside it.
+TEST(InferCli, TwoShardsHoldTheDetectionsOfOneRun) {
+  TempDir dir;
+  const std::string model = (SourceDir() / "samples/models/tabletop-yolov8.onnx").string();
+  auto run = [&](const std::string& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"infer", "--model", model, "--images", Tabletop(), "--out", (dir / out).string(),
+                                     "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = RunGraspkit(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  run("one.json", {});
+  run("s0.json", {"--shard", "0/2"});
+  run("s1.json", {"--shard", "1/2"});
+  const auto one = nlohmann::json::parse(ReadText(dir / "one.json"));
+  ASSERT_GT(one.size(), 10u);
+  std::multiset<std::string> whole, shards;
+  for (const auto& d : one) whole.insert(d.dump());
+  std::set<int64_t> images[2];
+  const std::string names[2] = {"s0.json", "s1.json"};
+  for (int k = 0; k < 2; ++k) {
+    const auto part = nlohmann::json::parse(ReadText(dir / names[k]));
+    EXPECT_GT(part.size(), 0u);
+    EXPECT_LT(part.size(), one.size());
+    for (const auto& d : part) {
+      shards.insert(d.dump());
+      images[k].insert(d.at("image_id").get<int64_t>());
+    }
+    const auto config = nlohmann::json::parse(ReadText(dir / (names[k] + ".graspkit.json")));
+    EXPECT_EQ(config.at("shard").at("index"), k);
+    EXPECT_EQ(config.at("shard").at("count"), 2);
+    EXPECT_EQ(config.at("shard").at("items").size(), 5u);  // 10 photos
+  }
+  EXPECT_EQ(shards, whole);
+  for (int64_t id : images[0]) EXPECT_EQ(images[1].count(id), 0u) << "image " << id << " in both shards";
+  // The two shards are one run: the same run hash.
+  EXPECT_EQ(nlohmann::json::parse(ReadText(dir / "s0.json.graspkit.json")).at("shard").at("run"),
+            nlohmann::json::parse(ReadText(dir / "s1.json.graspkit.json")).at("shard").at("run"));
 }
 
 }  // namespace
