@@ -502,9 +502,9 @@ Status CheckParts(const std::vector<Part>& parts) {
   for (int k = 0; k < first.shard.count; ++k)
     if (!by_index[k]) missing.push_back(k);
   if (!missing.empty())
-    return Fail(fmt::format("merge: {} of {} shards missing: {} {} (given {} parts of run {})", missing.size(),
+    return Fail(fmt::format("merge: {} of {} shards missing: {} {} (given {} part{} of run {})", missing.size(),
                             first.shard.count, missing.size() == 1 ? "shard" : "shards", IndexList(missing),
-                            parts.size(), first.run));
+                            parts.size(), parts.size() == 1 ? "" : "s", first.run));
   // Same run and options: what reading counted must agree, or an input changed between shards.
   for (const Part& p : parts) {
     if (p.doc["read"] != first.doc["read"])
