@@ -71,6 +71,36 @@ void WriteCoco(const fs::path& dir) {
   WriteText(dir / "det.json", dt.dump());
 }
 
+// COCO keypoints: 24 images of persons with 3 keypoints (some with none labelled, which
+// OKS ignores), detections with jittered keypoints and a box.
+void WriteKeypoints(const fs::path& dir) {
+  std::mt19937 rng(13);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  nlohmann::json gt, dt = nlohmann::json::array();
+  gt["categories"].push_back({{"id", 1}, {"name", "person"}, {"keypoints", {"head", "hand", "foot"}}});
+  int annotation = 1;
+  for (int i = 0; i < 24; ++i) {
+    gt["images"].push_back({{"id", i + 1}, {"file_name", fmt::format("k{:02}.jpg", i)}, {"width", 640}, {"height", 480}});
+    for (int p = std::uniform_int_distribution<int>(1, 3)(rng); p > 0; --p) {
+      const double w = uniform(30, 200), h = uniform(60, 300), x = uniform(0, 630 - w), y = uniform(0, 470 - h);
+      const bool labelled = uniform(0, 1) > 0.15;
+      nlohmann::json points = nlohmann::json::array(), jittered = nlohmann::json::array();
+      for (int k = 0; k < 3; ++k) {
+        const double px = x + uniform(0, w), py = y + uniform(0, h);
+        points.insert(points.end(), {labelled ? px : 0, labelled ? py : 0, labelled ? 2 : 0});
+        jittered.insert(jittered.end(), {px + uniform(-12, 12), py + uniform(-12, 12), 1});
+      }
+      gt["annotations"].push_back({{"id", annotation++}, {"image_id", i + 1}, {"category_id", 1}, {"iscrowd", 0},
+                                   {"area", w * h * 0.6}, {"bbox", {x, y, w, h}},
+                                   {"num_keypoints", labelled ? 3 : 0}, {"keypoints", points}});
+      dt.push_back({{"image_id", i + 1}, {"category_id", 1}, {"score", GridScore(rng)}, {"bbox", {x, y, w, h}},
+                    {"keypoints", jittered}});
+    }
+  }
+  WriteText(dir / "kp_gt.json", gt.dump());
+  WriteText(dir / "kp_det.json", dt.dump());
+}
+
 std::string VocObject(const std::string& name, bool difficult, double score, int x0, int y0, int x1, int y1) {
   std::string s = "<object><name>" + name + "</name><difficult>" + (difficult ? "1" : "0") + "</difficult>";
   if (score >= 0) s += fmt::format("<score>{}</score>", score);
@@ -156,6 +186,7 @@ class EvalPartial : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir();
     WriteCoco(dir_->path());
+    WriteKeypoints(dir_->path());
     WriteVocAndDota(dir_->path());
     WriteCornell(dir_->path());
     WriteSequences(dir_->path());
@@ -230,6 +261,13 @@ TEST_F(EvalPartial, CocoSegmThreeShardsGiveOneRunsFigures) {
   EvalOptions o = Options(Metric::kCoco, "gt.json", "det.json");
   o.iou_type = IouType::kSegm;
   ExpectMergeIsOneRun(o, 3, "coco-segm");
+}
+
+TEST_F(EvalPartial, CocoKeypointsThreeShardsGiveOneRunsFigures) {
+  EvalOptions o = Options(Metric::kCoco, "kp_gt.json", "kp_det.json");
+  o.iou_type = IouType::kKeypoints;
+  o.kpt_sigmas = {0.08, 0.1, 0.12};
+  ExpectMergeIsOneRun(o, 3, "coco-keypoints");
 }
 
 TEST_F(EvalPartial, Voc07FourShards) { ExpectMergeIsOneRun(Options(Metric::kVoc07, "voc_gt", "voc_det"), 4, "voc07"); }
