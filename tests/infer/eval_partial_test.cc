@@ -315,6 +315,29 @@ TEST_F(EvalPartial, MergeRefusesPartsOfDifferentRuns) {
                                                    a[0].string(), b[1].string(), RunOf(a[0]), RunOf(b[1])));
 }
 
+// Detections rewritten between two shards' runs (same paths, same options): the inputs'
+// hashes in the run hash tell them apart.
+TEST_F(EvalPartial, MergeRefusesPartsOfInputsThatChangedBetweenShards) {
+  TempDir own;
+  fs::copy_file(*dir_ / "gt.json", own / "gt.json");
+  fs::copy_file(*dir_ / "det.json", own / "det.json");
+  EvalOptions o = Options(Metric::kCoco, "gt.json", "det.json");
+  o.truth = own / "gt.json";
+  o.detections = own / "det.json";
+  Report report;
+  ASSERT_TRUE(EvaluatePart(o, Shard{0, 2}, own / "p0.json", report));
+  nlohmann::json detections = nlohmann::json::parse(ReadText(own / "det.json"));
+  detections[0]["score"] = 0.01;
+  WriteText(own / "det.json", detections.dump());
+  ASSERT_TRUE(EvaluatePart(o, Shard{1, 2}, own / "p1.json", report));
+  const Result<Report> merged = MergeEvaluationParts({own / "p0.json", own / "p1.json"});
+  ASSERT_FALSE(merged);
+  EXPECT_EQ(merged.error().ToString(),
+            fmt::format("merge: {} and {} are parts of different runs (run {} and {}; inputs differ)",
+                        (own / "p0.json").string(), (own / "p1.json").string(), RunOf(own / "p0.json"),
+                        RunOf(own / "p1.json")));
+}
+
 TEST_F(EvalPartial, MergeRefusesAMissingShard) {
   const std::vector<fs::path> p = WriteParts(Options(Metric::kCoco, "gt.json", "det.json"), 4, "missing");
   const Result<Report> merged = MergeEvaluationParts({p[0], p[1], p[3]});
