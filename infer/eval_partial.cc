@@ -2,8 +2,8 @@
 #include "infer/eval_partial.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
-#include <cstring>
 #include <map>
 #include <optional>
 #include <utility>
@@ -675,12 +675,16 @@ Status EvaluatePart(const EvalOptions& options, const Shard& shard, const fs::pa
 bool IsEvaluationPart(const fs::path& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;
-  char head[64] = {};
-  const size_t n = std::fread(head, 1, sizeof(head) - 1, f);
+  char head[256] = {};
+  const size_t n = std::fread(head, 1, sizeof(head), f);
   std::fclose(f);
-  // A part starts with its version key (JsonText writes no spaces).
+  // A part starts with its version key; blanks are skipped, so that one re-indented (jq)
+  // is still known.
+  std::string text;
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isspace(static_cast<unsigned char>(head[i]))) text.push_back(head[i]);
   const std::string expected = std::string("{\"") + kVersionKey + "\":";
-  return n >= expected.size() && std::memcmp(head, expected.data(), expected.size()) == 0;
+  return text.compare(0, expected.size(), expected) == 0;
 }
 
 Result<Report> MergeEvaluationParts(const std::vector<fs::path>& paths, int threads) {

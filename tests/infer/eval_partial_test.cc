@@ -375,9 +375,17 @@ TEST_F(EvalPartial, MergeRefusesAFileThatIsNotAPart) {
   EXPECT_EQ(merged.error().ToString(), truth.string() + ": not an evaluation part (eval --partial writes them)");
 }
 
-TEST_F(EvalPartial, MergeRefusesAPartCutShort) {
+TEST_F(EvalPartial, ReIndentedPartMergesAndOneCutShortIsRefused) {
   const std::vector<fs::path> p = WriteParts(Options(Metric::kVoc07, "voc_gt", "voc_det"), 2, "cut");
   EXPECT_TRUE(IsEvaluationPart(p[0]));
+  // Re-indented (as jq prints it), a part is still one, and merges the same.
+  const fs::path indented = *dir_ / "cut-indented.json";
+  WriteText(indented, nlohmann::ordered_json::parse(ReadText(p[1])).dump(2));
+  EXPECT_TRUE(IsEvaluationPart(indented));
+  const Result<Report> with_indented = MergeEvaluationParts({p[0], indented}), as_written = MergeEvaluationParts(p);
+  ASSERT_TRUE(with_indented) << with_indented.error().ToString();
+  ASSERT_TRUE(as_written) << as_written.error().ToString();
+  EXPECT_EQ(with_indented->ToJson(), as_written->ToJson());
   const std::string bytes = ReadText(p[0]);
   WriteText(p[0], bytes.substr(0, bytes.size() / 2));
   const Result<Report> merged = MergeEvaluationParts(p);
