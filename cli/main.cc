@@ -33,8 +33,8 @@ int Run(int argc, char** argv) {
   graspkit::cli::RegisterDepthCommands(app);
   graspkit::cli::RegisterMotionCommands(app);
   graspkit::cli::RegisterInferCommands(app);
-  graspkit::cli::RegisterReportCommands(app, argc, argv);
   graspkit::cli::RegisterMergeCommands(app);
+  graspkit::cli::RegisterReportCommands(app, argc, argv);
 
   help->callback([&] {
     CLI::App* topic = &app;

@@ -239,7 +239,14 @@ Status PlaceOwnFiles(const std::vector<Part>& parts, const std::vector<std::pair
     if (!written && images == ImageMode::kLink) {
       fs::create_symlink(fs::absolute(source).lexically_normal(), dest, ec);
     } else {
-      fs::copy_file(source, dest, fs::copy_options::overwrite_existing, ec);
+      // A hard link where the file system allows: the same bytes, none copied, and the
+      // merged output stays whole when the parts are deleted.
+      if (written) fs::remove(dest, ec);
+      fs::create_hard_link(source, dest, ec);
+      if (ec) {
+        ec.clear();
+        fs::copy_file(source, dest, fs::copy_options::overwrite_existing, ec);
+      }
     }
     if (ec) results[i] = Fail("cannot place the shard's file: " + ec.message(), dest);
     (written ? kept : placed) += 1;
@@ -247,7 +254,8 @@ Status PlaceOwnFiles(const std::vector<Part>& parts, const std::vector<std::pair
   for (const Status& status : results)
     if (!status) return status;
   report.Count("label files taken from the shards as they are", kept.load());
-  report.Count(images == ImageMode::kLink ? "images linked" : "images copied", placed.load());
+  report.Count(images == ImageMode::kLink ? "images linked" : "images copied (hard links where the file system allows)",
+               placed.load());
   return {};
 }
 
@@ -266,7 +274,11 @@ Result<int64_t> CopyDisjointFiles(const std::vector<fs::path>& folders, const fs
                                 folders[p].string()));
       const fs::path dest = staging / relative;
       fs::create_directories(dest.parent_path(), ec);
-      fs::copy_file(it->path(), dest, ec);
+      fs::create_hard_link(it->path(), dest, ec);  // as in PlaceOwnFiles
+      if (ec) {
+        ec.clear();
+        fs::copy_file(it->path(), dest, ec);
+      }
       if (ec) return Fail("cannot copy the shard's file: " + ec.message(), dest);
       ++files;
     }

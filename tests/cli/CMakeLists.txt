@@ -1,6 +1,7 @@
 graspkit_add_test(cli
   SRCS
     basics_test.cc
+    merge_cli_test.cc
     scale_examples_test.cc
     shards_test.cc
   LINK_LIBS yaml-cpp
