@@ -11,7 +11,7 @@ work=${1:-/tmp/graspkit-bench-shards}
 rounds=${2:-3}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DGRASPKIT_BENCH=ON >/dev/null
 cmake --build build --target graspkit augment_bench_data -j2 >/dev/null
-graspkit=$PWD/build/cli/graspkit
+graspkit=${GRASPKIT:-$PWD/build/cli/graspkit}
 mkdir -p "$work"
 [ -d "$work/data1000" ] || build/bench/augment/augment_bench_data 1000 "$work/data1000"
 
