@@ -138,5 +138,68 @@ TEST(ScaleExamples, KubernetesIndexedJobThenMergeJobIsOneRun) {
   ExpectSameTree(tmp / "single/part-0", tmp / "run/merged");
 }
 
+// The tabletop sample's truth and the sample network's detections of it, for the eval examples.
+std::map<std::string, std::string> EvalInputs(const TempDir& tmp) {
+  const auto r = testing::RunGraspkit({"infer", "--model", (kSamples / "models/tabletop-yolov8.onnx").string(),
+                                       "--images", (kSamples / "tabletop/labelme").string(), "--out",
+                                       (tmp / "det").string(), "--to", "labelme", "--conf", "0.01", "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return {{"GT", (kSamples / "tabletop/labelme").string()}, {"DET", (tmp / "det").string()}};
+}
+
+TEST(ScaleExamples, SlurmEvalArrayThenMergeIsOneTask) {
+  TempDir tmp;
+  const std::map<std::string, std::string> inputs = EvalInputs(tmp);
+  const std::string array = "bash " + Quote((kExamples / "eval-array.sbatch").string());
+  const std::string merge = "bash " + Quote((kExamples / "eval-merge.sbatch").string());
+  for (const int n : {4, 1}) {
+    const fs::path out = tmp / ("eval" + std::to_string(n));
+    RunTasks(
+        n,
+        [&](int k) {
+          auto env = inputs;
+          env["OUT"] = out.string();
+          env["SLURM_ARRAY_TASK_ID"] = std::to_string(k);
+          env["SLURM_ARRAY_TASK_COUNT"] = std::to_string(n);
+          env["SLURM_CPUS_PER_TASK"] = "1";
+          return env;
+        },
+        array, tmp.path());
+    ASSERT_EQ(RunWith({{"OUT", out.string()}}, merge, tmp / "merge.log"), 0) << testing::ReadText(tmp / "merge.log");
+  }
+  const std::string four = testing::ReadText(tmp / "eval4/report.json");
+  EXPECT_NE(four.find("\"stats\""), std::string::npos) << four;
+  EXPECT_EQ(four, testing::ReadText(tmp / "eval1/report.json"));
+}
+
+TEST(ScaleExamples, KubernetesEvalJobThenMergeJobIsOneRun) {
+  TempDir tmp;
+  const std::map<std::string, std::string> inputs = EvalInputs(tmp);
+  const YAML::Node job = YAML::LoadFile((kExamples / "eval-job.yaml").string());
+  const int completions = job["spec"]["completions"].as<int>();
+  const Container eval = ContainerOf(kExamples / "eval-job.yaml");
+  const Container merge = ContainerOf(kExamples / "eval-merge-job.yaml");
+  ASSERT_EQ(eval.env.at("SHARDS"), std::to_string(completions));
+  for (const int n : {completions, 1}) {
+    const fs::path out = tmp / ("eval" + std::to_string(n));
+    RunTasks(
+        n,
+        [&](int k) {
+          auto env = eval.env;
+          for (const auto& [name, value] : inputs) env[name] = value;
+          env["OUT"] = out.string();
+          env["SHARDS"] = std::to_string(n);
+          env["JOB_COMPLETION_INDEX"] = std::to_string(k);
+          return env;
+        },
+        eval.script, tmp.path());
+    auto env = merge.env;
+    env["OUT"] = out.string();
+    ASSERT_EQ(RunWith(env, merge.script, tmp / "merge.log"), 0) << testing::ReadText(tmp / "merge.log");
+  }
+  EXPECT_EQ(testing::ReadText(tmp / ("eval" + std::to_string(completions)) / "report.json"),
+            testing::ReadText(tmp / "eval1/report.json"));
+}
+
 }  // namespace
 }  // namespace graspkit
