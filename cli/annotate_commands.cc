@@ -16,7 +16,7 @@ namespace graspkit::cli {
 namespace {
 
 constexpr const char* kFormatList =
-    "voc, rolabelimg, labelme, dota, coco, yolo, yolo-seg, yolo-obb, cornell, jacquard, boxlist";
+    "voc, rolabelimg, labelme, dota, coco, yolo, yolo-seg, yolo-obb, cornell, jacquard, boxlist, webdataset";
 
 constexpr const char* kFrame =
     "Coordinates are pixels in the continuous frame: origin at the top-left corner of the\n"
@@ -298,7 +298,7 @@ void RegisterGrasps(CLI::App& app) {
   grasps->add_option("--clearance", flags->clearance, "Added to the needed opening, px (default 0)");
   grasps->add_option("--jaw", flags->jaw, "Finger width across the closing direction, px (default 10)");
   grasps->add_flag("--replace", flags->replace, "Replace grasps objects already have (kept by default)");
-  grasps->add_option("--to", flags->to, "Output format holding grasps: labelme, coco, cornell, jacquard (default: the input's)");
+  grasps->add_option("--to", flags->to, "Output format holding grasps: labelme, coco, cornell, jacquard, webdataset (default: the input's)");
   grasps->add_option("--images", flags->images, "Images copy (default), link or none")
       ->check(CLI::IsMember({"copy", "link", "none"}));
   grasps->add_flag("--overwrite", flags->overwrite, "Replace OUT if it exists");

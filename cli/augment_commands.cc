@@ -9,6 +9,7 @@
 #include "cli/cli_util.h"
 #include "core/memory.h"
 #include "cli/commands.h"
+#include "cli/read_flags.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
 
@@ -41,6 +42,7 @@ struct AugmentFlags {
   int preview = 0;
   bool lenient = false;
   bool overwrite = false;
+  TarFlags tar;
   OutputFlags output;
 };
 
@@ -82,7 +84,8 @@ void RegisterAugment(CLI::App& app) {
       ->check(CLI::Range(0, 10000));
   command->add_option("--seed", flags->seed, "Seed of the random streams (replaces the configuration's seed)");
   command->add_option("--to", flags->to, "Output format (default: the input's): voc, rolabelimg, labelme, dota, coco, "
-                                          "yolo, yolo-seg, yolo-obb, ...");
+                                          "yolo, yolo-seg, yolo-obb, webdataset, ...");
+  AddTarFlags(*command, flags->tar);
   command->add_option("--threads", flags->threads, "Worker threads, 0 = all cores")->check(CLI::Range(0, 1024));
   command->add_option("--preview", flags->preview, "Write before/after pictures of the first N images with labels drawn")
       ->check(CLI::NonNegativeNumber);
@@ -103,6 +106,7 @@ void RegisterAugment(CLI::App& app) {
     if (!flags->to.empty()) options.to = OrDie(formats::ParseFormat(flags->to));
     options.write.voc_offset = options.read.voc_offset;
     options.write.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    ApplyTarFlags(flags->tar, options.write);
     options.seed = flags->seed;
     options.copies = flags->copies;
     options.threads = flags->threads;

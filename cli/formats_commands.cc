@@ -31,6 +31,7 @@ struct ConvertFlags {
   bool recompute_area = false;
   std::string rle = "as-coco";
   ReadFlags read;
+  TarFlags tar;
   OutputFlags output;
 };
 
@@ -63,6 +64,7 @@ void RegisterConvert(CLI::App& app) {
                       "ground truth, others compressed), compressed (pycocotools' strings everywhere) or "
                       "uncompressed (integer lists everywhere)")
       ->check(CLI::IsMember({"as-coco", "compressed", "uncompressed"}));
+  AddTarFlags(*convert, flags->tar);
   AddOutputFlags(*convert, flags->output);
   convert->callback([flags] {
     formats::ConvertOptions options;
@@ -76,6 +78,7 @@ void RegisterConvert(CLI::App& app) {
     options.write.embed_image_data = flags->embed_image_data;
     options.write.recompute_area = flags->recompute_area;
     options.write.coco_rle = OrDie(formats::ParseCocoRle(flags->rle));
+    ApplyTarFlags(flags->tar, options.write);
     Report report;
     OrDie(formats::Convert(flags->source, flags->destination, options, report));
     PrintReport(report, flags->output);

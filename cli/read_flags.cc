@@ -4,11 +4,12 @@
 #include "cli/cli_util.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
+#include "formats/webdataset.h"
 
 namespace graspkit::cli {
 
 const char* const kFormatList =
-    "voc, rolabelimg, labelme, dota, coco, yolo, yolo-seg, yolo-obb, cornell, jacquard, boxlist";
+    "voc, rolabelimg, labelme, dota, coco, yolo, yolo-seg, yolo-obb, cornell, jacquard, boxlist, webdataset";
 
 std::vector<std::string> FormatNames() {
   std::vector<std::string> names;
@@ -34,6 +35,21 @@ formats::ReadOptions ToReadOptions(const ReadFlags& flags) {
   options.voc_offset = OrDie(formats::ParseVocOffset(flags.voc_offset));
   options.lenient = flags.lenient;
   return options;
+}
+
+void AddTarFlags(CLI::App& command, TarFlags& flags) {
+  command.add_option("--tar-size", flags.size,
+                     "webdataset output: most bytes per shard, headers included (512MB, 2GiB, ...; k/M/G are powers of "
+                     "1000, Ki/Mi/Gi of 1024); a sample larger than that gets a shard of its own")
+      ->capture_default_str();
+  command.add_option("--tar-samples", flags.samples, "webdataset output: most samples per shard (default 0: no limit)");
+}
+
+void ApplyTarFlags(const TarFlags& flags, formats::WriteOptions& options) {
+  Result<uint64_t> bytes = formats::ParseByteSize(flags.size);
+  if (!bytes) Die("--tar-size: " + bytes.error().message, 2);
+  options.tar_bytes = *bytes;
+  options.tar_samples = flags.samples;
 }
 
 }  // namespace graspkit::cli

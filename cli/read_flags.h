@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// How commands that read a dataset take the reader's flags: --from, --classes,
-// --voc-offset, --lenient.
+// How commands that read a dataset take the reader's flags (--from, --classes,
+// --voc-offset, --lenient), and those that write webdataset shards the shard limits.
 #pragma once
 
 #include <string>
@@ -26,5 +26,16 @@ struct ReadFlags {
 void AddReadFlags(CLI::App& command, ReadFlags& flags);
 // Ends the command on a bad value (an unknown format, a missing class list).
 formats::ReadOptions ToReadOptions(const ReadFlags& flags);
+
+// How commands that write a dataset take the webdataset shard limits: --tar-size,
+// --tar-samples (formats/webdataset.h).
+struct TarFlags {
+  std::string size = "1GB";
+  uint64_t samples = 0;
+};
+
+void AddTarFlags(CLI::App& command, TarFlags& flags);
+// Sets options.tar_bytes and tar_samples; ends the command on a bad size.
+void ApplyTarFlags(const TarFlags& flags, formats::WriteOptions& options);
 
 }  // namespace graspkit::cli

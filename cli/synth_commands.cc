@@ -11,6 +11,7 @@
 #include "cli/cli_util.h"
 #include "core/memory.h"
 #include "cli/commands.h"
+#include "cli/read_flags.h"
 #include "formats/io.h"
 #include "formats/read_support.h"
 
@@ -78,6 +79,7 @@ struct CompositeFlags {
   int64_t cache_mb = 512;
   bool overwrite = false;
   ReadFlags read;
+  TarFlags tar;
   OutputFlags output;
 };
 
@@ -92,7 +94,8 @@ void RegisterComposite(CLI::App& app) {
   command->add_option("--out", flags->out, "Output dataset")->required();
   command->add_option("--config", flags->config, "Composite configuration (YAML; see docs/synthesis.md)");
   command->add_option("--seed", flags->seed, "Seed of the random streams (replaces the configuration's seed)");
-  command->add_option("--to", flags->to, "Output format (default: that of --objects): coco, labelme, voc, dota, ...");
+  command->add_option("--to", flags->to, "Output format (default: that of --objects): coco, labelme, voc, dota, webdataset, ...");
+  AddTarFlags(*command, flags->tar);
   command->add_option("--threads", flags->threads, "Worker threads, 0 = all cores");
   command->add_option("--background-cache-mb", flags->cache_mb, "Decoded backgrounds kept in memory, MB (default 512)");
   command->add_flag("--overwrite", flags->overwrite, "Replace DST if it exists");
@@ -109,6 +112,7 @@ void RegisterComposite(CLI::App& app) {
     if (!flags->to.empty()) options.to = OrDie(formats::ParseFormat(flags->to));
     options.write.voc_offset = options.read.voc_offset;
     options.write.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    ApplyTarFlags(flags->tar, options.write);
     options.threads = flags->threads;
     options.progress = !flags->output.quiet;
     options.background_cache_mb = flags->cache_mb;

@@ -35,12 +35,14 @@ graspkit_add_library(formats
     sample_sink.cc
     sample_source.cc
     stream_writer.cc
+    tar.cc
     text_lines.cc
     text_numbers.cc
     voc.cc
     voc_layout.cc
     voc_parse.cc
     voc_segmentation.cc
+    webdataset.cc
     write_support.cc
     xml_elements.cc
     xml_scan.cc

@@ -307,7 +307,11 @@ void MakeMasksExclusive(Sample& s, const std::string& format, Report& report) {
   report.Count("masks covered whole by later objects, written as their boxes", emptied);
 }
 
-std::string OwnPrefix(Format target) { return std::string(FormatName(target)) + ":"; }
+// webdataset holds graspkit's model whole, other formats' hints included (every key
+// starts with the empty prefix), so that a trip through it loses nothing.
+std::string OwnPrefix(Format target) {
+  return target == Format::kWebDataset ? std::string() : std::string(FormatName(target)) + ":";
+}
 
 }  // namespace
 

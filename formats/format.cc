@@ -14,7 +14,7 @@ struct Names {
   const char* display;  // reports
 };
 
-constexpr std::array<Names, 11> kNames = {{
+constexpr std::array<Names, 12> kNames = {{
     {Format::kVoc, "voc", "VOC"},
     {Format::kRoLabelImg, "rolabelimg", "roLabelImg"},
     {Format::kLabelMe, "labelme", "LabelMe"},
@@ -26,6 +26,7 @@ constexpr std::array<Names, 11> kNames = {{
     {Format::kCornell, "cornell", "Cornell"},
     {Format::kJacquard, "jacquard", "Jacquard"},
     {Format::kBoxList, "boxlist", "box list"},
+    {Format::kWebDataset, "webdataset", "webdataset"},
 }};
 
 }  // namespace

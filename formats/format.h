@@ -29,10 +29,11 @@ enum class Format {
   kCornell,     // Cornell grasp rectangles pcd*cpos.txt / cneg.txt
   kJacquard,    // Jacquard grasps *_grasps.txt, x;y;theta;opening;jaw
   kBoxList,     // one line per image: "img.jpg cls x1 y1 x2 y2 cls ..."
+  kWebDataset,  // webdataset tar shards: <key>.<image ext>, <key>.json, <key>.cls (formats/webdataset.h)
 };
 
 // The names used on the command line: voc, rolabelimg, labelme, dota, coco, yolo,
-// yolo-seg, yolo-obb, cornell, jacquard, boxlist.
+// yolo-seg, yolo-obb, cornell, jacquard, boxlist, webdataset.
 const char* FormatName(Format format);
 Result<Format> ParseFormat(const std::string& name);
 std::vector<Format> AllFormats();
@@ -70,6 +71,10 @@ struct WriteOptions {
   bool six_digit_names = false;   // VOC: rename images 000001.jpg, ...
   bool recompute_area = false;    // COCO: write the area of the geometry, not the carried one
   CocoRle coco_rle = CocoRle::kAsCoco;  // COCO: how masks are written
+  // webdataset: a shard is closed before the sample that would take it past either limit
+  // (a sample larger than tar_bytes gets a shard of its own); 0 = no limit.
+  uint64_t tar_bytes = 1'000'000'000;  // bytes per shard, headers and padding included
+  uint64_t tar_samples = 0;            // samples per shard
 };
 
 // Detects the format of a file or folder from its layout and contents.

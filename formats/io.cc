@@ -102,6 +102,10 @@ nlohmann::ordered_json ToJson(const WriteOptions& options) {
   j["six_digit_names"] = options.six_digit_names;
   j["recompute_area"] = options.recompute_area;
   j["coco_rle"] = CocoRleName(options.coco_rle);
+  if (options.format == Format::kWebDataset) {
+    j["tar_bytes"] = options.tar_bytes;
+    j["tar_samples"] = options.tar_samples;
+  }
   return j;
 }
 

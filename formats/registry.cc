@@ -7,6 +7,7 @@
 #include "formats/labelme.h"
 #include "formats/rolabelimg.h"
 #include "formats/voc.h"
+#include "formats/webdataset.h"
 #include "formats/yolo.h"
 
 namespace graspkit::formats {
@@ -24,6 +25,8 @@ const std::vector<FormatEntry>& RegisteredFormats() {
       {Format::kCornell, DetectCornell, ReadCornell, WriteCornell, CornellCapabilities},
       {Format::kJacquard, DetectJacquard, ReadJacquard, WriteJacquard, JacquardCapabilities},
       {Format::kBoxList, DetectBoxList, ReadBoxList, WriteBoxList, BoxListCapabilities},
+      {Format::kWebDataset, DetectWebDataset, ReadWebDataset, WriteWebDataset, WebDatasetCapabilities,
+       OpenWebDatasetSink, OpenWebDatasetSource, WebDatasetKeys},
   };
   return kFormats;
 }

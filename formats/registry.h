@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/dataset.h"
@@ -53,6 +54,11 @@ class SampleSource;
 using OpenSourceFn = Result<std::unique_ptr<SampleSource>> (*)(const std::filesystem::path& path,
                                                                const ReadOptions& options, Report& report);
 
+// The output name (no extension) of every sample, from its image path, for the formats
+// whose names follow their own rule; `out` names the output in errors.
+using NamesFn = Result<std::vector<std::string>> (*)(const std::vector<std::string>& image_paths, bool six_digit,
+                                                     const std::filesystem::path& out);
+
 struct FormatEntry {
   Format format;
   DetectFn detect;
@@ -61,6 +67,7 @@ struct FormatEntry {
   Capabilities (*capabilities)();
   OpenSinkFn open_sink = nullptr;  // nullptr: the format is written whole (one file, or names that need all samples)
   OpenSourceFn open_source = nullptr;  // nullptr: the format is read whole
+  NamesFn names = nullptr;  // nullptr: OutputNames (formats/write_support.h)
 };
 
 // The entry of `format`, or nullptr when this build has no reader/writer for it.

@@ -17,8 +17,12 @@ Dataset HeaderOf(const Dataset& dataset) {
 
 Result<std::vector<ImagePlacement>> WriteThroughSink(OpenSinkFn open, const Dataset& dataset,
                                                      const WriteTarget& target, const WriteOptions& options,
-                                                     Report& report) {
-  GRASPKIT_TRY(const std::vector<std::string> names, OutputNames(dataset, options.six_digit_names, target));
+                                                     Report& report, NamesFn name_samples) {
+  std::vector<std::string> paths;
+  paths.reserve(dataset.samples.size());
+  for (const Sample& s : dataset.samples) paths.push_back(s.image_path);
+  GRASPKIT_TRY(const std::vector<std::string> names,
+               (name_samples ? name_samples : static_cast<NamesFn>(OutputNames))(paths, options.six_digit_names, target.target));
   const size_t n = dataset.samples.size();
   GRASPKIT_TRY(std::unique_ptr<SampleSink> sink, open(dataset, n, target, options));
   std::vector<Report> reports(n);

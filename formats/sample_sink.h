@@ -36,10 +36,10 @@ class SampleSink {
 // The dataset without its samples: what a sink keeps of its header.
 Dataset HeaderOf(const Dataset& dataset);
 
-// A WriteFn (formats/registry.h) made of a sink: names every sample, adds them in
-// parallel, merges their reports in order, then finishes.
+// A WriteFn (formats/registry.h) made of a sink: names every sample (with `names`, else
+// OutputNames), adds them in parallel, merges their reports in order, then finishes.
 Result<std::vector<ImagePlacement>> WriteThroughSink(OpenSinkFn open, const Dataset& dataset,
                                                      const WriteTarget& target, const WriteOptions& options,
-                                                     Report& report);
+                                                     Report& report, NamesFn names = nullptr);
 
 }  // namespace graspkit::formats

@@ -26,7 +26,7 @@ Result<std::unique_ptr<StreamWriter>> StreamWriter::Open(const Dataset& header,
     return writer;
   }
   writer->header_ = PrepareHeader(header, writer->caps_, options.format, writer->report_);
-  GRASPKIT_TRY(writer->names_, OutputNames(image_paths, options.six_digit_names, out));
+  GRASPKIT_TRY(writer->names_, (entry->names ? entry->names : static_cast<NamesFn>(OutputNames))(image_paths, options.six_digit_names, out));
   GRASPKIT_TRY(AtomicOutput output, AtomicOutput::Create(out, options.overwrite));
   writer->output_.emplace(std::move(output));
   GRASPKIT_TRY(writer->sink_, entry->open_sink(writer->header_, image_paths.size(),
