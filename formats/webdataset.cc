@@ -66,9 +66,31 @@ ordered_json PointsJson(const std::vector<Point>& points) {
   return out;
 }
 
+// A value carried as nlohmann::json, as ordered_json (no conversion between the two exists).
+ordered_json Ordered(const json& value) {
+  switch (value.type()) {
+    case json::value_t::object: {
+      ordered_json out = ordered_json::object();
+      for (const auto& [key, item] : value.items()) out[key] = Ordered(item);
+      return out;
+    }
+    case json::value_t::array: {
+      ordered_json out = ordered_json::array();
+      for (const json& item : value) out.push_back(Ordered(item));
+      return out;
+    }
+    case json::value_t::string: return value.get<std::string>();
+    case json::value_t::boolean: return value.get<bool>();
+    case json::value_t::number_integer: return value.get<int64_t>();
+    case json::value_t::number_unsigned: return value.get<uint64_t>();
+    case json::value_t::number_float: return value.get<double>();
+    default: return nullptr;  // null (binary values never come from a parser)
+  }
+}
+
 ordered_json AttributesJson(const Attributes& attributes) {
   ordered_json out = ordered_json::object();
-  for (const auto& [key, value] : attributes) out[key] = ordered_json(value);
+  for (const auto& [key, value] : attributes) out[key] = Ordered(value);
   return out;
 }
 
@@ -103,7 +125,8 @@ ordered_json GeometryJson(const Geometry& geometry) {
           out["radius"] = g.radius;
         } else {
           static_assert(std::is_same_v<T, Grasp>);
-          for (auto& [key, value] : GraspJson(g).items()) out[key] = value;
+          const ordered_json grasp = GraspJson(g);  // kept alive: items() refers to it
+          for (const auto& [key, value] : grasp.items()) out[key] = value;
         }
       },
       geometry);

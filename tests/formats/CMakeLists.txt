@@ -21,6 +21,7 @@ graspkit_add_test(formats
     voc_detections_test.cc
     voc_segmentation_test.cc
     voc_test.cc
+    webdataset_test.cc
     xml_scan_test.cc
     xml_trees.cc
     yolo_test.cc

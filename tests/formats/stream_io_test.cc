@@ -66,7 +66,8 @@ TEST_P(StreamWriterTest, SamplesAddedInAnyOrderGiveWhatWriteGives) {
   const Status finished = (*writer)->Finish(streamed_report);
   ASSERT_TRUE(finished) << finished.error().ToString();
 
-  ASSERT_GE(FilesOf(whole).size(), 3u);
+  // webdataset: three samples in one shard, and dataset.json.
+  ASSERT_GE(FilesOf(whole).size(), GetParam() == Format::kWebDataset ? 2u : 3u);
   EXPECT_EQ(FilesOf(streamed), FilesOf(whole));
   EXPECT_EQ(*ReadFile(ConfigPathFor(streamed)), *ReadFile(ConfigPathFor(whole)));
   EXPECT_EQ(streamed_report.counts(), whole_report.counts());
