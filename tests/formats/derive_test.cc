@@ -62,7 +62,9 @@ TEST(Derive, PreparedDatasetsFitAndAreLeftAsTheyAre) {
     const Capabilities caps = entry.capabilities();
     Report first, second;
     const Dataset prepared = PrepareForWrite(d, caps, entry.format, first);
-    EXPECT_FALSE(FitsAlready(d, caps, entry.format)) << "the every-kind dataset has something for every format to lose";
+    // webdataset holds graspkit's model whole; every other format loses something.
+    EXPECT_EQ(FitsAlready(d, caps, entry.format), entry.format == Format::kWebDataset)
+        << "the every-kind dataset has something for every format but webdataset to lose";
     EXPECT_TRUE(FitsAlready(prepared, caps, entry.format));
     const Dataset again = PrepareForWrite(prepared, caps, entry.format, second);
     EXPECT_TRUE(second.counts().empty()) << second.ToText();

@@ -21,7 +21,7 @@ TEST(Formats, NamesRoundTrip) {
   for (Format f : AllFormats()) EXPECT_EQ(ParseFormat(FormatName(f)), f);
   EXPECT_EQ(ParseFormat("pascal").error().ToString(),
             "unknown format 'pascal' (known: voc, rolabelimg, labelme, dota, coco, yolo, yolo-seg, yolo-obb, "
-            "cornell, jacquard, boxlist)");
+            "cornell, jacquard, boxlist, webdataset)");
 }
 
 TEST(Detect, SaysWhenItCannotTell) {

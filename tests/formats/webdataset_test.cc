@@ -251,7 +251,13 @@ TEST(WebDataset, OneTarWithoutDatasetJsonGetsItsCategoriesFromTheSamples) {
 // A shard written by hand: `members` as (name, bytes).
 std::string Archive(const std::vector<std::pair<std::string, std::string>>& members, const fs::path& file) {
   {
-    tar::Writer w = *tar::Writer::Create(file);
+    fs::create_directories(file.parent_path());
+    Result<tar::Writer> created = tar::Writer::Create(file);
+    if (!created) {
+      ADD_FAILURE() << created.error().ToString();
+      return "";
+    }
+    tar::Writer& w = *created;
     for (const auto& [name, bytes] : members) EXPECT_TRUE(w.Add(name, bytes));
     EXPECT_TRUE(w.Close());
   }
