@@ -33,6 +33,7 @@ graspkit_add_test(formats_cli
     cli_bad_input_test.cc
     cli_test.cc
     fixtures.cc
+    webdataset_cli_test.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
   LABELS cli
 )
