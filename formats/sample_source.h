@@ -2,7 +2,8 @@
 // Reading a dataset sample by sample, for callers that handle each sample once in a
 // bounded pipeline (augment), so that memory does not hold every sample's labels:
 //
-// - VOC and roLabelImg trees, LabelMe, DOTA and YOLO folders are scanned once when opened (each file parsed, its image
+// - VOC and roLabelImg trees, LabelMe, DOTA and YOLO folders and webdataset shards (each
+//   sample's JSON; its image read from the tar when taken) are scanned once when opened (each file parsed, its image
 //   path and classes kept: categories are settled in file order, as Read() settles them,
 //   and bad files are skipped or fail there), then each file is parsed again when its
 //   sample is taken;

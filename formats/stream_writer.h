@@ -4,7 +4,9 @@
 //
 // - the formats with one label file per image (VOC, roLabelImg, LabelMe, DOTA, YOLO,
 //   YOLO-seg, YOLO-OBB) write a sample's labels and place its image when it is added,
-//   keeping only its name, split and classes for the split and class lists;
+//   keeping only its name, split and classes for the split and class lists; webdataset
+//   keeps a sample's labels and image path until the samples before it came, then
+//   appends it to its shard (formats/webdataset.h);
 // - the others (COCO, Cornell, Jacquard, box list) hold the samples and write them whole
 //   at Finish.
 //
