@@ -368,6 +368,27 @@ TEST(Tar, LongAndUnicodeNamesGetAPaxHeaderOthersAreUstar) {
   EXPECT_EQ(*tar::ReadMember(tmp / "t.tar", members[1]), "x");
 }
 
+TEST(Tar, ReadsWhatPythonsTarfileWritesInPaxAndGnuFormats) {
+  // Fuzz seeds made by tests/fuzz/webdataset's Python lines: a 111-character non-ASCII key
+  // (pax path records / GNU 'L' long names), a PNG, its JSON and .cls.
+  TempDir tmp;
+  for (const char* seed : {"seed-python-pax", "seed-python-gnu"}) {
+    SCOPED_TRACE(seed);
+    const std::string bytes = *ReadFile(testing::SourceDir() / "tests/fuzz/webdataset" / seed);
+    testing::WriteText(tmp / "shard.tar", bytes.substr(1));  // the fuzz choice byte first
+    Report report;
+    const Result<Dataset> read = Read(tmp / "shard.tar", {}, report);
+    ASSERT_TRUE(read) << read.error().ToString();
+    ASSERT_EQ(read->samples.size(), 1u);
+    const Sample& s = read->samples[0];
+    EXPECT_EQ(s.image_path, "x/ü" + std::string(110, 'l') + ".png");
+    EXPECT_EQ(s.embedded_image.substr(1, 3), "PNG");
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.objects[0].geometry, Geometry(Mask{1, 1, {0, 1}}));
+    EXPECT_EQ(read->CategoryName(s.objects[0].category_id), "cup");
+  }
+}
+
 TEST(Tar, TheSameMembersGiveTheSameBytes) {
   TempDir tmp;
   EXPECT_EQ(Archive({{"a.json", "{}"}}, tmp / "1.tar"), Archive({{"a.json", "{}"}}, tmp / "2.tar"));
