@@ -27,7 +27,8 @@
 // so the bytes are the same run to run whatever the thread count. Writing one sample at a
 // time (formats/stream_writer.h) keeps each sample's labels and where its image is until
 // every sample before it came, then copies the image into the shard (and, with
-// ImageMode::kMove, removes the file): memory holds labels, never pixels.
+// ImageMode::kMove, removes the file): memory holds labels, not pixels (only an image
+// that exists nowhere but in Sample::embedded_image waits in memory for its turn).
 //
 // Reading: a folder of .tar files (dataset.json's shard list, else every .tar in name
 // order) or one .tar file. Members are grouped into samples as webdataset does

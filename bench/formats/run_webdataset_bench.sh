@@ -46,11 +46,11 @@ row() {
   read -r wall cpu peak < <(measure "$@")
   printf '%-34s %8s %8s %9d %8s\n' "$name" "$wall" "$cpu" $(( peak / 1024 )) "$(size_mb "$out")"
 }
-row "tar cf (floor)" "$work/in" tar cf "$work/out.tar" -C "$work/in" .
-( tar cf "$work/out.tar" -C "$work/in" . && printf '%-34s %8s\n' "  (its size)" "$(size_mb "$work/out.tar") MB" ; rm -f "$work/out.tar" )
-row "labelme -> yolo" "$work/in" "$gk" convert "$work/in" "$work/out" --to yolo
-row "labelme -> webdataset (1 GB)" "$work/in" "$gk" convert "$work/in" "$work/out" --to webdataset
-row "labelme -> webdataset (10 MB)" "$work/in" "$gk" convert "$work/in" "$work/out" --to webdataset --tar-size 10MB
+row "tar cf (floor)" "$work/out.tar" tar cf "$work/out.tar" -C "$work/in" .
+row "labelme -> yolo" "$work/out" "$gk" convert "$work/in" "$work/out" --to yolo
+row "labelme -> webdataset (1 GB)" "$work/out" "$gk" convert "$work/in" "$work/out" --to webdataset
+row "labelme -> webdataset (10 MB)" "$work/out" "$gk" convert "$work/in" "$work/out" --to webdataset --tar-size 10MB
 "$gk" convert "$work/in" "$work/wds" --to webdataset --tar-size 10MB >/dev/null
-row "webdataset -> yolo" "$work/wds" "$gk" convert "$work/wds" "$work/out" --to yolo
+row "webdataset -> yolo" "$work/out" "$gk" convert "$work/wds" "$work/out" --to yolo
+row "info labelme" "$work/in" "$gk" info "$work/in"
 row "info webdataset" "$work/wds" "$gk" info "$work/wds"
