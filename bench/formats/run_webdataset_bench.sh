@@ -54,3 +54,10 @@ row "labelme -> webdataset (10 MB)" "$work/out" "$gk" convert "$work/in" "$work/
 row "webdataset -> yolo" "$work/out" "$gk" convert "$work/wds" "$work/out" --to yolo
 row "info labelme" "$work/in" "$gk" info "$work/in"
 row "info webdataset" "$work/wds" "$gk" info "$work/wds"
+# Streaming: augment writes one sample at a time (one copy per image, flipped).
+printf 'seed: 1\ncopies: 1\ntransforms:\n  - {type: hflip, p: 0.5}\n' > "$work/p.yaml"
+row "augment labelme -> yolo" "$work/out" "$gk" augment "$work/in" "$work/out" --config "$work/p.yaml" --to yolo --quiet
+row "augment labelme -> webdataset" "$work/out" "$gk" augment "$work/in" "$work/out" --config "$work/p.yaml" \
+  --to webdataset --quiet
+row "augment webdataset -> webdataset" "$work/out" "$gk" augment "$work/wds" "$work/out" --config "$work/p.yaml" \
+  --to webdataset --quiet
