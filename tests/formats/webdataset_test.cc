@@ -84,6 +84,19 @@ TEST(WebDataset, WriteThenReadGivesTheDatasetBackExactly) {
   EXPECT_TRUE(report.counts().empty()) << report.ToText();
 }
 
+TEST(WebDataset, AnEmptyDatasetIsADescriptionWithoutShards) {
+  TempDir tmp;
+  Dataset dataset;
+  dataset.categories = {{1, "cup", "", {}}};
+  ASSERT_TRUE(WriteShards(dataset, tmp / "wds"));
+  EXPECT_TRUE(Shards(tmp / "wds").empty());
+  Report report;
+  const Result<Dataset> back = Read(tmp / "wds", {}, report);
+  ASSERT_TRUE(back) << back.error().ToString();
+  EXPECT_TRUE(back->samples.empty());
+  EXPECT_EQ(back->categories, dataset.categories);
+}
+
 TEST(WebDataset, TheClassMemberIsTheFirstObjectsIndexInTheCategoryList) {
   TempDir tmp;
   Dataset dataset = testing::FormatsTestDataset();
