@@ -32,6 +32,7 @@ struct ConvertFlags {
   std::string rle = "as-coco";
   std::string shard;
   ReadFlags read;
+  TarFlags tar;
   OutputFlags output;
 };
 
@@ -64,6 +65,7 @@ void RegisterConvert(CLI::App& app) {
                       "ground truth, others compressed), compressed (pycocotools' strings everywhere) or "
                       "uncompressed (integer lists everywhere)")
       ->check(CLI::IsMember({"as-coco", "compressed", "uncompressed"}));
+  AddTarFlags(*convert, flags->tar);
   AddShardFlag(*convert, flags->shard);
   AddOutputFlags(*convert, flags->output);
   convert->callback([flags] {
@@ -79,6 +81,7 @@ void RegisterConvert(CLI::App& app) {
     options.write.embed_image_data = flags->embed_image_data;
     options.write.recompute_area = flags->recompute_area;
     options.write.coco_rle = OrDie(formats::ParseCocoRle(flags->rle));
+    ApplyTarFlags(flags->tar, options.write);
     Report report;
     OrDie(formats::Convert(flags->source, flags->destination, options, report));
     PrintReport(report, flags->output);

@@ -518,8 +518,10 @@ Status MergeDatasets(std::span<const fs::path> paths, const fs::path& out, const
     std::error_code ec;
     return fs::is_directory(part.path, ec);
   });
-  if (shards && folders && write.format == from && shared_stems.empty() && options.classes.rename.empty() &&
-      options.classes.drop.empty()) {
+  // Webdataset's own files are tars of many samples: written anew (its JSON reads back
+  // exactly, so the bytes are the run's all the same).
+  if (shards && folders && write.format == from && write.format != Format::kWebDataset && shared_stems.empty() &&
+      options.classes.rename.empty() && options.classes.drop.empty()) {
     GRASPKIT_TRY(own, OwnFiles(parts, part_of_stem));
     reuse = [&](const fs::path& staging, Report& placed) {
       return PlaceOwnFiles(parts, own, options.write.images, staging, placed);

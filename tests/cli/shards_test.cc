@@ -68,7 +68,7 @@ std::vector<std::string> AugmentCommand(const std::string& to) {
 TEST(Shards, AugmentInFourParallelShardsMergesToTheSingleRunInEveryFormat) {
   TempDir tmp;
   for (const std::string to : {"coco", "yolo", "yolo-seg", "yolo-obb", "voc", "rolabelimg", "labelme", "dota",
-                               "boxlist", "cornell", "jacquard"}) {
+                               "boxlist", "cornell", "jacquard", "webdataset"}) {
     SCOPED_TRACE(to);
     const fs::path single = tmp / ("one-" + to);
     std::vector<std::string> one = AugmentCommand(to);

@@ -21,6 +21,7 @@ graspkit_add_test(formats
     voc_detections_test.cc
     voc_segmentation_test.cc
     voc_test.cc
+    webdataset_test.cc
     xml_scan_test.cc
     xml_trees.cc
     yolo_test.cc
@@ -32,6 +33,7 @@ graspkit_add_test(formats_cli
     cli_bad_input_test.cc
     cli_test.cc
     fixtures.cc
+    webdataset_cli_test.cc
   LINK_LIBS graspkit_formats opencv_imgcodecs
   LABELS cli
 )
