@@ -3,13 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <chrono>
 #include <numeric>
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
 
 #include "calib/hand_eye_closed_form.h"
 #include "calib/hand_eye_refine.h"
 #include "calib/pnp.h"
+#include "core/random.h"
 
 namespace graspkit::calib {
 namespace {
@@ -121,6 +124,16 @@ int FlagOutliers(const HandEyeSolveOptions& options, bool corners, std::vector<P
 
 const char* SetupName(Setup setup) { return setup == Setup::kEyeInHand ? "eye-in-hand" : "eye-to-hand"; }
 
+const char* RobotNoiseName(RobotNoise noise) {
+  switch (noise) {
+    case RobotNoise::kNone: return "none";
+    case RobotNoise::kEstimate: return "auto";
+    case RobotNoise::kGiven: return "given";
+    case RobotNoise::kSelect: return "held-out";
+  }
+  return "?";
+}
+
 const char* LossName(Loss loss) {
   switch (loss) {
     case Loss::kNone: return "none";
@@ -145,14 +158,18 @@ Status HandEyeSolveOptions::Validate() const {
   if (!(pose_sigma_deg > 0)) return Fail(fmt::format("pose_sigma_deg is {}; it must be positive", pose_sigma_deg));
   if (!(pose_sigma_mm > 0)) return Fail(fmt::format("pose_sigma_mm is {}; it must be positive", pose_sigma_mm));
   if (!(min_rotation_deg >= 0)) return Fail(fmt::format("min_rotation_deg is {}; it must be at least 0", min_rotation_deg));
+  if (bootstrap < 0) return Fail(fmt::format("bootstrap is {}; it must be at least 0 (0: off)", bootstrap));
   if (!(min_axis_spread >= 0 && min_axis_spread < 1))
     return Fail(fmt::format("min_axis_spread is {}; it must be in [0, 1)", min_axis_spread));
   return {};
 }
 
-Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEyeSolveOptions& options) {
-  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+namespace {
+
+// One noise model's solve (options.robot_noise is not kSelect).
+Result<HandEyeSolution> SolveOneModel(const HandEyeProblem& problem, const HandEyeSolveOptions& options) {
   HandEyeSolution s;
+  s.noise_model = RobotNoiseName(options.robot_noise);
   s.camera = problem.camera;
   std::vector<ChainView> views;
   std::vector<const HandEyeView*> sources;
@@ -357,12 +374,121 @@ Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEy
     Evaluate(views, sources, used, problem.board, options, s);
     for (size_t i = 0; i < views.size(); ++i) s.per_pose[i].outlier = flags[i].outlier;
   }
+  // Re-solves on a subset of the views (indices may repeat), warm-started from the final
+  // solution with its noise levels and robust weights; the camera stays fixed. Reads
+  // only, so the held-out and bootstrap loops run them in parallel.
+  auto resolve = [&](const std::vector<size_t>& subset) {
+    std::vector<ChainView> chosen;
+    std::vector<std::vector<double>> chosen_weights;
+    for (size_t i : subset) {
+      chosen.push_back(views[i]);
+      chosen_weights.push_back(weights[i].empty() ? std::vector<double>(views[i].corners ? views[i].corners->size() : 0, 1.0)
+                                                  : weights[i]);
+    }
+    return RefineChain(problem.setup, chosen, problem.board, s.x, s.b, s.camera, /*free_camera=*/false, noise,
+                       corners ? &chosen_weights : nullptr, corner_scale() * noise.pixel_px, prior_scale, options,
+                       /*want_covariance=*/false);
+  };
+  std::vector<size_t> used_indices;
+  for (size_t i = 0; i < views.size(); ++i)
+    if (used[i]) used_indices.push_back(i);
+  if (options.held_out && used_indices.size() >= 4) {
+    // Leave-one-out: each used pose predicted from its reported robot pose by the solve
+    // without it; a pose dropped as an outlier is predicted by the final solve.
+    const auto begin = std::chrono::steady_clock::now();
+    std::vector<std::optional<std::pair<Rigid, Rigid>>> without(views.size());
+    tbb::parallel_for(size_t{0}, used_indices.size(), [&](size_t k) {
+      std::vector<size_t> subset;
+      for (size_t j : used_indices)
+        if (j != used_indices[k]) subset.push_back(j);
+      const ChainRefinement r = resolve(subset);
+      if (r.converged) without[used_indices[k]] = std::make_pair(r.x, r.b);
+    });
+    std::vector<double> held_px, held_mm, held_deg;
+    bool complete = true;
+    for (size_t i = 0; i < views.size(); ++i) {
+      if (used[i] && !without[i]) {
+        complete = false;
+        continue;
+      }
+      const Rigid& x = used[i] ? without[i]->first : s.x;
+      const Rigid& b = used[i] ? without[i]->second : s.b;
+      const Rigid predicted = x.inverse() * views[i].p * b;
+      PoseError& e = s.per_pose[i];
+      e.held_out_mm = TranslationErrorMm(predicted, views[i].camera_from_target);
+      e.held_out_deg = RotationErrorDeg(predicted, views[i].camera_from_target);
+      if (corners) {
+        const std::vector<double> px = ReprojectionErrors(s.camera, problem.board, *views[i].corners, predicted);
+        e.held_out_px = Rms(px);
+        if (used[i]) held_px.insert(held_px.end(), px.begin(), px.end());
+      }
+      if (!used[i]) continue;
+      held_mm.push_back(e.held_out_mm);
+      held_deg.push_back(e.held_out_deg);
+    }
+    if (complete) {
+      HeldOutFigures& h = s.held_out;
+      h.computed = true;
+      h.rms_px = corners ? Rms(held_px) : -1;
+      h.pnp_mean_mm = std::accumulate(held_mm.begin(), held_mm.end(), 0.0) / held_mm.size();
+      h.pnp_mean_deg = std::accumulate(held_deg.begin(), held_deg.end(), 0.0) / held_deg.size();
+      h.pnp_max_mm = *std::max_element(held_mm.begin(), held_mm.end());
+      h.pnp_max_deg = *std::max_element(held_deg.begin(), held_deg.end());
+      h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    } else {
+      s.warnings.push_back("a leave-one-out re-solve did not converge: no held-out figures");
+    }
+  }
+  if (options.bootstrap > 0 && used_indices.size() >= 4) {
+    // Bootstrap over the poses: the spread of X over resolves on resampled pose sets
+    // (with replacement, at least 3 distinct poses), about the full solution.
+    std::vector<std::optional<Eigen::Matrix<double, 6, 1>>> deltas(options.bootstrap);
+    tbb::parallel_for(0, options.bootstrap, [&](int k) {
+      RandomStream random(options.bootstrap_seed, "hand-eye bootstrap", k);
+      std::vector<size_t> subset;
+      for (int attempt = 0; attempt < 20; ++attempt) {
+        subset.clear();
+        std::vector<bool> seen(views.size(), false);
+        int distinct = 0;
+        for (size_t n = 0; n < used_indices.size(); ++n) {
+          const size_t i = used_indices[random.UniformInt(0, static_cast<int64_t>(used_indices.size()) - 1)];
+          subset.push_back(i);
+          distinct += !seen[i];
+          seen[i] = true;
+        }
+        if (distinct >= 3) break;
+      }
+      const ChainRefinement r = resolve(subset);
+      if (!r.converged) return;
+      Eigen::Matrix<double, 6, 1> d;
+      const Eigen::AngleAxisd dr(r.x.rotation() * s.x.rotation().transpose());
+      d.head<3>() = dr.axis() * dr.angle() * 180.0 / M_PI;
+      d.tail<3>() = (r.x.translation() - s.x.translation()) * 1000.0;
+      deltas[k] = d;
+    });
+    Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
+    int count = 0;
+    for (const auto& d : deltas)
+      if (d) sum += d->cwiseAbs2(), ++count;
+    s.bootstrap_resamples = count;
+    if (count >= 2) {
+      const Eigen::Matrix<double, 6, 1> std_dev = (sum / count).cwiseSqrt();
+      s.bootstrap_std_rotation_deg = Eigen::Vector3d(std_dev.head<3>());
+      s.bootstrap_std_translation_mm = Eigen::Vector3d(std_dev.tail<3>());
+    }
+  }
   // The covariance of the final solution (one more, already converged, solve).
   refined = refine(s.x, s.b, s.camera, /*free_camera=*/options.refine_intrinsics && corners, /*covariance=*/true);
   if (refined.x_covariance) {
     const Eigen::Matrix<double, 6, 6>& c = *refined.x_covariance;
-    s.std_rotation_deg = Eigen::Vector3d(c.diagonal().head<3>().cwiseSqrt() * 180.0 / M_PI);
-    s.std_translation_mm = Eigen::Vector3d(c.diagonal().tail<3>().cwiseSqrt() * 1000.0);
+    s.covariance_std_rotation_deg = Eigen::Vector3d(c.diagonal().head<3>().cwiseSqrt() * 180.0 / M_PI);
+    s.covariance_std_translation_mm = Eigen::Vector3d(c.diagonal().tail<3>().cwiseSqrt() * 1000.0);
+    s.std_rotation_deg = s.covariance_std_rotation_deg;
+    s.std_translation_mm = s.covariance_std_translation_mm;
+    if (s.bootstrap_std_rotation_deg) {
+      s.std_rotation_deg = s.std_rotation_deg->cwiseMax(*s.bootstrap_std_rotation_deg);
+      s.std_translation_mm = s.std_translation_mm->cwiseMax(*s.bootstrap_std_translation_mm);
+    }
   } else {
     s.warnings.push_back("the covariance could not be computed: the data do not determine every direction of the "
                          "result (see the motion check)");
@@ -401,6 +527,110 @@ Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEy
     s.warnings.push_back(fmt::format("RMS reprojection error {:.1f} px is large: check the pose units, quaternion "
                                      "order and direction, the setup, and that images and poses match",
                                      s.rms_px));
+  return s;
+}
+
+// Held-out figures of a solution over the poses `both` marks.
+struct HeldOutScore {
+  double deg = 0, mm = 0, px = -1;
+};
+HeldOutScore Score(const HandEyeSolution& s, const std::vector<bool>& both) {
+  HeldOutScore out;
+  double sum_px = 0;
+  int poses = 0, corners = 0;
+  for (size_t i = 0; i < s.per_pose.size(); ++i) {
+    if (!both[i]) continue;
+    const PoseError& e = s.per_pose[i];
+    out.deg += e.held_out_deg;
+    out.mm += e.held_out_mm;
+    ++poses;
+    sum_px += e.held_out_px * e.held_out_px * e.corners;
+    corners += e.corners;
+  }
+  if (poses > 0) out.deg /= poses, out.mm /= poses;
+  if (corners > 0) out.px = std::sqrt(sum_px / corners);
+  return out;
+}
+
+NoiseCandidate Candidate(const HandEyeSolution& s, const HeldOutScore& score) {
+  NoiseCandidate c;
+  c.model = s.noise_model;
+  c.held_out = s.held_out;
+  c.score_deg = score.deg;
+  c.score_px = score.px;
+  c.score_mm = score.mm;
+  c.rms_px = s.rms_px;
+  c.x = s.x;
+  c.std_translation_mm = s.std_translation_mm;
+  c.std_rotation_deg = s.std_rotation_deg;
+  return c;
+}
+
+}  // namespace
+
+Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEyeSolveOptions& options) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  if (options.robot_noise != RobotNoise::kSelect) return SolveOneModel(problem, options);
+  HandEyeSolveOptions one = options;
+  one.robot_noise = RobotNoise::kNone;
+  if (problem.board.empty()) {
+    // Target poses only: there is no robot-noise model to choose.
+    GRASPKIT_TRY(HandEyeSolution s, SolveOneModel(problem, one));
+    s.noise_reason = "target poses only: the pose-residual fit (no robot-noise model without corners)";
+    return s;
+  }
+  one.held_out = true;
+  Result<HandEyeSolution> plain = SolveOneModel(problem, one);
+  one.robot_noise = RobotNoise::kEstimate;
+  Result<HandEyeSolution> modelled = SolveOneModel(problem, one);
+  if (!plain && !modelled) return plain;
+  if (!plain || !modelled || !plain->held_out.computed || !modelled->held_out.computed) {
+    // Too few poses for held-out figures, or one model failed: the other, or the plain fit.
+    HandEyeSolution s = !modelled ? *plain : !plain ? *modelled : *plain;
+    s.noise_reason = !plain || !modelled
+                         ? fmt::format("the {} model failed: {}", !plain ? "none" : "auto",
+                                       (!plain ? plain : modelled).error().ToString())
+                         : "too few poses for held-out figures: the plain reprojection fit";
+    return s;
+  }
+  std::vector<bool> both(plain->per_pose.size());
+  for (size_t i = 0; i < both.size(); ++i) both[i] = plain->per_pose[i].used && modelled->per_pose[i].used;
+  const HeldOutScore plain_score = Score(*plain, both), modelled_score = Score(*modelled, both);
+  const bool pick_modelled = modelled_score.deg < plain_score.deg;
+  HandEyeSolution s = pick_modelled ? *modelled : *plain;
+  const HandEyeSolution& other = pick_modelled ? *plain : *modelled;
+  const HeldOutScore& mine = pick_modelled ? modelled_score : plain_score;
+  const HeldOutScore& theirs = pick_modelled ? plain_score : modelled_score;
+  s.noise_selected = true;
+  s.noise_candidates = {Candidate(*plain, plain_score), Candidate(*modelled, modelled_score)};
+  s.noise_reason = fmt::format(
+      "{} predicts left-out poses better: held-out rotation consistency {:.3f} deg against {:.3f} deg for {} "
+      "(translation {:.2f} mm against {:.2f} mm, RMS {:.3f} px against {:.3f} px; over the {} poses both used)",
+      pick_modelled ? "auto (robot and camera pose noise modelled)" : "none (robot poses exact)", mine.deg,
+      theirs.deg, pick_modelled ? "none" : "auto", mine.mm, theirs.mm, mine.px, theirs.px,
+      std::count(both.begin(), both.end(), true));
+  // Does the stated uncertainty cover the other model's answer? Per axis of X's parent.
+  if (s.std_translation_mm && s.std_rotation_deg) {
+    const Eigen::AngleAxisd dr(other.x.rotation() * s.x.rotation().transpose());
+    const Eigen::Vector3d d_rot = dr.axis() * dr.angle() * 180.0 / M_PI;
+    const Eigen::Vector3d d_mm = (other.x.translation() - s.x.translation()) * 1000.0;
+    const Eigen::Vector3d z_rot = d_rot.cwiseAbs().cwiseQuotient(s.std_rotation_deg->cwiseMax(1e-9));
+    const Eigen::Vector3d z_mm = d_mm.cwiseAbs().cwiseQuotient(s.std_translation_mm->cwiseMax(1e-9));
+    Eigen::Index worst_rot, worst_mm;
+    const double max_rot = z_rot.maxCoeff(&worst_rot), max_mm = z_mm.maxCoeff(&worst_mm);
+    if (std::max(max_rot, max_mm) > 3.0) {
+      static const char* kAxes = "xyz";
+      const bool translation = max_mm >= max_rot;
+      const int axis = static_cast<int>(translation ? worst_mm : worst_rot);
+      s.warnings.push_back(fmt::format(
+          "the data do not determine the transform to the stated level: the other noise model ({}) gives a result "
+          "{:.2f} mm and {:.3f} deg away, {:.1f} standard deviations along {} {} of the result's parent frame; more "
+          "poses that rotate the {} about axes perpendicular to {} (and a wider spread of rotation axes) would fix it",
+          other.noise_model, d_mm.norm(), dr.angle() * 180.0 / M_PI, std::max(max_rot, max_mm),
+          translation ? "the translation's" : "the rotation about", kAxes[axis],
+          problem.setup == Setup::kEyeInHand ? "gripper" : "board on the gripper", kAxes[axis]));
+    }
+  }
   return s;
 }
 

@@ -39,7 +39,15 @@ enum class Loss { kNone, kHuber, kCauchy };
 // RMS), estimated from the data, or given. Modelling it is the maximum-likelihood chain
 // when robot error dominates (in simulation it is markedly more accurate), but it
 // minimises a different criterion, so the chain's pixel RMS rises.
-enum class RobotNoise { kNone, kEstimate, kGiven };
+// kSelect (the default) solves with kNone and kEstimate and keeps the one whose held-out
+// poses (leave-one-out, see HandEyeSolveOptions::held_out) are predicted better: the
+// in-sample RMS cannot choose, since kNone minimises it by construction. The criterion is
+// the held-out rotation consistency (the board's orientation predicted through the chain
+// against its PnP orientation), the figure least coloured by the held-out pose's own
+// translation noise: in the benchmark's grid it picks the better model in 98+ % of
+// trials where the held-out pixel RMS picks it in 67-100 % (bench/calib/RESULTS.md).
+enum class RobotNoise { kNone, kEstimate, kGiven, kSelect };
+const char* RobotNoiseName(RobotNoise noise);  // "none", "auto", "given", "held-out" (select)
 const char* LossName(Loss loss);
 
 // One robot pose and what the camera saw there.
@@ -73,7 +81,7 @@ struct HandEyeSolveOptions {
   double outlier_min_mm = 2.0;      // >= 0
   double outlier_min_deg = 0.2;     // >= 0
   bool keep_outliers = false;
-  RobotNoise robot_noise = RobotNoise::kNone;
+  RobotNoise robot_noise = RobotNoise::kSelect;
   double robot_rot_deg = 0.1;       // with kGiven: per-axis robot rotation noise; > 0
   double robot_trans_mm = 1.0;      // with kGiven: per-axis robot translation noise; > 0
   double pose_sigma_deg = 0.1;      // pose-residual weights (target-pose mode); > 0
@@ -82,6 +90,14 @@ struct HandEyeSolveOptions {
   IntrinsicsFreedom freedom;        // which camera parameters stay fixed when refining
   double min_rotation_deg = 10.0;   // degeneracy check: motions below this are "small"
   double min_axis_spread = 0.05;    // degeneracy check: see MotionCheck
+  // Leave-one-out over the poses: each used pose predicted by a solve without it
+  // (warm-started from the full solution, noise levels and robust weights kept).
+  bool held_out = true;
+  // Bootstrap over the poses: re-solves on this many resamples (with replacement) of the
+  // used poses; their spread of X is reported and the larger of it and the covariance's
+  // is the stated standard deviation. 0: off.
+  int bootstrap = 32;               // >= 0
+  uint64_t bootstrap_seed = 1;
 
   Status Validate() const;
 };
@@ -102,6 +118,10 @@ struct PoseError {
   double pnp_deg = 0;         // angle(R(chain)^T R(PnP or given))
   bool outlier = false;
   bool used = true;           // false for outliers dropped before the final solve
+  // Leave-one-out: the pose predicted (from its reported robot pose) by the solve without
+  // it; -1 when not computed. Dropped outliers are predicted by the final solve.
+  double held_out_px = -1;
+  double held_out_mm = -1, held_out_deg = -1;
   // Per corner through the calibrated chain: detected u, v and projected - detected du, dv (px).
   std::vector<Eigen::Vector4d> residuals_px;
 };
@@ -115,6 +135,26 @@ struct MotionCheck {
   std::vector<std::string> warnings;
 };
 
+// Leave-one-out figures over the used poses (see HandEyeSolveOptions::held_out).
+struct HeldOutFigures {
+  bool computed = false;
+  double rms_px = -1;          // over every corner of the held-out poses; -1 without corners
+  double pnp_mean_mm = 0, pnp_mean_deg = 0, pnp_max_mm = 0, pnp_max_deg = 0;
+  double seconds = 0;          // wall time of the re-solves
+};
+
+// One noise model the default tried, and how well it predicted held-out poses.
+struct NoiseCandidate {
+  std::string model;           // "none" or "auto"
+  HeldOutFigures held_out;
+  // Over the poses both models used: the held-out mean rotation consistency (deg: the
+  // criterion), the held-out RMS (px) and mean translation consistency (mm).
+  double score_deg = -1, score_px = -1, score_mm = -1;
+  double rms_px = -1;          // in-sample figure
+  Rigid x = Rigid::Identity();
+  std::optional<Eigen::Vector3d> std_translation_mm, std_rotation_deg;
+};
+
 struct HandEyeSolution {
   Rigid x = Rigid::Identity();  // camera pose: gripper_from_camera or base_from_camera
   Rigid b = Rigid::Identity();  // target pose: base_from_target or gripper_from_target
@@ -123,8 +163,18 @@ struct HandEyeSolution {
   double rms_px = -1;           // over every corner of the poses used, after refinement
   double rms_all_px = -1;       // over every corner of every pose, outliers included
   double rms_pose_mm = -1, rms_pose_deg = -1;  // pose-residual mode
-  std::optional<Eigen::Vector3d> std_translation_mm;  // of X, along the parent's axes
-  std::optional<Eigen::Vector3d> std_rotation_deg;    // of X, about the parent's axes
+  // Of X, along / about the parent's axes: the larger, per axis, of the covariance's and
+  // the bootstrap's (when run) figures.
+  std::optional<Eigen::Vector3d> std_translation_mm;
+  std::optional<Eigen::Vector3d> std_rotation_deg;
+  std::optional<Eigen::Vector3d> covariance_std_translation_mm, covariance_std_rotation_deg;
+  std::optional<Eigen::Vector3d> bootstrap_std_translation_mm, bootstrap_std_rotation_deg;
+  int bootstrap_resamples = 0;  // re-solves that converged
+  HeldOutFigures held_out;
+  std::string noise_model;      // "none", "auto" or "given": the model of this solution
+  bool noise_selected = false;  // chosen by the held-out figure (RobotNoise::kSelect)
+  std::string noise_reason;     // why, in words
+  std::vector<NoiseCandidate> noise_candidates;  // with kSelect: every model tried
   double loss_scale = 0;        // the corner loss scale the final solve used, px (sigmas for poses)
   double pixel_noise_px = 0;    // pixel noise used (estimated or implied)
   double robot_rot_deg = 0, robot_trans_mm = 0;  // robot noise used; 0 when not modelled

@@ -161,6 +161,43 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
     f["std_rotation_deg"] = nullptr;
   }
   f["std_frame"] = fmt::format("along / about the {} axes", parent);
+  auto vector_or_null = [](const std::optional<Eigen::Vector3d>& v) {
+    return v ? nlohmann::ordered_json{v->x(), v->y(), v->z()} : nlohmann::ordered_json(nullptr);
+  };
+  f["uncertainty"] = {{"stated", "per axis, the larger of the covariance's and the bootstrap's"},
+                      {"covariance_std_translation_mm", vector_or_null(s.covariance_std_translation_mm)},
+                      {"covariance_std_rotation_deg", vector_or_null(s.covariance_std_rotation_deg)},
+                      {"bootstrap_std_translation_mm", vector_or_null(s.bootstrap_std_translation_mm)},
+                      {"bootstrap_std_rotation_deg", vector_or_null(s.bootstrap_std_rotation_deg)},
+                      {"bootstrap_resamples", s.bootstrap_resamples}};
+  auto held_out_json = [&](const HeldOutFigures& h) {
+    if (!h.computed) return nlohmann::ordered_json(nullptr);
+    nlohmann::ordered_json j;
+    j["rms_reprojection_px"] = h.rms_px >= 0 ? nlohmann::ordered_json(h.rms_px) : nlohmann::ordered_json(nullptr);
+    j["pnp_consistency"] = {{"mean_mm", h.pnp_mean_mm}, {"mean_deg", h.pnp_mean_deg}, {"max_mm", h.pnp_max_mm},
+                            {"max_deg", h.pnp_max_deg}};
+    j["method"] = "leave-one-out over the poses, warm-started from the full solution";
+    return j;
+  };
+  f["held_out"] = held_out_json(s.held_out);
+  nlohmann::ordered_json selection = {{"model", s.noise_model}, {"selected_by_held_out", s.noise_selected},
+                                      {"reason", s.noise_reason}};
+  selection["candidates"] = nlohmann::ordered_json::array();
+  for (const NoiseCandidate& c : s.noise_candidates) {
+    const Eigen::Vector3d ct = c.x.translation() * 1000;
+    const Eigen::Quaterniond cq = CanonicalQuaternion(c.x.rotation());
+    selection["candidates"].push_back({{"model", c.model},
+                                       {"held_out_score_deg", c.score_deg},
+                                       {"held_out_score_mm", c.score_mm},
+                                       {"held_out_score_px", c.score_px},
+                                       {"held_out", held_out_json(c.held_out)},
+                                       {"rms_reprojection_px", c.rms_px},
+                                       {"translation_mm", {ct.x(), ct.y(), ct.z()}},
+                                       {"quaternion_xyzw", {cq.x(), cq.y(), cq.z(), cq.w()}},
+                                       {"std_translation_mm", vector_or_null(c.std_translation_mm)},
+                                       {"std_rotation_deg", vector_or_null(c.std_rotation_deg)}});
+  }
+  f["noise_selection"] = selection;
   if (s.corners_used) {
     f["rms_reprojection_px"] = s.rms_px;
     f["rms_reprojection_all_poses_px"] = s.rms_all_px;
@@ -200,6 +237,11 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
     item["pnp_deg"] = e.pnp_deg;
     item["outlier"] = e.outlier;
     item["used"] = e.used;
+    if (e.held_out_mm >= 0) {
+      if (s.corners_used) item["held_out_px"] = e.held_out_px;
+      item["held_out_mm"] = e.held_out_mm;
+      item["held_out_deg"] = e.held_out_deg;
+    }
     if (s.corners_used) {  // u, v, du, dv to 0.001 px: for pictures (graspkit report calib)
       item["residuals_px"] = nlohmann::ordered_json::array();
       for (const Eigen::Vector4d& r : e.residuals_px)
@@ -233,6 +275,8 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
   if (s.corners_used) file["rms_reprojection_px"] = s.rms_px;
   file["pnp_consistency"] = f["pnp_consistency"];
   file["poses_used"] = f["poses_used"];
+  file["noise_model"] = s.noise_model;
+  file["held_out"] = f["held_out"];
   file["static_transform_publisher"] = f["static_transform_publisher"];
   GRASPKIT_RETURN_IF_ERROR(WriteTextOutputs(
       {{options.output, JsonToYaml(file)}, {options.json_output, report.ToJson().dump(2) + "\n"}}, options.overwrite));
@@ -255,14 +299,42 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
                         s.rms_all_px);
   text += fmt::format("PnP consistency: mean {:.2f} mm {:.3f} deg, max {:.2f} mm {:.3f} deg\n", s.pnp_mean_mm,
                       s.pnp_mean_deg, s.pnp_max_mm, s.pnp_max_deg);
+  if (s.held_out.computed) {
+    text += "held out (leave-one-out, each pose predicted without it; the honest figures):";
+    if (s.corners_used) text += fmt::format(" RMS {:.3f} px,", s.held_out.rms_px);
+    text += fmt::format(" PnP consistency mean {:.2f} mm {:.3f} deg, max {:.2f} mm {:.3f} deg\n", s.held_out.pnp_mean_mm,
+                        s.held_out.pnp_mean_deg, s.held_out.pnp_max_mm, s.held_out.pnp_max_deg);
+  }
+  if (s.bootstrap_std_translation_mm && s.covariance_std_translation_mm)
+    text += fmt::format("  std from the covariance mm {:.3f} {:.3f} {:.3f} deg {:.4f} {:.4f} {:.4f}; from the bootstrap "
+                        "over poses ({} resamples) mm {:.3f} {:.3f} {:.3f} deg {:.4f} {:.4f} {:.4f}; the larger is stated\n",
+                        s.covariance_std_translation_mm->x(), s.covariance_std_translation_mm->y(),
+                        s.covariance_std_translation_mm->z(), s.covariance_std_rotation_deg->x(),
+                        s.covariance_std_rotation_deg->y(), s.covariance_std_rotation_deg->z(), s.bootstrap_resamples,
+                        s.bootstrap_std_translation_mm->x(), s.bootstrap_std_translation_mm->y(),
+                        s.bootstrap_std_translation_mm->z(), s.bootstrap_std_rotation_deg->x(),
+                        s.bootstrap_std_rotation_deg->y(), s.bootstrap_std_rotation_deg->z());
+  text += fmt::format("noise model: {}{}\n", s.noise_model, s.noise_reason.empty() ? "" : ": " + s.noise_reason);
+  for (const NoiseCandidate& c : s.noise_candidates) {
+    const Eigen::Vector3d ct = c.x.translation() * 1000;
+    text += fmt::format("  {:<5} held out {:.3f} deg {:.2f} mm {:.3f} px, fit {:.3f} px, translation mm {:.3f} {:.3f} "
+                        "{:.3f}{}\n",
+                        c.model, c.score_deg, c.score_mm, c.score_px, c.rms_px, ct.x(), ct.y(), ct.z(),
+                        c.model == s.noise_model ? "  (chosen)" : "");
+  }
   if (s.fixed_camera_rms_px)
     text += fmt::format("refined intrinsics: RMS {:.3f} px -> {:.3f} px, PnP {:.2f} mm {:.3f} deg -> {:.2f} mm {:.3f} deg\n",
                         *s.fixed_camera_rms_px, s.rms_px, *s.fixed_camera_pnp_mean_mm, *s.fixed_camera_pnp_mean_deg,
                         s.pnp_mean_mm, s.pnp_mean_deg);
-  text += "per pose:\n";
-  for (const PoseError& e : s.per_pose)
-    text += fmt::format("  {:<12} {:>4} corners {:8.3f} px {:8.2f} mm {:7.3f} deg{}\n", e.name, e.corners, e.rms_px,
-                        e.pnp_mm, e.pnp_deg, e.outlier ? (e.used ? "  outlier (kept)" : "  outlier (dropped)") : "");
+  text += s.held_out.computed ? "per pose (fit; held out):\n" : "per pose:\n";
+  for (const PoseError& e : s.per_pose) {
+    const std::string held = e.held_out_mm < 0 ? ""
+                             : s.corners_used
+                                 ? fmt::format(";  {:8.3f} px {:8.2f} mm {:7.3f} deg", e.held_out_px, e.held_out_mm, e.held_out_deg)
+                                 : fmt::format(";  {:8.2f} mm {:7.3f} deg", e.held_out_mm, e.held_out_deg);
+    text += fmt::format("  {:<12} {:>4} corners {:8.3f} px {:8.2f} mm {:7.3f} deg{}{}\n", e.name, e.corners, e.rms_px,
+                        e.pnp_mm, e.pnp_deg, held, e.outlier ? (e.used ? "  outlier (kept)" : "  outlier (dropped)") : "");
+  }
   text += f["static_transform_publisher"].get<std::string>() + "\n";
   return report;
 }

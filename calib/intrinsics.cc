@@ -7,8 +7,10 @@
 #include <ceres/ceres.h>
 #include <fmt/format.h>
 #include <opencv2/calib3d.hpp>
+#include <tbb/parallel_for.h>
 
 #include "calib/camera_io.h"
+#include "calib/pnp.h"
 #include "calib/reprojection.h"
 #include "calib/solver_util.h"
 #include "calib/transform.h"
@@ -136,6 +138,7 @@ Result<IntrinsicsResult> CalibrateIntrinsics(const Views& views, const BoardSpec
   camera.distortion.resize(DistortionCount(options.model), 0.0);
 
   std::vector<double> intrinsics = CameraParameters(camera);
+  std::vector<double> held_out_per_view;  // per used view, leave-one-out RMS
   std::vector<std::array<double, 6>> poses(used.size());
   for (size_t v = 0; v < used.size(); ++v)
     for (int j = 0; j < 3; ++j) {
@@ -165,6 +168,47 @@ Result<IntrinsicsResult> CalibrateIntrinsics(const Views& views, const BoardSpec
   result.std_dev = StandardDeviations(problem, intrinsics.data(), static_cast<int>(intrinsics.size()), variance);
   if (fy_over_fx > 0 && result.std_dev.size() > 1) result.std_dev[1] = result.std_dev[0] * fy_over_fx;
 
+  if (options.held_out && used.size() >= 4) {
+    // Leave-one-out, warm-started from the full solution: solve without view v, then
+    // pose view v by PnP with those intrinsics and measure its corners.
+    std::vector<double> held_px(used.size(), -1), focal_change(used.size(), -1);
+    std::vector<std::vector<double>> errors(used.size());
+    tbb::parallel_for(size_t{0}, used.size(), [&](size_t v) {
+      std::vector<const View*> others;
+      std::vector<std::array<double, 6>> other_poses;
+      for (size_t j = 0; j < used.size(); ++j)
+        if (j != v) others.push_back(used[j]), other_poses.push_back(poses[j]);
+      std::vector<double> without = intrinsics;
+      ceres::Problem sub;
+      if (camera.model == CameraModel::kPinhole) {
+        AddResiduals<9>(sub, camera, others, points, fy_over_fx, without.data(), other_poses);
+      } else {
+        AddResiduals<8>(sub, camera, others, points, fy_over_fx, without.data(), other_poses);
+      }
+      if (!fixed.empty())
+        sub.SetManifold(without.data(), new ceres::SubsetManifold(static_cast<int>(without.size()), fixed));
+      if (!Solve(sub, ceres::DENSE_SCHUR).IsSolutionUsable()) return;
+      if (fy_over_fx > 0) without[1] = without[0] * fy_over_fx;
+      Camera held = camera;
+      SetCameraParameters(without, held);
+      const std::optional<Rigid> pose = EstimateBoardPose(held, points, used[v]->corners);
+      if (!pose) return;
+      errors[v] = ReprojectionErrors(held, points, used[v]->corners, *pose);
+      double sum = 0;
+      for (double e : errors[v]) sum += e * e;
+      held_px[v] = std::sqrt(sum / errors[v].size());
+      focal_change[v] = std::max(std::abs(held.fx - camera.fx), std::abs(held.fy - camera.fy));
+    });
+    if (std::all_of(held_px.begin(), held_px.end(), [](double e) { return e >= 0; })) {
+      double sum = 0;
+      size_t n = 0;
+      for (const std::vector<double>& e : errors)
+        for (double x : e) sum += x * x, ++n;
+      result.held_out_rms_px = std::sqrt(sum / n);
+      result.held_out_max_focal_change_px = *std::max_element(focal_change.begin(), focal_change.end());
+    }
+    for (size_t v = 0; v < used.size(); ++v) held_out_per_view.push_back(held_px[v]);
+  }
   for (size_t v = 0; v < used.size(); ++v) {
     const Rigid camera_from_board =
         FromRvecTvec(cv::Vec3d(poses[v][0], poses[v][1], poses[v][2]), cv::Vec3d(poses[v][3], poses[v][4], poses[v][5]));
@@ -175,6 +219,7 @@ Result<IntrinsicsResult> CalibrateIntrinsics(const Views& views, const BoardSpec
     for (size_t k = 0; k < projected.size(); ++k) sum += (projected[k] - used[v]->corners.pixels[k]).squaredNorm();
     ImageError error{used[v]->name, static_cast<int>(projected.size()), std::sqrt(sum / projected.size())};
     error.outlier = error.rms_px > options.outlier_factor * result.rms_px;
+    if (v < held_out_per_view.size()) error.held_out_px = held_out_per_view[v];
     result.images.push_back(error);
   }
   return result;

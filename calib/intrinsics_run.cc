@@ -45,6 +45,14 @@ Result<Report> RunIntrinsics(const IntrinsicsOptions& options) {
   f["images_with_board"] = result.images.size();
   f["rms_reprojection_px"] = result.rms_px;
   f["opencv_rms_reprojection_px"] = result.opencv_rms_px;
+  if (result.held_out_rms_px >= 0) {
+    f["held_out"] = {{"rms_reprojection_px", result.held_out_rms_px},
+                     {"max_focal_change_px", result.held_out_max_focal_change_px},
+                     {"method", "leave-one-out over the views: each view posed by PnP with the intrinsics solved "
+                                "without it, warm-started from the full solution"}};
+  } else {
+    f["held_out"] = nullptr;
+  }
   f["camera"] = CameraJson(result.camera);
   nlohmann::ordered_json std_dev;
   if (result.std_dev.size() >= 4) {
@@ -60,7 +68,9 @@ Result<Report> RunIntrinsics(const IntrinsicsOptions& options) {
   f["per_image"] = nlohmann::ordered_json::array();
   f["outliers"] = nlohmann::ordered_json::array();
   for (const ImageError& e : result.images) {
-    f["per_image"].push_back({{"name", e.name}, {"corners", e.corners}, {"rms_px", e.rms_px}, {"outlier", e.outlier}});
+    nlohmann::ordered_json item = {{"name", e.name}, {"corners", e.corners}, {"rms_px", e.rms_px}, {"outlier", e.outlier}};
+    if (e.held_out_px >= 0) item["held_out_px"] = e.held_out_px;
+    f["per_image"].push_back(item);
     if (e.outlier) {
       f["outliers"].push_back(e.name);
       report.Warn(fmt::format("image {}: RMS {:.3f} px is more than {} x the overall {:.3f} px", e.name, e.rms_px,
@@ -77,6 +87,10 @@ Result<Report> RunIntrinsics(const IntrinsicsOptions& options) {
                       c.height, board.text, result.images.size(), views.views.size());
   text += fmt::format("RMS reprojection error {:.4f} px (OpenCV's own solver: {:.4f} px)\n", result.rms_px,
                       result.opencv_rms_px);
+  if (result.held_out_rms_px >= 0)
+    text += fmt::format("held out (leave-one-out over the views, the honest figure): RMS {:.4f} px; fx, fy move by up "
+                        "to {:.3f} px without one view\n",
+                        result.held_out_rms_px, result.held_out_max_focal_change_px);
   text += "parameters (value +- standard deviation, pixels):\n";
   text += ParameterLine("fx", c.fx, result.std_dev, 0) + ParameterLine("fy", c.fy, result.std_dev, 1) +
           ParameterLine("cx", c.cx, result.std_dev, 2) + ParameterLine("cy", c.cy, result.std_dev, 3);
@@ -85,9 +99,10 @@ Result<Report> RunIntrinsics(const IntrinsicsOptions& options) {
   for (size_t k = 0; k < c.distortion.size(); ++k)
     text += ParameterLine(c.model == CameraModel::kPinhole ? names_pinhole[k] : names_fisheye[k], c.distortion[k],
                           result.std_dev, 4 + k);
-  text += "per image (RMS px):\n";
+  text += result.held_out_rms_px >= 0 ? "per image (RMS px: fit, held out):\n" : "per image (RMS px):\n";
   for (const ImageError& e : result.images)
-    text += fmt::format("  {:<20} {:>3} corners {:>8.4f}{}\n", e.name, e.corners, e.rms_px, e.outlier ? "  outlier" : "");
+    text += fmt::format("  {:<20} {:>3} corners {:>8.4f}{}{}\n", e.name, e.corners, e.rms_px,
+                        e.held_out_px >= 0 ? fmt::format(" {:>8.4f}", e.held_out_px) : "", e.outlier ? "  outlier" : "");
   if (!options.output.empty()) text += fmt::format("wrote {}\n", options.output.string());
   if (!options.ros_output.empty()) text += fmt::format("wrote {}\n", options.ros_output.string());
   return report;

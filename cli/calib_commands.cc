@@ -93,6 +93,7 @@ calib::PoseFormat ToPoseFormat(const PoseFormatFlags& flags, const std::string& 
 calib::RobotNoise ParseRobotNoise(const std::string& text, calib::HandEyeSolveOptions& solve) {
   if (text == "none") return calib::RobotNoise::kNone;
   if (text == "auto") return calib::RobotNoise::kEstimate;
+  if (text == "held-out") return calib::RobotNoise::kSelect;
   const size_t comma = text.find(',');
   try {
     size_t used_a = 0, used_b = 0;
@@ -101,7 +102,7 @@ calib::RobotNoise ParseRobotNoise(const std::string& text, calib::HandEyeSolveOp
     solve.robot_trans_mm = std::stod(text.substr(comma + 1), &used_b);
     if (used_a != comma || used_b != text.size() - comma - 1) throw std::invalid_argument(text);
   } catch (const std::exception&) {
-    Die("--robot-noise '" + text + "': expected none, auto or DEG,MM (for example 0.05,0.5)", 2);
+    Die("--robot-noise '" + text + "': expected held-out, none, auto or DEG,MM (for example 0.05,0.5)", 2);
   }
   return calib::RobotNoise::kGiven;
 }
@@ -112,7 +113,7 @@ void AddHandEye(CLI::App& calib) {
     std::string setup;
     PoseFormatFlags robot, target;
     std::string loss = "huber";
-    std::string robot_noise = "none";
+    std::string robot_noise = "held-out";
     bool overwrite = false;
     OutputFlags output;
   };
@@ -151,11 +152,18 @@ void AddHandEye(CLI::App& calib) {
                   "automatic (the 95th percentile of Gaussian inliers, from the median residual)")
       ->capture_default_str();
   cmd->add_option("--robot-noise", flags->robot_noise,
-                  "Robot pose error model: none (robot poses exact; minimises the chain's pixel RMS), auto "
-                  "(estimate the robot's and the camera's pose errors, taken to be of one size: maximum likelihood "
-                  "when pose errors dominate the pixel noise; the chain's pixel RMS rises), or DEG,MM (given "
-                  "per-axis standard deviations of the robot poses)")
+                  "Robot pose error model: held-out (solve with none and with auto, keep the one that predicts "
+                  "left-out poses better, and say which and why), none (robot poses exact; minimises the chain's "
+                  "pixel RMS), auto (estimate the robot's and the camera's pose errors, taken to be of one size: "
+                  "maximum likelihood when pose errors dominate the pixel noise; the chain's pixel RMS rises), or "
+                  "DEG,MM (given per-axis standard deviations of the robot poses)")
       ->capture_default_str();
+  cmd->add_option("--bootstrap", flags->options.solve.bootstrap,
+                  "Re-solves on resampled pose sets (bootstrap over poses) whose spread is reported; the stated "
+                  "standard deviation is the larger of it and the covariance's. 0: off")
+      ->capture_default_str();
+  cmd->add_flag("!--no-held-out", flags->options.solve.held_out,
+                "Skip the leave-one-out figures (with --robot-noise none, auto or DEG,MM; held-out needs them)");
   cmd->add_option("--outlier-factor", flags->options.solve.outlier_factor,
                   "A pose is an outlier when its reprojection RMS, or the mm or degrees between its chain pose and "
                   "its PnP pose, exceed this many times the median over the poses (and the floors below)")

@@ -3,6 +3,7 @@ graspkit_add_test(calib
   SRCS
     board_test.cc
     camera_io_test.cc
+    hand_eye_held_out_test.cc
     hand_eye_test.cc
     intrinsics_test.cc
     points_test.cc

@@ -52,6 +52,29 @@ TEST(CalibCli, SimulateThenHandEyeRecoversTheTruth) {
   EXPECT_NEAR(t[1].get<double>(), y, 0.01);
   EXPECT_NEAR(t[2].get<double>(), z, 0.01);
   EXPECT_TRUE(fs::exists(tmp / "he.yaml"));
+  // Issue 18: held-out figures, the chosen noise model with both candidates, both spreads.
+  ASSERT_TRUE(result["held_out"].is_object());
+  EXPECT_GT(result["held_out"]["rms_reprojection_px"].get<double>(), result["rms_reprojection_px"].get<double>());
+  EXPECT_TRUE(result["noise_selection"]["selected_by_held_out"].get<bool>());
+  EXPECT_EQ(result["noise_selection"]["candidates"].size(), 2u);
+  const std::string model = result["noise_selection"]["model"];
+  EXPECT_TRUE(model == "none" || model == "auto") << model;
+  EXPECT_EQ(result["uncertainty"]["bootstrap_resamples"], 32);
+  EXPECT_EQ(result["uncertainty"]["bootstrap_std_translation_mm"].size(), 3u);
+  EXPECT_TRUE(result["per_pose"][0].contains("held_out_px"));
+  EXPECT_NE(testing::ReadText(tmp / "he.yaml").find("held_out:"), std::string::npos);
+  // Text: the held-out line and the choice with its reason; the explicit flags still work.
+  const testing::CommandResult text = RunGraspkit(HandEyeArgs(tmp / "sim", {"--robot-noise", "none", "--bootstrap", "0"}));
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("held out (leave-one-out, each pose predicted without it; the honest figures): RMS "),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("noise model: none\n"), std::string::npos) << text.out;
+  const testing::CommandResult chosen = RunGraspkit(HandEyeArgs(tmp / "sim", {"--no-held-out", "--robot-noise", "auto"}));
+  ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
+  EXPECT_EQ(chosen.out.find("held out ("), std::string::npos);
+  const testing::CommandResult defaulted = RunGraspkit(HandEyeArgs(tmp / "sim"));
+  EXPECT_NE(defaulted.out.find(" predicts left-out poses better: held-out rotation consistency "), std::string::npos)
+      << defaulted.out;
   // The output is not replaced without --overwrite.
   const testing::CommandResult again = RunGraspkit(HandEyeArgs(tmp / "sim", {"--out", (tmp / "he.yaml").string()}));
   EXPECT_EQ(again.exit_code, 1);
@@ -71,6 +94,11 @@ TEST(CalibCli, RenderedImagesGiveIntrinsicsAndHandEye) {
   const nlohmann::json camera = nlohmann::json::parse(intrinsics.out)["result"]["camera"];
   EXPECT_NEAR(camera["fx"].get<double>(), 1000.0, 5.0);
   EXPECT_NEAR(camera["cx"].get<double>(), 639.5, 5.0);
+  EXPECT_GT(nlohmann::json::parse(intrinsics.out)["result"]["held_out"]["rms_reprojection_px"].get<double>(), 0.0);
+  EXPECT_NE(RunGraspkit({"calib", "intrinsics", "--images", (tmp / "sim" / "images").string(), "--board",
+                         "charuco:7x5:0.04:0.03:DICT_5X5_100"})
+                .out.find("held out (leave-one-out over the views, the honest figure): RMS "),
+            std::string::npos);
   const testing::CommandResult he = RunGraspkit(
       {"calib", "hand-eye", "--setup", "eye-in-hand", "--poses", (tmp / "sim" / "poses").string(), "--images",
        (tmp / "sim" / "images").string(), "--board", "charuco:7x5:0.04:0.03:DICT_5X5_100", "--intrinsics",

@@ -102,6 +102,7 @@ TEST(HandEye, ModellingRobotNoiseBeatsPlainReprojectionWhenPoseNoiseDominates) {
     o.trans_noise_mm = 1.0;
     const Simulation sim = *Simulate(o);
     HandEyeSolveOptions options;
+    options.robot_noise = RobotNoise::kNone;
     plain.push_back(RotationErrorDeg(SolveHandEye(sim.problem, options)->x, sim.true_x));
     options.robot_noise = RobotNoise::kEstimate;
     modelled.push_back(RotationErrorDeg(SolveHandEye(sim.problem, options)->x, sim.true_x));
