@@ -158,6 +158,8 @@ Status HandEyeSolveOptions::Validate() const {
   if (!(pose_sigma_deg > 0)) return Fail(fmt::format("pose_sigma_deg is {}; it must be positive", pose_sigma_deg));
   if (!(pose_sigma_mm > 0)) return Fail(fmt::format("pose_sigma_mm is {}; it must be positive", pose_sigma_mm));
   if (!(min_rotation_deg >= 0)) return Fail(fmt::format("min_rotation_deg is {}; it must be at least 0", min_rotation_deg));
+  if (!(board_scale_warn >= 0))
+    return Fail(fmt::format("board_scale_warn is {}; it must be at least 0", board_scale_warn));
   if (bootstrap < 0) return Fail(fmt::format("bootstrap is {}; it must be at least 0 (0: off)", bootstrap));
   if (!(min_axis_spread >= 0 && min_axis_spread < 1))
     return Fail(fmt::format("min_axis_spread is {}; it must be in [0, 1)", min_axis_spread));
@@ -494,6 +496,25 @@ Result<HandEyeSolution> SolveOneModel(const HandEyeProblem& problem, const HandE
                          "result (see the motion check)");
   }
 
+  if (corners) {
+    // The board scale the data want: one more refinement with the scale free.
+    std::vector<std::vector<double>> used_weights;
+    for (size_t i : used_indices)
+      used_weights.push_back(weights[i].empty() ? std::vector<double>(views[i].corners->size(), 1.0) : weights[i]);
+    const ChainRefinement r = RefineChain(problem.setup, used_views(), problem.board, s.x, s.b, s.camera,
+                                          /*free_camera=*/false, noise, &used_weights, corner_scale() * noise.pixel_px,
+                                          prior_scale, options, /*want_covariance=*/true, /*free_board_scale=*/true);
+    if (r.converged) {
+      s.board_scale = r.board_scale;
+      s.board_scale_std = r.board_scale_std;
+      const double off = std::abs(s.board_scale - 1);
+      if (!options.refine_board_scale && off > options.board_scale_warn && off > 3 * s.board_scale_std.value_or(0))
+        s.warnings.push_back(fmt::format(
+            "the data want the board at {:.2f} % of its specified size (scale {:.4f} +- {:.4f}): a board printed at "
+            "another scale? Measure the printed spacing and put it in the board spec, or pass --refine-board-scale",
+            100 * s.board_scale, s.board_scale, s.board_scale_std.value_or(0)));
+    }
+  }
   s.motion = CheckMotions(problem.setup, robot_poses, options.min_rotation_deg, options.min_axis_spread);
   s.warnings.insert(s.warnings.end(), s.motion.warnings.begin(), s.motion.warnings.end());
   for (const PoseError& e : s.per_pose) {
@@ -519,9 +540,12 @@ Result<HandEyeSolution> SolveOneModel(const HandEyeProblem& problem, const HandE
     if (chain_px > 2.0 * pnp_px)
       s.warnings.push_back(fmt::format(
           "robot pose error dominates the residuals (the chain leaves {:.2f} px of noise per corner, each view's own "
-          "PnP {:.2f} px): the standard deviations assume independent corner noise and are optimistic; "
-          "--robot-noise auto models the robot error and gives realistic ones",
-          chain_px, pnp_px));
+          "PnP {:.2f} px): the covariance's standard deviations assume independent corner noise and are "
+          "optimistic; {}",
+          chain_px, pnp_px,
+          s.bootstrap_std_translation_mm ? "the stated ones are the bootstrap's over the poses where larger"
+                                         : "the bootstrap over the poses (--bootstrap) or --robot-noise auto gives "
+                                           "realistic ones"));
   }
   if (corners && s.rms_px > 10)
     s.warnings.push_back(fmt::format("RMS reprojection error {:.1f} px is large: check the pose units, quaternion "
@@ -566,10 +590,8 @@ NoiseCandidate Candidate(const HandEyeSolution& s, const HeldOutScore& score) {
   return c;
 }
 
-}  // namespace
-
-Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEyeSolveOptions& options) {
-  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+// One board: the chosen (or given) noise model.
+Result<HandEyeSolution> SolveWithBoard(const HandEyeProblem& problem, const HandEyeSolveOptions& options) {
   if (options.robot_noise != RobotNoise::kSelect) return SolveOneModel(problem, options);
   HandEyeSolveOptions one = options;
   one.robot_noise = RobotNoise::kNone;
@@ -631,6 +653,33 @@ Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEy
           problem.setup == Setup::kEyeInHand ? "gripper" : "board on the gripper", kAxes[axis]));
     }
   }
+  return s;
+}
+
+}  // namespace
+
+Result<HandEyeSolution> SolveHandEye(const HandEyeProblem& problem, const HandEyeSolveOptions& options) {
+  GRASPKIT_RETURN_IF_ERROR(options.Validate());
+  if (!options.refine_board_scale || problem.board.empty()) return SolveWithBoard(problem, options);
+  // Board refinement: solve, scale the board by the factor the data want, solve again.
+  HandEyeSolveOptions plain = options;
+  plain.refine_board_scale = false;
+  GRASPKIT_TRY(const HandEyeSolution first, SolveWithBoard(problem, plain));
+  if (first.board_scale <= 0) return first;
+  HandEyeProblem scaled = problem;
+  for (Eigen::Vector3d& p : scaled.board) p *= first.board_scale;
+  HandEyeSolveOptions quiet = plain;
+  quiet.board_scale_warn = 1e9;  // the scale is applied: no advice to apply it
+  GRASPKIT_TRY(HandEyeSolution s, SolveWithBoard(scaled, quiet));
+  s.board_scale_applied = first.board_scale;
+  s.board_scale *= first.board_scale;  // relative to the spec again
+  if (s.board_scale_std) s.board_scale_std = *s.board_scale_std * first.board_scale;
+  s.before_board_scale = HandEyeSolution::BeforeScale{first.rms_px, first.held_out.rms_px, first.held_out.pnp_mean_mm,
+                                                      first.held_out.pnp_mean_deg, first.x};
+  if (std::abs(first.board_scale - 1) > options.board_scale_warn)
+    s.warnings.push_back(fmt::format("the board was refined to {:.2f} % of its specified size (scale {:.4f}): check "
+                                     "the printed spacing; the spec's size is what every other tool will assume",
+                                     100 * first.board_scale, first.board_scale));
   return s;
 }
 

@@ -93,6 +93,10 @@ struct HandEyeSolveOptions {
   // Leave-one-out over the poses: each used pose predicted by a solve without it
   // (warm-started from the full solution, noise levels and robust weights kept).
   bool held_out = true;
+  // Refine the board's scale (a board printed at 98 %): the scale the data want is always
+  // estimated and reported; with this, the board is scaled by it and the solve rerun.
+  bool refine_board_scale = false;
+  double board_scale_warn = 0.005;  // warn when |scale - 1| exceeds this and 3 standard deviations; >= 0
   // Bootstrap over the poses: re-solves on this many resamples (with replacement) of the
   // used poses; their spread of X is reported and the larger of it and the covariance's
   // is the stated standard deviation. 0: off.
@@ -175,6 +179,17 @@ struct HandEyeSolution {
   bool noise_selected = false;  // chosen by the held-out figure (RobotNoise::kSelect)
   std::string noise_reason;     // why, in words
   std::vector<NoiseCandidate> noise_candidates;  // with kSelect: every model tried
+  // The board scale the data want (relative to the spec; 1 = as specified), from one more
+  // refinement with the scale free; -1 without corners.
+  double board_scale = -1;
+  std::optional<double> board_scale_std;
+  // With refine_board_scale: the scale applied to the board, and the figures before it.
+  double board_scale_applied = 1.0;
+  struct BeforeScale {
+    double rms_px = -1, held_out_rms_px = -1, held_out_pnp_mean_mm = 0, held_out_pnp_mean_deg = 0;
+    Rigid x = Rigid::Identity();
+  };
+  std::optional<BeforeScale> before_board_scale;
   double loss_scale = 0;        // the corner loss scale the final solve used, px (sigmas for poses)
   double pixel_noise_px = 0;    // pixel noise used (estimated or implied)
   double robot_rot_deg = 0, robot_trans_mm = 0;  // robot noise used; 0 when not modelled

@@ -198,6 +198,22 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
                                        {"std_rotation_deg", vector_or_null(c.std_rotation_deg)}});
   }
   f["noise_selection"] = selection;
+  if (s.board_scale > 0) {
+    nlohmann::ordered_json scale = {{"estimate", s.board_scale},
+                                    {"std", s.board_scale_std ? nlohmann::ordered_json(*s.board_scale_std) : nullptr},
+                                    {"refined", s.before_board_scale.has_value()},
+                                    {"applied", s.board_scale_applied}};
+    if (s.before_board_scale) {
+      const HandEyeSolution::BeforeScale& b = *s.before_board_scale;
+      scale["before"] = {{"rms_reprojection_px", b.rms_px},
+                         {"held_out_rms_reprojection_px", b.held_out_rms_px},
+                         {"held_out_pnp_mean_mm", b.held_out_pnp_mean_mm},
+                         {"held_out_pnp_mean_deg", b.held_out_pnp_mean_deg},
+                         {"translation_change_mm", TranslationErrorMm(b.x, s.x)},
+                         {"rotation_change_deg", RotationErrorDeg(b.x, s.x)}};
+    }
+    f["board_scale"] = scale;
+  }
   if (s.corners_used) {
     f["rms_reprojection_px"] = s.rms_px;
     f["rms_reprojection_all_poses_px"] = s.rms_all_px;
@@ -277,6 +293,7 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
   file["poses_used"] = f["poses_used"];
   file["noise_model"] = s.noise_model;
   file["held_out"] = f["held_out"];
+  if (f.contains("board_scale")) file["board_scale"] = f["board_scale"];
   file["static_transform_publisher"] = f["static_transform_publisher"];
   GRASPKIT_RETURN_IF_ERROR(WriteTextOutputs(
       {{options.output, JsonToYaml(file)}, {options.json_output, report.ToJson().dump(2) + "\n"}}, options.overwrite));
@@ -314,6 +331,18 @@ Result<Report> RunHandEye(const HandEyeOptions& options) {
                         s.bootstrap_std_translation_mm->x(), s.bootstrap_std_translation_mm->y(),
                         s.bootstrap_std_translation_mm->z(), s.bootstrap_std_rotation_deg->x(),
                         s.bootstrap_std_rotation_deg->y(), s.bootstrap_std_rotation_deg->z());
+  if (s.board_scale > 0)
+    text += fmt::format("board scale the data want: {:.4f}{} of the spec{}\n", s.board_scale,
+                        s.board_scale_std ? fmt::format(" +- {:.4f}", *s.board_scale_std) : "",
+                        s.before_board_scale ? fmt::format(" (applied {:.4f})", s.board_scale_applied) : "");
+  if (s.before_board_scale) {
+    const HandEyeSolution::BeforeScale& b = *s.before_board_scale;
+    text += fmt::format("  board refinement: RMS {:.3f} -> {:.3f} px, held out {:.3f} -> {:.3f} px, {:.2f} -> {:.2f} mm, "
+                        "{:.3f} -> {:.3f} deg; the result moved {:.2f} mm {:.3f} deg\n",
+                        b.rms_px, s.rms_px, b.held_out_rms_px, s.held_out.rms_px, b.held_out_pnp_mean_mm,
+                        s.held_out.pnp_mean_mm, b.held_out_pnp_mean_deg, s.held_out.pnp_mean_deg,
+                        TranslationErrorMm(b.x, s.x), RotationErrorDeg(b.x, s.x));
+  }
   text += fmt::format("noise model: {}{}\n", s.noise_model, s.noise_reason.empty() ? "" : ": " + s.noise_reason);
   for (const NoiseCandidate& c : s.noise_candidates) {
     const Eigen::Vector3d ct = c.x.translation() * 1000;

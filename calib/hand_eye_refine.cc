@@ -63,7 +63,7 @@ struct ViewCorners {
   template <typename T>
   // `correction`: the robot's (w, d), then the camera's (u, e).
   bool Residuals(const T* xq, const T* xt, const T* bq, const T* bt, const T* intrinsics, const T* correction,
-                 T* residual) const {
+                 const T* board_scale, T* residual) const {
     Eigen::Quaternion<T> qp, q;
     Vec3<T> tp, t;
     CorrectedRobot(setup, reported, correction, qp, tp);
@@ -71,7 +71,7 @@ struct ViewCorners {
     CorrectCamera(correction + 6, q, t);
     const Eigen::Matrix<T, 3, 3> r = q.toRotationMatrix();
     for (size_t k = 0; k < pixels.size(); ++k) {
-      const Vec3<T> p_in_camera = r * p_in_board[k].cast<T>() + t;
+      const Vec3<T> p_in_camera = r * (p_in_board[k].cast<T>() * board_scale[0]) + t;
       T projected[2];
       ProjectModel(model, intrinsics, p_in_camera.data(), projected);
       residual[2 * k] = (projected[0] - pixels[k].x()) * scale[k];
@@ -86,8 +86,8 @@ struct FreeCameraResidual {
   ViewCorners view;
   template <typename T>
   bool operator()(const T* xq, const T* xt, const T* bq, const T* bt, const T* intrinsics, const T* correction,
-                  T* residual) const {
-    return view.Residuals(xq, xt, bq, bt, intrinsics, correction, residual);
+                  const T* scale, T* residual) const {
+    return view.Residuals(xq, xt, bq, bt, intrinsics, correction, scale, residual);
   }
 };
 
@@ -95,10 +95,11 @@ struct FixedCameraResidual {
   ViewCorners view;
   std::vector<double> intrinsics;
   template <typename T>
-  bool operator()(const T* xq, const T* xt, const T* bq, const T* bt, const T* correction, T* residual) const {
+  bool operator()(const T* xq, const T* xt, const T* bq, const T* bt, const T* correction, const T* scale,
+                  T* residual) const {
     T camera[9];
     for (size_t k = 0; k < intrinsics.size(); ++k) camera[k] = T(intrinsics[k]);
-    return view.Residuals(xq, xt, bq, bt, camera, correction, residual);
+    return view.Residuals(xq, xt, bq, bt, camera, correction, scale, residual);
   }
 };
 
@@ -150,6 +151,7 @@ struct Blocks {
   Eigen::Vector3d xt, bt;
   std::vector<double> intrinsics;
   std::vector<std::array<double, 12>> corrections;  // per view: robot (w, d), camera (u, e)
+  double scale = 1.0;                               // the board's scale (printed size / spec)
 };
 
 ViewCorners MakeView(Setup setup, const ChainView& view, const std::vector<Eigen::Vector3d>& board, CameraModel model,
@@ -172,15 +174,15 @@ void AddCorners(ceres::Problem& problem, Setup setup, const std::vector<ChainVie
     ViewCorners corners = MakeView(setup, views[v], board, model, noise, weights ? &(*weights)[v] : nullptr);
     const int residuals = 2 * static_cast<int>(corners.pixels.size());
     if (free_camera) {
-      auto* cost = new ceres::AutoDiffCostFunction<FreeCameraResidual<N>, ceres::DYNAMIC, 4, 3, 4, 3, N, 12>(
+      auto* cost = new ceres::AutoDiffCostFunction<FreeCameraResidual<N>, ceres::DYNAMIC, 4, 3, 4, 3, N, 12, 1>(
           new FreeCameraResidual<N>{std::move(corners)}, residuals);
       problem.AddResidualBlock(cost, nullptr, blocks.xq.coeffs().data(), blocks.xt.data(), blocks.bq.coeffs().data(),
-                               blocks.bt.data(), blocks.intrinsics.data(), correction);
+                               blocks.bt.data(), blocks.intrinsics.data(), correction, &blocks.scale);
     } else {
-      auto* cost = new ceres::AutoDiffCostFunction<FixedCameraResidual, ceres::DYNAMIC, 4, 3, 4, 3, 12>(
+      auto* cost = new ceres::AutoDiffCostFunction<FixedCameraResidual, ceres::DYNAMIC, 4, 3, 4, 3, 12, 1>(
           new FixedCameraResidual{std::move(corners), blocks.intrinsics}, residuals);
       problem.AddResidualBlock(cost, nullptr, blocks.xq.coeffs().data(), blocks.xt.data(), blocks.bq.coeffs().data(),
-                               blocks.bt.data(), correction);
+                               blocks.bt.data(), correction, &blocks.scale);
     }
     // One 12-D block per view, so that Schur eliminates the corrections view by view.
     if (noise.ModelsRobot())
@@ -209,7 +211,7 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
                             const Rigid& x, const Rigid& b, const Camera& camera, bool free_camera,
                             const ChainNoise& noise, const std::vector<std::vector<double>>* corner_weights,
                             double pose_scale, double prior_scale, const HandEyeSolveOptions& options,
-                            bool want_covariance) {
+                            bool want_covariance, bool free_board_scale) {
   Blocks blocks{Eigen::Quaterniond(x.rotation()), Eigen::Quaterniond(b.rotation()), x.translation(), b.translation(),
                 CameraParameters(camera), std::vector<std::array<double, 12>>(views.size(), std::array<double, 12>{})};
   ceres::Problem problem;
@@ -223,6 +225,8 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
       AddCorners<8>(problem, setup, views, board, camera.model, noise, corner_weights, prior_scale, options.loss,
                     free_camera, blocks, *ordering);
     }
+    ordering->AddElementToGroup(&blocks.scale, 1);
+    if (!free_board_scale) problem.SetParameterBlockConstant(&blocks.scale);
     if (free_camera) {
       ordering->AddElementToGroup(blocks.intrinsics.data(), 1);
       const std::vector<int> fixed = FixedIntrinsics(camera.model, options.freedom);
@@ -253,6 +257,7 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
   out.x = MakeRigid(blocks.xq, blocks.xt);
   out.b = MakeRigid(blocks.bq, blocks.bt);
   out.camera = camera;
+  out.board_scale = blocks.scale;
   SetCameraParameters(blocks.intrinsics, out.camera);
   for (const std::array<double, 12>& c : blocks.corrections) {
     out.corrections.push_back({c[0], c[1], c[2], c[3], c[4], c[5]});
@@ -269,7 +274,7 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
       CorrectCamera(blocks.corrections[v].data() + 6, q, t);
       const Rigid camera_from_target = MakeRigid(q, t);
       std::vector<Eigen::Vector3d> p;
-      for (int id : views[v].corners->ids) p.push_back(camera_from_target * board[id]);
+      for (int id : views[v].corners->ids) p.push_back(camera_from_target * (board[id] * blocks.scale));
       const std::vector<Eigen::Vector2d> projected = out.camera.Project(p);
       out.corner_errors_px.emplace_back();
       for (size_t k = 0; k < projected.size(); ++k)
@@ -290,6 +295,10 @@ ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, co
     Eigen::Matrix<double, 6, 6> to_rotation_vector = Eigen::Matrix<double, 6, 6>::Identity();
     to_rotation_vector.topLeftCorner<3, 3>() *= 2.0;
     out.x_covariance = to_rotation_vector * covariance * to_rotation_vector;
+  }
+  if (free_board_scale && corners) {
+    const Eigen::MatrixXd c = TangentCovariance(problem, {&blocks.scale}, variance);
+    if (c.rows() == 1) out.board_scale_std = std::sqrt(c(0, 0));
   }
   return out;
 }

@@ -51,16 +51,19 @@ struct ChainRefinement {
   std::vector<std::array<double, 6>> camera_corrections;    // per view (u, e); zeros without camera noise
   std::vector<std::vector<double>> corner_errors_px;        // per view and corner, corrected chain, px
   std::string message;                                      // Ceres' summary
+  double board_scale = 1.0;                                 // refined with free_board_scale, else 1
+  std::optional<double> board_scale_std;                    // with free_board_scale and want_covariance
 };
 
 // Refines from x, b, camera. Corners are made robust by `corner_weights` (per view and
 // corner, from the previous round: iteratively reweighted least squares; null = 1), the
 // robot priors and pose residuals by the Ceres loss with `prior_scale` / `pose_scale` in
-// whitened units (ignored with Loss::kNone).
+// whitened units (ignored with Loss::kNone). With free_board_scale (corners only) the
+// board's points are also scaled by one refined factor (a board printed at 98 %).
 ChainRefinement RefineChain(Setup setup, const std::vector<ChainView>& views, const std::vector<Eigen::Vector3d>& board,
                             const Rigid& x, const Rigid& b, const Camera& camera, bool free_camera,
                             const ChainNoise& noise, const std::vector<std::vector<double>>* corner_weights,
                             double pose_scale, double prior_scale, const HandEyeSolveOptions& options,
-                            bool want_covariance);
+                            bool want_covariance, bool free_board_scale = false);
 
 }  // namespace graspkit::calib

@@ -88,6 +88,8 @@ Status SimulationOptions::Validate() const {
     if (!(value >= 0)) return Fail(fmt::format("{} is {}; it must be at least 0", name, value));
   if (!(outliers >= 0 && outliers <= 0.5)) return Fail(fmt::format("outliers is {}; it must be in [0, 0.5]", outliers));
   if (camera.width <= 0 || camera.height <= 0) return Fail("camera has no image size");
+  if (!(board_print_scale > 0))
+    return Fail(fmt::format("board_print_scale is {}; it must be positive", board_print_scale));
   return {};
 }
 
@@ -95,7 +97,9 @@ Result<Simulation> Simulate(const SimulationOptions& options) {
   GRASPKIT_RETURN_IF_ERROR(options.Validate());
   Simulation sim;
   GRASPKIT_TRY(sim.board, ParseBoardSpec(options.board));
-  const std::vector<Eigen::Vector3d> board = BoardPoints(sim.board);
+  const std::vector<Eigen::Vector3d> spec_board = BoardPoints(sim.board);
+  std::vector<Eigen::Vector3d> board = spec_board;  // as printed
+  for (Eigen::Vector3d& p : board) p *= options.board_print_scale;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : board) centre += p / static_cast<double>(board.size());
 
@@ -116,7 +120,7 @@ Result<Simulation> Simulate(const SimulationOptions& options) {
   }
   sim.problem.setup = options.setup;
   sim.problem.camera = options.camera;
-  sim.problem.board = board;
+  sim.problem.board = spec_board;
   const int outlier_count = static_cast<int>(std::lround(options.outliers * options.poses));
   for (int i = 0; i < options.poses; ++i) {
     Rigid camera_from_target;
@@ -192,7 +196,11 @@ Result<Report> RunSimulate(const SimulationOptions& options) {
   GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / "corners.json", CornersJson(sim.board, views)));
   GRASPKIT_RETURN_IF_ERROR(WriteFile(dir / "camera.yaml", OpenCvCameraYaml(options.camera)));
   if (options.render) {
-    const BoardTexture texture = DrawBoard(sim.board, 2.0 * options.camera.fx / 0.4);
+    BoardTexture texture = DrawBoard(sim.board, 2.0 * options.camera.fx / 0.4);
+    // A board printed at another scale: the texture's pixels cover that much less board.
+    texture.texture_from_board = texture.texture_from_board * Eigen::Vector3d(1 / options.board_print_scale,
+                                                                              1 / options.board_print_scale, 1)
+                                                                  .asDiagonal();
     std::filesystem::create_directories(dir / "images");
     std::vector<bool> written(sim.problem.views.size(), false);
     tbb::parallel_for(size_t{0}, sim.problem.views.size(), [&](size_t i) {
@@ -208,6 +216,7 @@ Result<Report> RunSimulate(const SimulationOptions& options) {
   nlohmann::ordered_json truth;
   truth["setup"] = SetupName(options.setup);
   truth["board"] = sim.board.text;
+  truth["board_print_scale"] = options.board_print_scale;
   truth[x_name] = TransformJson(sim.true_x, in_hand ? "gripper" : "base", "camera");
   truth[b_name] = TransformJson(sim.true_b, in_hand ? "base" : "gripper", "target");
   truth["outlier_poses"] = outliers;

@@ -37,6 +37,9 @@ struct SimulationOptions {
   double outlier_trans_mm = 50.0; // >= 0
   uint64_t seed = 1;
   std::string board = "chessboard:9x6:0.03";
+  // The printed board's size over the spec's (0.98: printed at 98 %): corners are seen on
+  // the printed board, while corners.json names the spec. > 0.
+  double board_print_scale = 1.0;
   Camera camera = DefaultCamera();
   bool render = false;            // also write rendered board images
   std::filesystem::path out;      // `calib simulate`: the output folder

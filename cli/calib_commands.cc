@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Commands of the calib library: `graspkit calib intrinsics | hand-eye | points | apply |
 // simulate`. Each parses flags into the library's options, runs it, prints its report.
+#include <cstdio>
 #include <memory>
 
 #include "calib/hand_eye_command.h"
@@ -162,6 +163,10 @@ void AddHandEye(CLI::App& calib) {
                   "Re-solves on resampled pose sets (bootstrap over poses) whose spread is reported; the stated "
                   "standard deviation is the larger of it and the covariance's. 0: off")
       ->capture_default_str();
+  cmd->add_flag("--refine-board-scale", flags->options.solve.refine_board_scale,
+                "Refine the board's scale (a board printed at 98 %): solve, scale the board by the factor the data "
+                "want, solve again, and report the effect (the factor is always estimated and a warning given when "
+                "it is far from 1)");
   cmd->add_flag("!--no-held-out", flags->options.solve.held_out,
                 "Skip the leave-one-out figures (with --robot-noise none, auto or DEG,MM; held-out needs them)");
   cmd->add_option("--outlier-factor", flags->options.solve.outlier_factor,
@@ -217,6 +222,7 @@ void AddSimulate(CLI::App& calib) {
   struct Flags {
     calib::SimulationOptions options;
     std::string setup;
+    std::string camera;
     bool overwrite = false;
     OutputFlags output;
   };
@@ -240,6 +246,12 @@ void AddSimulate(CLI::App& calib) {
   cmd->add_option("--outlier-trans", flags->options.outlier_trans_mm, "Gross translation error, mm")->capture_default_str();
   cmd->add_option("--board", flags->options.board, "Board spec")->capture_default_str();
   cmd->add_option("--seed", flags->options.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--board-print-scale", flags->options.board_print_scale,
+                  "The printed board's size over the spec's (0.98: printed at 98 %; corners.json names the spec)")
+      ->capture_default_str();
+  cmd->add_option("--camera", flags->camera,
+                  "The camera: W,H,FX,FY,CX,CY (pinhole, no distortion; default 1280,1024,1000,1000,639.5,511.5)")
+      ->expected(1);
   cmd->add_flag("--render", flags->options.render, "Also render the board images (images/N.png)");
   cmd->add_option("--out", flags->options.out, "Output folder")->required();
   cmd->add_flag("--overwrite", flags->overwrite, "Replace an existing output folder");
@@ -247,6 +259,17 @@ void AddSimulate(CLI::App& calib) {
   cmd->callback([flags] {
     flags->options.setup = flags->setup == "eye-in-hand" ? calib::Setup::kEyeInHand : calib::Setup::kEyeToHand;
     flags->options.overwrite = flags->overwrite ? Overwrite::kYes : Overwrite::kNo;
+    if (!flags->camera.empty()) {
+      double v[6];
+      char tail = 0;
+      if (std::sscanf(flags->camera.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                      &tail) != 6 || v[0] < 1 || v[1] < 1 || !(v[2] > 0) || !(v[3] > 0))
+        Die("--camera '" + flags->camera + "': expected W,H,FX,FY,CX,CY (for example 640,480,550,550,320,240)", 2);
+      calib::Camera& c = flags->options.camera;
+      c.width = static_cast<int>(v[0]);
+      c.height = static_cast<int>(v[1]);
+      c.fx = v[2], c.fy = v[3], c.cx = v[4], c.cy = v[5];
+    }
     PrintReport(OrDie(calib::RunSimulate(flags->options)), flags->output);
   });
 }

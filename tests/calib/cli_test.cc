@@ -81,6 +81,29 @@ TEST(CalibCli, SimulateThenHandEyeRecoversTheTruth) {
   EXPECT_EQ(again.err, "graspkit: error: " + (tmp / "he.yaml").string() + ": output exists (use --overwrite to replace it)\n");
 }
 
+// Issue 18: a board printed at 98 % seen by a small camera; the scale is found and refined.
+TEST(CalibCli, PrintedBoardScaleIsEstimatedAndRefined) {
+  TempDir tmp;
+  const testing::CommandResult sim = Simulate(
+      tmp / "sim", {"--board", "chessboard:10x10:0.0254", "--camera", "640,480,550,550,320,240", "--board-print-scale",
+                    "0.98", "--rot-noise", "0.05", "--trans-noise", "0.5"}, 15);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  EXPECT_NE(testing::ReadText(tmp / "sim" / "camera.yaml").find("640"), std::string::npos);
+  const testing::CommandResult r =
+      RunGraspkit(HandEyeArgs(tmp / "sim", {"--json", "--refine-board-scale", "--bootstrap", "0"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json scale = nlohmann::json::parse(r.out)["result"]["board_scale"];
+  EXPECT_TRUE(scale["refined"].get<bool>());
+  EXPECT_NEAR(scale["estimate"].get<double>(), 0.98, 0.006);
+  // Refining lowers the held-out error (the board is what the photos show).
+  EXPECT_LT(nlohmann::json::parse(r.out)["result"]["held_out"]["rms_reprojection_px"].get<double>(),
+            scale["before"]["held_out_rms_reprojection_px"].get<double>());
+  EXPECT_EQ(RunGraspkit({"calib", "simulate", "--setup", "eye-in-hand", "--camera", "640,480", "--out",
+                         (tmp / "bad").string()})
+                .exit_code,
+            2);
+}
+
 TEST(CalibCli, RenderedImagesGiveIntrinsicsAndHandEye) {
   TempDir tmp;
   ASSERT_EQ(

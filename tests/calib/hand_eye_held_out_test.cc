@@ -209,3 +209,48 @@ TEST(IntrinsicsHeldOut, EachViewIsMeasuredWithTheCameraSolvedWithoutIt) {
 
 }  // namespace
 }  // namespace graspkit::calib
+
+namespace graspkit::calib {
+namespace {
+
+// A board printed at 98 %: the data's scale is estimated and warned about; refining it
+// brings the result closer to the truth and reports the figures before.
+TEST(HandEyeBoardScale, APrintedBoardAt98PercentIsFoundAndRefined) {
+  SimulationOptions o;
+  o.poses = 15;
+  o.rot_noise_deg = 0.05;
+  o.trans_noise_mm = 0.5;
+  o.board_print_scale = 0.98;
+  const Simulation sim = *Simulate(o);
+  HandEyeSolveOptions options;
+  options.bootstrap = 0;
+  const HandEyeSolution plain = *SolveHandEye(sim.problem, options);
+  EXPECT_NEAR(plain.board_scale, 0.98, 0.006);
+  ASSERT_TRUE(plain.board_scale_std);
+  EXPECT_FALSE(plain.before_board_scale);
+  EXPECT_TRUE(HasWarningStarting(plain, "the data want the board at 98."));
+  options.refine_board_scale = true;
+  const HandEyeSolution refined = *SolveHandEye(sim.problem, options);
+  ASSERT_TRUE(refined.before_board_scale);
+  EXPECT_EQ(refined.board_scale_applied, plain.board_scale);
+  EXPECT_NEAR(refined.board_scale, 0.98, 0.003);  // the re-solve refines it a little more
+  EXPECT_EQ(refined.before_board_scale->rms_px, plain.rms_px);
+  EXPECT_LT(refined.rms_px, 0.8 * plain.rms_px);
+  EXPECT_LT(TranslationErrorMm(refined.x, sim.true_x), 0.5 * TranslationErrorMm(plain.x, sim.true_x));
+  EXPECT_FALSE(HasWarningStarting(refined, "the data want the board"));
+  EXPECT_TRUE(HasWarningStarting(refined, "the board was refined to 98."));
+}
+
+TEST(HandEyeBoardScale, ABoardPrintedTrueIsLeftAlone) {
+  SimulationOptions o;
+  o.poses = 12;
+  const Simulation sim = *Simulate(o);
+  HandEyeSolveOptions options;
+  options.bootstrap = 0;
+  const HandEyeSolution s = *SolveHandEye(sim.problem, options);
+  EXPECT_NEAR(s.board_scale, 1.0, 3 * s.board_scale_std.value_or(1));
+  EXPECT_FALSE(HasWarningStarting(s, "the data want the board"));
+}
+
+}  // namespace
+}  // namespace graspkit::calib
