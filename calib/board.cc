@@ -66,8 +66,9 @@ const std::map<std::string, int>& Dictionaries() {
 Result<BoardSpec> ParseBoardSpec(const std::string& text) {
   auto bad = [&](const std::string& why) {
     return Fail(fmt::format("board spec '{}': {} (expected chessboard:COLSxROWS:SQUARE_M, "
-                            "circles:COLSxROWS:SPACING_M[:asymmetric] or "
-                            "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME)",
+                            "circles:COLSxROWS:SPACING_M[:asymmetric], "
+                            "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME or "
+                            "modified-circles:COLSxROWS:SPACING_M)",
                             text, why));
   };
   const std::vector<std::string> parts = Split(text, ':');
@@ -80,6 +81,8 @@ Result<BoardSpec> ParseBoardSpec(const std::string& text) {
   } else if (kind == "circles") {
     spec.kind = BoardKind::kCircles;
     expected_max = 4;
+  } else if (kind == "modified-circles") {
+    spec.kind = BoardKind::kModifiedCircles;
   } else if (kind == "charuco") {
     spec.kind = BoardKind::kCharuco;
     expected_min = expected_max = 5;
@@ -128,6 +131,7 @@ std::vector<Eigen::Vector3d> BoardPoints(const BoardSpec& spec) {
   switch (spec.kind) {
     case BoardKind::kChessboard:
     case BoardKind::kCircles:
+    case BoardKind::kModifiedCircles:
       for (int i = 0; i < spec.rows; ++i)
         for (int j = 0; j < spec.cols; ++j) points.emplace_back(j * s, i * s, 0.0);
       break;
@@ -196,6 +200,67 @@ BoardObservation DetectCharuco(const BoardSpec& spec, const cv::Mat& gray) {
   return FromPoints(corners, ids);
 }
 
+// The modified circle grid: OpenCV finds the symmetric grid (in an order of its own), the
+// largest of the four corner dots is the origin, and of its two grid directions x is the
+// one from which y turns counter-clockwise as seen from the front (in image pixels, with
+// v down, cross(x, y) < 0). A grid whose big dot is not the clearly largest corner dot is
+// not found, nor a non-square grid seen mirrored (from behind); a square grid seen from
+// behind (a transparent board) cannot be told from the front.
+BoardObservation DetectModifiedCircles(const BoardSpec& spec, const cv::Mat& gray) {
+  const cv::Ptr<cv::SimpleBlobDetector> blobs = cv::SimpleBlobDetector::create();
+  std::vector<cv::Point2f> grid;
+  int grid_cols = spec.cols, grid_rows = spec.rows;
+  auto find = [&](int flags) {
+    grid_cols = spec.cols, grid_rows = spec.rows;
+    if (cv::findCirclesGrid(gray, cv::Size(spec.cols, spec.rows), grid, flags, blobs)) return true;
+    std::swap(grid_cols, grid_rows);
+    return spec.cols != spec.rows && cv::findCirclesGrid(gray, cv::Size(spec.rows, spec.cols), grid, flags, blobs);
+  };
+  // Clustering copes with the strong perspective the default grid search gives up on.
+  if (!find(cv::CALIB_CB_SYMMETRIC_GRID) && !find(cv::CALIB_CB_SYMMETRIC_GRID | cv::CALIB_CB_CLUSTERING)) return {};
+  std::vector<cv::KeyPoint> keypoints;
+  blobs->detect(gray, keypoints);
+  auto size_at = [&](const cv::Point2f& p) {
+    double best = 1e18, size = 0;
+    for (const cv::KeyPoint& k : keypoints) {
+      const double d = cv::norm(k.pt - p);
+      if (d < best) best = d, size = k.size;
+    }
+    return size;
+  };
+  auto at = [&](int r, int c) { return grid[r * grid_cols + c]; };
+  // Each corner dot's size over its two grid neighbours' (at about the same depth, so
+  // perspective cancels): about 1.6 for the big dot, 1 for the others.
+  const int corner_r[4] = {0, 0, grid_rows - 1, grid_rows - 1}, corner_c[4] = {0, grid_cols - 1, 0, grid_cols - 1};
+  double ratio[4];
+  int origin = 0;
+  for (int k = 0; k < 4; ++k) {
+    const int r = corner_r[k], c = corner_c[k], dr = r == 0 ? 1 : -1, dc = c == 0 ? 1 : -1;
+    const double neighbours = 0.5 * (size_at(at(r + dr, c)) + size_at(at(r, c + dc)));
+    ratio[k] = neighbours > 0 ? size_at(at(r, c)) / neighbours : 0;
+    if (ratio[k] > ratio[origin]) origin = k;
+  }
+  if (ratio[origin] < 1.25) return {};
+  for (int k = 0; k < 4; ++k)
+    if (k != origin && ratio[k] > 0.85 * ratio[origin]) return {};  // no clearly largest corner dot
+  const int r0 = corner_r[origin], c0 = corner_c[origin];
+  const int dr = r0 == 0 ? 1 : -1, dc = c0 == 0 ? 1 : -1;
+  // Direction A walks along OpenCV's row (grid_cols dots), B along its column.
+  const cv::Point2f a = at(r0, c0 + dc) - at(r0, c0), b = at(r0 + dr, c0) - at(r0, c0);
+  // x = A (then y = B) when cross(A, B) < 0 and A has COLS dots; otherwise x = B.
+  const bool x_is_a = (a.x * b.y - a.y * b.x) < 0;
+  const int x_count = x_is_a ? grid_cols : grid_rows;
+  if (x_count != spec.cols) return {};  // a non-square grid seen mirrored
+  BoardObservation out;
+  for (int i = 0; i < spec.rows; ++i)
+    for (int j = 0; j < spec.cols; ++j) {
+      const cv::Point2f p = x_is_a ? at(r0 + dr * i, c0 + dc * j) : at(r0 + dr * j, c0 + dc * i);
+      out.ids.push_back(i * spec.cols + j);
+      out.pixels.emplace_back(p.x, p.y);
+    }
+  return out;
+}
+
 }  // namespace
 
 BoardObservation DetectBoard(const BoardSpec& spec, const cv::Mat& image) {
@@ -221,6 +286,8 @@ BoardObservation DetectBoard(const BoardSpec& spec, const cv::Mat& image) {
     }
     case BoardKind::kCharuco:
       return DetectCharuco(spec, gray);
+    case BoardKind::kModifiedCircles:
+      return DetectModifiedCircles(spec, gray);
   }
   return {};
 }

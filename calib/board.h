@@ -7,8 +7,16 @@
 //   circles:COLSxROWS:SPACING_M[:asymmetric] circles per row x rows; asymmetric grids use
 //                                           OpenCV's layout ((2j + i%2) * s, i * s)
 //   charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME   OpenCV CharucoBoard terms
+//   modified-circles:COLSxROWS:SPACING_M    industrial_calibration's modified circle grid:
+//                                           a symmetric grid with one larger dot at a corner
 // Board frame: z = 0 on the board plane; chessboard and circle corners in OpenCV's
-// calibration-sample order (row by row), ChArUco corners with OpenCV's corner ids.
+// calibration-sample order (row by row), ChArUco corners with OpenCV's corner ids. These
+// follow OpenCV: z into the board (the camera on its -z side).
+// The modified circle grid follows industrial_calibration instead: origin at the big dot,
+// +x along its row (COLS dots), +y along its column (ROWS dots), z out of the printed face
+// (toward the camera); dot id = row * COLS + col at (col, row) x spacing. The big dot
+// fixes the corner and, seen from the front, x and y are counter-clockwise, so the grid's
+// orientation is never ambiguous, even on a square grid.
 // Pixel coordinates follow OpenCV (centre of the top-left pixel at (0, 0)).
 #pragma once
 
@@ -22,7 +30,14 @@
 
 namespace graspkit::calib {
 
-enum class BoardKind { kChessboard, kCircles, kAsymmetricCircles, kCharuco };
+enum class BoardKind { kChessboard, kCircles, kAsymmetricCircles, kCharuco, kModifiedCircles };
+
+// The modified circle grid's big dot and other dots, diameter over spacing (as drawn by
+// `calib simulate`; detection only needs the big dot to be the largest corner dot).
+inline constexpr double kModifiedSmallDot = 0.5, kModifiedBigDot = 0.8;
+
+// True for boards whose frame has z out of the printed face (the modified circle grid).
+inline bool BoardFacesPlusZ(BoardKind kind) { return kind == BoardKind::kModifiedCircles; }
 
 struct BoardSpec {
   BoardKind kind = BoardKind::kChessboard;

@@ -50,13 +50,21 @@ BoardTexture DrawCircles(const BoardSpec& spec, int spacing_px) {
   out.image = cv::Mat(static_cast<int>(std::lround(max_y * ppm)) + 2 * margin,
                       static_cast<int>(std::lround(max_x * ppm)) + 2 * margin, CV_8U, cv::Scalar(255));
   out.texture_from_board = Scale(ppm, -margin / ppm, -margin / ppm);
+  const bool modified = spec.kind == BoardKind::kModifiedCircles;
+  if (modified) {
+    // z out of the printed face, y up the page: the big dot (the origin) at the bottom left.
+    out.texture_from_board(1, 1) = -ppm;
+    out.texture_from_board(1, 2) = margin + max_y * ppm;
+  }
   constexpr int kShift = 4;
-  for (const Eigen::Vector3d& p : centres) {
+  for (size_t k = 0; k < centres.size(); ++k) {
+    const Eigen::Vector3d& p = centres[k];
     const Eigen::Vector3d px = out.texture_from_board * Eigen::Vector3d(p.x(), p.y(), 1.0);
+    const double diameter = !modified ? 0.6 : k == 0 ? kModifiedBigDot : kModifiedSmallDot;
     cv::circle(out.image, cv::Point(static_cast<int>(std::lround(px.x() * (1 << kShift))),
                                     static_cast<int>(std::lround(px.y() * (1 << kShift)))),
-               static_cast<int>(std::lround(0.3 * spacing_px * (1 << kShift))), cv::Scalar(0), cv::FILLED, cv::LINE_AA,
-               kShift);
+               static_cast<int>(std::lround(diameter / 2 * spacing_px * (1 << kShift))), cv::Scalar(0), cv::FILLED,
+               cv::LINE_AA, kShift);
   }
   return out;
 }
@@ -103,6 +111,7 @@ BoardTexture DrawBoard(const BoardSpec& spec, double pixels_per_m) {
       return DrawChessboard(spec, square_px);
     case BoardKind::kCircles:
     case BoardKind::kAsymmetricCircles:
+    case BoardKind::kModifiedCircles:
       return DrawCircles(spec, square_px);
     case BoardKind::kCharuco:
       return DrawCharuco(spec, square_px);

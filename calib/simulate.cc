@@ -100,8 +100,13 @@ Result<Simulation> Simulate(const SimulationOptions& options) {
   const std::vector<Eigen::Vector3d> spec_board = BoardPoints(sim.board);
   std::vector<Eigen::Vector3d> board = spec_board;  // as printed
   for (Eigen::Vector3d& p : board) p *= options.board_print_scale;
+  // Views are set up in OpenCV's board frame (z into the board); a board whose frame has
+  // z out of its face is that frame turned half a turn about x.
+  const Rigid flip = BoardFacesPlusZ(sim.board.kind) ? MakeRigid(AxisAngle(Eigen::Vector3d::UnitX(), M_PI),
+                                                                 Eigen::Vector3d::Zero())
+                                                     : Rigid::Identity();
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : board) centre += p / static_cast<double>(board.size());
+  for (const Eigen::Vector3d& p : board) centre += flip * p / static_cast<double>(board.size());
 
   RandomStream random(options.seed, "calib-simulate");
   const bool in_hand = options.setup == Setup::kEyeInHand;
@@ -118,6 +123,7 @@ Result<Simulation> Simulate(const SimulationOptions& options) {
     sim.true_b = MakeRigid(AxisAngle(RandomUnit(random), random.Uniform(10, 40) * M_PI / 180), Eigen::Vector3d(0.0, 0.02, 0.1)) *
                  MakeRigid(Eigen::Matrix3d::Identity(), -centre);
   }
+  sim.true_b = sim.true_b * flip;
   sim.problem.setup = options.setup;
   sim.problem.camera = options.camera;
   sim.problem.board = spec_board;
@@ -125,7 +131,7 @@ Result<Simulation> Simulate(const SimulationOptions& options) {
   for (int i = 0; i < options.poses; ++i) {
     Rigid camera_from_target;
     for (int attempt = 0;; ++attempt) {
-      camera_from_target = RandomView(centre, random);
+      camera_from_target = RandomView(centre, random) * flip;
       if (AllInImage(options.camera, board, camera_from_target)) break;
       if (attempt > 1000) return Fail("cannot place the board inside the image; use a smaller board");
     }

@@ -5,6 +5,9 @@
 #include <opencv2/aruco/charuco.hpp>
 
 #include "calib/board_render.h"
+#include "calib/simulate.h"
+
+#include <opencv2/core.hpp>
 
 namespace graspkit::calib {
 namespace {
@@ -44,8 +47,8 @@ TEST(BoardSpec, CharucoCornersMatchOpenCv) {
 
 TEST(BoardSpec, BadSpecsSayWhatIsWrong) {
   const std::string forms =
-      " (expected chessboard:COLSxROWS:SQUARE_M, circles:COLSxROWS:SPACING_M[:asymmetric] or "
-      "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME)";
+      " (expected chessboard:COLSxROWS:SQUARE_M, circles:COLSxROWS:SPACING_M[:asymmetric], "
+      "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME or modified-circles:COLSxROWS:SPACING_M)";
   auto message = [](const std::string& spec) { return ParseBoardSpec(spec).error().ToString(); };
   EXPECT_EQ(message("checkers:9x6:0.025"), "board spec 'checkers:9x6:0.025': unknown board kind 'checkers'" + forms);
   EXPECT_EQ(message("chessboard:9x6"), "board spec 'chessboard:9x6': 2 fields, a chessboard spec has 3" + forms);
@@ -97,6 +100,61 @@ TEST_P(DetectRendered, FindsEveryCornerWhereItProjects) {
 INSTANTIATE_TEST_SUITE_P(Kinds, DetectRendered,
                          ::testing::Values("chessboard:9x6:0.025", "circles:7x5:0.03", "circles:4x11:0.015:asymmetric",
                                            "charuco:5x7:0.036195:0.018256:DICT_6X6_250"));
+
+}  // namespace
+}  // namespace graspkit::calib
+
+namespace graspkit::calib {
+namespace {
+
+// Issue 18: industrial_calibration's modified circle grid. Its ids follow the big dot
+// whatever way the board is turned in the image, so the grid's orientation is never
+// ambiguous (a plain symmetric grid takes whatever order OpenCV finds).
+TEST(ModifiedCircleGrid, IdsFollowTheBigDotInEveryViewWhicheverWayItIsTurned) {
+  SimulationOptions o;
+  o.board = "modified-circles:10x10:0.0254";
+  o.camera.width = 640, o.camera.height = 480, o.camera.fx = o.camera.fy = 550, o.camera.cx = 320, o.camera.cy = 240;
+  o.poses = 8;
+  o.pixel_noise_px = 0;
+  o.rot_noise_deg = o.trans_noise_mm = 0;
+  const Simulation sim = *Simulate(o);
+  ASSERT_EQ(sim.board.kind, BoardKind::kModifiedCircles);
+  EXPECT_TRUE(BoardFacesPlusZ(sim.board.kind));
+  const BoardTexture texture = DrawBoard(sim.board, 2.0 * o.camera.fx / 0.4);
+  int found = 0;
+  for (size_t i = 0; i < sim.problem.views.size(); ++i) {
+    const cv::Mat image = RenderView(texture, o.camera, sim.seen_camera_from_target[i]);
+    const BoardObservation seen = DetectBoard(sim.board, image);
+    if (seen.empty()) continue;
+    ++found;
+    ASSERT_EQ(seen.size(), 100u);
+    const BoardObservation& truth = sim.problem.views[i].corners;
+    double worst = 0;
+    for (size_t k = 0; k < seen.size(); ++k) worst = std::max(worst, (seen.pixels[k] - truth.pixels[seen.ids[k]]).norm());
+    EXPECT_LT(worst, 1.0) << "view " << i;  // a wrong order would be a spacing (20+ px) off
+    // Turned half a turn in the image: the ids still start at the big dot.
+    cv::Mat turned;
+    cv::rotate(image, turned, cv::ROTATE_180);
+    const BoardObservation rotated = DetectBoard(sim.board, turned);
+    ASSERT_EQ(rotated.size(), 100u) << "view " << i;
+    const Eigen::Vector2d expected(o.camera.width - 1 - truth.pixels[0].x(), o.camera.height - 1 - truth.pixels[0].y());
+    EXPECT_LT((rotated.pixels[0] - expected).norm(), 1.0) << "view " << i;
+  }
+  EXPECT_GE(found, 7);
+}
+
+TEST(ModifiedCircleGrid, SpecParsesAndPointsStartAtTheOrigin) {
+  const Result<BoardSpec> spec = ParseBoardSpec("modified-circles:10x8:0.0254");
+  ASSERT_TRUE(spec) << spec.error().ToString();
+  EXPECT_EQ(spec->cols, 10);
+  EXPECT_EQ(spec->rows, 8);
+  const std::vector<Eigen::Vector3d> points = BoardPoints(*spec);
+  ASSERT_EQ(points.size(), 80u);
+  EXPECT_EQ(points[0], Eigen::Vector3d::Zero());
+  EXPECT_NEAR(points[1].x(), 0.0254, 1e-12);   // +x along the big dot's row
+  EXPECT_NEAR(points[10].y(), 0.0254, 1e-12);  // +y along its column
+  EXPECT_FALSE(ParseBoardSpec("modified-circles:10x10"));
+}
 
 }  // namespace
 }  // namespace graspkit::calib

@@ -135,8 +135,8 @@ TEST(CalibCli, BadBoardSpecIsAUsageProblemNamingTheSpec) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,
             "graspkit: error: board spec 'chessboard:9x6': 2 fields, a chessboard spec has 3 (expected "
-            "chessboard:COLSxROWS:SQUARE_M, circles:COLSxROWS:SPACING_M[:asymmetric] or "
-            "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME)\n");
+            "chessboard:COLSxROWS:SQUARE_M, circles:COLSxROWS:SPACING_M[:asymmetric], "
+            "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME or modified-circles:COLSxROWS:SPACING_M)\n");
 }
 
 TEST(CalibCli, ImagesWithoutTheBoardAreNamedAndNothingIsWritten) {
