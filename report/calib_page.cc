@@ -87,7 +87,19 @@ void HandEyePage(const ordered_json& f, HtmlPage& page) {
     tiles.push_back({"PnP consistency (mm)", "pnp_consistency.mean_mm", f["pnp_consistency"]["mean_mm"], "mean"});
     tiles.push_back({"PnP consistency (deg)", "pnp_consistency.mean_deg", f["pnp_consistency"]["mean_deg"], "mean"});
   }
+  // Leave-one-out figures (issue 18): each pose predicted by the solve without it.
+  if (f.contains("held_out") && f["held_out"].is_object()) {
+    const ordered_json& h = f["held_out"];
+    if (h.contains("rms_reprojection_px") && h["rms_reprojection_px"].is_number())
+      tiles.push_back({"held-out RMS (px)", "held_out.rms_reprojection_px", h["rms_reprojection_px"], "leave-one-out"});
+    tiles.push_back({"held-out PnP (mm)", "held_out.pnp_consistency.mean_mm", h["pnp_consistency"]["mean_mm"], "mean"});
+  }
   page.Tiles(tiles);
+  if (f.contains("noise_selection") && f["noise_selection"].contains("reason") &&
+      !f["noise_selection"]["reason"].get<std::string>().empty())
+    page.Paragraph("noise model " + f["noise_selection"].value("model", "") + ": " +
+                       f["noise_selection"]["reason"].get<std::string>(),
+                   "muted");
   const std::string name = f.value("transform", "");
   if (f.contains(name)) {
     page.Section(name, "transform");

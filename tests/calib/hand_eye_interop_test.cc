@@ -46,9 +46,20 @@ TEST(HandEyeCharuco, MeetsTheReferenceFiguresAndRefiningIntrinsicsLowersTheError
   EXPECT_NEAR(s->x.translation().y(), 1.27, 0.01);
   EXPECT_NEAR(s->x.translation().z(), 0.286, 0.01);
   ASSERT_TRUE(s->std_translation_mm.has_value());
-  EXPECT_LT(s->std_translation_mm->maxCoeff(), 1.0);
+  // Issue 18: the default keeps the plain fit here (every held-out figure favours it), and
+  // the stated deviations are the bootstrap's over the poses, 4-6 x the covariance's.
+  EXPECT_EQ(s->noise_model, "none");
+  ASSERT_TRUE(s->covariance_std_translation_mm && s->bootstrap_std_translation_mm);
+  EXPECT_LT(s->covariance_std_translation_mm->maxCoeff(), 1.0);
+  EXPECT_GT(s->bootstrap_std_translation_mm->minCoeff(), 2 * s->covariance_std_translation_mm->maxCoeff());
+  EXPECT_EQ(*s->std_translation_mm, *s->bootstrap_std_translation_mm);
+  EXPECT_LT(s->std_translation_mm->maxCoeff(), 2.0);
+  ASSERT_TRUE(s->held_out.computed);
+  EXPECT_GT(s->held_out.rms_px, s->rms_px);
+  EXPECT_LT(s->held_out.pnp_mean_mm, 6.0);  // industrial_calibration's 6 mm, on poses the fit has not seen
 
   HandEyeSolveOptions refine;
+  refine.robot_noise = RobotNoise::kNone;  // the same model as the default chose above
   refine.refine_intrinsics = true;
   const Result<HandEyeSolution> refined = SolveHandEye(*problem, refine);
   ASSERT_TRUE(refined) << refined.error().ToString();
