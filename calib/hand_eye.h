@@ -44,8 +44,9 @@ enum class Loss { kNone, kHuber, kCauchy };
 // in-sample RMS cannot choose, since kNone minimises it by construction. The criterion is
 // the held-out rotation consistency (the board's orientation predicted through the chain
 // against its PnP orientation), the figure least coloured by the held-out pose's own
-// translation noise: in the benchmark's grid it picks the better model in 98+ % of
-// trials where the held-out pixel RMS picks it in 67-100 % (bench/calib/RESULTS.md).
+// translation noise: in the benchmark's grid it picks the better model (`auto` there) in
+// 92-100 % of the trials without outlier poses, where the held-out pixel RMS picked it in
+// 67-100 % of a 12-trial sample of the 10-pose cells (bench/calib/RESULTS.md).
 enum class RobotNoise { kNone, kEstimate, kGiven, kSelect };
 const char* RobotNoiseName(RobotNoise noise);  // "none", "auto", "given", "held-out" (select)
 const char* LossName(Loss loss);

@@ -10,6 +10,7 @@
 // usage: bench_calib_hand_eye [--trials N] [--setup eye-in-hand|eye-to-hand] [--threads N]
 //                             [--closed-forms-only 1]   (skips graspkit's solves: a quick look at the bound)
 //                             [--only-poses 5|10|20]    (only the cells with that many poses)
+//                             [--known-outliers 1]      (graspkit solves without the bad poses: an oracle)
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -78,7 +79,7 @@ double ThreadCpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed, bool closed_forms_only) {
+Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed, bool closed_forms_only, bool known_outliers) {
   SimulationOptions o;
   o.setup = setup;
   o.poses = cell.poses;
@@ -116,7 +117,15 @@ Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed, bool closed_forms_o
     HandEyeSolveOptions options;  // the default: --robot-noise held-out
     options.bootstrap = 0;        // the spread does not change X; off to keep the grid's run time down
     const double start = ThreadCpuMs();
-    const auto s = SolveHandEye(sim.problem, options);
+    // --known-outliers: graspkit is given the data without the bad poses (an oracle): how
+    // close the method itself comes to the bound, outlier detection aside.
+    HandEyeProblem problem = sim.problem;
+    if (known_outliers) {
+      problem.views.clear();
+      for (size_t i = 0; i < sim.outlier.size(); ++i)
+        if (!sim.outlier[i]) problem.views.push_back(sim.problem.views[i]);
+    }
+    const auto s = SolveHandEye(problem, options);
     t.solve_ms = ThreadCpuMs() - start;
     if (!s) {
       static std::atomic<int> shown{0};
@@ -156,13 +165,14 @@ Trial RunTrial(Setup setup, const Cell& cell, uint64_t seed, bool closed_forms_o
 
 int main(int argc, char** argv) {
   int trials = 200, threads = 2, only_poses = 0;
-  bool closed_forms_only = false;
+  bool closed_forms_only = false, known_outliers = false;
   Setup setup = Setup::kEyeInHand;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--trials")) trials = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--threads")) threads = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--closed-forms-only")) closed_forms_only = std::atoi(argv[i + 1]) != 0;
     if (!std::strcmp(argv[i], "--only-poses")) only_poses = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--known-outliers")) known_outliers = std::atoi(argv[i + 1]) != 0;
     if (!std::strcmp(argv[i], "--setup")) setup = std::strcmp(argv[i + 1], "eye-to-hand") ? Setup::kEyeInHand : Setup::kEyeToHand;
   }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
@@ -181,7 +191,7 @@ int main(int argc, char** argv) {
   tbb::parallel_for(size_t{0}, cells.size() * trials, [&](size_t k) {
     const size_t c = k / trials, t = k % trials;
     results[c][t] = RunTrial(setup, cells[c], graspkit::StreamSeed(7, fmt::format("cell{}", cells[c].index), t),
-                             closed_forms_only);
+                             closed_forms_only, known_outliers);
   });
   const double total_s = Ms(begin, std::chrono::steady_clock::now()) / 1000;
 
