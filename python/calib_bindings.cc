@@ -56,7 +56,8 @@ py::object Intrinsics(const std::string& images, const std::string& board, const
   return Run(o, &calib::RunIntrinsics);
 }
 
-// robot_noise: "none", "auto", or (deg, mm) per axis.
+// robot_noise: "held-out" (the default, as the command line's: the model with the better
+// held-out figure), "none", "auto", or (deg, mm) per axis.
 py::object HandEye(const std::string& poses, const std::string& setup, const std::optional<std::string>& images,
                    const std::string& board, const std::optional<std::string>& intrinsics,
                    const std::optional<std::string>& corners, const std::optional<std::string>& target_poses,
@@ -72,9 +73,10 @@ py::object HandEye(const std::string& poses, const std::string& setup, const std
   o.target_poses = PathOr(target_poses);
   if (py::isinstance<py::str>(robot_noise)) {
     const std::string noise = robot_noise.cast<std::string>();
-    if (noise == "none") o.solve.robot_noise = calib::RobotNoise::kNone;
+    if (noise == "held-out") o.solve.robot_noise = calib::RobotNoise::kSelect;
+    else if (noise == "none") o.solve.robot_noise = calib::RobotNoise::kNone;
     else if (noise == "auto") o.solve.robot_noise = calib::RobotNoise::kEstimate;
-    else throw py::value_error("robot_noise: '" + noise + "' (none, auto or (deg, mm))");
+    else throw py::value_error("robot_noise: '" + noise + "' (held-out, none, auto or (deg, mm))");
   } else {
     const auto given = robot_noise.cast<std::pair<double, double>>();
     o.solve.robot_noise = calib::RobotNoise::kGiven;
@@ -108,7 +110,7 @@ void BindCalib(py::module_& m) {
         py::arg("overwrite") = false);
   m.def("calibrate_hand_eye", &HandEye, py::arg("poses"), py::arg("setup") = "eye-in-hand", py::arg("images") = py::none(),
         py::arg("board") = "", py::arg("intrinsics") = py::none(), py::arg("corners") = py::none(),
-        py::arg("target_poses") = py::none(), py::arg("robot_noise") = "none", py::arg("loss") = "huber",
+        py::arg("target_poses") = py::none(), py::arg("robot_noise") = "held-out", py::arg("loss") = "huber",
         py::arg("outlier_factor") = 3.0, py::arg("keep_outliers") = false, py::arg("refine_intrinsics") = false,
         py::arg("output") = py::none(), py::arg("json_output") = py::none(), py::arg("overwrite") = false);
   m.def("register_points", &Points, py::arg("camera_points"), py::arg("base_points"), py::arg("unit") = "m",

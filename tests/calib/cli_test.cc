@@ -52,10 +52,56 @@ TEST(CalibCli, SimulateThenHandEyeRecoversTheTruth) {
   EXPECT_NEAR(t[1].get<double>(), y, 0.01);
   EXPECT_NEAR(t[2].get<double>(), z, 0.01);
   EXPECT_TRUE(fs::exists(tmp / "he.yaml"));
+  // Issue 18: held-out figures, the chosen noise model with both candidates, both spreads.
+  ASSERT_TRUE(result["held_out"].is_object());
+  EXPECT_GT(result["held_out"]["rms_reprojection_px"].get<double>(), result["rms_reprojection_px"].get<double>());
+  EXPECT_TRUE(result["noise_selection"]["selected_by_held_out"].get<bool>());
+  EXPECT_EQ(result["noise_selection"]["candidates"].size(), 2u);
+  const std::string model = result["noise_selection"]["model"];
+  EXPECT_TRUE(model == "none" || model == "auto") << model;
+  EXPECT_EQ(result["uncertainty"]["bootstrap_resamples"], 32);
+  EXPECT_EQ(result["uncertainty"]["bootstrap_std_translation_mm"].size(), 3u);
+  EXPECT_TRUE(result["per_pose"][0].contains("held_out_px"));
+  EXPECT_NE(testing::ReadText(tmp / "he.yaml").find("held_out:"), std::string::npos);
+  // Text: the held-out line and the choice with its reason; the explicit flags still work.
+  const testing::CommandResult text = RunGraspkit(HandEyeArgs(tmp / "sim", {"--robot-noise", "none", "--bootstrap", "0"}));
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("held out (leave-one-out, each pose predicted without it; the honest figures): RMS "),
+            std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("noise model: none\n"), std::string::npos) << text.out;
+  const testing::CommandResult chosen = RunGraspkit(HandEyeArgs(tmp / "sim", {"--no-held-out", "--robot-noise", "auto"}));
+  ASSERT_EQ(chosen.exit_code, 0) << chosen.err;
+  EXPECT_EQ(chosen.out.find("held out ("), std::string::npos);
+  const testing::CommandResult defaulted = RunGraspkit(HandEyeArgs(tmp / "sim"));
+  EXPECT_NE(defaulted.out.find(" predicts left-out poses better: held-out rotation consistency "), std::string::npos)
+      << defaulted.out;
   // The output is not replaced without --overwrite.
   const testing::CommandResult again = RunGraspkit(HandEyeArgs(tmp / "sim", {"--out", (tmp / "he.yaml").string()}));
   EXPECT_EQ(again.exit_code, 1);
   EXPECT_EQ(again.err, "graspkit: error: " + (tmp / "he.yaml").string() + ": output exists (use --overwrite to replace it)\n");
+}
+
+// Issue 18: a board printed at 98 % seen by a small camera; the scale is found and refined.
+TEST(CalibCli, PrintedBoardScaleIsEstimatedAndRefined) {
+  TempDir tmp;
+  const testing::CommandResult sim = Simulate(
+      tmp / "sim", {"--board", "chessboard:10x10:0.0254", "--camera", "640,480,550,550,320,240", "--board-print-scale",
+                    "0.98", "--rot-noise", "0.05", "--trans-noise", "0.5"}, 15);
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  EXPECT_NE(testing::ReadText(tmp / "sim" / "camera.yaml").find("640"), std::string::npos);
+  const testing::CommandResult r =
+      RunGraspkit(HandEyeArgs(tmp / "sim", {"--json", "--refine-board-scale", "--bootstrap", "0"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json scale = nlohmann::json::parse(r.out)["result"]["board_scale"];
+  EXPECT_TRUE(scale["refined"].get<bool>());
+  EXPECT_NEAR(scale["estimate"].get<double>(), 0.98, 0.006);
+  // Refining lowers the held-out error (the board is what the photos show).
+  EXPECT_LT(nlohmann::json::parse(r.out)["result"]["held_out"]["rms_reprojection_px"].get<double>(),
+            scale["before"]["held_out_rms_reprojection_px"].get<double>());
+  EXPECT_EQ(RunGraspkit({"calib", "simulate", "--setup", "eye-in-hand", "--camera", "640,480", "--out",
+                         (tmp / "bad").string()})
+                .exit_code,
+            2);
 }
 
 TEST(CalibCli, RenderedImagesGiveIntrinsicsAndHandEye) {
@@ -71,6 +117,11 @@ TEST(CalibCli, RenderedImagesGiveIntrinsicsAndHandEye) {
   const nlohmann::json camera = nlohmann::json::parse(intrinsics.out)["result"]["camera"];
   EXPECT_NEAR(camera["fx"].get<double>(), 1000.0, 5.0);
   EXPECT_NEAR(camera["cx"].get<double>(), 639.5, 5.0);
+  EXPECT_GT(nlohmann::json::parse(intrinsics.out)["result"]["held_out"]["rms_reprojection_px"].get<double>(), 0.0);
+  EXPECT_NE(RunGraspkit({"calib", "intrinsics", "--images", (tmp / "sim" / "images").string(), "--board",
+                         "charuco:7x5:0.04:0.03:DICT_5X5_100"})
+                .out.find("held out (leave-one-out over the views, the honest figure): RMS "),
+            std::string::npos);
   const testing::CommandResult he = RunGraspkit(
       {"calib", "hand-eye", "--setup", "eye-in-hand", "--poses", (tmp / "sim" / "poses").string(), "--images",
        (tmp / "sim" / "images").string(), "--board", "charuco:7x5:0.04:0.03:DICT_5X5_100", "--intrinsics",
@@ -84,8 +135,8 @@ TEST(CalibCli, BadBoardSpecIsAUsageProblemNamingTheSpec) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,
             "graspkit: error: board spec 'chessboard:9x6': 2 fields, a chessboard spec has 3 (expected "
-            "chessboard:COLSxROWS:SQUARE_M, circles:COLSxROWS:SPACING_M[:asymmetric] or "
-            "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME)\n");
+            "chessboard:COLSxROWS:SQUARE_M, circles:COLSxROWS:SPACING_M[:asymmetric], "
+            "charuco:SQUARESXxSQUARESY:SQUARE_M:MARKER_M:DICT_NAME or modified-circles:COLSxROWS:SPACING_M)\n");
 }
 
 TEST(CalibCli, ImagesWithoutTheBoardAreNamedAndNothingIsWritten) {
