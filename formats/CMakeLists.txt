@@ -33,6 +33,7 @@ graspkit_add_library(formats
     read_support.cc
     registry.cc
     rolabelimg.cc
+    sample_json.cc
     sample_sink.cc
     sample_source.cc
     stream_writer.cc

@@ -57,10 +57,6 @@ namespace graspkit::formats {
 Result<std::vector<std::string>> WebDatasetKeys(const std::vector<std::string>& image_paths, bool six_digit,
                                                 const std::filesystem::path& out);
 
-// One sample in graspkit's schema; `image_member` is the member its image is in, or empty.
-nlohmann::ordered_json WebDatasetSampleJson(const Sample& sample, const Dataset& header, const std::string& key,
-                                            const std::string& image_member);
-
 // "512MB", "1.5GB", "64KiB", "1000" -> bytes (k/M/G/T are powers of 1000, Ki/Mi/Gi/Ti of
 // 1024; a trailing B is optional).
 Result<uint64_t> ParseByteSize(const std::string& text);
