@@ -145,13 +145,7 @@ bool ParseDouble(const std::string& s, double& out) {
     out = std::nan("");
     return true;
   }
-  try {
-    size_t used = 0;
-    out = std::stod(s, &used);
-    return used == s.size();
-  } catch (const std::exception&) {
-    return false;
-  }
+  return ParseWholeNumber(s, out);
 }
 
 Result<PoseSet> ReadCsv(const std::string& text, const fs::path& path, const PoseFormat& format) {
